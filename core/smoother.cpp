@@ -176,6 +176,26 @@ void Smoother::set_pinned(uint32_t node, bool pinned) {
   refresh_constraints();
 }
 
+void Smoother::set_pinned_flags(const std::vector<uint8_t>& pinned) {
+  if (pinned.size() != mesh_.num_nodes())
+    throw MeshError("pin flags: " + std::to_string(pinned.size()) + " entries for " +
+                    std::to_string(mesh_.num_nodes()) + " nodes");
+  mesh_.pinned = pinned;
+  // options_.pins would pin its nodes again in refresh_constraints: these flags replace them.
+  options_.pins.clear();
+  refresh_constraints();
+}
+
+void Smoother::set_positions(std::vector<Vec3> points) {
+  if (points.size() != mesh_.num_nodes())
+    throw MeshError("positions: " + std::to_string(points.size()) + " points for " +
+                    std::to_string(mesh_.num_nodes()) + " nodes");
+  mesh_.points = std::move(points);
+  last_invalid_ = size_t(-1);  // the untangling progress measure belongs to the old state
+  history_.assign(1, mesh_.points);
+  history_cycles_.assign(1, cycle_);
+}
+
 std::vector<double> Smoother::qualities() const {
   std::vector<double> q(mesh_.num_elements());
   for (size_t e = 0; e < q.size(); ++e) q[e] = element_quality(mesh_, e, options_.metric);

@@ -169,6 +169,14 @@ class Smoother {
   void refresh_constraints();
   /// Pins or unpins a node (the editor): kept in mesh().pinned.
   void set_pinned(uint32_t node, bool pinned);
+  /// Replaces every node's pin flag at once (the editor's undo of a pin edit), one
+  /// refresh_constraints() for all of them. `pinned` has one entry per node.
+  void set_pinned_flags(const std::vector<uint8_t>& pinned);
+  /// Moves the nodes to `points` (the editor's undo, redo, or a state restored from elsewhere)
+  /// and restarts the history there, at the current cycle count. The original stays the mesh as
+  /// constructed: surfaces keep projecting onto the loaded surface and slide mode keeps the loaded
+  /// boundary, so undoing and smoothing again never lets the reference drift.
+  void set_positions(std::vector<Vec3> points);
 
   /// One cycle of the selected method on the current state.
   CycleReport step();
@@ -185,12 +193,12 @@ class Smoother {
 
   /// Back to the original positions; clears the history.
   void reset();
-  /// Position snapshots, oldest first: [0] is the original, then one after every step(), after
-  /// run() restores its best state, and after finish(). history_cycle(i) is the number of
-  /// cycles done at snapshot i.
+  /// Position snapshots, oldest first: [0] is the original (or the set_positions() state), then
+  /// one after every step(), after run() restores its best state, and after finish().
+  /// history_cycle(i) is the number of cycles done at snapshot i.
   const std::vector<std::vector<Vec3>>& history() const { return history_; }
   int history_cycle(size_t index) const { return history_cycles_.at(index); }
-  /// Restores snapshot `index` (0 = original) and drops the later ones (undo / jump to cycle).
+  /// Restores snapshot `index` and drops the later ones (undo / jump to cycle).
   void jump_to(size_t index);
   int cycles_done() const { return cycle_; }
 

@@ -347,7 +347,7 @@ void SurfaceSso::local_deviation(const Mesh& mesh, const std::vector<uint32_t>& 
   }
 }
 
-size_t SurfaceSso::mark_deviations(const Mesh& mesh, bool first_round, std::vector<uint8_t>& bad,
+size_t SurfaceSso::mark_deviations(const Mesh& mesh, std::vector<uint8_t>& bad,
                                    std::vector<uint8_t>& deviant) {
   // Original samples (nodes, edge midpoints) too far from the smoothed surface: the nearest
   // smoothed element and the sample's own nodes offend. Smoothed samples (element centroids, edge
@@ -363,11 +363,13 @@ size_t SurfaceSso::mark_deviations(const Mesh& mesh, bool first_round, std::vect
   // to a triangle changes by at most the largest move of the triangle's corners (and a moving
   // sample's by its own move), so a sample whose slack exceeds the moves around it since it was
   // last checked is still within the limit and need not be searched. The moves are counted from
-  // the positions of the last check: the end of the last cycle in the first round (previous_),
-  // the last round's positions after it (only the pulled nodes moved, by half or all of their
-  // move), so samples near a pulled node with room left are not searched again either.
+  // the positions of the last check, whatever moved the nodes since: this cycle, the last round's
+  // pulls (so samples near a pulled node with room left are not searched again), or positions set
+  // between cycles (the finish pass, the editor's undo). Before the first check every slack is -1,
+  // so the base does not matter.
   move_.resize(mesh.num_nodes());
-  const std::vector<Vec3>& checked_at = first_round ? previous_ : checked_points_;
+  const std::vector<Vec3>& checked_at =
+      checked_points_.size() == mesh.num_nodes() ? checked_points_ : previous_;
   for (size_t i = 0; i < mesh.num_nodes(); ++i) move_[i] = norm(mesh.points[i] - checked_at[i]);
   checked_points_ = mesh.points;
   auto element_move = [&](uint32_t e) {
@@ -547,7 +549,7 @@ SurfaceCycleReport SurfaceSso::cycle(Mesh& mesh) {
       }
       bad = rejected;
       if (check_deviation) {
-        const size_t deviating = mark_deviations(mesh, round == 0, bad, deviant);
+        const size_t deviating = mark_deviations(mesh, bad, deviant);
         if (round == 0) r.deviating = deviating;
       }
       bool any = false;

@@ -185,7 +185,7 @@ class SurfaceSso {
   std::vector<uint8_t> flat_;
   /// Marks elements (bad) and nodes (deviant) that break max_deviation; returns how many samples
   /// did.
-  size_t mark_deviations(const Mesh& mesh, bool first_round, std::vector<uint8_t>& bad,
+  size_t mark_deviations(const Mesh& mesh, std::vector<uint8_t>& bad,
                          std::vector<uint8_t>& deviant);
   /// True when p lies within the deviation limit of element `hint` or an element around its
   /// nodes (positions `points`, the original's connectivity); sets *found to that element and

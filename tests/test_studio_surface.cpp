@@ -246,6 +246,43 @@ TEST(StudioDocument, SurfaceCyclesRecordTheGeometricErrorAndPlanarOnesDoNot) {
   EXPECT_LT(doc.convergence()[0].geometric_error, 0);
 }
 
+// Undo and pin edits hand the engine new positions and pins, but its reference stays the surface
+// as loaded: smoothing on from an undone state gives exactly what smoothing on from that state
+// did the first time. (The engine once was rebuilt from the undone positions, so it projected
+// onto a surface that had already moved, and its quadrics came from that surface too.)
+TEST(StudioDocument, UndoAndPinEditsKeepTheLoadedSurfaceAsReference) {
+  NoisySphereOptions o;
+  o.subdivisions = 2;
+  const Mesh sphere = generate_noisy_sphere(o).mesh;
+  const auto step = [](Document& d, long n) {
+    ASSERT_TRUE(apply(d, Command{CommandKind::Step, "", 0, 0, 0, 0, n}).ok);
+  };
+  Document straight;
+  straight.load(sphere, "sphere");
+  step(straight, 3);
+  step(straight, 2);
+
+  Document edited;
+  edited.load(sphere, "sphere");
+  step(edited, 5);
+  ASSERT_TRUE(apply(edited, Command{CommandKind::Undo, "", 0, 0, 0, 0, 0}).ok);
+  ASSERT_TRUE(apply(edited, Command{CommandKind::Undo, "", 0, 0, 0, 0, 0}).ok);
+  ASSERT_EQ(edited.cycle(), 3);
+  // A pin toggled on and off again changes nothing but marks the engine out of date.
+  ASSERT_TRUE(apply(edited, Command{CommandKind::TogglePin, "", 0, 0, 0, 0, 7}).ok);
+  ASSERT_TRUE(apply(edited, Command{CommandKind::TogglePin, "", 0, 0, 0, 0, 7}).ok);
+  step(edited, 2);
+
+  const std::vector<Vec3>& a = straight.mesh().points;
+  const std::vector<Vec3>& b = edited.mesh().points;
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0;
+  for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, norm(a[i] - b[i]));
+  EXPECT_EQ(worst, 0.0);
+  EXPECT_EQ(straight.convergence().back().geometric_error,
+            edited.convergence().back().geometric_error);
+}
+
 TEST(StudioCommands, SurfaceOptionsAreCommandsAndScriptLines) {
   NoisySphereOptions o;
   o.subdivisions = 1;

@@ -98,6 +98,52 @@ TEST(SurfaceSmoother, PaperVariantUsesQuadricsOnly) {
   EXPECT_LE(outside_default, 1e-12);
 }
 
+// set_positions restarts from given positions against the reference as constructed: cycles from
+// a state handed back give what cycles from that state gave the first time, on a surface (the
+// projection target and quadrics stay the loaded ones) and in the plane.
+TEST(SurfaceSmoother, SetPositionsKeepsTheLoadedReference) {
+  NoisySphereOptions so;
+  so.subdivisions = 2;
+  for (const Mesh& mesh : {generate_noisy_sphere(so).mesh, testing::perturbed_grid(8, 8, 0.3, 3, true)}) {
+    SmoothOptions o;
+    o.keep_history = false;
+    Smoother a(mesh, o), b(mesh, o);
+    for (int i = 0; i < 3; ++i) a.step();
+    const std::vector<Vec3> at3 = a.mesh().points;
+    for (int i = 0; i < 2; ++i) a.step();
+    for (int i = 0; i < 7; ++i) b.step();
+    b.finish();  // positions moved between cycles by someone other than the cycle
+    b.set_positions(at3);
+    EXPECT_EQ(b.history().size(), 1u);
+    for (int i = 0; i < 2; ++i) b.step();
+    double worst = 0, drift = 0;
+    for (size_t i = 0; i < mesh.num_nodes(); ++i) {
+      worst = std::max(worst, norm(a.mesh().points[i] - b.mesh().points[i]));
+      drift = std::max(drift, norm(b.original().points[i] - mesh.points[i]));
+    }
+    EXPECT_EQ(worst, 0.0) << "dim " << mesh.dim;
+    EXPECT_EQ(drift, 0.0);
+    EXPECT_THROW(b.set_positions({}), MeshError);
+  }
+}
+
+TEST(SurfaceSmoother, SetPinnedFlagsReplacesEveryPin) {
+  const Mesh mesh = testing::perturbed_grid(8, 8, 0.3, 3, true);
+  SmoothOptions o;
+  o.pins = {10, 11};
+  Smoother s(mesh, o);
+  std::vector<uint8_t> pinned(mesh.num_nodes(), 0);
+  pinned[20] = 1;
+  s.set_pinned_flags(pinned);
+  EXPECT_EQ(s.movable()[20], 0);
+  EXPECT_EQ(s.movable()[10], mesh.boundary[10] ? 0 : 1);  // an option pin is replaced too
+  const Vec3 held = s.mesh().points[20];
+  for (int i = 0; i < 5; ++i) s.step();
+  EXPECT_EQ(s.mesh().points[20].x, held.x);
+  EXPECT_EQ(s.mesh().points[20].y, held.y);
+  EXPECT_THROW(s.set_pinned_flags({1, 0}), MeshError);
+}
+
 TEST(SurfaceSmoother, BaselinesRefuseSurfaces) {
   const Mesh m = generate_noisy_sphere({}).mesh;
   SmoothOptions o;

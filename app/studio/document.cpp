@@ -11,6 +11,12 @@ namespace {
 // The undo history keeps at most this many bytes of snapshots; the oldest go first.
 constexpr size_t kHistoryBytes = size_t(1) << 30;
 constexpr size_t kLogLines = 2000;
+
+bool same_points(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const Vec3& p, const Vec3& q) {
+    return p.x == q.x && p.y == q.y && p.z == q.z;
+  });
+}
 }  // namespace
 
 std::array<Vec2, 2> mesh_bounds(const Mesh& mesh) {
@@ -165,9 +171,7 @@ void Document::trim_history() {
 }
 
 void Document::restore(const Snapshot& s) {
-  const bool moved = !std::equal(
-      s.points.begin(), s.points.end(), mesh_->points.begin(), mesh_->points.end(),
-      [](const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; });
+  const bool moved = !same_points(s.points, mesh_->points);
   mesh_->pinned = s.pinned;
   cycle_ = s.cycle;
   smoother_stale_ = true;
@@ -200,10 +204,20 @@ bool Document::redo() {
 }
 
 Smoother& Document::smoother() {
-  if (!smoother_ || smoother_stale_) {
+  if (!smoother_) {
+    // Built once per loaded mesh, from the positions as loaded: its original is the reference a
+    // surface projects onto (and slide mode's boundary), whatever the document's state is now.
     SmoothOptions o = smooth_;
     o.keep_history = false;
-    smoother_ = std::make_unique<Smoother>(*mesh_, o);
+    Mesh as_loaded = *mesh_;
+    as_loaded.points = original_;
+    smoother_ = std::make_unique<Smoother>(std::move(as_loaded), o);
+    smoother_stale_ = true;
+  }
+  if (smoother_stale_) {
+    // Pins or positions changed other than by the engine's own cycles (undo, pin edits, reset).
+    if (smoother_->mesh().pinned != mesh_->pinned) smoother_->set_pinned_flags(mesh_->pinned);
+    if (!same_points(smoother_->mesh().points, mesh_->points)) smoother_->set_positions(mesh_->points);
     smoother_stale_ = false;
   }
   SmoothOptions& live = smoother_->options();
@@ -370,7 +384,7 @@ bool Document::poll_job() {
   smoother_stale_ = false;
   if (!job->error.empty()) {
     playing = false;
-    smoother_stale_ = true;
+    smoother_.reset();  // its state is unknown: the next cycle builds it again from the loaded mesh
     log(LogLine::Level::Error, "smoothing failed: " + job->error);
     return true;
   }

@@ -224,8 +224,9 @@ class Document {
   long cycle_ = 0;
   std::deque<Snapshot> undo_, redo_;
   SmoothOptions smooth_;
-  /// The engine, rebuilt from the document's mesh whenever pins or positions changed other than
-  /// by its own step (undo, pin edits, reset).
+  /// The engine, built once per loaded mesh from the loaded positions (its reference surface);
+  /// smoother() hands it the document's pins and positions when they changed other than by its
+  /// own cycles (undo, pin edits, reset): smoother_stale_.
   std::unique_ptr<Smoother> smoother_;
   bool smoother_stale_ = true;
   std::vector<ConvergencePoint> convergence_;
