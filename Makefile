@@ -29,6 +29,7 @@ fuzz:
 
 results: build
 	@bash scripts/results $(BUILD)/bin/meshsmooth
+	@bash scripts/surface-results $(BUILD)/bin/meshsmooth
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-bench $(BUILD)-fuzz

@@ -46,6 +46,9 @@ out.append("Produced by `scripts/results` (`make results`) from real runs of `me
            "ratio. \"invalid\" = elements that are not strictly convex counter-clockwise. Cycles = "
            "simultaneous cycles run (the finish pass, polish and GETMe's sequential pass come on top); "
            "time = wall-clock seconds of the whole run, one thread, on the build machine (shared).\n")
+out.append("Planar meshes here. Surface meshes (the paper's Table 3: quality before and after, "
+           "geometric error, time) are in [results-surface.md](results-surface.md), written by "
+           "`scripts/surface-results`, which `make results` runs too.\n")
 for mesh, title, paper in MESHES:
     first = None
     rows = []
