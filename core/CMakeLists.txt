@@ -11,6 +11,14 @@ endif()
 # No fused multiply-add contraction (-march=native would allow it): the CUDA backend matches the
 # CPU bit for bit only if neither side contracts (device code: -fmad=false).
 target_compile_options(meshsmooth_core PUBLIC $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
+# sqrt never sets errno here, so the compiler may use the vector square root in the lane
+# kernels (core/triangle_lanes.cpp); results are the same correctly rounded values.
+target_compile_options(meshsmooth_core PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)
+# The lane kernels compute every branch of a select in every lane; with trapping math GCC may not
+# evaluate an operation the scalar code would skip, so it would keep the branches and not
+# vectorise below AVX-512. The values are the same IEEE results (tests/test_triangle_lanes.cpp).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/triangle_lanes.cpp PROPERTIES
+                            COMPILE_OPTIONS -fno-trapping-math)
 if(CMAKE_CUDA_COMPILER)
   add_subdirectory(cuda)
 endif()

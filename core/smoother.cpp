@@ -11,7 +11,9 @@
 #include "core/laplace.h"
 #include "core/node_search.h"
 #include "core/sso_surface.h"
+#include "core/stats.h"
 #include "core/surface_finish.h"
+#include "core/triangle_lanes.h"
 
 namespace ms {
 
@@ -87,29 +89,50 @@ bool element_is_valid(const Mesh& mesh, size_t e) {
 
 }  // namespace
 
-size_t count_invalid_elements(const Mesh& mesh) {
+void check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* valid,
+                    std::vector<double>* quality) {
   const long ne = long(mesh.num_elements());
-  std::vector<uint8_t> bad(static_cast<size_t>(ne), 0);
+  if (valid) valid->resize(size_t(ne));
+  if (quality) quality->resize(size_t(ne));
+  // Planar triangles under the radius ratio: blocks of eight through the lane kernel (the same
+  // bits as polygon_is_valid and radius_ratio); everything else element by element.
+  const bool lanes = mesh.dim == 2 && (metric == Metric::Auto || metric == Metric::RadiusRatio);
+  const long blocks = (ne + kTriangleLanes - 1) / kTriangleLanes;
 #pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
-  for (long e = 0; e < ne; ++e) bad[size_t(e)] = element_is_valid(mesh, size_t(e)) ? 0 : 1;
+  for (long b = 0; b < blocks; ++b) {
+    const size_t first = size_t(b) * kTriangleLanes;
+    if (lanes && triangle_block(mesh, first)) {
+      TriangleLanes in;
+      uint8_t v[kTriangleLanes];
+      double q[kTriangleLanes];
+      load_triangle_lanes(mesh, first, &in);
+      check_triangle_lanes(in, v, q);
+      for (int l = 0; l < kTriangleLanes; ++l) {
+        if (valid) (*valid)[first + size_t(l)] = v[l];
+        if (quality) (*quality)[first + size_t(l)] = q[l];
+      }
+      continue;
+    }
+    const size_t last = std::min(first + kTriangleLanes, size_t(ne));
+    for (size_t e = first; e < last; ++e) {
+      if (valid) (*valid)[e] = element_is_valid(mesh, e) ? 1 : 0;
+      if (quality) (*quality)[e] = element_quality(mesh, e, metric);
+    }
+  }
+}
+
+size_t count_invalid_elements(const Mesh& mesh) {
+  std::vector<uint8_t> valid;
+  check_elements(mesh, Metric::Auto, &valid, nullptr);
   size_t count = 0;
-  for (uint8_t b : bad) count += b;
+  for (uint8_t v : valid) count += v ? 0 : 1;
   return count;
 }
 
 void mean_min_quality(const Mesh& mesh, Metric metric, double* mean, double* min) {
-  const long ne = long(mesh.num_elements());
-  std::vector<double> q(static_cast<size_t>(ne));
-#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
-  for (long e = 0; e < ne; ++e) q[size_t(e)] = element_quality(mesh, size_t(e), metric);
-  // Serial sum in element order: the same bits for any thread count.
-  double s = 0, m = 2.0;
-  for (double x : q) {
-    s += x;
-    m = std::min(m, x);
-  }
-  *mean = ne ? s / double(ne) : 0.0;
-  *min = ne ? m : 0.0;
+  std::vector<double> q;
+  check_elements(mesh, metric, nullptr, &q);
+  mean_and_min(q, mean, min);  // serial, in element order: the same bits for any thread count
 }
 
 // ---- Smoother -----------------------------------------------------------------------------------
@@ -191,6 +214,7 @@ void Smoother::set_positions(std::vector<Vec3> points) {
     throw MeshError("positions: " + std::to_string(points.size()) + " points for " +
                     std::to_string(mesh_.num_nodes()) + " nodes");
   mesh_.points = std::move(points);
+  known_invalid_ = kUnknown;
   last_invalid_ = size_t(-1);  // the untangling progress measure belongs to the old state
   history_.assign(1, mesh_.points);
   history_cycles_.assign(1, cycle_);
@@ -210,6 +234,7 @@ void Smoother::measure(CycleReport& r) const {
 CycleReport Smoother::step() {
   const SmoothOptions eff = effective_options(options_);
   CycleReport r = eff.method == SmoothMethod::Sso ? sso_step(eff) : baseline_step(eff);
+  known_invalid_ = r.invalid;  // measured on the positions the step leaves
   r.cycle = ++cycle_;
   snapshot();
   return r;
@@ -289,8 +314,11 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   const long nn = long(mesh_.num_nodes());
   const long ne = long(mesh_.num_elements());
   // The guard protects validity; while the mesh is tangled it would freeze the very moves that
-  // untangle it, so it only acts from the first valid state on.
-  r.guarded = eff.guard && count_invalid_elements(mesh_) == 0;
+  // untangle it, so it only acts from the first valid state on. The count is the last cycle's
+  // when nothing moved the nodes since.
+  if (known_invalid_ == kUnknown) known_invalid_ = count_invalid_elements(mesh_);
+  r.guarded = eff.guard && known_invalid_ == 0;
+  known_invalid_ = kUnknown;
 
   SsoCycleParams params;
   params.metric = eff.metric;
@@ -301,33 +329,39 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   params.gain_floor = eff.gain_floor;
   sso_cycle_positions(mesh_, slots_, params, movable_, buffers_, proposal_);
 
-  std::vector<Vec2> previous(static_cast<size_t>(nn));
-  for (long i = 0; i < nn; ++i) previous[size_t(i)] = xy(mesh_.points[size_t(i)]);
+  previous_.resize(size_t(nn));
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
   for (long i = 0; i < nn; ++i) {
+    previous_[size_t(i)] = xy(mesh_.points[size_t(i)]);
     Vec2 x = proposal_[size_t(i)];
     if (movable_[size_t(i)] && slide_.slides(size_t(i))) x = slide_.project(size_t(i), x);
     mesh_.points[size_t(i)].x = x.x;
     mesh_.points[size_t(i)].y = x.y;
   }
 
+  // Set when quality_ and valid_ hold the final positions' measures: the guard's last check saw
+  // the final positions, so the report needs no second pass over the elements.
+  bool measured = false;
   if (r.guarded) {
-    std::vector<uint8_t> bad(static_cast<size_t>(ne)), pulled(static_cast<size_t>(nn), 0), offending(static_cast<size_t>(nn));
+    pulled_.assign(size_t(nn), 0);
+    offending_.resize(size_t(nn));
     for (int round = 0;; ++round) {
-#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
-      for (long e = 0; e < ne; ++e) bad[size_t(e)] = element_is_valid(mesh_, size_t(e)) ? 0 : 1;
+      check_elements(mesh_, options_.metric, &valid_, &quality_);
       bool any = false;
-#pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
+#pragma omp parallel for schedule(static) reduction(|| : any) if (nn >= kParallelMinItems)
       for (long i = 0; i < nn; ++i) {
         uint8_t off = 0;
         if (movable_[size_t(i)])
           for (uint32_t j = mesh_.node_elem_offsets[size_t(i)];
                j < mesh_.node_elem_offsets[size_t(i) + 1]; ++j)
-            off |= bad[mesh_.node_elems[j]];
-        offending[size_t(i)] = off;
+            off |= uint8_t(valid_[mesh_.node_elems[j]] ^ 1);
+        offending_[size_t(i)] = off;
+        any = any || off;
       }
-      for (long i = 0; i < nn; ++i) any = any || offending[size_t(i)];
-      if (!any) break;
+      if (!any) {
+        measured = true;
+        break;
+      }
       r.guard_rounds = round + 1;
       // Halfway back first (the move was mostly right; a full reset would stall the node at the
       // same place every cycle), then fully back: once every node of an element is at its
@@ -336,19 +370,19 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
       const bool partial = round < eff.guard_partial_rounds;
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
       for (long i = 0; i < nn; ++i) {
-        if (!offending[size_t(i)]) continue;
-        pulled[size_t(i)] = 1;
+        if (!offending_[size_t(i)]) continue;
+        pulled_[size_t(i)] = 1;
         const Vec2 cur = xy(mesh_.points[size_t(i)]);
-        Vec2 x = previous[size_t(i)];
+        Vec2 x = previous_[size_t(i)];
         if (partial) {
-          x = 0.5 * (cur + previous[size_t(i)]);
+          x = 0.5 * (cur + previous_[size_t(i)]);
           if (slide_.slides(size_t(i))) x = slide_.project(size_t(i), x);
         }
         mesh_.points[size_t(i)].x = x.x;
         mesh_.points[size_t(i)].y = x.y;
       }
     }
-    for (uint8_t p : pulled) r.nodes_reset += p;
+    for (uint8_t p : pulled_) r.nodes_reset += p;
   }
 
   // Tangled and no longer untangling by cycles alone (the count of invalid elements did not drop):
@@ -379,22 +413,34 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
     last_invalid_ = count_invalid_elements(mesh_);
   }
 
+  // Moves: each node's in parallel, summed in node order (the same bits for any thread count).
+  move_.resize(size_t(nn));
+#pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
+  for (long i = 0; i < nn; ++i)
+    move_[size_t(i)] =
+        movable_[size_t(i)] ? norm(xy(mesh_.points[size_t(i)]) - previous_[size_t(i)]) : -1.0;
   double move_sum = 0;
   size_t movable_count = 0;
-  for (long i = 0; i < nn; ++i) {
-    if (!movable_[size_t(i)]) continue;
-    const double d = norm(xy(mesh_.points[size_t(i)]) - previous[size_t(i)]);
+  for (double d : move_) {
+    if (d < 0) continue;
     move_sum += d;
     r.max_move = std::max(r.max_move, d);
     movable_count++;
   }
   r.mean_move = movable_count ? move_sum / double(movable_count) : 0.0;
-  measure(r);
+  if (measured) {
+    mean_and_min(quality_, &r.mean_quality, &r.min_quality);
+    r.invalid = 0;
+    for (uint8_t v : valid_) r.invalid += v ? 0 : 1;
+  } else {
+    measure(r);
+  }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 
 FinishReport Smoother::finish() {
+  known_invalid_ = kUnknown;  // the pass moves nodes
   const SmoothOptions eff = effective_options(options_);
   if (surface_) {  // the surface worst-element pass: in each element's plane, projected, guarded
     SurfaceFinishOptions so;
@@ -487,6 +533,7 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
                          eff.method == SmoothMethod::Getme;
   if (keep_best && rep.best_cycle != int(rep.cycles.size())) {
     mesh_.points = best;
+    known_invalid_ = best_invalid;
     snapshot();
   }
   // Finish first (it lifts the minimum), then the polish, whose floor is that lifted minimum:
@@ -539,6 +586,7 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
 }
 
 PolishReport Smoother::polish() {
+  known_invalid_ = kUnknown;
   if (surface_) return PolishReport{};  // the polish moves nodes in the plane
   const SmoothOptions eff = effective_options(options_);
   PolishOptions po = eff.polish_options;
@@ -571,6 +619,7 @@ void Smoother::snapshot() {
 
 void Smoother::reset() {
   mesh_.points = original_.points;
+  known_invalid_ = kUnknown;
   last_invalid_ = size_t(-1);
   history_.assign(1, mesh_.points);
   history_cycles_.assign(1, 0);
@@ -580,6 +629,7 @@ void Smoother::reset() {
 void Smoother::jump_to(size_t index) {
   if (index >= history_.size()) throw std::out_of_range("jump_to: no such snapshot");
   mesh_.points = history_[index];
+  known_invalid_ = kUnknown;
   history_.resize(index + 1);
   history_cycles_.resize(index + 1);
   cycle_ = history_cycles_[index];

@@ -226,11 +226,25 @@ class Smoother {
   std::vector<int> history_cycles_;
   int cycle_ = 0;
   size_t last_invalid_ = size_t(-1);  ///< invalid count after the last tangled SSO cycle
+  static constexpr size_t kUnknown = size_t(-1);
+  /// Invalid elements of the current positions, as the last step measured them; kUnknown once
+  /// anything else moved the nodes (finish, polish, reset, jump_to, set_positions).
+  size_t known_invalid_ = kUnknown;
+  // The planar step's per-cycle buffers, kept so that a cycle allocates nothing.
+  std::vector<Vec2> previous_;
+  std::vector<uint8_t> valid_, offending_, pulled_;
+  std::vector<double> quality_, move_;
   struct Baselines;
   std::unique_ptr<Baselines> baselines_;
   std::unique_ptr<SurfaceSso> surface_;  ///< set for a surface mesh (dim 3)
 };
 
+/// One pass over the elements: (*valid)[e] = 1 when element e is strictly convex
+/// counter-clockwise (polygon_is_valid; on a surface, in its own plane and facing its loaded
+/// normal), (*quality)[e] = element_quality under `metric`; either may be null. Planar triangles go
+/// eight at a time through core/triangle_lanes.h (the same bits).
+void check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* valid,
+                    std::vector<double>* quality);
 /// Number of elements that are not strictly convex counter-clockwise (polygon_is_valid).
 size_t count_invalid_elements(const Mesh& mesh);
 /// Mean and minimum of element_quality over the mesh.

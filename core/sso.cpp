@@ -5,6 +5,7 @@
 
 #include "core/corner_scratch.h"
 #include "core/sso_triangle.h"
+#include "core/triangle_lanes.h"
 
 namespace ms {
 
@@ -130,31 +131,55 @@ void sso_cycle_positions(const Mesh& mesh, const std::vector<uint32_t>& slots,
   // Unit weights need no weight array (8 bytes per element less).
   buffers.element_weight.resize(unit_weights ? 0 : size_t(ne));
 
-  // Stage 1 (Algorithm 1, step 2): each element deformed on its own, into its own slots.
-#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
-  for (long e = 0; e < ne; ++e) {
-    const uint32_t* v = mesh.element(size_t(e));
-    const int n = mesh.element_size(size_t(e));
-    Vec2* shrunk = buffers.corners.data() + mesh.elem_offsets[size_t(e)];
-    SsoFactors f;
-    if (n == 3 && triangle_kernel) {
-      // Three corners only: a Vec2[kMaxElementSize] would be zero-filled (1 KiB) per element.
-      const Vec2 t[3] = {xy(mesh.points[v[0]]), xy(mesh.points[v[1]]), xy(mesh.points[v[2]])};
-      sso_deform_triangle(t, params.sigma, shrunk, &f.q_before,
-                          need_q_after ? &f.q_after : nullptr);
-    } else {
-      CornerScratch p;
-      for (int i = 0; i < n; ++i) p[i] = xy(mesh.points[v[i]]);
-      f = sso_deform(p, n, params.metric, params.lambda_metric, params.sigma, shrunk);
-    }
-    if (unit_weights) continue;
+  auto weight_of = [&params](double q_before, double q_after) {
     double w = 1.0;
     switch (params.weights) {
-      case WeightMode::QualityGain: w = f.q_after - f.q_before; break;
+      case WeightMode::QualityGain: w = q_after - q_before; break;
       case WeightMode::Equal: w = 1.0; break;
-      case WeightMode::OneMinusQ: w = std::pow(std::max(0.0, 1.0 - f.q_before), params.eta); break;
+      case WeightMode::OneMinusQ: w = std::pow(std::max(0.0, 1.0 - q_before), params.eta); break;
     }
-    buffers.element_weight[size_t(e)] = std::max(w, params.gain_floor);
+    return std::max(w, params.gain_floor);
+  };
+
+  // Stage 1 (Algorithm 1, step 2): each element deformed on its own, into its own slots. Blocks
+  // of kTriangleLanes elements that are all triangles go through the lane kernel (the same bits
+  // as sso_deform_triangle), any other block element by element.
+  const long blocks = (ne + kTriangleLanes - 1) / kTriangleLanes;
+#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
+  for (long b = 0; b < blocks; ++b) {
+    const size_t first = size_t(b) * kTriangleLanes;
+    if (triangle_kernel && triangle_block(mesh, first)) {
+      TriangleLanes in, out;
+      double q_before[kTriangleLanes], q_after[kTriangleLanes];
+      load_triangle_lanes(mesh, first, &in);
+      sso_deform_triangle_lanes(in, params.sigma, &out, q_before, need_q_after ? q_after : nullptr);
+      Vec2* shrunk = buffers.corners.data() + mesh.elem_offsets[first];
+      for (int l = 0; l < kTriangleLanes; ++l)
+        for (int i = 0; i < 3; ++i) shrunk[3 * l + i] = {out.x[i][l], out.y[i][l]};
+      if (!unit_weights)
+        for (int l = 0; l < kTriangleLanes; ++l)
+          buffers.element_weight[first + size_t(l)] =
+              weight_of(q_before[l], need_q_after ? q_after[l] : 0.0);
+      continue;
+    }
+    const size_t last = std::min(first + kTriangleLanes, size_t(ne));
+    for (size_t e = first; e < last; ++e) {
+      const uint32_t* v = mesh.element(e);
+      const int n = mesh.element_size(e);
+      Vec2* shrunk = buffers.corners.data() + mesh.elem_offsets[e];
+      SsoFactors f;
+      if (n == 3 && triangle_kernel) {
+        // Three corners only: a Vec2[kMaxElementSize] would be zero-filled (1 KiB) per element.
+        const Vec2 t[3] = {xy(mesh.points[v[0]]), xy(mesh.points[v[1]]), xy(mesh.points[v[2]])};
+        sso_deform_triangle(t, params.sigma, shrunk, &f.q_before,
+                            need_q_after ? &f.q_after : nullptr);
+      } else {
+        CornerScratch p;
+        for (int i = 0; i < n; ++i) p[i] = xy(mesh.points[v[i]]);
+        f = sso_deform(p, n, params.metric, params.lambda_metric, params.sigma, shrunk);
+      }
+      if (!unit_weights) buffers.element_weight[e] = weight_of(f.q_before, f.q_after);
+    }
   }
 
   // Stage 2 (step 3, eq. 7): each node gathers its copies in CSR order (deterministic).

@@ -1,0 +1,147 @@
+// The eight-lane triangle kernels (core/triangle_lanes.h) against the scalar ones, bit for bit:
+// random triangles over twelve orders of magnitude in both orientations, degenerate ones, and
+// the whole cycle on meshes where some blocks of eight are triangles and some are not.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+
+#include "core/quality.h"
+#include "core/sso.h"
+#include "core/sso_triangle.h"
+#include "core/triangle_lanes.h"
+#include "tests/sso_test_meshes.h"
+
+namespace ms {
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Runs both lane kernels on eight triangles and compares every output with the scalar kernels.
+void expect_lanes_match(const Vec2 (*tri)[3], double sigma) {
+  TriangleLanes in{}, out{};
+  for (int l = 0; l < kTriangleLanes; ++l)
+    for (int i = 0; i < 3; ++i) in.x[i][l] = tri[l][i].x, in.y[i][l] = tri[l][i].y;
+  double qb[kTriangleLanes], qa[kTriangleLanes], quality[kTriangleLanes];
+  uint8_t valid[kTriangleLanes];
+  sso_deform_triangle_lanes(in, sigma, &out, qb, qa);
+  check_triangle_lanes(in, valid, quality);
+  for (int l = 0; l < kTriangleLanes; ++l) {
+    Vec2 shrunk[3];
+    double q_before = 0, q_after = 0;
+    sso_deform_triangle(tri[l], sigma, shrunk, &q_before, &q_after);
+    EXPECT_TRUE(same_bits(qb[l], q_before)) << l << ": " << qb[l] << " vs " << q_before;
+    EXPECT_TRUE(same_bits(qa[l], q_after)) << l << ": " << qa[l] << " vs " << q_after;
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_TRUE(same_bits(out.x[i][l], shrunk[i].x)) << l << " corner " << i;
+      EXPECT_TRUE(same_bits(out.y[i][l], shrunk[i].y)) << l << " corner " << i;
+    }
+    EXPECT_EQ(valid[l], polygon_is_valid(tri[l], 3) ? 1 : 0) << l;
+    const double rr = radius_ratio(tri[l][0], tri[l][1], tri[l][2]);
+    EXPECT_TRUE(same_bits(quality[l], rr)) << l << ": " << quality[l] << " vs " << rr;
+  }
+}
+
+TEST(TriangleLanes, BitIdenticalToScalarKernelsOnRandomTriangles) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), scale(-6.0, 6.0);
+  Vec2 tri[kTriangleLanes][3];
+  for (int t = 0; t < 4000; ++t) {
+    for (auto& p : tri) {
+      const double s = std::pow(10.0, scale(rng));
+      for (Vec2& c : p) c = {s * u(rng), s * u(rng)};
+    }
+    expect_lanes_match(tri, t % 3 == 0 ? 1.0 : 2.0);
+  }
+}
+
+TEST(TriangleLanes, BitIdenticalOnDegenerateTriangles) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const Vec2 tri[2][kTriangleLanes][3] = {{
+      {{0, 0}, {1, 0}, {0.5, std::sqrt(3.0) / 2}},  // regular: a fixed point
+      {{0, 0}, {1, 0}, {2, 0}},                     // collinear
+      {{0, 0}, {0, 0}, {1, 1}},                     // two corners coincide
+      {{3, 3}, {3, 3}, {3, 3}},                     // a point: kept as it is
+      {{0, 0}, {1, 0}, {0.5, 1e-12}},               // cap
+      {{0, 0}, {1e-9, 0}, {0.5, 1}},                // needle
+      {{-0.0, 0}, {1, -0.0}, {0, 1}},               // signed zeros
+      {{0, 0}, {0, 1}, {1, 0}},                     // clockwise
+  }, {
+      {{0, 0}, {inf, 0}, {0, 1}},                   // overflow: NaN quality scores -1
+      {{-0.0, -0.0}, {-0.0, -0.0}, {-0.0, -0.0}},   // a signed-zero point
+      {{1e300, 0}, {-1e300, 0}, {0, 1e300}},        // side lengths overflow
+      {{1e-300, 0}, {0, 1e-300}, {0, 0}},           // side lengths underflow
+      {{0, 0}, {1, 1e-300}, {2, 0}},                // flat by a hair
+      {{5, 5}, {5, 5}, {5, 6}},                     // repeated corner
+      {{0, 0}, {2, 0}, {1, 1e8}},                   // tall needle
+      {{0, 0}, {1, 0}, {0, 1}},                     // right isosceles
+  }};
+  for (const auto& block : tri) expect_lanes_match(block, 2.0);
+}
+
+// The cycle through the lane kernel equals the cycle element by element through sso_deform:
+// a triangle mesh (every block of eight goes through the lanes, and a short tail does not) and a
+// mixed mesh (the blocks holding a quad go element by element), with equal and gain weights.
+TEST(TriangleLanes, CycleMatchesElementByElementDeform) {
+  Mesh mixed = testing::perturbed_grid(9, 7, 0.3, 5, false);
+  // Split every third quad into two triangles: blocks of eight then mix sizes.
+  {
+    Mesh m;
+    m.dim = 2;
+    m.points = mixed.points;
+    for (size_t e = 0; e < mixed.num_elements(); ++e) {
+      const uint32_t* v = mixed.element(e);
+      if (e % 3 == 0) {
+        m.add_element({v[0], v[1], v[2]});
+        m.add_element({v[0], v[2], v[3]});
+      } else {
+        m.add_element({v[0], v[1], v[2], v[3]});
+      }
+    }
+    validate_mesh(m, "mixed");
+    mixed = m;
+  }
+  const Mesh triangles = testing::perturbed_grid(9, 7, 0.3, 5, true);
+  for (const Mesh* mesh : {&triangles, static_cast<const Mesh*>(&mixed)}) {
+    ASSERT_NE(mesh->num_elements() % kTriangleLanes, 0u);  // a tail block
+    for (WeightMode w : {WeightMode::Equal, WeightMode::QualityGain}) {
+      SsoCycleParams params;
+      params.sigma = 2.0;
+      params.weights = w;
+      std::vector<uint8_t> movable(mesh->num_nodes(), 1);
+      const std::vector<uint32_t> slots = incidence_corner_slots(*mesh);
+      SsoCycleBuffers buffers;
+      std::vector<Vec2> fast;
+      sso_cycle_positions(*mesh, slots, params, movable, buffers, fast);
+
+      // Reference: eq. 3-7 element by element through the general sso_deform.
+      std::vector<Vec2> corners(mesh->elem_nodes.size());
+      std::vector<double> weight(mesh->num_elements());
+      for (size_t e = 0; e < mesh->num_elements(); ++e) {
+        const int n = mesh->element_size(e);
+        Vec2 p[kMaxElementSize];
+        for (int i = 0; i < n; ++i) p[i] = xy(mesh->points[mesh->element(e)[i]]);
+        const SsoFactors f = sso_deform(p, n, Metric::Auto, Metric::Auto, 2.0,
+                                        corners.data() + mesh->elem_offsets[e]);
+        weight[e] = w == WeightMode::Equal ? 1.0 : std::max(f.q_after - f.q_before, 1e-6);
+      }
+      for (size_t i = 0; i < mesh->num_nodes(); ++i) {
+        Vec2 sum{};
+        double wsum = 0;
+        for (uint32_t j = mesh->node_elem_offsets[i]; j < mesh->node_elem_offsets[i + 1]; ++j) {
+          const double we = weight[mesh->node_elems[j]];
+          sum += w == WeightMode::Equal ? corners[slots[j]] : we * corners[slots[j]];
+          wsum += we;
+        }
+        const Vec2 ref = (1.0 / wsum) * sum;
+        ASSERT_TRUE(same_bits(fast[i].x, ref.x) && same_bits(fast[i].y, ref.y))
+            << "node " << i << " of a mesh of " << mesh->num_elements() << " elements";
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ms
