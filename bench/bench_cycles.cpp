@@ -239,12 +239,13 @@ void BM_SsoScaling(benchmark::State& state) {
 }
 
 // Peak heap bytes per element beyond the loaded mesh: a Smoother built from the mesh (moved in,
-// so the mesh itself is not counted twice) running 3 default steps, and the bare cycle's own
-// buffers (slots, corners, weights, new positions).
+// so the mesh itself is not counted twice) running 3 default steps; the same running the whole
+// default run() (cycles, best state kept, finish pass, polish), as `meshsmooth smooth` does; and
+// the bare cycle's own buffers (slots, corners, weights, new positions).
 void BM_PeakMemory(benchmark::State& state) {
   const Mesh& source = table4_mesh();
   const double ne = double(source.num_elements());
-  double smoother_bytes = 0, cycle_bytes = 0;
+  double smoother_bytes = 0, run_bytes = 0, cycle_bytes = 0;
   for (auto _ : state) {
     {
       Mesh mesh = source;
@@ -255,6 +256,16 @@ void BM_PeakMemory(benchmark::State& state) {
       Smoother s(std::move(mesh), o);
       for (int k = 0; k < 3; ++k) benchmark::DoNotOptimize(s.step());
       smoother_bytes = double(heap_peak_bytes() - base);
+    }
+    {
+      Mesh mesh = source;
+      const long long base = heap_live_bytes();
+      reset_heap_peak();
+      SmoothOptions o;
+      o.keep_history = false;
+      Smoother s(std::move(mesh), o);
+      benchmark::DoNotOptimize(s.run());
+      run_bytes = double(heap_peak_bytes() - base);
     }
     {
       const long long base = heap_live_bytes();
@@ -269,6 +280,7 @@ void BM_PeakMemory(benchmark::State& state) {
   }
   state.counters["elements"] = ne;
   state.counters["smoother_bytes_per_element"] = smoother_bytes / ne;
+  state.counters["run_bytes_per_element"] = run_bytes / ne;
   state.counters["cycle_bytes_per_element"] = cycle_bytes / ne;
   state.SetLabel("table4-triangles");
 }

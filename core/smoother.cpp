@@ -89,8 +89,8 @@ bool element_is_valid(const Mesh& mesh, size_t e) {
 
 }  // namespace
 
-void check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* valid,
-                    std::vector<double>* quality) {
+size_t check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* valid,
+                      std::vector<double>* quality) {
   const long ne = long(mesh.num_elements());
   if (valid) valid->resize(size_t(ne));
   if (quality) quality->resize(size_t(ne));
@@ -98,7 +98,8 @@ void check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* valid
   // bits as polygon_is_valid and radius_ratio); everything else element by element.
   const bool lanes = mesh.dim == 2 && (metric == Metric::Auto || metric == Metric::RadiusRatio);
   const long blocks = (ne + kTriangleLanes - 1) / kTriangleLanes;
-#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
+  size_t invalid = 0;  // an integer sum: the same for any thread count
+#pragma omp parallel for schedule(static) reduction(+ : invalid) if (ne >= kParallelMinItems)
   for (long b = 0; b < blocks; ++b) {
     const size_t first = size_t(b) * kTriangleLanes;
     if (lanes && triangle_block(mesh, first)) {
@@ -108,6 +109,7 @@ void check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* valid
       load_triangle_lanes(mesh, first, &in);
       check_triangle_lanes(in, v, q);
       for (int l = 0; l < kTriangleLanes; ++l) {
+        invalid += v[l] ? 0 : 1;
         if (valid) (*valid)[first + size_t(l)] = v[l];
         if (quality) (*quality)[first + size_t(l)] = q[l];
       }
@@ -115,18 +117,17 @@ void check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* valid
     }
     const size_t last = std::min(first + kTriangleLanes, size_t(ne));
     for (size_t e = first; e < last; ++e) {
-      if (valid) (*valid)[e] = element_is_valid(mesh, e) ? 1 : 0;
+      const uint8_t v = element_is_valid(mesh, e) ? 1 : 0;
+      invalid += v ? 0 : 1;
+      if (valid) (*valid)[e] = v;
       if (quality) (*quality)[e] = element_quality(mesh, e, metric);
     }
   }
+  return invalid;
 }
 
 size_t count_invalid_elements(const Mesh& mesh) {
-  std::vector<uint8_t> valid;
-  check_elements(mesh, Metric::Auto, &valid, nullptr);
-  size_t count = 0;
-  for (uint8_t v : valid) count += v ? 0 : 1;
-  return count;
+  return check_elements(mesh, Metric::Auto, nullptr, nullptr);
 }
 
 void mean_min_quality(const Mesh& mesh, Metric metric, double* mean, double* min) {
@@ -148,13 +149,13 @@ Smoother::Smoother(Mesh mesh, SmoothOptions options)
                     " smooths planar meshes only; this mesh is a surface in space (use sso)");
   if (mesh_.node_elem_offsets.size() != mesh_.num_nodes() + 1) build_topology(mesh_);
   if (mesh_.dim != 2) surface_ = std::make_unique<SurfaceSso>(mesh_, SurfaceSsoOptions{});
-  baselines_ = std::make_unique<Baselines>();
-  baselines_->neighbours = build_node_neighbours(mesh_);
-  original_ = mesh_;
+  original_points_ = mesh_.points;
   slots_ = incidence_corner_slots(mesh_);
   refresh_constraints();
-  history_.push_back(mesh_.points);
-  history_cycles_.push_back(0);
+  if (options_.keep_history) {
+    history_.push_back(mesh_.points);
+    history_cycles_.push_back(0);
+  }
 }
 
 Smoother::~Smoother() = default;
@@ -169,9 +170,15 @@ void Smoother::refresh_constraints() {
                       std::to_string(nn) + " nodes)");
     mesh_.pinned[id] = 1;
   }
-  slide_ = options_.boundary == BoundaryMode::Slide
-               ? BoundarySlide(original_, options_.corner_angle_deg)
-               : BoundarySlide();
+  if (options_.boundary == BoundaryMode::Slide) {
+    // The boundary as loaded: the original positions on the same connectivity (swapped in
+    // rather than copied, so the Smoother keeps no second mesh).
+    std::swap(mesh_.points, original_points_);
+    slide_ = BoundarySlide(mesh_, options_.corner_angle_deg);
+    std::swap(mesh_.points, original_points_);
+  } else {
+    slide_ = BoundarySlide();
+  }
   movable_.assign(nn, 0);
   for (size_t i = 0; i < nn; ++i) {
     const bool used = mesh_.node_elem_offsets[i + 1] > mesh_.node_elem_offsets[i];
@@ -214,10 +221,11 @@ void Smoother::set_positions(std::vector<Vec3> points) {
     throw MeshError("positions: " + std::to_string(points.size()) + " points for " +
                     std::to_string(mesh_.num_nodes()) + " nodes");
   mesh_.points = std::move(points);
-  known_invalid_ = kUnknown;
+  positions_changed();
   last_invalid_ = size_t(-1);  // the untangling progress measure belongs to the old state
-  history_.assign(1, mesh_.points);
-  history_cycles_.assign(1, cycle_);
+  history_.clear();
+  history_cycles_.clear();
+  snapshot();
 }
 
 std::vector<double> Smoother::qualities() const {
@@ -226,13 +234,19 @@ std::vector<double> Smoother::qualities() const {
   return q;
 }
 
-void Smoother::measure(CycleReport& r) const {
-  mean_min_quality(mesh_, options_.metric, &r.mean_quality, &r.min_quality);
-  r.invalid = count_invalid_elements(mesh_);
+void Smoother::measure(CycleReport& r) {
+  r.invalid = check_elements(mesh_, options_.metric, nullptr, &quality_);  // one pass for both
+  mean_and_min(quality_, &r.mean_quality, &r.min_quality);
+}
+
+void Smoother::positions_changed() {
+  known_invalid_ = kUnknown;
+  prepared_ = false;
 }
 
 CycleReport Smoother::step() {
   const SmoothOptions eff = effective_options(options_);
+  if (eff.method != SmoothMethod::Sso || surface_) prepared_ = false;  // other code moves nodes
   CycleReport r = eff.method == SmoothMethod::Sso ? sso_step(eff) : baseline_step(eff);
   known_invalid_ = r.invalid;  // measured on the positions the step leaves
   r.cycle = ++cycle_;
@@ -243,6 +257,10 @@ CycleReport Smoother::step() {
 CycleReport Smoother::baseline_step(const SmoothOptions& eff) {
   // The baselines move free nodes only (not boundary, not pinned): slide mode is an SSO feature.
   const auto t0 = std::chrono::steady_clock::now();
+  if (!baselines_) {  // built on first use: SSO runs never pay for the neighbour lists
+    baselines_ = std::make_unique<Baselines>();
+    baselines_->neighbours = build_node_neighbours(mesh_);
+  }
   CycleReport r;
   switch (eff.method) {
     case SmoothMethod::Laplace: {
@@ -327,7 +345,11 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   params.weights = eff.weights;
   params.eta = eff.weight_eta;
   params.gain_floor = eff.gain_floor;
-  sso_cycle_positions(mesh_, slots_, params, movable_, buffers_, proposal_);
+  // Stage 1: prepared by the last step on these very positions with these parameters (its check
+  // doubled as this cycle's deform), else done now.
+  if (!(prepared_ && prepared_params_ == params)) sso_deform_elements(mesh_, params, buffers_);
+  prepared_ = false;
+  sso_gather_nodes(mesh_, slots_, params, movable_, buffers_, proposal_);
 
   previous_.resize(size_t(nn));
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
@@ -342,11 +364,21 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   // Set when quality_ and valid_ hold the final positions' measures: the guard's last check saw
   // the final positions, so the report needs no second pass over the elements.
   bool measured = false;
+  size_t invalid_final = 0;  // with measured: the invalid elements of the final positions
   if (r.guarded) {
     pulled_.assign(size_t(nn), 0);
     offending_.resize(size_t(nn));
     for (int round = 0;; ++round) {
-      check_elements(mesh_, options_.metric, &valid_, &quality_);
+      // Round 0 checks the positions the cycle proposes and deforms them for the next cycle in
+      // the same pass; pulled-back positions get a plain check.
+      const size_t invalid =
+          round == 0 ? sso_deform_and_check(mesh_, params, buffers_, valid_, quality_)
+                     : check_elements(mesh_, options_.metric, &valid_, &quality_);
+      if (invalid == 0) {  // nothing to pull back: the usual cycle skips the node pass
+        measured = true;
+        prepared_ = round == 0;
+        break;
+      }
       bool any = false;
 #pragma omp parallel for schedule(static) reduction(|| : any) if (nn >= kParallelMinItems)
       for (long i = 0; i < nn; ++i) {
@@ -358,8 +390,10 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
         offending_[size_t(i)] = off;
         any = any || off;
       }
-      if (!any) {
+      if (!any) {  // the invalid elements have no movable node: nothing can be pulled back
         measured = true;
+        invalid_final = invalid;
+        prepared_ = round == 0;
         break;
       }
       r.guard_rounds = round + 1;
@@ -413,34 +447,42 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
     last_invalid_ = count_invalid_elements(mesh_);
   }
 
-  // Moves: each node's in parallel, summed in node order (the same bits for any thread count).
-  move_.resize(size_t(nn));
+  // The moves, summed in fixed chunks of nodes and the chunks in order: the same bits for any
+  // thread count, no per-node array.
+  constexpr long kChunk = 4096;
+  const long chunks = (nn + kChunk - 1) / kChunk;
+  std::vector<double> chunk_sum(size_t(chunks), 0.0), chunk_max(size_t(chunks), 0.0);
+  std::vector<size_t> chunk_count(size_t(chunks), 0);
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
-  for (long i = 0; i < nn; ++i)
-    move_[size_t(i)] =
-        movable_[size_t(i)] ? norm(xy(mesh_.points[size_t(i)]) - previous_[size_t(i)]) : -1.0;
+  for (long c = 0; c < chunks; ++c)
+    for (long i = c * kChunk; i < std::min(nn, (c + 1) * kChunk); ++i) {
+      if (!movable_[size_t(i)]) continue;
+      const double d = norm(xy(mesh_.points[size_t(i)]) - previous_[size_t(i)]);
+      chunk_sum[size_t(c)] += d;
+      chunk_max[size_t(c)] = std::max(chunk_max[size_t(c)], d);
+      chunk_count[size_t(c)]++;
+    }
   double move_sum = 0;
   size_t movable_count = 0;
-  for (double d : move_) {
-    if (d < 0) continue;
-    move_sum += d;
-    r.max_move = std::max(r.max_move, d);
-    movable_count++;
+  for (long c = 0; c < chunks; ++c) {
+    move_sum += chunk_sum[size_t(c)];
+    r.max_move = std::max(r.max_move, chunk_max[size_t(c)]);
+    movable_count += chunk_count[size_t(c)];
   }
   r.mean_move = movable_count ? move_sum / double(movable_count) : 0.0;
-  if (measured) {
-    mean_and_min(quality_, &r.mean_quality, &r.min_quality);
-    r.invalid = 0;
-    for (uint8_t v : valid_) r.invalid += v ? 0 : 1;
-  } else {
-    measure(r);
+  if (!measured) {  // unguarded (tangled, or the paper variant): the final positions now
+    invalid_final = sso_deform_and_check(mesh_, params, buffers_, valid_, quality_);
+    prepared_ = true;
   }
+  mean_and_min(quality_, &r.mean_quality, &r.min_quality);
+  r.invalid = invalid_final;
+  prepared_params_ = params;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 
 FinishReport Smoother::finish() {
-  known_invalid_ = kUnknown;  // the pass moves nodes
+  positions_changed();  // the pass moves nodes
   const SmoothOptions eff = effective_options(options_);
   if (surface_) {  // the surface worst-element pass: in each element's plane, projected, guarded
     SurfaceFinishOptions so;
@@ -533,6 +575,7 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
                          eff.method == SmoothMethod::Getme;
   if (keep_best && rep.best_cycle != int(rep.cycles.size())) {
     mesh_.points = best;
+    positions_changed();
     known_invalid_ = best_invalid;
     snapshot();
   }
@@ -586,7 +629,7 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
 }
 
 PolishReport Smoother::polish() {
-  known_invalid_ = kUnknown;
+  positions_changed();
   if (surface_) return PolishReport{};  // the polish moves nodes in the plane
   const SmoothOptions eff = effective_options(options_);
   PolishOptions po = eff.polish_options;
@@ -618,18 +661,19 @@ void Smoother::snapshot() {
 }
 
 void Smoother::reset() {
-  mesh_.points = original_.points;
-  known_invalid_ = kUnknown;
+  mesh_.points = original_points_;
+  positions_changed();
   last_invalid_ = size_t(-1);
-  history_.assign(1, mesh_.points);
-  history_cycles_.assign(1, 0);
+  history_.clear();
+  history_cycles_.clear();
   cycle_ = 0;
+  snapshot();
 }
 
 void Smoother::jump_to(size_t index) {
   if (index >= history_.size()) throw std::out_of_range("jump_to: no such snapshot");
   mesh_.points = history_[index];
-  known_invalid_ = kUnknown;
+  positions_changed();
   history_.resize(index + 1);
   history_cycles_.resize(index + 1);
   cycle_ = history_cycles_[index];

@@ -160,7 +160,9 @@ class Smoother {
   Smoother& operator=(Smoother&&) noexcept;
 
   const Mesh& mesh() const { return mesh_; }
-  const Mesh& original() const { return original_; }
+  /// The positions as constructed: reset() goes back to them, slide mode slides along their
+  /// boundary, set_positions() never changes them.
+  const std::vector<Vec3>& original_points() const { return original_points_; }
   /// Changes apply from the next cycle (live tuning in the editor). Changing `pins` or
   /// `boundary` takes effect through refresh_constraints().
   SmoothOptions& options() { return options_; }
@@ -173,8 +175,8 @@ class Smoother {
   /// refresh_constraints() for all of them. `pinned` has one entry per node.
   void set_pinned_flags(const std::vector<uint8_t>& pinned);
   /// Moves the nodes to `points` (the editor's undo, redo, or a state restored from elsewhere)
-  /// and restarts the history there, at the current cycle count. The original stays the mesh as
-  /// constructed: surfaces keep projecting onto the loaded surface and slide mode keeps the loaded
+  /// and restarts the history there, at the current cycle count. The original stays the positions
+  /// as constructed: surfaces keep projecting onto the loaded surface and slide mode keeps the loaded
   /// boundary, so undoing and smoothing again never lets the reference drift.
   void set_positions(std::vector<Vec3> points);
 
@@ -193,8 +195,9 @@ class Smoother {
 
   /// Back to the original positions; clears the history.
   void reset();
-  /// Position snapshots, oldest first: [0] is the original (or the set_positions() state), then
-  /// one after every step(), after run() restores its best state, and after finish().
+  /// Position snapshots (with keep_history; empty without), oldest first: [0] is the original
+  /// (or the set_positions() state), then one after every step(), after run() restores its best
+  /// state, and after finish().
   /// history_cycle(i) is the number of cycles done at snapshot i.
   const std::vector<std::vector<Vec3>>& history() const { return history_; }
   int history_cycle(size_t index) const { return history_cycles_.at(index); }
@@ -212,10 +215,11 @@ class Smoother {
   CycleReport sso_step(const SmoothOptions& eff);
   CycleReport surface_step(const SmoothOptions& eff);  ///< SSO-QEM (core/sso_surface.h)
   CycleReport baseline_step(const SmoothOptions& eff);
-  void measure(CycleReport& r) const;
+  void measure(CycleReport& r);  ///< quality and invalid count of the current positions
   void snapshot();
 
-  Mesh mesh_, original_;
+  Mesh mesh_;
+  std::vector<Vec3> original_points_;
   SmoothOptions options_;
   std::vector<uint8_t> movable_;
   BoundarySlide slide_;
@@ -230,10 +234,16 @@ class Smoother {
   /// Invalid elements of the current positions, as the last step measured them; kUnknown once
   /// anything else moved the nodes (finish, polish, reset, jump_to, set_positions).
   size_t known_invalid_ = kUnknown;
+  /// buffers_ holds the deformed corners of the current positions under prepared_params_ (the
+  /// last step's check deformed them for the next cycle).
+  bool prepared_ = false;
+  SsoCycleParams prepared_params_;
+  /// Anything but the planar step moved the nodes: forget what was measured or prepared on them.
+  void positions_changed();
   // The planar step's per-cycle buffers, kept so that a cycle allocates nothing.
   std::vector<Vec2> previous_;
   std::vector<uint8_t> valid_, offending_, pulled_;
-  std::vector<double> quality_, move_;
+  std::vector<double> quality_;
   struct Baselines;
   std::unique_ptr<Baselines> baselines_;
   std::unique_ptr<SurfaceSso> surface_;  ///< set for a surface mesh (dim 3)
@@ -241,10 +251,11 @@ class Smoother {
 
 /// One pass over the elements: (*valid)[e] = 1 when element e is strictly convex
 /// counter-clockwise (polygon_is_valid; on a surface, in its own plane and facing its loaded
-/// normal), (*quality)[e] = element_quality under `metric`; either may be null. Planar triangles go
-/// eight at a time through core/triangle_lanes.h (the same bits).
-void check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* valid,
-                    std::vector<double>* quality);
+/// normal), (*quality)[e] = element_quality under `metric`; either may be null. Returns the
+/// number of invalid elements.
+/// Planar triangles go eight at a time through core/triangle_lanes.h (the same bits).
+size_t check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* valid,
+                      std::vector<double>* quality);
 /// Number of elements that are not strictly convex counter-clockwise (polygon_is_valid).
 size_t count_invalid_elements(const Mesh& mesh);
 /// Mean and minimum of element_quality over the mesh.

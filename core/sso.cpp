@@ -114,22 +114,33 @@ std::vector<uint32_t> incidence_corner_slots(const Mesh& mesh) {
   return slots;
 }
 
-void sso_cycle_positions(const Mesh& mesh, const std::vector<uint32_t>& slots,
-                         const SsoCycleParams& params, const std::vector<uint8_t>& movable,
-                         SsoCycleBuffers& buffers, std::vector<Vec2>& out) {
+namespace {
+
+bool radius_ratio_metric(Metric m) { return m == Metric::Auto || m == Metric::RadiusRatio; }
+
+bool unit_weights(const SsoCycleParams& params) {
+  return params.weights == WeightMode::Equal && params.gain_floor <= 1.0;
+}
+
+// Stage 1 (Algorithm 1, step 2), optionally with the validity test and quality of every element
+// (`valid` not null): each element deformed on its own, into its own slots. Blocks of
+// kTriangleLanes elements that are all triangles go through the lane kernel (the same bits as
+// sso_deform_triangle, polygon_is_valid and radius_ratio), any other block element by element.
+// Returns the number of invalid elements (0 without `valid`).
+size_t deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleBuffers& buffers,
+                       std::vector<uint8_t>* valid, std::vector<double>* quality) {
   const long ne = long(mesh.num_elements());
-  const long nn = long(mesh.num_nodes());
   buffers.corners.resize(mesh.elem_nodes.size());
-  out.resize(size_t(nn));
   // Triangles under the radius ratio take the specialised kernel (bit-identical to sso_deform);
   // with equal weights the shrunk quality is not needed at all.
-  auto radius_ratio_metric = [](Metric m) { return m == Metric::Auto || m == Metric::RadiusRatio; };
   const bool triangle_kernel =
       radius_ratio_metric(params.metric) && radius_ratio_metric(params.lambda_metric);
   const bool need_q_after = params.weights == WeightMode::QualityGain;
-  const bool unit_weights = params.weights == WeightMode::Equal && params.gain_floor <= 1.0;
+  const bool unit = unit_weights(params);
   // Unit weights need no weight array (8 bytes per element less).
-  buffers.element_weight.resize(unit_weights ? 0 : size_t(ne));
+  buffers.element_weight.resize(unit ? 0 : size_t(ne));
+  if (valid) valid->resize(size_t(ne));
+  if (quality) quality->resize(size_t(ne));
 
   auto weight_of = [&params](double q_before, double q_after) {
     double w = 1.0;
@@ -141,25 +152,32 @@ void sso_cycle_positions(const Mesh& mesh, const std::vector<uint32_t>& slots,
     return std::max(w, params.gain_floor);
   };
 
-  // Stage 1 (Algorithm 1, step 2): each element deformed on its own, into its own slots. Blocks
-  // of kTriangleLanes elements that are all triangles go through the lane kernel (the same bits
-  // as sso_deform_triangle), any other block element by element.
   const long blocks = (ne + kTriangleLanes - 1) / kTriangleLanes;
-#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
+  size_t invalid = 0;  // an integer sum: the same for any thread count
+#pragma omp parallel for schedule(static) reduction(+ : invalid) if (ne >= kParallelMinItems)
   for (long b = 0; b < blocks; ++b) {
     const size_t first = size_t(b) * kTriangleLanes;
     if (triangle_kernel && triangle_block(mesh, first)) {
       TriangleLanes in, out;
       double q_before[kTriangleLanes], q_after[kTriangleLanes];
+      uint8_t ok[kTriangleLanes];
       load_triangle_lanes(mesh, first, &in);
-      sso_deform_triangle_lanes(in, params.sigma, &out, q_before, need_q_after ? q_after : nullptr);
+      sso_deform_triangle_lanes(in, params.sigma, &out, q_before, need_q_after ? q_after : nullptr,
+                                valid ? ok : nullptr);
       Vec2* shrunk = buffers.corners.data() + mesh.elem_offsets[first];
       for (int l = 0; l < kTriangleLanes; ++l)
         for (int i = 0; i < 3; ++i) shrunk[3 * l + i] = {out.x[i][l], out.y[i][l]};
-      if (!unit_weights)
+      if (!unit)
         for (int l = 0; l < kTriangleLanes; ++l)
           buffers.element_weight[first + size_t(l)] =
               weight_of(q_before[l], need_q_after ? q_after[l] : 0.0);
+      if (valid)
+        for (int l = 0; l < kTriangleLanes; ++l) {
+          (*valid)[first + size_t(l)] = ok[l];
+          invalid += ok[l] ? 0 : 1;
+          // The deform's q_before is the element's radius ratio, the quality asked for.
+          if (quality) (*quality)[first + size_t(l)] = q_before[l];
+        }
       continue;
     }
     const size_t last = std::min(first + kTriangleLanes, size_t(ne));
@@ -168,20 +186,45 @@ void sso_cycle_positions(const Mesh& mesh, const std::vector<uint32_t>& slots,
       const int n = mesh.element_size(e);
       Vec2* shrunk = buffers.corners.data() + mesh.elem_offsets[e];
       SsoFactors f;
+      CornerScratch p;
+      for (int i = 0; i < n; ++i) p[i] = xy(mesh.points[v[i]]);
       if (n == 3 && triangle_kernel) {
-        // Three corners only: a Vec2[kMaxElementSize] would be zero-filled (1 KiB) per element.
-        const Vec2 t[3] = {xy(mesh.points[v[0]]), xy(mesh.points[v[1]]), xy(mesh.points[v[2]])};
-        sso_deform_triangle(t, params.sigma, shrunk, &f.q_before,
+        sso_deform_triangle(p, params.sigma, shrunk, &f.q_before,
                             need_q_after ? &f.q_after : nullptr);
       } else {
-        CornerScratch p;
-        for (int i = 0; i < n; ++i) p[i] = xy(mesh.points[v[i]]);
         f = sso_deform(p, n, params.metric, params.lambda_metric, params.sigma, shrunk);
       }
-      if (!unit_weights) buffers.element_weight[e] = weight_of(f.q_before, f.q_after);
+      if (!unit) buffers.element_weight[e] = weight_of(f.q_before, f.q_after);
+      if (valid) {
+        const bool ok = polygon_is_valid(p, n);
+        (*valid)[e] = ok ? 1 : 0;
+        invalid += ok ? 0 : 1;
+        // q_before is polygon_quality(params.metric), element_quality of a planar element.
+        if (quality) (*quality)[e] = f.q_before;
+      }
     }
   }
+  return invalid;
+}
 
+}  // namespace
+
+void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleBuffers& buffers) {
+  deform_elements(mesh, params, buffers, nullptr, nullptr);
+}
+
+size_t sso_deform_and_check(const Mesh& mesh, const SsoCycleParams& params,
+                            SsoCycleBuffers& buffers, std::vector<uint8_t>& valid,
+                            std::vector<double>& quality) {
+  return deform_elements(mesh, params, buffers, &valid, &quality);
+}
+
+void sso_gather_nodes(const Mesh& mesh, const std::vector<uint32_t>& slots,
+                      const SsoCycleParams& params, const std::vector<uint8_t>& movable,
+                      const SsoCycleBuffers& buffers, std::vector<Vec2>& out) {
+  const long nn = long(mesh.num_nodes());
+  out.resize(size_t(nn));
+  const bool unit = unit_weights(params);
   // Stage 2 (step 3, eq. 7): each node gathers its copies in CSR order (deterministic).
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
   for (long i = 0; i < nn; ++i) {
@@ -193,7 +236,7 @@ void sso_cycle_positions(const Mesh& mesh, const std::vector<uint32_t>& slots,
     }
     Vec2 sum{};
     double wsum = 0;
-    if (unit_weights) {
+    if (unit) {
       // Every weight is exactly 1: 1 * x == x and the count sums exactly, so skipping the
       // weight reads gives the same bits.
       for (uint32_t j = begin; j < end; ++j) {
@@ -209,6 +252,18 @@ void sso_cycle_positions(const Mesh& mesh, const std::vector<uint32_t>& slots,
     }
     out[size_t(i)] = (1.0 / wsum) * sum;
   }
+}
+
+void sso_cycle_positions(const Mesh& mesh, const std::vector<uint32_t>& slots,
+                         const SsoCycleParams& params, const std::vector<uint8_t>& movable,
+                         SsoCycleBuffers& buffers, std::vector<Vec2>& out) {
+  sso_deform_elements(mesh, params, buffers);
+  sso_gather_nodes(mesh, slots, params, movable, buffers, out);
+}
+
+bool operator==(const SsoCycleParams& a, const SsoCycleParams& b) {
+  return a.metric == b.metric && a.lambda_metric == b.lambda_metric && a.sigma == b.sigma &&
+         a.weights == b.weights && a.eta == b.eta && a.gain_floor == b.gain_floor;
 }
 
 }  // namespace ms

@@ -100,6 +100,29 @@ struct SsoCycleBuffers {
   std::vector<double> element_weight;  ///< eq. 7 weight of each element (empty: unit weights)
 };
 
+/// The same parameters (the deformed corners of one are valid for the other).
+bool operator==(const SsoCycleParams& a, const SsoCycleParams& b);
+
+/// Stage 1 of a cycle (Algorithm 1, step 2): every element deformed on its own (eq. 3-6) into
+/// buffers.corners, with its eq. 7 weight.
+void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleBuffers& buffers);
+
+/// sso_deform_elements fused with the check of the same positions: valid[e] = polygon_is_valid,
+/// quality[e] = element_quality under params.metric, in the same pass over the elements (the
+/// deform computes the quality anyway). Returns the number of invalid elements. The Smoother uses
+/// it on the positions a cycle leaves: the guard's check, the report's quality and the next
+/// cycle's deform at the cost of one.
+size_t sso_deform_and_check(const Mesh& mesh, const SsoCycleParams& params,
+                            SsoCycleBuffers& buffers, std::vector<uint8_t>& valid,
+                            std::vector<double>& quality);
+
+/// Stage 2 (step 3, eq. 7): every node with movable[i] != 0 becomes the weighted mean of its
+/// deformed copies in buffers (from stage 1 on the same positions), gathered in the fixed CSR order
+/// of node_elems; every other node keeps its position. Writes xy positions to `out`.
+void sso_gather_nodes(const Mesh& mesh, const std::vector<uint32_t>& slots,
+                      const SsoCycleParams& params, const std::vector<uint8_t>& movable,
+                      const SsoCycleBuffers& buffers, std::vector<Vec2>& out);
+
 /// One SSO cycle on a planar mesh: every element is deformed independently (eq. 3-6), then every
 /// node with movable[i] != 0 becomes the weighted mean of its deformed copies (eq. 7), gathered in
 /// the fixed CSR order of node_elems; every other node keeps its position. No scatter-add, so the

@@ -44,8 +44,9 @@ void load_triangle_lanes(const Mesh& mesh, size_t first, TriangleLanes* lanes) {
 
 MS_LANE_CLONES
 void sso_deform_triangle_lanes(const TriangleLanes& in, double sigma, TriangleLanes* shrunk,
-                               double* q_before, double* q_after) {
+                               double* q_before, double* q_after, uint8_t* valid) {
   const double third = 1.0 / 3;
+  double ok[kTriangleLanes];  // as in check_triangle_lanes: no byte stores in the lane loop
 #pragma omp simd
   for (int l = 0; l < kTriangleLanes; ++l) {
     const double p0x = in.x[0][l], p0y = in.y[0][l];
@@ -92,7 +93,13 @@ void sso_deform_triangle_lanes(const TriangleLanes& in, double sigma, TriangleLa
     shrunk->x[1][l] = r1x, shrunk->y[1][l] = r1y;
     shrunk->x[2][l] = r2x, shrunk->y[2][l] = r2y;
     q_before[l] = q;
+    // polygon_is_valid's other two corner crosses (the first is area2).
+    const double c1 = (p2x - p1x) * (p0y - p1y) - (p2y - p1y) * (p0x - p1x);
+    const double c2 = (p0x - p2x) * (p1y - p2y) - (p0y - p2y) * (p1x - p2x);
+    ok[l] = (area2 > 0) & (c1 > 0) & (c2 > 0) ? 1.0 : 0.0;
   }
+  if (valid)
+    for (int l = 0; l < kTriangleLanes; ++l) valid[l] = ok[l] != 0.0 ? 1 : 0;
   if (!q_after) return;
 #pragma omp simd
   for (int l = 0; l < kTriangleLanes; ++l) {

@@ -27,10 +27,11 @@ struct TriangleLanes {
 /// triangles.
 void load_triangle_lanes(const Mesh& mesh, size_t first, TriangleLanes* lanes);
 
-/// sso_deform_triangle on each lane: shrunk corners, the input's radius ratio, and (q_after not
-/// null) the shrunk triangle's.
+/// sso_deform_triangle on each lane: shrunk corners, the input's radius ratio (which is
+/// radius_ratio of the input, bit for bit), (q_after not null) the shrunk triangle's, and (valid
+/// not null) polygon_is_valid of the input.
 void sso_deform_triangle_lanes(const TriangleLanes& in, double sigma, TriangleLanes* shrunk,
-                               double* q_before, double* q_after);
+                               double* q_before, double* q_after, uint8_t* valid = nullptr);
 
 /// Per lane: valid[l] = polygon_is_valid of the triangle, quality[l] = its radius_ratio.
 void check_triangle_lanes(const TriangleLanes& in, uint8_t* valid, double* quality);

@@ -341,5 +341,44 @@ TEST(SmootherSso, HistoryUndoAndReset) {
   EXPECT_EQ(std::memcmp(m.points.data(), s.mesh().points.data(), after1.size() * sizeof(Vec3)), 0);
 }
 
+// A step uses the corners the previous step deformed while checking its result only while
+// nothing changed since: after a live option change, a finish pass, set_positions, reset or
+// jump_to, the next step equals a fresh Smoother's step from the same positions and options.
+TEST(SmootherSso, PreparedCornersNeverOutliveTheirPositionsOrOptions) {
+  for (bool tri : {true, false}) {
+    const Mesh m = testing::perturbed_grid(9, 8, 0.35, 4, tri);
+    SmoothOptions o;
+    o.keep_history = true;
+    // The next step of `s` against a fresh engine on s's positions with s's options.
+    auto expect_fresh = [&](Smoother& s, const char* what) {
+      Mesh from = m;
+      from.points = s.mesh().points;
+      Smoother fresh(from, s.options());
+      s.step();
+      fresh.step();
+      EXPECT_EQ(std::memcmp(s.mesh().points.data(), fresh.mesh().points.data(),
+                            m.num_nodes() * sizeof(Vec3)),
+                0)
+          << what << (tri ? " (triangles)" : " (quads)");
+    };
+    Smoother s(m, o);
+    s.step();
+    s.options().stretch = 1.3;  // live tuning, as the editor's slider
+    expect_fresh(s, "stretch changed");
+    s.options().weights = WeightMode::QualityGain;
+    expect_fresh(s, "weights changed");
+    s.finish();
+    expect_fresh(s, "after the finish pass");
+    s.polish();
+    expect_fresh(s, "after the polish");
+    std::vector<Vec3> moved = s.mesh().points;
+    for (Vec3& p : moved) p.x += 1e-3 * p.y;  // a shear keeps every element valid
+    s.set_positions(moved);
+    expect_fresh(s, "after set_positions");
+    s.jump_to(0);
+    expect_fresh(s, "after jump_to");
+  }
+}
+
 }  // namespace
 }  // namespace ms

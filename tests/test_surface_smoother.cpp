@@ -106,7 +106,6 @@ TEST(SurfaceSmoother, SetPositionsKeepsTheLoadedReference) {
   so.subdivisions = 2;
   for (const Mesh& mesh : {generate_noisy_sphere(so).mesh, testing::perturbed_grid(8, 8, 0.3, 3, true)}) {
     SmoothOptions o;
-    o.keep_history = false;
     Smoother a(mesh, o), b(mesh, o);
     for (int i = 0; i < 3; ++i) a.step();
     const std::vector<Vec3> at3 = a.mesh().points;
@@ -114,12 +113,13 @@ TEST(SurfaceSmoother, SetPositionsKeepsTheLoadedReference) {
     for (int i = 0; i < 7; ++i) b.step();
     b.finish();  // positions moved between cycles by someone other than the cycle
     b.set_positions(at3);
-    EXPECT_EQ(b.history().size(), 1u);
+    ASSERT_EQ(b.history().size(), 1u);  // the history restarts at the given positions
+    EXPECT_EQ(b.history_cycle(0), 7);   // the cycle count goes on from the 7 done
     for (int i = 0; i < 2; ++i) b.step();
     double worst = 0, drift = 0;
     for (size_t i = 0; i < mesh.num_nodes(); ++i) {
       worst = std::max(worst, norm(a.mesh().points[i] - b.mesh().points[i]));
-      drift = std::max(drift, norm(b.original().points[i] - mesh.points[i]));
+      drift = std::max(drift, norm(b.original_points()[i] - mesh.points[i]));
     }
     EXPECT_EQ(worst, 0.0) << "dim " << mesh.dim;
     EXPECT_EQ(drift, 0.0);

@@ -25,8 +25,8 @@ void expect_lanes_match(const Vec2 (*tri)[3], double sigma) {
   for (int l = 0; l < kTriangleLanes; ++l)
     for (int i = 0; i < 3; ++i) in.x[i][l] = tri[l][i].x, in.y[i][l] = tri[l][i].y;
   double qb[kTriangleLanes], qa[kTriangleLanes], quality[kTriangleLanes];
-  uint8_t valid[kTriangleLanes];
-  sso_deform_triangle_lanes(in, sigma, &out, qb, qa);
+  uint8_t valid[kTriangleLanes], deform_valid[kTriangleLanes];
+  sso_deform_triangle_lanes(in, sigma, &out, qb, qa, deform_valid);
   check_triangle_lanes(in, valid, quality);
   for (int l = 0; l < kTriangleLanes; ++l) {
     Vec2 shrunk[3];
@@ -39,8 +39,10 @@ void expect_lanes_match(const Vec2 (*tri)[3], double sigma) {
       EXPECT_TRUE(same_bits(out.y[i][l], shrunk[i].y)) << l << " corner " << i;
     }
     EXPECT_EQ(valid[l], polygon_is_valid(tri[l], 3) ? 1 : 0) << l;
+    EXPECT_EQ(deform_valid[l], valid[l]) << l;
     const double rr = radius_ratio(tri[l][0], tri[l][1], tri[l][2]);
     EXPECT_TRUE(same_bits(quality[l], rr)) << l << ": " << quality[l] << " vs " << rr;
+    EXPECT_TRUE(same_bits(qb[l], rr)) << l;  // the deform's q_before serves as the check's
   }
 }
 
