@@ -50,7 +50,7 @@ const char* mesh_label(int id) {
     case 0: return "table4-triangles";
     case 1: return "quad-1M";
     case 2: return "mixed-1M";
-    default: return "table4-morton";
+    default: return "table4-curve";
   }
 }
 
@@ -314,7 +314,7 @@ void cycle_args(benchmark::internal::Benchmark* b) {
   b->ArgNames({"mesh", "threads"})->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(5);
 }
 
-// The Table 4 mesh renumbered along a Morton curve (core/reorder.h), for the locality lever.
+// The Table 4 mesh renumbered along a Hilbert curve (core/reorder.h), for the locality lever.
 void reordered_args(benchmark::internal::Benchmark* b) {
   for (int threads : {1, 2}) b->Args({3, threads});
   b->ArgNames({"mesh", "threads"})->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(5);

@@ -11,7 +11,7 @@ namespace ms::bench {
 /// generate_plate_unstructured at that size (initial mean 0.86 / min 0.43: the closest this
 /// project's generators come; the mapped plate reaches a mean of only 0.73 at this size).
 const Mesh& table4_mesh();
-/// table4_mesh() renumbered in Morton order (core/reorder.h).
+/// table4_mesh() renumbered along the Hilbert curve (core/reorder.h).
 const Mesh& table4_mesh_curve_ordered();
 /// A perturbed structured quad grid of 1000 x 1000 = 10^6 quads.
 const Mesh& quad_mesh_1m();

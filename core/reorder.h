@@ -1,10 +1,12 @@
-// Space-filling-curve renumbering of a mesh for locality: nodes in Morton (Z-curve) order of
-// their coordinates, elements in the order of their first node. A cycle then walks the node and
-// element arrays nearly sequentially and each element's corners lie close in memory. Measured on
-// the Table 4 size Delaunay plate (one thread, CPU time): a randomly numbered copy took 2.8x as
-// long per SSO cycle as the curve order; the generator's own numbering is already nearly as local
-// (docs/performance.md: table4-morton against table4-triangles). The caller keeps the Reordering
-// to bring results back into the user's numbering.
+// Space-filling-curve renumbering of a mesh for locality: nodes in Hilbert-curve order of their
+// coordinates, elements grouped by size and, within a size, in the curve order of their
+// centroids. A cycle then walks the node and element arrays nearly sequentially, each element's
+// corners lie close in memory, and runs of triangles fill the lane kernel's blocks. Measured on the
+// Table 4 size Delaunay plate (one thread, CPU time per default step): a shuffled copy took 57 ms
+// against 29.5 ms for the generator's own (already local) numbering and 29.3 / 29.7 ms for the
+// curve order of either; a Z-curve (Morton) order measured no better than the generator's. The
+// caller keeps the Reordering to bring results back into the user's numbering (`meshsmooth
+// smooth` does so for planar meshes from 10^5 elements, `--reorder`).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -18,9 +20,10 @@ struct Reordering {
   std::vector<uint32_t> elem_user;  ///< elem_user[k]: the user's index of renumbered element k
 };
 
-/// Morton order of the nodes (coordinates quantised to 2^21 cells per axis of the bounding box;
-/// ties and unused nodes keep their relative order), elements stably sorted by the new index of
-/// their first corner. Deterministic. Cost O(N log N + E log E), memory O(N + E).
+/// Hilbert order of the nodes (coordinates quantised to 2^20 cells per axis of the bounding box;
+/// a surface by its x-y shadow; ties and unused nodes keep their relative order), elements stably
+/// sorted by size, then by the curve position of their vertex centroid. Deterministic. Cost
+/// O(N log N + E log E), memory O(N + E).
 Reordering spatial_order(const Mesh& mesh);
 
 /// `mesh` renumbered by `order`: positions, pins, tags, reference normals permuted, every

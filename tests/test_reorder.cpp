@@ -80,9 +80,9 @@ TEST(Reorder, IsABijectionKeepingGeometryAndFlags) {
       const double b = element_quality(mesh, r.elem_user[k], Metric::Auto);
       EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "element " << k;
     }
-    // Elements follow the order of their first node.
+    // Elements grouped by size (the cycle's lane kernel takes runs of triangles).
     for (size_t k = 1; k < out.num_elements(); ++k)
-      EXPECT_LE(out.element(k - 1)[0], out.element(k)[0]);
+      EXPECT_LE(out.element_size(k - 1), out.element_size(k)) << "element " << k;
   }
 }
 
@@ -119,7 +119,8 @@ TEST(Reorder, CurveOrderIsMoreLocalThanAShuffle) {
   for (const Mesh& mesh : meshes()) {
     const Mesh mixed_up = shuffled(mesh, 3);
     const Mesh ordered = apply_order(mixed_up, spatial_order(mixed_up));
-    // A random numbering puts an element's corners about N/3 apart; a Z-curve about sqrt(N).
+    // A random numbering puts an element's corners about N/3 apart; a Hilbert curve about
+    // sqrt(N).
     EXPECT_LT(mean_edge_index_gap(ordered), 0.2 * mean_edge_index_gap(mixed_up));
   }
 }

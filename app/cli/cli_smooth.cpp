@@ -14,6 +14,7 @@
 #include "app/cli/progress.h"
 #include "app/cli/smooth_cuda.h"
 #include "core/error.h"
+#include "core/reorder.h"
 #include "core/smoother.h"
 #include "core/stats.h"
 
@@ -23,7 +24,7 @@ namespace {
 struct SmoothArgs {
   std::string in, out, report, pin_file;
   std::string method = "sso", variant = "default", metric = "auto", boundary = "fixed";
-  std::string weights, lambda_metric, device = "cpu";
+  std::string weights, lambda_metric, device = "cpu", reorder = "auto";
   int cycles = -1, threads = 0, guard_partial_rounds = -1;
   double tol = -1, stretch = 0.0, corner_angle = 20.0, eta = 1.0;
   bool no_guard = false, no_finish = false, no_node_search = false, no_polish = false;
@@ -146,6 +147,26 @@ void run_smooth(const SmoothArgs& a) {
   nlohmann::json both_before = {{"radius-ratio", mean_min_json(mesh, Metric::RadiusRatio)},
                                 {"mean-ratio", mean_min_json(mesh, Metric::MeanRatio)}};
 
+  // Large meshes are smoothed renumbered along a space-filling curve (core/reorder.h), so a
+  // cycle's reads stay in cache whatever numbering the file has (a shuffled Table 4 size mesh
+  // took 2x as long per cycle as its curve order, measured); the output, the per-element
+  // qualities and the worst elements come back in the file's numbering.
+  // Planar meshes only: a surface's projection and guard have their own trees.
+  const bool reorder =
+      mesh.dim == 2 &&
+      (a.reorder == "on" || (a.reorder == "auto" && mesh.num_elements() >= 100000));
+  Reordering order;
+  Mesh user_mesh;
+  if (reorder) {
+    order = spatial_order(mesh);
+    Mesh engine = apply_order(mesh, order);
+    std::vector<uint32_t> node_engine(order.node_user.size());
+    for (size_t k = 0; k < order.node_user.size(); ++k) node_engine[order.node_user[k]] = uint32_t(k);
+    for (uint32_t& id : o.pins) id = node_engine[id];
+    user_mesh = std::move(mesh);
+    mesh = std::move(engine);
+  }
+
   Smoother smoother(std::move(mesh), o);
   const SmoothOptions eff = effective_options(o);
   Progress progress("smooth", uint64_t(eff.cycles));
@@ -160,9 +181,11 @@ void run_smooth(const SmoothArgs& a) {
   RunReport rep = a.device == "cuda" ? device_run.report : smoother.run(on_cycle);
   progress.finish();
 
-  const Mesh& result = smoother.mesh();
+  if (reorder) restore_positions(smoother.mesh(), order, user_mesh);
+  const Mesh& result = reorder ? user_mesh : smoother.mesh();
   WriteOptions wo;
-  wo.element_quality = smoother.qualities();
+  wo.element_quality =
+      reorder ? elements_to_user(smoother.qualities(), order) : smoother.qualities();
   write_mesh(result, a.out, wo);
 
   const QualityStats after = compute_quality_stats(result, metric);
@@ -180,6 +203,7 @@ void run_smooth(const SmoothArgs& a) {
     for (const CycleReport& c : rep.cycles) cycles.push_back(cycle_json(c));
     j["cycles"] = cycles;
     j["device"] = {{"kind", a.device}};
+    j["reordered"] = reorder;
     if (a.device == "cuda")
       j["device"].update({{"name", device_run.device},
                           {"device_ms", device_run.device_ms},
@@ -213,7 +237,16 @@ void run_smooth(const SmoothArgs& a) {
     j["polish"] = polish_json(rep.polish);
     j["polish"]["ran"] = rep.polished;
     nlohmann::json worst = nlohmann::json::array();
-    for (const WorstElement& w : smoother.explain_worst(5)) {
+    // Explained in the file's numbering (ids in the messages too).
+    std::vector<uint8_t> movable_user;
+    if (reorder) {
+      movable_user.resize(result.num_nodes());
+      for (size_t k = 0; k < order.node_user.size(); ++k)
+        movable_user[order.node_user[k]] = smoother.movable()[k];
+    }
+    const std::vector<WorstElement> explained =
+        reorder ? explain_worst_elements(result, movable_user, metric, 5) : smoother.explain_worst(5);
+    for (const WorstElement& w : explained) {
       worst.push_back({{"element", w.element},
                        {"quality", w.quality},
                        {"nodes", w.nodes},
@@ -287,6 +320,10 @@ void setup(CLI::App& app) {
       ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--report", a->report, "write a JSON report here");
   cmd->add_option("--threads", a->threads, "OpenMP threads (default: all; results identical)");
+  cmd->add_option("--reorder", a->reorder,
+                  "auto | on | off: smooth in a space-filling-curve numbering, output in the "
+                  "file's (auto: from 100000 elements)")
+      ->check(CLI::IsMember({"auto", "on", "off"}));
   cmd->add_option("--device", a->device,
                   "cpu | cuda: SSO cycles on the CUDA GPU, finish pass on the CPU (default cpu; "
                   "without a GPU: exit 2, 'no CUDA device: ...')")
