@@ -150,7 +150,7 @@ Smoother::Smoother(Mesh mesh, SmoothOptions options)
   if (mesh_.node_elem_offsets.size() != mesh_.num_nodes() + 1) build_topology(mesh_);
   if (mesh_.dim != 2) surface_ = std::make_unique<SurfaceSso>(mesh_, SurfaceSsoOptions{});
   original_points_ = mesh_.points;
-  slots_ = incidence_corner_slots(mesh_);
+  if (mesh_.dim == 2) incidence_ = corner_incidences(incidence_corner_slots(mesh_));
   refresh_constraints();
   if (options_.keep_history) {
     history_.push_back(mesh_.points);
@@ -242,11 +242,12 @@ void Smoother::measure(CycleReport& r) {
 void Smoother::positions_changed() {
   known_invalid_ = kUnknown;
   prepared_ = false;
+  xy_synced_ = false;
 }
 
 CycleReport Smoother::step() {
   const SmoothOptions eff = effective_options(options_);
-  if (eff.method != SmoothMethod::Sso || surface_) prepared_ = false;  // other code moves nodes
+  if (eff.method != SmoothMethod::Sso || surface_) positions_changed();  // other code moves nodes
   CycleReport r = eff.method == SmoothMethod::Sso ? sso_step(eff) : baseline_step(eff);
   known_invalid_ = r.invalid;  // measured on the positions the step leaves
   r.cycle = ++cycle_;
@@ -345,21 +346,34 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   params.weights = eff.weights;
   params.eta = eff.weight_eta;
   params.gain_floor = eff.gain_floor;
+  // The cycle works on two packed position arrays, xy_ (now) and proposal_ (next), swapped at the
+  // end; mesh_.points gets every change too, so it is always current.
+  if (!xy_synced_) {
+    xy_.resize(size_t(nn));
+#pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
+    for (long i = 0; i < nn; ++i) xy_[size_t(i)] = xy(mesh_.points[size_t(i)]);
+    xy_synced_ = true;
+  }
+  const SsoCycleLayout now{&xy_, &incidence_}, next{&proposal_, &incidence_};
   // Stage 1: prepared by the last step on these very positions with these parameters (its check
   // doubled as this cycle's deform), else done now.
-  if (!(prepared_ && prepared_params_ == params)) sso_deform_elements(mesh_, params, buffers_);
+  if (!(prepared_ && prepared_params_ == params)) sso_deform_elements(mesh_, params, buffers_, now);
   prepared_ = false;
-  sso_gather_nodes(mesh_, slots_, params, movable_, buffers_, proposal_);
+  sso_gather_nodes(mesh_, nullptr, params, movable_, buffers_, proposal_, &xy_);
 
-  previous_.resize(size_t(nn));
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
   for (long i = 0; i < nn; ++i) {
-    previous_[size_t(i)] = xy(mesh_.points[size_t(i)]);
-    Vec2 x = proposal_[size_t(i)];
+    Vec2& x = proposal_[size_t(i)];
     if (movable_[size_t(i)] && slide_.slides(size_t(i))) x = slide_.project(size_t(i), x);
     mesh_.points[size_t(i)].x = x.x;
     mesh_.points[size_t(i)].y = x.y;
   }
+  // Puts node i at x in both position stores.
+  auto place = [this](size_t i, Vec2 x) {
+    proposal_[i] = x;
+    mesh_.points[i].x = x.x;
+    mesh_.points[i].y = x.y;
+  };
 
   // Set when quality_ and valid_ hold the final positions' measures: the guard's last check saw
   // the final positions, so the report needs no second pass over the elements.
@@ -372,7 +386,7 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
       // Round 0 checks the positions the cycle proposes and deforms them for the next cycle in
       // the same pass; pulled-back positions get a plain check.
       const size_t invalid =
-          round == 0 ? sso_deform_and_check(mesh_, params, buffers_, valid_, quality_)
+          round == 0 ? sso_deform_and_check(mesh_, params, buffers_, valid_, quality_, next)
                      : check_elements(mesh_, options_.metric, &valid_, &quality_);
       if (invalid == 0) {  // nothing to pull back: the usual cycle skips the node pass
         measured = true;
@@ -406,14 +420,13 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
       for (long i = 0; i < nn; ++i) {
         if (!offending_[size_t(i)]) continue;
         pulled_[size_t(i)] = 1;
-        const Vec2 cur = xy(mesh_.points[size_t(i)]);
-        Vec2 x = previous_[size_t(i)];
+        const Vec2 cur = proposal_[size_t(i)];
+        Vec2 x = xy_[size_t(i)];
         if (partial) {
-          x = 0.5 * (cur + previous_[size_t(i)]);
+          x = 0.5 * (cur + xy_[size_t(i)]);
           if (slide_.slides(size_t(i))) x = slide_.project(size_t(i), x);
         }
-        mesh_.points[size_t(i)].x = x.x;
-        mesh_.points[size_t(i)].y = x.y;
+        place(size_t(i), x);
       }
     }
     for (uint8_t p : pulled_) r.nodes_reset += p;
@@ -438,8 +451,7 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
         const double q0 = node_min_quality(mesh_, uint32_t(i), x, Metric::MeanRatio);
         NodeSearchResult b = best_position_for_node(mesh_, uint32_t(i), Metric::MeanRatio);
         if (b.min_quality > q0) {
-          mesh_.points[size_t(i)].x = b.position.x;
-          mesh_.points[size_t(i)].y = b.position.y;
+          place(size_t(i), b.position);
           r.nodes_untangled++;
         }
       }
@@ -457,7 +469,7 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   for (long c = 0; c < chunks; ++c)
     for (long i = c * kChunk; i < std::min(nn, (c + 1) * kChunk); ++i) {
       if (!movable_[size_t(i)]) continue;
-      const double d = norm(xy(mesh_.points[size_t(i)]) - previous_[size_t(i)]);
+      const double d = norm(proposal_[size_t(i)] - xy_[size_t(i)]);
       chunk_sum[size_t(c)] += d;
       chunk_max[size_t(c)] = std::max(chunk_max[size_t(c)], d);
       chunk_count[size_t(c)]++;
@@ -471,12 +483,13 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   }
   r.mean_move = movable_count ? move_sum / double(movable_count) : 0.0;
   if (!measured) {  // unguarded (tangled, or the paper variant): the final positions now
-    invalid_final = sso_deform_and_check(mesh_, params, buffers_, valid_, quality_);
+    invalid_final = sso_deform_and_check(mesh_, params, buffers_, valid_, quality_, next);
     prepared_ = true;
   }
   mean_and_min(quality_, &r.mean_quality, &r.min_quality);
   r.invalid = invalid_final;
   prepared_params_ = params;
+  std::swap(xy_, proposal_);  // the positions now are the ones proposed and kept
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -223,7 +223,8 @@ class Smoother {
   SmoothOptions options_;
   std::vector<uint8_t> movable_;
   BoundarySlide slide_;
-  std::vector<uint32_t> slots_;
+  /// Where each deformed corner goes in node order (corner_incidences; planar meshes).
+  std::vector<uint32_t> incidence_;
   SsoCycleBuffers buffers_;
   std::vector<Vec2> proposal_;
   std::vector<std::vector<Vec3>> history_;
@@ -241,7 +242,8 @@ class Smoother {
   /// Anything but the planar step moved the nodes: forget what was measured or prepared on them.
   void positions_changed();
   // The planar step's per-cycle buffers, kept so that a cycle allocates nothing.
-  std::vector<Vec2> previous_;
+  std::vector<Vec2> xy_;  ///< the planar positions, packed (with xy_synced_: equal to mesh_'s)
+  bool xy_synced_ = false;
   std::vector<uint8_t> valid_, offending_, pulled_;
   std::vector<double> quality_;
   struct Baselines;

@@ -128,7 +128,10 @@ bool unit_weights(const SsoCycleParams& params) {
 // sso_deform_triangle, polygon_is_valid and radius_ratio), any other block element by element.
 // Returns the number of invalid elements (0 without `valid`).
 size_t deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleBuffers& buffers,
-                       std::vector<uint8_t>* valid, std::vector<double>* quality) {
+                       const SsoCycleLayout& layout, std::vector<uint8_t>* valid,
+                       std::vector<double>* quality) {
+  const std::vector<uint32_t>* incidence = layout.incidence;
+  const Vec2* positions = layout.positions ? layout.positions->data() : nullptr;
   const long ne = long(mesh.num_elements());
   buffers.corners.resize(mesh.elem_nodes.size());
   // Triangles under the radius ratio take the specialised kernel (bit-identical to sso_deform);
@@ -161,12 +164,22 @@ size_t deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleB
       TriangleLanes in, out;
       double q_before[kTriangleLanes], q_after[kTriangleLanes];
       uint8_t ok[kTriangleLanes];
-      load_triangle_lanes(mesh, first, &in);
+      if (positions)
+        load_triangle_lanes(mesh, positions, first, &in);
+      else
+        load_triangle_lanes(mesh, first, &in);
       sso_deform_triangle_lanes(in, params.sigma, &out, q_before, need_q_after ? q_after : nullptr,
                                 valid ? ok : nullptr);
-      Vec2* shrunk = buffers.corners.data() + mesh.elem_offsets[first];
-      for (int l = 0; l < kTriangleLanes; ++l)
-        for (int i = 0; i < 3; ++i) shrunk[3 * l + i] = {out.x[i][l], out.y[i][l]};
+      const uint32_t c0 = mesh.elem_offsets[first];
+      Vec2* corners = buffers.corners.data();
+      if (incidence) {
+        const uint32_t* to = incidence->data() + c0;
+        for (int l = 0; l < kTriangleLanes; ++l)
+          for (int i = 0; i < 3; ++i) corners[to[3 * l + i]] = {out.x[i][l], out.y[i][l]};
+      } else {
+        for (int l = 0; l < kTriangleLanes; ++l)
+          for (int i = 0; i < 3; ++i) corners[c0 + 3 * l + i] = {out.x[i][l], out.y[i][l]};
+      }
       if (!unit)
         for (int l = 0; l < kTriangleLanes; ++l)
           buffers.element_weight[first + size_t(l)] =
@@ -184,16 +197,19 @@ size_t deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleB
     for (size_t e = first; e < last; ++e) {
       const uint32_t* v = mesh.element(e);
       const int n = mesh.element_size(e);
-      Vec2* shrunk = buffers.corners.data() + mesh.elem_offsets[e];
+      CornerScratch shrunk;
       SsoFactors f;
       CornerScratch p;
-      for (int i = 0; i < n; ++i) p[i] = xy(mesh.points[v[i]]);
+      for (int i = 0; i < n; ++i) p[i] = positions ? positions[v[i]] : xy(mesh.points[v[i]]);
       if (n == 3 && triangle_kernel) {
         sso_deform_triangle(p, params.sigma, shrunk, &f.q_before,
                             need_q_after ? &f.q_after : nullptr);
       } else {
         f = sso_deform(p, n, params.metric, params.lambda_metric, params.sigma, shrunk);
       }
+      const uint32_t c0 = mesh.elem_offsets[e];
+      for (int i = 0; i < n; ++i)
+        buffers.corners[incidence ? (*incidence)[c0 + uint32_t(i)] : c0 + uint32_t(i)] = shrunk[i];
       if (!unit) buffers.element_weight[e] = weight_of(f.q_before, f.q_after);
       if (valid) {
         const bool ok = polygon_is_valid(p, n);
@@ -209,19 +225,27 @@ size_t deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleB
 
 }  // namespace
 
-void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleBuffers& buffers) {
-  deform_elements(mesh, params, buffers, nullptr, nullptr);
+std::vector<uint32_t> corner_incidences(const std::vector<uint32_t>& slots) {
+  std::vector<uint32_t> incidence(slots.size());
+  for (size_t j = 0; j < slots.size(); ++j) incidence[slots[j]] = uint32_t(j);
+  return incidence;
+}
+
+void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleBuffers& buffers,
+                         const SsoCycleLayout& layout) {
+  deform_elements(mesh, params, buffers, layout, nullptr, nullptr);
 }
 
 size_t sso_deform_and_check(const Mesh& mesh, const SsoCycleParams& params,
                             SsoCycleBuffers& buffers, std::vector<uint8_t>& valid,
-                            std::vector<double>& quality) {
-  return deform_elements(mesh, params, buffers, &valid, &quality);
+                            std::vector<double>& quality, const SsoCycleLayout& layout) {
+  return deform_elements(mesh, params, buffers, layout, &valid, &quality);
 }
 
-void sso_gather_nodes(const Mesh& mesh, const std::vector<uint32_t>& slots,
+void sso_gather_nodes(const Mesh& mesh, const std::vector<uint32_t>* slots,
                       const SsoCycleParams& params, const std::vector<uint8_t>& movable,
-                      const SsoCycleBuffers& buffers, std::vector<Vec2>& out) {
+                      const SsoCycleBuffers& buffers, std::vector<Vec2>& out,
+                      const std::vector<Vec2>* positions) {
   const long nn = long(mesh.num_nodes());
   out.resize(size_t(nn));
   const bool unit = unit_weights(params);
@@ -231,22 +255,24 @@ void sso_gather_nodes(const Mesh& mesh, const std::vector<uint32_t>& slots,
     const uint32_t begin = mesh.node_elem_offsets[size_t(i)];
     const uint32_t end = mesh.node_elem_offsets[size_t(i) + 1];
     if (!movable[size_t(i)] || begin == end) {
-      out[size_t(i)] = xy(mesh.points[size_t(i)]);
+      out[size_t(i)] = positions ? (*positions)[size_t(i)] : xy(mesh.points[size_t(i)]);
       continue;
     }
     Vec2 sum{};
     double wsum = 0;
+    // Node order (no slots): the copies lie at begin .. end, read in one stream.
+    auto copy = [&](uint32_t j) { return buffers.corners[slots ? (*slots)[j] : j]; };
     if (unit) {
       // Every weight is exactly 1: 1 * x == x and the count sums exactly, so skipping the
       // weight reads gives the same bits.
       for (uint32_t j = begin; j < end; ++j) {
-        sum += buffers.corners[slots[j]];
+        sum += copy(j);
         wsum += 1.0;
       }
     } else {
       for (uint32_t j = begin; j < end; ++j) {
         const double w = buffers.element_weight[mesh.node_elems[j]];
-        sum += w * buffers.corners[slots[j]];
+        sum += w * copy(j);
         wsum += w;
       }
     }
@@ -258,7 +284,7 @@ void sso_cycle_positions(const Mesh& mesh, const std::vector<uint32_t>& slots,
                          const SsoCycleParams& params, const std::vector<uint8_t>& movable,
                          SsoCycleBuffers& buffers, std::vector<Vec2>& out) {
   sso_deform_elements(mesh, params, buffers);
-  sso_gather_nodes(mesh, slots, params, movable, buffers, out);
+  sso_gather_nodes(mesh, &slots, params, movable, buffers, out);
 }
 
 bool operator==(const SsoCycleParams& a, const SsoCycleParams& b) {

@@ -42,6 +42,17 @@ void load_triangle_lanes(const Mesh& mesh, size_t first, TriangleLanes* lanes) {
     }
 }
 
+void load_triangle_lanes(const Mesh& mesh, const Vec2* positions, size_t first,
+                         TriangleLanes* lanes) {
+  const uint32_t* v = mesh.elem_nodes.data() + mesh.elem_offsets[first];
+  for (int l = 0; l < kTriangleLanes; ++l)
+    for (int i = 0; i < 3; ++i) {
+      const Vec2 p = positions[v[3 * l + i]];
+      lanes->x[i][l] = p.x;
+      lanes->y[i][l] = p.y;
+    }
+}
+
 MS_LANE_CLONES
 void sso_deform_triangle_lanes(const TriangleLanes& in, double sigma, TriangleLanes* shrunk,
                                double* q_before, double* q_after, uint8_t* valid) {

@@ -26,6 +26,9 @@ struct TriangleLanes {
 /// Loads triangles first .. first + 7 of a planar mesh whose elements first .. first + 7 are all
 /// triangles.
 void load_triangle_lanes(const Mesh& mesh, size_t first, TriangleLanes* lanes);
+/// The same with the positions taken from `positions` (one per node) instead of mesh.points.
+void load_triangle_lanes(const Mesh& mesh, const Vec2* positions, size_t first,
+                         TriangleLanes* lanes);
 
 /// sso_deform_triangle on each lane: shrunk corners, the input's radius ratio (which is
 /// radius_ratio of the input, bit for bit), (q_after not null) the shrunk triangle's, and (valid
