@@ -4,8 +4,8 @@
 #include <chrono>
 #include <functional>
 #include <queue>
-#include <set>
 
+#include "core/corner_scratch.h"
 #include "core/node_search.h"
 #include "core/sso.h"
 #include "core/stats.h"
@@ -26,10 +26,31 @@ struct HeapEntry {
 bool element_valid(const Mesh& mesh, size_t e) {
   const uint32_t* v = mesh.element(e);
   const int n = mesh.element_size(e);
-  Vec2 p[kMaxElementSize];
+  CornerScratch p;
   for (int i = 0; i < n; ++i) p[i] = xy(mesh.points[v[i]]);
   return polygon_is_valid(p, n);
 }
+
+// The minimum of an array under point updates: a complete binary tree of minima over the leaves.
+class MinTree {
+ public:
+  explicit MinTree(const std::vector<double>& values) {
+    while (leaves_ < values.size()) leaves_ *= 2;
+    tree_.assign(2 * leaves_, 2.0);  // above every quality
+    std::copy(values.begin(), values.end(), tree_.begin() + long(leaves_));
+    for (size_t k = leaves_ - 1; k >= 1; --k) tree_[k] = std::min(tree_[2 * k], tree_[2 * k + 1]);
+  }
+  double min() const { return tree_[1]; }
+  void set(size_t i, double value) {
+    size_t k = leaves_ + i;
+    tree_[k] = value;
+    for (k /= 2; k >= 1; k /= 2) tree_[k] = std::min(tree_[2 * k], tree_[2 * k + 1]);
+  }
+
+ private:
+  size_t leaves_ = 1;
+  std::vector<double> tree_;
+};
 
 }  // namespace
 
@@ -57,11 +78,11 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
   std::vector<uint32_t> version(ne, 0);
   std::vector<uint8_t> set_aside(ne, 0);
   std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>> heap;
-  // Every element's current quality, ordered: its first entry is the mesh's minimum, which is
-  // what the stopping rule watches.
-  std::set<std::pair<double, uint32_t>> ordered;
-  for (size_t e = 0; e < ne; ++e) ordered.insert({q[e], uint32_t(e)});
-  double global_min = ordered.begin()->first;
+  // Every element's current quality in a min tree: its root is the mesh's minimum, which is
+  // what the stopping rule watches (O(log E) per changed element, 16 bytes per element; an
+  // ordered set of (quality, element) cost 48 and most of the pass's time on 10^6 elements).
+  MinTree lowest(q);
+  double global_min = lowest.min();
 
   // Per-attempt scratch, reused.
   std::vector<uint32_t> moving, touched;
@@ -70,7 +91,7 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
   std::vector<Vec3> saved;
   std::vector<Vec2> target, best_positions;
   std::vector<double> old_sorted, trial_sorted, best_sorted;
-  Vec2 corners[kMaxElementSize], shrunk[kMaxElementSize];
+  CornerScratch corners, shrunk;
 
   // The climb: worst element first, keep a move only when the touched qualities rise (leximin).
   auto climb = [&]() {
@@ -78,7 +99,7 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
     set_aside[e] = 0;
     heap.push({q[e], uint32_t(e), ++version[e]});
   }
-  global_min = ordered.begin()->first;
+  global_min = lowest.min();
   const size_t max_attempts = report.attempts + size_t(options.max_attempts_per_element * double(ne)) + 1;
   int failures_in_row = 0;
   report.stop_reason = "no element left that can improve";
@@ -224,14 +245,13 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
     }
     report.accepted++;
     for (uint32_t t : touched) {
-      ordered.erase({q[t], t});
       q[t] = element_quality(mesh, t, options.metric);
-      ordered.insert({q[t], t});
+      lowest.set(t, q[t]);
     }
     // Only a rise of the mesh's minimum counts as progress for the stopping rule: local gains
     // elsewhere are welcome but are not what this pass is for.
-    if (ordered.begin()->first > global_min + options.progress_gain) {
-      global_min = ordered.begin()->first;
+    if (lowest.min() > global_min + options.progress_gain) {
+      global_min = lowest.min();
       failures_in_row = 0;
     } else {
       failures_in_row++;
@@ -255,7 +275,7 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
   heap = decltype(heap)();
   };
   climb();
-  report.min_after_climb = ordered.begin()->first;
+  report.min_after_climb = lowest.min();
 
   // Relaxation (the sequential scheme of GETMe [33], with SSO as the element transformation), once
   // for each step size in turn, largest first: the
@@ -266,7 +286,7 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
   for (const double rho : options.relax_rhos) {
     if (!(rho > 0)) continue;
     std::vector<Vec3> best_points = mesh.points;
-    double best_global = ordered.begin()->first;
+    double best_global = lowest.min();
     std::fill(set_aside.begin(), set_aside.end(), 0);
     heap = decltype(heap)();
     for (size_t e = 0; e < ne; ++e) heap.push({q[e], uint32_t(e), ++version[e]});
@@ -313,9 +333,8 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
         if (ok) {
           report.relax_accepted++;
           for (uint32_t t : touched) {
-            ordered.erase({q[t], t});
             q[t] = element_quality(mesh, t, options.metric);
-            ordered.insert({q[t], t});
+            lowest.set(t, q[t]);
             set_aside[t] = 0;
             heap.push({q[t], t, ++version[t]});
           }
@@ -329,7 +348,7 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
       if (++steps_in_round == size_t(options.relax_steps_per_round)) {
         steps_in_round = 0;
         // The best state is always kept; only a rise above progress_gain resets the count.
-        const double now = ordered.begin()->first;
+        const double now = lowest.min();
         if (now > best_global + options.progress_gain)
           rounds_without_gain = 0;
         else
@@ -340,13 +359,10 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
         }
       }
     }
-    if (ordered.begin()->first > best_global) best_points = mesh.points;
+    if (lowest.min() > best_global) best_points = mesh.points;
     mesh.points = best_points;
-    ordered.clear();
-    for (size_t e = 0; e < ne; ++e) {
-      q[e] = element_quality(mesh, e, options.metric);
-      ordered.insert({q[e], uint32_t(e)});
-    }
+    for (size_t e = 0; e < ne; ++e) q[e] = element_quality(mesh, e, options.metric);
+    lowest = MinTree(q);
   }
   // The relaxation lets elements above the minimum get worse; a second climb takes them back up.
   if (!options.relax_rhos.empty()) climb();

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/corner_scratch.h"
 #include "core/laplace.h"
 #include "core/quality.h"
 
@@ -158,7 +159,7 @@ GetmeCycleReport getme_simultaneous_cycle(Mesh& mesh, const GetmeSimultaneousOpt
   // Per element: quality before, weight, transformed corners into a per-corner buffer.
   std::vector<double> q_before(ne), weight(ne);
   std::vector<Vec2> transformed(mesh.elem_nodes.size());
-  Vec2 local[kMaxElementSize];
+  CornerScratch local;
   for (size_t e = 0; e < ne; ++e) {
     const int n = mesh.element_size(e);
     load_corners(mesh, e, local);
@@ -346,7 +347,7 @@ GetmeResult getme_sequential(Mesh& mesh, const GetmeSequentialOptions& options) 
   std::vector<uint8_t> dirty(mesh.num_nodes(), 0);
   std::vector<uint32_t> dirty_nodes;
   int rounds_no_gain = 0;
-  Vec2 local[kMaxElementSize], target[kMaxElementSize];
+  CornerScratch local, target;
   std::vector<uint32_t> touched;
   std::vector<double> touched_q;
   std::vector<uint32_t> stamp(ne, 0);

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/corner_scratch.h"
+
 namespace ms {
 
 double element_quality_with(const Mesh& mesh, size_t e, uint32_t node, Vec2 at, Metric metric) {
   const uint32_t* v = mesh.element(e);
   const int n = mesh.element_size(e);
-  Vec2 p[kMaxElementSize];
+  CornerScratch p;
   for (int i = 0; i < n; ++i) p[i] = v[i] == node ? at : xy(mesh.points[v[i]]);
   return polygon_quality(metric, p, n);
 }

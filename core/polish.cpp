@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <chrono>
 
+#include "core/corner_scratch.h"
 #include "core/node_search.h"
 #include "core/sso.h"
+#include "core/sso_triangle.h"
+#include "core/stats.h"
 
 namespace ms {
 
@@ -13,7 +16,7 @@ namespace {
 bool valid_with(const Mesh& mesh, size_t e, uint32_t node, Vec2 at) {
   const uint32_t* v = mesh.element(e);
   const int n = mesh.element_size(e);
-  Vec2 p[kMaxElementSize];
+  CornerScratch p;
   for (int i = 0; i < n; ++i) p[i] = v[i] == node ? at : xy(mesh.points[v[i]]);
   return polygon_is_valid(p, n);
 }
@@ -56,9 +59,11 @@ PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable, const 
   // tried; identical results, most nodes skipped in later sweeps.
   std::vector<uint64_t> changed(nn, 1), tried(nn, 0);
   uint64_t stamp = 1;
-  Vec2 corners[kMaxElementSize], shrunk[kMaxElementSize];
+  CornerScratch corners, shrunk;
   std::vector<double> trial, best_q;
   double previous_mean = r.mean_before;
+  const bool triangle_kernel =
+      options.metric == Metric::Auto || options.metric == Metric::RadiusRatio;
   for (int sweep = 0; sweep < options.max_sweeps; ++sweep) {
     r.sweeps++;
     for (uint32_t i = 0; i < nn; ++i) {
@@ -79,7 +84,12 @@ PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable, const 
           corners[k] = xy(mesh.points[v[k]]);
           if (v[k] == i) local = k;
         }
-        sso_deform(corners, n, options.metric, options.metric, options.sigma, shrunk);
+        if (n == 3 && triangle_kernel) {  // bit-identical to sso_deform, a third of its cost
+          double q_before = 0;
+          sso_deform_triangle(corners, options.sigma, shrunk, &q_before, nullptr);
+        } else {
+          sso_deform(corners, n, options.metric, options.metric, options.sigma, shrunk);
+        }
         sso += shrunk[local];
         ring += corners[(local + 1) % n];
         ring += corners[(local + n - 1) % n];
@@ -135,7 +145,8 @@ PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable, const 
         }
       }
     }
-    mean_min(mesh, options.metric, &r.mean_after, &r.min_after, &valid);
+    // Every move kept every element valid: only the mean and minimum need measuring.
+    mean_and_min(element_qualities(mesh, options.metric), &r.mean_after, &r.min_after);
     if (r.mean_after - previous_mean < options.tol) break;
     previous_mean = r.mean_after;
   }

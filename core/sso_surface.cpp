@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/corner_scratch.h"
 #include "core/error.h"
 
 namespace ms {
@@ -65,7 +66,7 @@ uint8_t surface_element_rejected(const Mesh& mesh, size_t e, Metric metric, doub
   Vec3 p[kMaxElementSize];
   for (int i = 0; i < n; ++i) p[i] = mesh.points[v[i]];
   const Vec3 ref = e < mesh.ref_normals.size() ? mesh.ref_normals[e] : Vec3{0, 0, 1};
-  Vec2 local[kMaxElementSize];
+  CornerScratch local;
   double sign = 1;
   if (!project_to_own_plane(p, n, ref, local, &sign) || sign < 0 || !polygon_is_valid(local, n))
     return 1;
@@ -108,7 +109,7 @@ SsoFactors sso_surface_deform(const Vec3* p, int n, Vec3 ref_normal,
     if (shrink) *shrink = QemShrink{};
     return SsoFactors{};
   }
-  Vec2 local[kMaxElementSize], stretched[kMaxElementSize], planar[kMaxElementSize];
+  CornerScratch local, stretched, planar;
   for (int i = 0; i < n; ++i) local[i] = frame.local(p[i]);
   // Algorithm 2 step 3: the stretch is the planar one, in the element's plane (eq. 3-4, 6); the
   // planar engine's shrink (eq. 5) comes with it and is the fallback for a flat neighbourhood.
@@ -141,7 +142,7 @@ bool surface_element_is_valid(const Mesh& mesh, size_t e) {
   Vec3 p[kMaxElementSize];
   for (int i = 0; i < n; ++i) p[i] = mesh.points[v[i]];
   const Vec3 ref = e < mesh.ref_normals.size() ? mesh.ref_normals[e] : Vec3{0, 0, 1};
-  Vec2 local[kMaxElementSize];
+  CornerScratch local;
   double sign = 1;
   if (!project_to_own_plane(p, n, ref, local, &sign) || sign < 0) return false;
   return polygon_is_valid(local, n);
