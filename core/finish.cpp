@@ -77,7 +77,19 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
 
   std::vector<uint32_t> version(ne, 0);
   std::vector<uint8_t> set_aside(ne, 0);
-  std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>> heap;
+  using Heap = std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>>;
+  Heap heap;
+  // Every element once, built in O(E) into storage sized for the pushes that follow (a quarter
+  // more), not grown by doubling: 16 bytes an entry is the pass's largest array. The pop order
+  // does not depend on how the heap was built: entries are ordered by (quality, element), and
+  // of two entries for one element only the current version is acted on.
+  auto fill_heap = [&]() {
+    heap = Heap();
+    std::vector<HeapEntry> entries;
+    entries.reserve(ne + ne / 4 + 16);
+    for (size_t e = 0; e < ne; ++e) entries.push_back({q[e], uint32_t(e), ++version[e]});
+    heap = Heap(std::greater<HeapEntry>(), std::move(entries));
+  };
   // Every element's current quality in a min tree: its root is the mesh's minimum, which is
   // what the stopping rule watches (O(log E) per changed element, 16 bytes per element; an
   // ordered set of (quality, element) cost 48 and most of the pass's time on 10^6 elements).
@@ -95,10 +107,8 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
 
   // The climb: worst element first, keep a move only when the touched qualities rise (leximin).
   auto climb = [&]() {
-  for (size_t e = 0; e < ne; ++e) {
-    set_aside[e] = 0;
-    heap.push({q[e], uint32_t(e), ++version[e]});
-  }
+  std::fill(set_aside.begin(), set_aside.end(), 0);
+  fill_heap();
   global_min = lowest.min();
   const size_t max_attempts = report.attempts + size_t(options.max_attempts_per_element * double(ne)) + 1;
   int failures_in_row = 0;
@@ -288,8 +298,7 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
     std::vector<Vec3> best_points = mesh.points;
     double best_global = lowest.min();
     std::fill(set_aside.begin(), set_aside.end(), 0);
-    heap = decltype(heap)();
-    for (size_t e = 0; e < ne; ++e) heap.push({q[e], uint32_t(e), ++version[e]});
+    fill_heap();
     int rounds_without_gain = 0;
     size_t steps_in_round = 0;
     const size_t max_steps = size_t(options.relax_max_steps_per_element * double(ne)) + 1;

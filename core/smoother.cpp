@@ -239,6 +239,17 @@ void Smoother::measure(CycleReport& r) {
   mean_and_min(quality_, &r.mean_quality, &r.min_quality);
 }
 
+void Smoother::release_cycle_buffers() {
+  positions_changed();
+  buffers_ = SsoCycleBuffers();
+  std::vector<Vec2>().swap(xy_);
+  std::vector<Vec2>().swap(proposal_);
+  std::vector<uint8_t>().swap(valid_);
+  std::vector<uint8_t>().swap(offending_);
+  std::vector<uint8_t>().swap(pulled_);
+  std::vector<double>().swap(quality_);
+}
+
 void Smoother::positions_changed() {
   known_invalid_ = kUnknown;
   prepared_ = false;
@@ -587,11 +598,15 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
   const bool keep_best = (eff.method == SmoothMethod::Sso && eff.variant == SsoVariant::Default) ||
                          eff.method == SmoothMethod::Getme;
   if (keep_best && rep.best_cycle != int(rep.cycles.size())) {
-    mesh_.points = best;
+    mesh_.points.swap(best);
     positions_changed();
     known_invalid_ = best_invalid;
     snapshot();
   }
+  // Neither the best state nor the cycle's buffers are needed past the cycles: freed before the
+  // finish pass and the polish allocate theirs (the corners alone are 48 bytes per triangle).
+  std::vector<Vec3>().swap(best);
+  release_cycle_buffers();
   // Finish first (it lifts the minimum), then the polish, whose floor is that lifted minimum:
   // polishing first measured a lower final minimum (the finish pass then had less room).
   for (int round = 0; round < std::max(1, eff.finish_rounds); ++round) {

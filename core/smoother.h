@@ -241,6 +241,8 @@ class Smoother {
   SsoCycleParams prepared_params_;
   /// Anything but the planar step moved the nodes: forget what was measured or prepared on them.
   void positions_changed();
+  /// Frees the per-cycle buffers (the next step allocates them again).
+  void release_cycle_buffers();
   // The planar step's per-cycle buffers, kept so that a cycle allocates nothing.
   std::vector<Vec2> xy_;  ///< the planar positions, packed (with xy_synced_: equal to mesh_'s)
   bool xy_synced_ = false;
