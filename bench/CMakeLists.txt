@@ -2,6 +2,7 @@
 # writes docs/performance.md). Built with -DMESHSMOOTH_BENCH=ON (make bench).
 find_package(benchmark REQUIRED)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/bench_studio.cpp)
 add_executable(meshsmooth_bench ${bench_sources})
 target_link_libraries(meshsmooth_bench PRIVATE meshsmooth_core benchmark::benchmark
                                                meshsmooth_warnings)
@@ -10,3 +11,17 @@ if(TARGET meshsmooth_cuda)
 endif()
 set_target_properties(meshsmooth_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                                                   ${PROJECT_BINARY_DIR}/bin)
+
+# meshsmooth_bench_studio: the editor's frame and cycle times in a real window (scripts/bench-studio
+# runs it under xvfb-run). Only with the editor; it compiles the editor's panels in.
+if(TARGET meshsmooth-studio)
+  add_executable(meshsmooth_bench_studio
+                 ${CMAKE_CURRENT_SOURCE_DIR}/bench_studio.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench_meshes.cpp
+                 ${PROJECT_SOURCE_DIR}/app/studio/panels.cpp
+                 ${PROJECT_SOURCE_DIR}/app/studio/panels_quality.cpp)
+  target_link_libraries(meshsmooth_bench_studio PRIVATE meshsmooth_studio_logic meshsmooth_render
+                                                        meshsmooth_core benchmark::benchmark
+                                                        meshsmooth_warnings)
+  set_target_properties(meshsmooth_bench_studio PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                                           ${PROJECT_BINARY_DIR}/bin)
+endif()

@@ -1,11 +1,13 @@
 #include "render/mesh_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
 #include "render/gl.h"
 #include "render/triangulate.h"
+#include "render/vertex_clustering.h"
 
 namespace ms::render {
 
@@ -35,10 +37,11 @@ uniform vec3 invalid_color;
 uniform int highlight;
 uniform vec2 highlight_range;
 uniform int lit;
+uniform int primitive_base;  // gl_PrimitiveID restarts at 0 in every draw call (one per run)
 in vec3 v_eye;
 out vec4 color;
 void main() {
-  uint e = texelFetch(tri_elem, gl_PrimitiveID).r;
+  uint e = texelFetch(tri_elem, primitive_base + gl_PrimitiveID).r;
   float q = texelFetch(elem_quality, int(e)).r;
   vec3 c;
   if (!(q > 0.0)) {
@@ -154,7 +157,7 @@ void set_matrix(unsigned program, const char* name, const Mat4& m) {
 
 // The matrices are composed in double with the origin shift folded in, so that float positions
 // near zero keep their precision.
-void set_view_uniforms(unsigned program, const ViewTransform& v, double ox, double oy, double oz) {
+Mat4 set_view_uniforms(unsigned program, const ViewTransform& v, double ox, double oy, double oz) {
   Mat4 mvp{}, modelview{};
   if (v.perspective) {
     const Mat4 shift{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, ox, oy, oz, 1};
@@ -169,6 +172,18 @@ void set_view_uniforms(unsigned program, const ViewTransform& v, double ox, doub
   }
   set_matrix(program, "mvp", mvp);
   if (glGetUniformLocation(program, "modelview") >= 0) set_matrix(program, "modelview", modelview);
+  return mvp;
+}
+
+// The same mvp without a program (for culling only).
+Mat4 view_mvp(const ViewTransform& v, double ox, double oy, double oz) {
+  if (v.perspective) {
+    const Mat4 shift{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, ox, oy, oz, 1};
+    return multiply(v.projection_matrix, multiply(v.view_matrix, shift));
+  }
+  const double sx = 2.0 * v.scale / v.width, sy = 2.0 * v.scale / v.height;
+  return {sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, 0, 0, sx * (ox - v.center_x), sy * (oy - v.center_y), 0,
+          1};
 }
 
 }  // namespace
@@ -212,6 +227,24 @@ MeshRenderer::MeshRenderer() {
   glBindBuffer(GL_ARRAY_BUFFER, flags_);
   glEnableVertexAttribArray(1);
   glVertexAttribIPointer(1, 1, GL_UNSIGNED_BYTE, 0, nullptr);
+  glGenVertexArrays(1, &vao_marked_);
+  glGenBuffers(1, &marked_indices_);
+  glBindVertexArray(vao_marked_);
+  glBindBuffer(GL_ARRAY_BUFFER, positions_);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glBindBuffer(GL_ARRAY_BUFFER, flags_);
+  glEnableVertexAttribArray(1);
+  glVertexAttribIPointer(1, 1, GL_UNSIGNED_BYTE, 0, nullptr);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, marked_indices_);
+  GLuint coarse_bufs[2];
+  glGenVertexArrays(1, &vao_coarse_);
+  glGenBuffers(2, coarse_bufs);
+  glGenTextures(1, &coarse_elem_tex_);
+  coarse_indices_ = coarse_bufs[0];
+  coarse_elem_buffer_ = coarse_bufs[1];
+  position_attrib(vao_coarse_, positions_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, coarse_indices_);
   glBindVertexArray(0);
 
   glBindTexture(GL_TEXTURE_2D, colormap_tex_);
@@ -229,6 +262,12 @@ MeshRenderer::~MeshRenderer() {
   glDeleteVertexArrays(4, vaos);
   glDeleteBuffers(7, bufs);
   glDeleteTextures(3, texs);
+  glDeleteVertexArrays(1, &vao_marked_);
+  glDeleteBuffers(1, &marked_indices_);
+  GLuint coarse_bufs[2] = {coarse_indices_, coarse_elem_buffer_};
+  glDeleteVertexArrays(1, &vao_coarse_);
+  glDeleteBuffers(2, coarse_bufs);
+  glDeleteTextures(1, &coarse_elem_tex_);
   glDeleteProgram(fill_program_);
   glDeleteProgram(line_program_);
   glDeleteProgram(point_program_);
@@ -247,6 +286,7 @@ std::vector<float> MeshRenderer::to_float_xyz(const std::vector<Vec3>& points) c
 
 void MeshRenderer::set_mesh(const Mesh& mesh) {
   num_nodes_ = mesh.num_nodes();
+  num_marked_ = 0;  // until update_node_flags()
   double lx = 1e300, ly = 1e300, lz = 1e300, hx = -1e300, hy = -1e300, hz = -1e300;
   for (const Vec3& p : mesh.points) {
     lx = std::min(lx, p.x);
@@ -266,22 +306,25 @@ void MeshRenderer::set_mesh(const Mesh& mesh) {
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(tris_.size() * 4), tris_.data(),
                GL_DYNAMIC_DRAW);
 
-  std::vector<uint32_t> tri_elem(num_tri_indices_ / 3);
+  tri_elem_.assign(num_tri_indices_ / 3, 0);
   for (size_t e = 0, t = 0; e < mesh.num_elements(); ++e)
-    for (int k = 0; k < mesh.element_size(e) - 2; ++k) tri_elem[t++] = uint32_t(e);
+    for (int k = 0; k < mesh.element_size(e) - 2; ++k) tri_elem_[t++] = uint32_t(e);
   glBindBuffer(GL_TEXTURE_BUFFER, tri_elem_buffer_);
-  glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(tri_elem.size() * 4), tri_elem.data(), GL_STATIC_DRAW);
+  glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(tri_elem_.size() * 4), tri_elem_.data(),
+               GL_STATIC_DRAW);
   glBindTexture(GL_TEXTURE_BUFFER, tri_elem_tex_);
   glTexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, tri_elem_buffer_);
 
-  std::vector<uint32_t> edges = unique_edges(mesh);
-  num_edge_indices_ = edges.size();
+  edges_ = unique_edges(mesh);
+  num_edge_indices_ = edges_.size();
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edge_indices_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(edges.size() * 4), edges.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(edges_.size() * 4), edges_.data(),
+               GL_STATIC_DRAW);
 
-  std::vector<float> xy = to_float_xyz(mesh.points);
+  xyz_ = to_float_xyz(mesh.points);
   glBindBuffer(GL_ARRAY_BUFFER, positions_);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(xy.size() * 4), xy.data(), GL_DYNAMIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(xyz_.size() * 4), xyz_.data(), GL_DYNAMIC_DRAW);
+  update_chunks();
   glBindBuffer(GL_ARRAY_BUFFER, flags_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(num_nodes_), nullptr, GL_DYNAMIC_DRAW);
   glBindBuffer(GL_TEXTURE_BUFFER, quality_buffer_);
@@ -291,13 +334,21 @@ void MeshRenderer::set_mesh(const Mesh& mesh) {
   have_ghost_ = false;
 }
 
+void MeshRenderer::update_chunks() {
+  tri_chunks_ = make_chunks(tris_.data(), tris_.size() / 3, 3, kChunkTriangles, xyz_);
+  edge_chunks_ = make_chunks(edges_.data(), edges_.size() / 2, 2, kChunkTriangles, xyz_);
+  node_chunks_ = make_chunks(nullptr, num_nodes_, 1, kChunkTriangles, xyz_);
+  coarse_valid_ = false;
+}
+
 void MeshRenderer::update_points(const Mesh& mesh) {
-  std::vector<float> xy = to_float_xyz(mesh.points);
+  xyz_ = to_float_xyz(mesh.points);
   glBindBuffer(GL_ARRAY_BUFFER, positions_);
-  glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(xy.size() * 4), xy.data());
+  glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(xyz_.size() * 4), xyz_.data());
   // Only elements whose display triangles no longer cover them are re-triangulated, each in its
   // own fixed slot of the index buffer.
   std::vector<uint32_t> changed = retriangulate_invalid(mesh, tris_);
+  update_chunks();
   if (changed.empty()) return;
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, tri_indices_);
   for (uint32_t e : changed) {
@@ -317,6 +368,15 @@ void MeshRenderer::update_quality(const std::vector<double>& quality) {
 void MeshRenderer::update_node_flags(const std::vector<uint8_t>& flags) {
   glBindBuffer(GL_ARRAY_BUFFER, flags_);
   glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(flags.size()), flags.data());
+  std::vector<uint32_t> marked;
+  for (size_t i = 0; i < flags.size(); ++i)
+    if (flags[i] & 6u) marked.push_back(uint32_t(i));
+  num_marked_ = marked.size();
+  glBindVertexArray(vao_marked_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, marked_indices_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(marked.size() * 4), marked.data(),
+               GL_DYNAMIC_DRAW);
+  glBindVertexArray(0);
 }
 
 void MeshRenderer::set_ghost_points(const std::vector<Vec3>& points) {
@@ -342,8 +402,9 @@ void MeshRenderer::upload_colormap(ColorMapId id) {
   colormap_loaded_ = int(id);
 }
 
-void MeshRenderer::draw(const ViewTransform& view, const DrawStyle& style) {
-  if (num_nodes_ == 0) return;
+namespace {
+// Viewport, scissor and depth state for one view.
+void begin_view(const ViewTransform& view) {
   glViewport(view.x, view.y, view.width, view.height);
   glEnable(GL_SCISSOR_TEST);
   glScissor(view.x, view.y, view.width, view.height);
@@ -357,39 +418,84 @@ void MeshRenderer::draw(const ViewTransform& view, const DrawStyle& style) {
   } else {
     glDisable(GL_DEPTH_TEST);
   }
+}
 
+void end_view() {
+  glBindVertexArray(0);
+  glUseProgram(0);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+// One glDrawElements per run of visible chunks; the fill shader adds primitive_base to
+// gl_PrimitiveID to find each triangle's element.
+void draw_runs(GLenum mode, int corners, const std::vector<std::array<uint32_t, 2>>& runs,
+               int primitive_base_location) {
+  for (const auto& r : runs) {
+    if (primitive_base_location >= 0) glUniform1i(primitive_base_location, GLint(r[0]));
+    glDrawElements(mode, GLsizei(r[1] * uint32_t(corners)), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(size_t(r[0]) * size_t(corners) * 4));
+  }
+}
+}  // namespace
+
+ViewTransform scaled(const ViewTransform& view, double factor) {
+  ViewTransform v = view;
+  v.x = int(std::lround(view.x * factor));
+  v.y = int(std::lround(view.y * factor));
+  v.width = std::max(1, int(std::lround(view.width * factor)));
+  v.height = std::max(1, int(std::lround(view.height * factor)));
+  v.scale = view.scale * double(v.width) / double(view.width);
+  return v;
+}
+
+size_t MeshRenderer::visible_triangles(const ViewTransform& view) const {
+  return visible_count(visible_runs(tri_chunks_, view_mvp(view, origin_x_, origin_y_, origin_z_)));
+}
+
+void MeshRenderer::bind_fill(const ViewTransform& view, const DrawStyle& style,
+                             unsigned tri_elem_tex) {
+  upload_colormap(style.colormap);
+  glUseProgram(fill_program_);
+  set_view_uniforms(fill_program_, view, origin_x_, origin_y_, origin_z_);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_BUFFER, tri_elem_tex);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_BUFFER, quality_tex_);
+  glActiveTexture(GL_TEXTURE2);
+  glBindTexture(GL_TEXTURE_2D, colormap_tex_);
+  glUniform1i(glGetUniformLocation(fill_program_, "tri_elem"), 0);
+  glUniform1i(glGetUniformLocation(fill_program_, "elem_quality"), 1);
+  glUniform1i(glGetUniformLocation(fill_program_, "colormap"), 2);
+  glUniform2f(glGetUniformLocation(fill_program_, "range"), float(style.range[0]),
+              float(style.range[1]));
+  glUniform1i(glGetUniformLocation(fill_program_, "reversed"), style.reversed);
+  glUniform3f(glGetUniformLocation(fill_program_, "invalid_color"), kInvalidColor.r,
+              kInvalidColor.g, kInvalidColor.b);
+  glUniform1i(glGetUniformLocation(fill_program_, "highlight"), style.highlight);
+  glUniform1i(glGetUniformLocation(fill_program_, "lit"), view.perspective ? 1 : 0);
+  glUniform2f(glGetUniformLocation(fill_program_, "highlight_range"),
+              float(style.highlight_range[0]), float(style.highlight_range[1]));
+  if (view.perspective) {
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+  }
+}
+
+void MeshRenderer::draw(const ViewTransform& view, const DrawStyle& style) {
+  if (num_nodes_ == 0) return;
+  begin_view(view);
+  const Mat4 mvp = view_mvp(view, origin_x_, origin_y_, origin_z_);
   if (style.fill) {
-    upload_colormap(style.colormap);
-    glUseProgram(fill_program_);
-    set_view_uniforms(fill_program_, view, origin_x_, origin_y_, origin_z_);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_BUFFER, tri_elem_tex_);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_BUFFER, quality_tex_);
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, colormap_tex_);
-    glUniform1i(glGetUniformLocation(fill_program_, "tri_elem"), 0);
-    glUniform1i(glGetUniformLocation(fill_program_, "elem_quality"), 1);
-    glUniform1i(glGetUniformLocation(fill_program_, "colormap"), 2);
-    glUniform2f(glGetUniformLocation(fill_program_, "range"), float(style.range[0]),
-                float(style.range[1]));
-    glUniform1i(glGetUniformLocation(fill_program_, "reversed"), style.reversed);
-    glUniform3f(glGetUniformLocation(fill_program_, "invalid_color"), kInvalidColor.r,
-                kInvalidColor.g, kInvalidColor.b);
-    glUniform1i(glGetUniformLocation(fill_program_, "highlight"), style.highlight);
-    glUniform1i(glGetUniformLocation(fill_program_, "lit"), view.perspective ? 1 : 0);
-    glUniform2f(glGetUniformLocation(fill_program_, "highlight_range"),
-                float(style.highlight_range[0]), float(style.highlight_range[1]));
+    bind_fill(view, style, tri_elem_tex_);
     glBindVertexArray(vao_fill_);
-    if (view.perspective) {
-      glEnable(GL_POLYGON_OFFSET_FILL);
-      glPolygonOffset(1.0f, 1.0f);
-    }
-    glDrawElements(GL_TRIANGLES, GLsizei(num_tri_indices_), GL_UNSIGNED_INT, nullptr);
+    draw_runs(GL_TRIANGLES, 3, visible_runs(tri_chunks_, mvp),
+              glGetUniformLocation(fill_program_, "primitive_base"));
     glDisable(GL_POLYGON_OFFSET_FILL);
     glActiveTexture(GL_TEXTURE0);
   }
   if (style.ghost && have_ghost_) {
+    // Not culled: the chunks bound the current positions, not the ghost's.
     glUseProgram(line_program_);
     set_view_uniforms(line_program_, view, origin_x_, origin_y_, origin_z_);
     glEnable(GL_BLEND);
@@ -407,7 +513,7 @@ void MeshRenderer::draw(const ViewTransform& view, const DrawStyle& style) {
     glUniform4f(glGetUniformLocation(line_program_, "line_color"), style.edge_color[0],
                 style.edge_color[1], style.edge_color[2], style.edge_color[3]);
     glBindVertexArray(vao_edges_);
-    glDrawElements(GL_LINES, GLsizei(num_edge_indices_), GL_UNSIGNED_INT, nullptr);
+    draw_runs(GL_LINES, 2, visible_runs(edge_chunks_, mvp), -1);
     glDisable(GL_BLEND);
   }
   if (style.nodes > 0) {
@@ -415,13 +521,51 @@ void MeshRenderer::draw(const ViewTransform& view, const DrawStyle& style) {
     glUseProgram(point_program_);
     set_view_uniforms(point_program_, view, origin_x_, origin_y_, origin_z_);
     glUniform1i(glGetUniformLocation(point_program_, "mode"), style.nodes);
-    glBindVertexArray(vao_points_);
-    glDrawArrays(GL_POINTS, 0, GLsizei(num_nodes_));
+    if (style.nodes == 1) {
+      glBindVertexArray(vao_marked_);
+      glDrawElements(GL_POINTS, GLsizei(num_marked_), GL_UNSIGNED_INT, nullptr);
+    } else {
+      glBindVertexArray(vao_points_);
+      for (const auto& r : visible_runs(node_chunks_, mvp))
+        glDrawArrays(GL_POINTS, GLint(r[0]), GLsizei(r[1]));
+    }
   }
+  end_view();
+}
+
+void MeshRenderer::build_coarse() {
+  const double cell = cell_for_target(xyz_, tris_, kCoarseCells);
+  ClusteredTriangles coarse = cluster_triangles(xyz_, tris_, cell);
+  // Each coarse triangle keeps the element (so the quality colour) of the triangle it came from.
+  std::vector<uint32_t> elem(coarse.source.size());
+  for (size_t t = 0; t < elem.size(); ++t) elem[t] = tri_elem_[coarse.source[t]];
+  num_coarse_indices_ = coarse.corners.size();
+  glBindVertexArray(vao_coarse_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, coarse_indices_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(coarse.corners.size() * 4),
+               coarse.corners.data(), GL_DYNAMIC_DRAW);
   glBindVertexArray(0);
-  glUseProgram(0);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_SCISSOR_TEST);
+  glBindBuffer(GL_TEXTURE_BUFFER, coarse_elem_buffer_);
+  glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(elem.size() * 4), elem.data(), GL_DYNAMIC_DRAW);
+  glBindTexture(GL_TEXTURE_BUFFER, coarse_elem_tex_);
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, coarse_elem_buffer_);
+  coarse_chunks_ = make_chunks(coarse.corners.data(), coarse.corners.size() / 3, 3,
+                               kChunkTriangles, xyz_);
+  coarse_valid_ = true;
+}
+
+void MeshRenderer::draw_coarse(const ViewTransform& view, const DrawStyle& style) {
+  if (num_nodes_ == 0) return;
+  if (!coarse_valid_) build_coarse();
+  begin_view(view);
+  bind_fill(view, style, coarse_elem_tex_);
+  glBindVertexArray(vao_coarse_);
+  draw_runs(GL_TRIANGLES, 3,
+            visible_runs(coarse_chunks_, view_mvp(view, origin_x_, origin_y_, origin_z_)),
+            glGetUniformLocation(fill_program_, "primitive_base"));
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glActiveTexture(GL_TEXTURE0);
+  end_view();
 }
 
 }  // namespace ms::render

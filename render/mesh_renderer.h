@@ -8,6 +8,10 @@
 // (static) and one of element qualities (re-uploaded after each cycle). The fragment shader reads
 // gl_PrimitiveID -> element -> quality -> colour, so the colour map, range and highlight are
 // uniforms and cost no upload.
+//
+// Big meshes: every layer is drawn in runs of chunks that are not wholly outside the view
+// (render/view_culling.h), and draw_coarse() draws a vertex-clustered stand-in of the fill
+// (render/vertex_clustering.h) for the frames in which the camera moves.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -16,6 +20,7 @@
 
 #include "core/mesh.h"
 #include "render/colormap.h"
+#include "render/view_culling.h"
 
 namespace ms::render {
 
@@ -28,6 +33,10 @@ struct ViewTransform {
   bool perspective = false;
   std::array<double, 16> view_matrix{}, projection_matrix{};
 };
+
+/// The same view in a framebuffer `factor` times the size (the coarse frames' reduced
+/// resolution): the rectangle and the 2D scale shrink, the 3D matrices stay.
+ViewTransform scaled(const ViewTransform& view, double factor);
 
 struct DrawStyle {
   ColorMapId colormap = ColorMapId::Viridis;
@@ -56,18 +65,37 @@ class MeshRenderer {
   void update_points(const Mesh& mesh);
   /// Re-uploads element quality (one float per element).
   void update_quality(const std::vector<double>& quality);
-  /// Re-uploads node flags (bit 1 boundary, 2 pinned, 4 selected).
+  /// Re-uploads node flags (bit 1 boundary, 2 pinned, 4 selected), and the list of marked
+  /// (pinned or selected) nodes that nodes mode 1 draws, so that it never runs the vertex
+  /// shader over every node (a quarter of a million-element frame under llvmpipe).
   void update_node_flags(const std::vector<uint8_t>& flags);
   /// Positions whose edges are drawn as a ghost (the original mesh), same topology.
   void set_ghost_points(const std::vector<Vec3>& points);
 
+  /// Draws every layer of `style`, skipping chunks outside the view.
   void draw(const ViewTransform& view, const DrawStyle& style);
+  /// Draws only the fill, from the coarse triangles (built on the first call after the positions
+  /// changed: O(triangles), about 0.3 s for 3 million), skipping chunks outside the view. For the
+  /// frames in which the camera moves over a big mesh; edges, nodes and the ghost are left out.
+  void draw_coarse(const ViewTransform& view, const DrawStyle& style);
+  /// Display triangles that draw() would send for this view (those of the visible chunks).
+  size_t visible_triangles(const ViewTransform& view) const;
 
   size_t num_triangles() const { return num_tri_indices_ / 3; }
+  /// Coarse triangles (0 until draw_coarse() built them).
+  size_t num_coarse_triangles() const { return num_coarse_indices_ / 3; }
+
+  /// Triangles per culling chunk, and about how many grid cells the coarse triangles tile the
+  /// mesh with (so about twice as many coarse triangles, which draw in ~50 ms under llvmpipe).
+  static constexpr size_t kChunkTriangles = 4096;
+  static constexpr size_t kCoarseCells = 40000;
 
  private:
   void upload_colormap(ColorMapId id);
   std::vector<float> to_float_xyz(const std::vector<Vec3>& points) const;
+  void update_chunks();
+  void build_coarse();
+  void bind_fill(const ViewTransform& view, const DrawStyle& style, unsigned tri_elem_tex);
 
   unsigned fill_program_ = 0, line_program_ = 0, point_program_ = 0;
   unsigned vao_fill_ = 0, vao_edges_ = 0, vao_ghost_ = 0, vao_points_ = 0;
@@ -79,6 +107,14 @@ class MeshRenderer {
   bool have_ghost_ = false;
   double origin_x_ = 0, origin_y_ = 0, origin_z_ = 0;
   std::vector<uint32_t> tris_;  ///< CPU copy of the display triangles (for re-triangulation)
+  std::vector<uint32_t> tri_elem_, edges_;
+  std::vector<float> xyz_;  ///< the uploaded positions (relative to the origin)
+  std::vector<Chunk> tri_chunks_, edge_chunks_, node_chunks_, coarse_chunks_;
+  unsigned vao_marked_ = 0, marked_indices_ = 0;
+  size_t num_marked_ = 0;
+  unsigned vao_coarse_ = 0, coarse_indices_ = 0, coarse_elem_buffer_ = 0, coarse_elem_tex_ = 0;
+  size_t num_coarse_indices_ = 0;
+  bool coarse_valid_ = false;
 };
 
 /// Reads the framebuffer rectangle (0, 0, width, height) and writes it as an RGB PNG, top row

@@ -23,6 +23,7 @@
 #include "app/studio/shortcuts.h"
 #include "app/studio/ui_state.h"
 #include "core/stats.h"
+#include "render/frame_cache.h"
 #include "render/gl.h"
 #include "render/mesh_renderer.h"
 
@@ -93,8 +94,12 @@ class Studio {
   void draw_confirmations();
   void draw_error_banner(const Region& r);
   int script_wait_ = 0;
-  // --timing: per-frame wall time (ms) of frames without and with a re-upload, upload times.
-  std::vector<double> frame_ms_, upload_frame_ms_, upload_ms_;
+  // How the last frame drew the mesh layers (for --timing).
+  enum class FrameKind { Cached, Coarse, Full };
+  FrameKind last_kind_ = FrameKind::Full;
+  // --timing: per-frame wall time (ms) of frames without a re-upload, by how they drew the mesh;
+  // of frames with a re-upload; upload times.
+  std::vector<double> frame_ms_[3], upload_frame_ms_, upload_ms_;
   void print_timing() const;
   std::optional<Command> pending_open_;  ///< an Open waiting for "discard unsaved changes?"
   bool confirm_quit_ = false;
@@ -104,6 +109,19 @@ class Studio {
   const StudioOptions& options_;
   std::unique_ptr<render::MeshRenderer> renderer_;
   std::unique_ptr<render::MeshRenderer> original_renderer_;  ///< the split view's "before"
+  render::FrameCache cache_;  ///< the last full drawing of the mesh layers
+  render::FrameCache coarse_;  ///< a coarse frame, at kCoarseResolution of the window's size
+  static constexpr double kCoarseResolution = 0.5;
+  // The camera part of the last frame's drawing key, and when it last changed: the camera is
+  // "moving" for kStillAfter after its last change, and a big mesh is then drawn coarse.
+  std::vector<double> last_camera_key_;
+  std::chrono::steady_clock::time_point camera_changed_{};
+  bool camera_moving() const {
+    return std::chrono::steady_clock::now() - camera_changed_ < kStillAfter;
+  }
+  static constexpr std::chrono::milliseconds kStillAfter{250};
+  /// Above this many display triangles in view, camera frames draw the coarse stand-in.
+  static constexpr size_t kCoarseAbove = 400000;
   uint64_t original_topology_ = ~uint64_t(0);
   Metric original_metric_ = Metric::Auto;
   Document doc_;
@@ -360,7 +378,9 @@ void Studio::handle_viewport_input_3d(std::vector<Command>& out, const Region& r
                      doc_.revisions().topology,
                      {cam.center.x, cam.center.y, cam.center.z, cam.distance, cam.yaw, cam.pitch,
                       vp.width, vp.height}};
-  if (!pick || dragging) {
+  // While the camera moves over a big mesh the pick (a scan of every triangle) waits.
+  const bool big = renderer_->num_triangles() > kCoarseAbove;
+  if (!pick || dragging || (big && camera_moving())) {
     hover_node_.reset();
     hover_element_.reset();
     hover_key_.reset();
@@ -505,9 +525,15 @@ void Studio::draw_frame() {
   glfwGetWindowSize(window_, &win_w, &win_h);
   const double sx = win_w > 0 ? double(fb_w) / win_w : 1.0;
   const double sy = win_h > 0 ? double(fb_h) / win_h : 1.0;
-  glViewport(0, 0, fb_w, fb_h);
   glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  struct ViewDraw {
+    render::ViewTransform v;
+    render::DrawStyle style;
+    bool before;
+  };
+  std::vector<ViewDraw> draws;
+  // Everything the mesh layers' pixels depend on: the camera part, then style and data.
+  std::vector<double> camera_key, key;
   if (doc_.has_mesh()) {
     const std::vector<Region> vs = views();
     for (size_t i = 0; i < vs.size(); ++i) {
@@ -541,9 +567,69 @@ void Studio::draw_frame() {
       }
       const bool before = vs.size() == 2 && i == 0;
       if (before) style.ghost = false;
-      (before ? *original_renderer_ : *renderer_).draw(v, style);
+      draws.push_back({v, style, before});
+      camera_key.insert(camera_key.end(), {double(v.x), double(v.y), double(v.width),
+                                           double(v.height), v.center_x, v.center_y, v.scale});
+      if (v.perspective) {
+        camera_key.insert(camera_key.end(), v.view_matrix.begin(), v.view_matrix.end());
+        camera_key.insert(camera_key.end(), v.projection_matrix.begin(),
+                          v.projection_matrix.end());
+      }
+      key.insert(key.end(),
+                 {double(style.colormap), double(style.reversed), style.range[0], style.range[1],
+                  double(style.edges), double(style.nodes), double(style.ghost),
+                  double(style.highlight), style.highlight_range[0], style.highlight_range[1],
+                  double(before)});
+    }
+    const Document::Revisions& rev = doc_.revisions();
+    key.insert(key.end(), {double(rev.points), double(rev.quality), double(rev.flags),
+                           double(rev.topology), double(original_topology_),
+                           double(int(original_metric_))});
+  }
+  key.insert(key.begin(), camera_key.begin(), camera_key.end());
+  const auto now = std::chrono::steady_clock::now();
+  if (camera_key != last_camera_key_) {
+    // The first drawing of a mesh is no camera motion.
+    if (!last_camera_key_.empty()) camera_changed_ = now;
+    last_camera_key_ = camera_key;
+  }
+  auto draw_views = [&](bool coarse, int w, int h) {
+    glViewport(0, 0, w, h);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (const ViewDraw& d : draws) {
+      render::MeshRenderer& r = d.before ? *original_renderer_ : *renderer_;
+      if (coarse)
+        r.draw_coarse(render::scaled(d.v, kCoarseResolution), d.style);
+      else
+        r.draw(d.v, d.style);
+    }
+  };
+  if (cache_.holds(key, fb_w, fb_h)) {
+    cache_.blit();
+    last_kind_ = FrameKind::Cached;
+  } else {
+    size_t in_view = 0;
+    for (const ViewDraw& d : draws)
+      in_view += (d.before ? *original_renderer_ : *renderer_).visible_triangles(d.v);
+    // A script never draws coarse: its screenshots show the mesh as it is.
+    if (options_.script_path.empty() && in_view > kCoarseAbove && camera_moving()) {
+      const int w = std::max(1, int(fb_w * kCoarseResolution));
+      const int h = std::max(1, int(fb_h * kCoarseResolution));
+      coarse_.begin({}, w, h);
+      draw_views(true, w, h);
+      coarse_.end();
+      coarse_.blit_scaled(fb_w, fb_h);
+      cache_.invalidate();
+      last_kind_ = FrameKind::Coarse;
+    } else {
+      cache_.begin(key, fb_w, fb_h);
+      draw_views(false, fb_w, fb_h);
+      cache_.end();
+      cache_.blit();
+      last_kind_ = FrameKind::Full;
     }
   }
+  glViewport(0, 0, fb_w, fb_h);
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (doc_.pending_screenshot) {
@@ -665,7 +751,7 @@ int Studio::run() {
       double ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start)
               .count();
-      (seen_.points != points_rev ? upload_frame_ms_ : frame_ms_).push_back(ms);
+      (seen_.points != points_rev ? upload_frame_ms_ : frame_ms_[int(last_kind_)]).push_back(ms);
       if (std::getenv("MESHSMOOTH_STUDIO_FRAME_LOG"))
         std::fprintf(stderr, "frame %d: %.1f ms\n", frames_, ms);
     }
@@ -692,10 +778,12 @@ void Studio::print_timing() const {
   if (doc_.has_mesh())
     std::fprintf(stderr, "timing: %zu nodes, %zu elements, %zu display triangles\n",
                  doc_.mesh().num_nodes(), doc_.mesh().num_elements(), renderer_->num_triangles());
-  // The first frames build fonts and upload the mesh: not steady-state.
-  summary("frame (no upload)", frame_ms_.size() > 3
-                                   ? std::vector<double>(frame_ms_.begin() + 3, frame_ms_.end())
-                                   : frame_ms_);
+  summary("frame, cached mesh", frame_ms_[int(FrameKind::Cached)]);
+  summary("frame, coarse mesh", frame_ms_[int(FrameKind::Coarse)]);
+  // The first full frames build fonts and upload the mesh: not steady-state.
+  const std::vector<double>& full = frame_ms_[int(FrameKind::Full)];
+  summary("frame, full redraw",
+          full.size() > 3 ? std::vector<double>(full.begin() + 3, full.end()) : full);
   summary("frame with upload", upload_frame_ms_);
   summary("upload after change", upload_ms_);
 }
