@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/studio/picking.h"
 #include "core/error.h"
 #include "core/io/atomic_file.h"
 #include "core/io/io.h"
@@ -278,6 +279,14 @@ CommandResult apply(Document& doc, const Command& cmd) {
       double x0 = std::min(cmd.a, cmd.c), x1 = std::max(cmd.a, cmd.c);
       double y0 = std::min(cmd.b, cmd.d), y1 = std::max(cmd.b, cmd.d);
       if (cmd.n == 0) doc.clear_selection();
+      if (mesh.dim == 3) {
+        // Half a mean edge of depth slack: a node on the surface it sits on is never hidden by
+        // its own faces, one on the far side of a body (many edges behind) always is.
+        for (size_t i : visible_nodes_in_box(mesh, doc.camera3d, doc.viewport3d, {x0, y0},
+                                             {x1, y1}, 0.5 * doc.mean_edge()))
+          doc.set_selected(i, cmd.n != 2);
+        return {true, std::to_string(doc.num_selected()) + " nodes selected"};
+      }
       for (size_t i = 0; i < mesh.num_nodes(); ++i) {
         const Vec3& p = mesh.points[i];
         if (p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1) doc.set_selected(i, cmd.n != 2);

@@ -30,7 +30,8 @@ enum class CommandKind {
   PinSelection,
   UnpinSelection,
   LoadPins,     ///< text: pins file path
-  SelectBox,    ///< world box (a, b)-(c, d); n: 0 replace, 1 add, 2 remove
+  SelectBox,    ///< world box (a, b)-(c, d), on a surface pixels of the 3D view (visible
+                ///< nodes only); n: 0 replace, 1 add, 2 remove
   SelectRange,  ///< quality range [a, b]: highlights those elements and selects their nodes
   ClearSelection,
   Inspect,  ///< n: element shown in the SSO inspector (-1: none)

@@ -187,6 +187,9 @@ class Document {
   ViewSettings view;
   Camera2D camera;    ///< planar meshes
   Camera3D camera3d;  ///< surfaces (mesh().dim == 3)
+  /// The 3D view's size in pixels (the window sets it every frame): box select on a surface
+  /// takes its box in the view's pixels.
+  Viewport viewport3d{1280, 800};
   /// Set by commands, fulfilled by the window after the next frame is drawn.
   std::optional<std::string> pending_screenshot;
   bool fit_requested = false;

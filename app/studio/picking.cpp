@@ -114,4 +114,63 @@ std::optional<size_t> nearest_node_3d(const Mesh& mesh, const Camera3D& camera, 
   return best;
 }
 
+std::vector<size_t> visible_nodes_in_box(const Mesh& mesh, const Camera3D& camera, Viewport vp,
+                                         Vec2 a, Vec2 b, double tolerance) {
+  std::vector<size_t> out;
+  // Pixels (x0..x1, y0..y1) whose centres (x + 0.5, y + 0.5) are sampled.
+  const int x0 = std::max(0, int(std::floor(std::min(a.x, b.x))));
+  const int y0 = std::max(0, int(std::floor(std::min(a.y, b.y))));
+  const int x1 = std::min(int(vp.width) - 1, int(std::floor(std::max(a.x, b.x))));
+  const int y1 = std::min(int(vp.height) - 1, int(std::floor(std::max(a.y, b.y))));
+  if (x1 < x0 || y1 < y0) return out;
+  const int w = x1 - x0 + 1, h = y1 - y0 + 1;
+  std::vector<double> inv_depth(size_t(w) * size_t(h), 0.0);  // 0: no surface (infinitely far)
+  std::vector<ScreenPoint> s(mesh.num_nodes());
+  std::vector<uint8_t> used(mesh.num_nodes(), 0);
+  for (size_t e = 0; e < mesh.num_elements(); ++e) {
+    const uint32_t* v = mesh.element(e);
+    for (int k = 0; k < mesh.element_size(e); ++k) used[v[k]] = 1;
+  }
+  for (size_t i = 0; i < s.size(); ++i)
+    if (used[i]) s[i] = camera.to_screen(mesh.points[i], vp);
+  auto raster = [&](const ScreenPoint& p, const ScreenPoint& q, const ScreenPoint& r) {
+    // Triangles reaching behind the eye are left out (they do not hide what lies in front).
+    if (!(p.depth > 0 && q.depth > 0 && r.depth > 0)) return;
+    const double area = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+    if (!(std::abs(area) > 0)) return;
+    const int lx = std::max(x0, int(std::floor(std::min({p.x, q.x, r.x}) - 0.5)));
+    const int hx = std::min(x1, int(std::ceil(std::max({p.x, q.x, r.x}) - 0.5)));
+    const int ly = std::max(y0, int(std::floor(std::min({p.y, q.y, r.y}) - 0.5)));
+    const int hy = std::min(y1, int(std::ceil(std::max({p.y, q.y, r.y}) - 0.5)));
+    for (int y = ly; y <= hy; ++y)
+      for (int x = lx; x <= hx; ++x) {
+        const double cx = x + 0.5, cy = y + 0.5;
+        // Barycentric weights from the edge functions (either orientation).
+        const double w0 = ((q.x - cx) * (r.y - cy) - (q.y - cy) * (r.x - cx)) / area;
+        const double w1 = ((r.x - cx) * (p.y - cy) - (r.y - cy) * (p.x - cx)) / area;
+        const double w2 = 1.0 - w0 - w1;
+        if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+        // 1/depth is affine in screen space under perspective.
+        const double id = w0 / p.depth + w1 / q.depth + w2 / r.depth;
+        double& cell = inv_depth[size_t(y - y0) * size_t(w) + size_t(x - x0)];
+        cell = std::max(cell, id);
+      }
+  };
+  for (size_t e = 0; e < mesh.num_elements(); ++e) {
+    const uint32_t* v = mesh.element(e);
+    for (int k = 1; k + 1 < mesh.element_size(e); ++k) raster(s[v[0]], s[v[k]], s[v[k + 1]]);
+  }
+  const double bx0 = std::min(a.x, b.x), bx1 = std::max(a.x, b.x);
+  const double by0 = std::min(a.y, b.y), by1 = std::max(a.y, b.y);
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (!used[i] || !(s[i].depth > 0)) continue;
+    if (s[i].x < bx0 || s[i].x > bx1 || s[i].y < by0 || s[i].y > by1) continue;
+    const int px = std::clamp(int(std::floor(s[i].x)), x0, x1);
+    const int py = std::clamp(int(std::floor(s[i].y)), y0, y1);
+    const double id = inv_depth[size_t(py - y0) * size_t(w) + size_t(px - x0)];
+    if (id == 0 || s[i].depth <= 1.0 / id + tolerance) out.push_back(i);
+  }
+  return out;
+}
+
 }  // namespace ms::studio

@@ -4,6 +4,7 @@
 #pragma once
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 #include "app/studio/camera3d.h"
 #include "core/mesh.h"
@@ -34,6 +35,15 @@ std::optional<RayHit> ray_cast(const Mesh& mesh, const Ray& ray);
 std::optional<size_t> nearest_node_3d(const Mesh& mesh, const Camera3D& camera, Viewport vp,
                                       Vec2 screen, double radius_px, double surface_depth,
                                       double tolerance);
+
+/// Box select on a surface: the nodes (used by some element) whose projections lie in the screen
+/// box with corners `a` and `b` (pixels) and that are visible there. Visibility comes from a
+/// depth buffer of the box rasterised on the CPU from the fanned polygons (nearest surface at
+/// each pixel centre, 1/depth interpolated, exact under perspective): a node counts when its
+/// depth is at most the surface's at its pixel plus `tolerance` (world units), or when no surface
+/// covers the pixel. Cost O(corners + box pixels); the box is clipped to the viewport.
+std::vector<size_t> visible_nodes_in_box(const Mesh& mesh, const Camera3D& camera, Viewport vp,
+                                         Vec2 a, Vec2 b, double tolerance);
 
 /// Even-odd point-in-polygon test.
 bool polygon_contains(const Vec2* poly, int n, Vec2 p);

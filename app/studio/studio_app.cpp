@@ -134,6 +134,7 @@ class Studio {
   bool finished_ = false;
   // Left-button drag in the viewport (box select) and hover state.
   bool left_down_ = false;
+  bool box_3d_ = false;  ///< the left drag on a surface is a box select (Alt held at the press)
   ImVec2 left_start_;
   std::optional<size_t> hover_node_, hover_element_;
   struct HoverKey {
@@ -361,9 +362,10 @@ void Studio::handle_viewport_input_3d(std::vector<Command>& out, const Region& r
   if (over && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     left_down_ = true;
     left_start_ = mouse;
+    box_3d_ = io.KeyAlt;
   }
   const bool dragging = left_down_ && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 3);
-  if (dragging) {
+  if (dragging && !box_3d_) {
     if (io.KeyShift)
       cam.pan(io.MouseDelta.x, io.MouseDelta.y, vp);
     else
@@ -400,6 +402,16 @@ void Studio::handle_viewport_input_3d(std::vector<Command>& out, const Region& r
       Command c = make(hover_node_ ? CommandKind::TogglePin : CommandKind::Inspect);
       c.n = hover_node_ ? long(*hover_node_) : hover_element_ ? long(*hover_element_) : -1;
       out.push_back(c);
+    } else if (box_3d_ && pick) {
+      // Alt+drag: the visible nodes in the box, in the view's pixels (Shift adds, Ctrl removes).
+      const Vec2 a = r.local(left_start_);
+      Command c = make(CommandKind::SelectBox);
+      c.a = a.x;
+      c.b = a.y;
+      c.c = local.x;
+      c.d = local.y;
+      c.n = io.KeyShift ? 1 : io.KeyCtrl ? 2 : 0;
+      out.push_back(c);
     }
   }
 }
@@ -427,7 +439,7 @@ void Studio::draw_overlays() {
     Vec2 s = doc_.camera.to_screen(xy(p), vp);
     return ImVec2(float(s.x + r.x), float(s.y + r.y));
   };
-  if (left_down_ && !three_d) {
+  if (left_down_ && (!three_d || box_3d_)) {
     ImVec2 m = ImGui::GetIO().MousePos;
     dl->AddRect(left_start_, m, IM_COL32(0, 230, 255, 255), 0, 0, 1.5f);
     dl->AddRectFilled(left_start_, m, IM_COL32(0, 230, 255, 40));
@@ -486,6 +498,7 @@ void Studio::draw_help() {
     row("click node", "pin / unpin it");
     row("click element", "inspect it");
     row("drag (planar)", "box select (Shift adds, Ctrl removes)");
+    row("Alt+drag (surface)", "box select the visible nodes (Shift adds, Ctrl removes)");
     ImGui::EndTable();
   }
   ImGui::End();
@@ -706,6 +719,7 @@ int Studio::run() {
     }
     if (doc_.view.show_panels) draw_panels(doc_, ui_, commands);
     handle_keys(commands);
+    doc_.viewport3d = views().back().viewport();
     handle_viewport_input(commands);
     const uint64_t topology = doc_.revisions().topology;
     doc_.poll_job();
