@@ -266,6 +266,9 @@ BENCHMARK(BM_Cycle)->Name("Editor/Cycle")->FRAME_ARGS->Iterations(3);
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  ms::bench::window();  // the GL context, so that the report names the renderer
+  benchmark::AddCustomContext("gl_renderer",
+                              reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
