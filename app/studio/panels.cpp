@@ -62,13 +62,9 @@ void file_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
   ImGui::SetNextItemWidth(-60);
   ImGui::InputText("##export", ui.export_path, sizeof ui.export_path);
   ImGui::SameLine();
-  if (ImGui::Button("Export") && ui.export_path[0]) {
-    std::error_code ec;
-    if (std::filesystem::exists(ui.export_path, ec))
-      ui.confirm_overwrite = ui.export_path;
-    else
-      out.push_back(cmd(CommandKind::Export, ui.export_path));
-  }
+  // The window asks before overwriting an existing file (studio_app.cpp's request()).
+  if (ImGui::Button("Export") && ui.export_path[0])
+    out.push_back(cmd(CommandKind::Export, ui.export_path));
   // Every format the writer knows, as one click on the extension.
   for (const std::string& ext : supported_extensions()) {
     if (ImGui::SmallButton(("." + ext).c_str())) {
@@ -80,16 +76,6 @@ void file_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
     ImGui::SameLine();
   }
   ImGui::TextDisabled("pins: NAME.pins");
-  if (ui.confirm_overwrite) {
-    ImGui::TextColored(ImVec4(1, 0.6f, 0.2f, 1), "%s exists. Overwrite?",
-                       ui.confirm_overwrite->c_str());
-    if (ImGui::Button("Overwrite")) {
-      out.push_back(cmd(CommandKind::Export, *ui.confirm_overwrite));
-      ui.confirm_overwrite.reset();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ui.confirm_overwrite.reset();
-  }
   ImGui::SetNextItemWidth(-90);
   ImGui::InputText("##shot", ui.screenshot_path, sizeof ui.screenshot_path);
   ImGui::SameLine();

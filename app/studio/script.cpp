@@ -42,6 +42,13 @@ bool on_off(const std::string& s, const char* what) {
   throw std::invalid_argument(std::string(what) + ": expected on or off, got '" + s + "'");
 }
 
+ScriptLine directive(int lineno, ScriptDirective d) {
+  ScriptLine l;
+  l.line = lineno;
+  l.directive = d;
+  return l;
+}
+
 }  // namespace
 
 const char* script_usage() {
@@ -56,7 +63,8 @@ const char* script_usage() {
          "boundary fixed|slide | "
          "guard on|off | finish-pass on|off | step [N] | finish | reset | jump CYCLE\n"
          "surfaces: project on|off | feature-angle DEG | max-deviation D (mean edge lengths)\n"
-         "undo | redo | frames N (draw N frames)   (# comments; node ids are 0-based)";
+         "undo | redo | frames N (draw N frames)   (# comments; node ids are 0-based)\n"
+         "interactive on|off (later lines ask as the UI does) | wait-answer | drop PATH";
 }
 
 std::optional<Command> parse_script_line(const std::string& raw) {
@@ -257,10 +265,39 @@ std::vector<ScriptLine> read_script(const std::string& path) {
       if (first == "frames") {
         long n = count.empty() ? -1 : integer(count, "frames");
         if (n < 1 || (words >> extra)) throw std::invalid_argument("usage: frames N (N >= 1)");
-        out.push_back({lineno, Command{}, int(n)});
+        out.push_back(directive(lineno, ScriptDirective::Frames));
+        out.back().wait_frames = int(n);
         continue;
       }
-      if (auto c = parse_script_line(line)) out.push_back({lineno, *c});
+      // The window's own lines: the confirmations the UI adds, and drops.
+      if (first == "interactive") {
+        if (count.empty() || (words >> extra))
+          throw std::invalid_argument("usage: interactive on|off");
+        ScriptLine l = directive(lineno, ScriptDirective::Interactive);
+        l.on = on_off(count, "interactive");
+        out.push_back(l);
+        continue;
+      }
+      if (first == "wait-answer") {
+        if (!count.empty()) throw std::invalid_argument("usage: wait-answer");
+        out.push_back(directive(lineno, ScriptDirective::WaitAnswer));
+        continue;
+      }
+      if (first == "drop") {
+        std::string p = line.substr(0, line.find('#'));
+        p.erase(0, p.find("drop") + 4);
+        p.erase(0, p.find_first_not_of(" \t"));
+        p.erase(p.find_last_not_of(" \t\r") + 1);
+        if (p.empty()) throw std::invalid_argument("usage: drop PATH");
+        ScriptLine l = directive(lineno, ScriptDirective::Drop);
+        l.path = p;
+        out.push_back(l);
+        continue;
+      }
+      if (auto c = parse_script_line(line)) {
+        out.push_back(directive(lineno, ScriptDirective::Command));
+        out.back().command = *c;
+      }
     } catch (const std::invalid_argument& e) {
       throw file_error(path, lineno, e.what());
     }

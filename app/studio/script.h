@@ -13,10 +13,23 @@ namespace ms::studio {
 /// arguments.
 std::optional<Command> parse_script_line(const std::string& line);
 
+/// Lines that steer the window rather than the document.
+enum class ScriptDirective {
+  Command,      ///< `command` through the command path
+  Frames,       ///< "frames N": draw N frames before the next line
+  Interactive,  ///< "interactive on|off": later commands go through the UI's confirmations
+  WaitAnswer,   ///< "wait-answer": hold until a confirmation has been answered (by a person, or
+                ///< keys sent by a test)
+  Drop,         ///< "drop PATH": as if PATH were dropped onto the window
+};
+
 struct ScriptLine {
   int line = 0;  ///< 1-based line number in the file
   Command command;
   int wait_frames = 0;  ///< "frames N": draw N frames before the next line (no command)
+  ScriptDirective directive = ScriptDirective::Command;
+  bool on = false;   ///< interactive on|off
+  std::string path;  ///< drop PATH
 };
 
 /// Parses a whole script file. Throws MeshError "FILE:LINE: what" on the first bad line.

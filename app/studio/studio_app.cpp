@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <filesystem>
 #include <limits>
 #include <memory>
 
@@ -103,6 +104,12 @@ class Studio {
   void print_timing() const;
   std::optional<Command> pending_open_;  ///< an Open waiting for "discard unsaved changes?"
   bool confirm_quit_ = false;
+  bool asking() const { return pending_open_ || confirm_quit_ || ui_.confirm_overwrite; }
+  // Confirmations opened and answered so far; a script's wait-answer holds until one more has
+  // been answered than it had seen (so an answer that came before the line still counts).
+  unsigned asked_ = 0, answered_ = 0, answers_seen_ = 0;
+  bool script_interactive_ = false;  ///< script commands go through request()
+  bool script_waiting_answer_ = false;
   size_t errors_seen_ = 0;
 
   GLFWwindow* window_;
@@ -171,22 +178,55 @@ Settings Studio::settings() const {
 }
 
 void Studio::request(const Command& c) {
+  const bool may_ask =
+      c.kind == CommandKind::Open || c.kind == CommandKind::Quit || c.kind == CommandKind::Export;
+  if (may_ask && asking()) return;  // one question at a time
   if (c.kind == CommandKind::Open && doc_.has_mesh() && doc_.dirty()) {
     pending_open_ = c;
+    ++asked_;
     return;
   }
   if (c.kind == CommandKind::Quit && doc_.has_mesh() && doc_.dirty()) {
     confirm_quit_ = true;
+    ++asked_;
+    return;
+  }
+  std::error_code ec;
+  if (c.kind == CommandKind::Export && std::filesystem::exists(c.text, ec)) {
+    ui_.confirm_overwrite = c.text;
+    ++asked_;
     return;
   }
   apply(doc_, c);
 }
 
+// Both dialogs are modal and answer to keys as well as clicks (Esc cancels; O overwrites, D
+// discards), unless a text field has the keyboard.
 void Studio::draw_confirmations() {
-  if (pending_open_ || confirm_quit_) ImGui::OpenPopup("Unsaved changes");
   ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
-                          ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  auto key = [&](int k) { return !io.WantTextInput && ImGui::IsKeyPressed(k, false); };
+  const ImVec2 centre(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f);
+  if (ui_.confirm_overwrite) {
+    ImGui::OpenPopup("Overwrite?");
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    if (ImGui::BeginPopupModal("Overwrite?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+      ImGui::Text("%s exists.", ui_.confirm_overwrite->c_str());
+      ImGui::TextUnformatted("Overwrite it?");
+      const bool overwrite = ImGui::Button("Overwrite (O)") || key(GLFW_KEY_O);
+      ImGui::SameLine();
+      const bool cancel = ImGui::Button("Cancel (Esc)") || key(GLFW_KEY_ESCAPE);
+      if (overwrite) apply(doc_, make(CommandKind::Export, *ui_.confirm_overwrite));
+      if (overwrite || cancel) {
+        ui_.confirm_overwrite.reset();
+        ++answered_;
+        ImGui::CloseCurrentPopup();
+      }
+      ImGui::EndPopup();
+    }
+    return;
+  }
+  if (pending_open_ || confirm_quit_) ImGui::OpenPopup("Unsaved changes");
+  ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize))
     return;
   ImGui::Text("%s has changes that are not exported (cycle %ld).", doc_.path().c_str(),
@@ -195,30 +235,30 @@ void Studio::draw_confirmations() {
                                        : "Quit and drop them?");
   ImGui::SetNextItemWidth(360);
   ImGui::InputText("export to", ui_.export_path, sizeof ui_.export_path);
+  auto close = [&] {
+    pending_open_.reset();
+    confirm_quit_ = false;
+    ++answered_;
+    ImGui::CloseCurrentPopup();
+  };
   if (ImGui::Button("Export, then continue") && ui_.export_path[0]) {
     Command e = make(CommandKind::Export, ui_.export_path);
     if (apply(doc_, e).ok) {
-      if (pending_open_) request(*pending_open_);
+      const std::optional<Command> open = pending_open_;
       if (confirm_quit_) doc_.quit_requested = true;
-      pending_open_.reset();
-      confirm_quit_ = false;
-      ImGui::CloseCurrentPopup();
+      close();
+      if (open) apply(doc_, *open);
     }
   }
   ImGui::SameLine();
-  if (ImGui::Button(pending_open_ ? "Discard and open" : "Discard and quit")) {
+  if (ImGui::Button(pending_open_ ? "Discard and open (D)" : "Discard and quit (D)") ||
+      key(GLFW_KEY_D)) {
     if (pending_open_) apply(doc_, *pending_open_);
     if (confirm_quit_) doc_.quit_requested = true;
-    pending_open_.reset();
-    confirm_quit_ = false;
-    ImGui::CloseCurrentPopup();
+    close();
   }
   ImGui::SameLine();
-  if (ImGui::Button("Cancel")) {
-    pending_open_.reset();
-    confirm_quit_ = false;
-    ImGui::CloseCurrentPopup();
-  }
+  if (ImGui::Button("Cancel (Esc)") || key(GLFW_KEY_ESCAPE)) close();
   ImGui::EndPopup();
 }
 
@@ -663,14 +703,41 @@ void Studio::draw_frame() {
 
 // Applies the next script command; returns false when the script is done or failed.
 bool Studio::run_script_step() {
-  if (script_next_ >= options_.script.size() && script_wait_ == 0) return false;
+  if (script_next_ >= options_.script.size() && script_wait_ == 0 && !script_waiting_answer_)
+    return false;
   if (script_wait_ > 0) {
     --script_wait_;
     return true;
   }
+  if (script_waiting_answer_) {
+    if (answered_ <= answers_seen_ || asking()) return true;
+    answers_seen_ = answered_;
+    script_waiting_answer_ = false;
+  }
+  if (script_next_ >= options_.script.size()) return false;
   const ScriptLine& line = options_.script[script_next_++];
-  if (line.wait_frames > 0) {
-    script_wait_ = line.wait_frames - 1;
+  switch (line.directive) {
+    case ScriptDirective::Frames:
+      script_wait_ = line.wait_frames - 1;
+      return true;
+    case ScriptDirective::Interactive:
+      script_interactive_ = line.on;
+      return true;
+    case ScriptDirective::WaitAnswer:
+      script_waiting_answer_ = true;
+      return true;
+    case ScriptDirective::Drop: {
+      // The same function GLFW calls when files are dropped onto the window.
+      const char* paths[] = {line.path.c_str()};
+      on_drop(window_, 1, paths);
+      return true;
+    }
+    case ScriptDirective::Command:
+      break;
+  }
+  if (script_interactive_) {
+    // As if the user had asked: confirmations may open; failures go to the log and the banner.
+    request(line.command);
     return true;
   }
   CommandResult res = apply(doc_, line.command);
