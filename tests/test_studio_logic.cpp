@@ -283,6 +283,35 @@ TEST(StudioScript, FileErrorsNameTheLine) {
   }
 }
 
+TEST(StudioScript, WindowDirectivesParseAndBadOnesNameTheLine) {
+  const std::string path = ::testing::TempDir() + "studio_directives.txt";
+  std::ofstream(path) << "frames 3\ninteractive on\nexport a.off\nwait-answer\n"
+                         "drop my meshes/b c.off  # a comment\ninteractive off\n";
+  const std::vector<ScriptLine> lines = read_script(path);
+  ASSERT_EQ(lines.size(), 6u);
+  EXPECT_EQ(lines[0].directive, ScriptDirective::Frames);
+  EXPECT_EQ(lines[0].wait_frames, 3);
+  EXPECT_EQ(lines[1].directive, ScriptDirective::Interactive);
+  EXPECT_TRUE(lines[1].on);
+  EXPECT_EQ(lines[2].directive, ScriptDirective::Command);
+  EXPECT_EQ(lines[2].command.kind, CommandKind::Export);
+  EXPECT_EQ(lines[2].command.text, "a.off");
+  EXPECT_EQ(lines[3].directive, ScriptDirective::WaitAnswer);
+  EXPECT_EQ(lines[4].directive, ScriptDirective::Drop);
+  EXPECT_EQ(lines[4].path, "my meshes/b c.off");  // spaces kept, comment dropped
+  EXPECT_EQ(lines[4].line, 5);
+  EXPECT_FALSE(lines[5].on);
+  for (const char* bad : {"interactive maybe", "interactive", "wait-answer now", "drop"}) {
+    std::ofstream(path) << "fit\n" << bad << "\n";
+    try {
+      read_script(path);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const MeshError& e) {
+      EXPECT_NE(std::string(e.what()).find(path + ":2: "), std::string::npos) << e.what();
+    }
+  }
+}
+
 // --- document through commands ------------------------------------------------------------------
 
 TEST(StudioDocument, LoadPinsTheBoundaryAndPinEditsUndo) {
