@@ -154,8 +154,7 @@ void frame(Scene& s, Frame kind) {
   ImGui::Render();
   const render::ViewTransform v = view_of(s.doc);
   const render::DrawStyle style = style_of(s.doc);
-  const std::vector<double> key{v.center_x, v.center_y, v.scale,
-                                double(s.doc.revisions().points)};
+  const std::vector<double> key{v.center_x, v.center_y, v.scale, double(s.doc.revisions().points)};
   glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
   if (kind == Frame::Idle && s.cache.holds(key, kWidth, kHeight)) {
     s.cache.blit();

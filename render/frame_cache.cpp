@@ -40,7 +40,9 @@ void FrameCache::begin(const std::vector<double>& key, int width, int height) {
   valid_ = true;
 }
 
-void FrameCache::end() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
+void FrameCache::end() {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
 
 void FrameCache::blit() const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);

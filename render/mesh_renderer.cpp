@@ -166,8 +166,8 @@ Mat4 set_view_uniforms(unsigned program, const ViewTransform& v, double ox, doub
   } else {
     // x_ndc = (x + ox - center_x) * 2 scale / width, likewise y; z = 0.
     const double sx = 2.0 * v.scale / v.width, sy = 2.0 * v.scale / v.height;
-    mvp = {sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, 0, 0, sx * (ox - v.center_x), sy * (oy - v.center_y), 0,
-           1};
+    mvp = {sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, 0, 0, sx * (ox - v.center_x), sy * (oy - v.center_y),
+           0,  1};
     modelview = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
   }
   set_matrix(program, "mvp", mvp);
@@ -182,8 +182,8 @@ Mat4 view_mvp(const ViewTransform& v, double ox, double oy, double oz) {
     return multiply(v.projection_matrix, multiply(v.view_matrix, shift));
   }
   const double sx = 2.0 * v.scale / v.width, sy = 2.0 * v.scale / v.height;
-  return {sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, 0, 0, sx * (ox - v.center_x), sy * (oy - v.center_y), 0,
-          1};
+  return {sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, 0, 0, sx * (ox - v.center_x), sy * (oy - v.center_y),
+          0,  1};
 }
 
 }  // namespace
@@ -549,8 +549,8 @@ void MeshRenderer::build_coarse() {
   glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(elem.size() * 4), elem.data(), GL_DYNAMIC_DRAW);
   glBindTexture(GL_TEXTURE_BUFFER, coarse_elem_tex_);
   glTexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, coarse_elem_buffer_);
-  coarse_chunks_ = make_chunks(coarse.corners.data(), coarse.corners.size() / 3, 3,
-                               kChunkTriangles, xyz_);
+  coarse_chunks_ =
+      make_chunks(coarse.corners.data(), coarse.corners.size() / 3, 3, kChunkTriangles, xyz_);
   coarse_valid_ = true;
 }
 

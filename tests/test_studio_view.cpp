@@ -43,7 +43,9 @@ Camera3D looking(bool down) {
   return cam;
 }
 
-std::set<size_t> as_set(const std::vector<size_t>& v) { return {v.begin(), v.end()}; }
+std::set<size_t> as_set(const std::vector<size_t>& v) {
+  return {v.begin(), v.end()};
+}
 
 // Triangles of an n x n grid over the unit square, nodes (i/n, j/n) as floats, and its index
 // triangles (two per cell).
@@ -141,9 +143,9 @@ TEST(StudioCoarseMesh, VertexClusteringKeepsOneNodePerCellAndCoversTheMesh) {
     std::set<uint32_t> reps(c.corners.begin(), c.corners.end());
     std::set<std::pair<int, int>> cells;
     for (uint32_t v : reps)
-      EXPECT_TRUE(cells.insert({int(std::floor(xyz[3 * v] / cell)),
-                                int(std::floor(xyz[3 * v + 1] / cell))})
-                      .second)
+      EXPECT_TRUE(
+          cells.insert({int(std::floor(xyz[3 * v] / cell)), int(std::floor(xyz[3 * v + 1] / cell))})
+              .second)
           << n;
     // 9 x 9 cells are touched (the nodes at 1.0 open a ninth column and row): at most 81
     // representatives.

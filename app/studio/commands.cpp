@@ -282,8 +282,8 @@ CommandResult apply(Document& doc, const Command& cmd) {
       if (mesh.dim == 3) {
         // Half a mean edge of depth slack: a node on the surface it sits on is never hidden by
         // its own faces, one on the far side of a body (many edges behind) always is.
-        for (size_t i : visible_nodes_in_box(mesh, doc.camera3d, doc.viewport3d, {x0, y0},
-                                             {x1, y1}, 0.5 * doc.mean_edge()))
+        for (size_t i : visible_nodes_in_box(mesh, doc.camera3d, doc.viewport3d, {x0, y0}, {x1, y1},
+                                             0.5 * doc.mean_edge()))
           doc.set_selected(i, cmd.n != 2);
         return {true, std::to_string(doc.num_selected()) + " nodes selected"};
       }
@@ -357,10 +357,10 @@ CommandResult apply(Document& doc, const Command& cmd) {
       return {true, ""};
     case CommandKind::SetProject:
       doc.smooth_options().project = cmd.n != 0;
-      return done(doc, std::string("projection onto the loaded surface ") +
-                           (cmd.n ? "on" : "off"));
+      return done(doc, std::string("projection onto the loaded surface ") + (cmd.n ? "on" : "off"));
     case CommandKind::SetFeatureAngle: {
-      if (!(cmd.a >= 0 && cmd.a <= 180)) return fail(doc, "feature angle must be in [0, 180] degrees");
+      if (!(cmd.a >= 0 && cmd.a <= 180))
+        return fail(doc, "feature angle must be in [0, 180] degrees");
       doc.smooth_options().feature_angle_deg = cmd.a;
       char line[64];
       std::snprintf(line, sizeof line, "feature angle %.1f degrees", cmd.a);

@@ -116,12 +116,13 @@ class Studio {
   const StudioOptions& options_;
   std::unique_ptr<render::MeshRenderer> renderer_;
   std::unique_ptr<render::MeshRenderer> original_renderer_;  ///< the split view's "before"
-  render::FrameCache cache_;  ///< the last full drawing of the mesh layers
+  render::FrameCache cache_;   ///< the last full drawing of the mesh layers
   render::FrameCache coarse_;  ///< a coarse frame, at kCoarseResolution of the window's size
   static constexpr double kCoarseResolution = 0.5;
   // The camera part of the last frame's drawing key, and when it last changed: the camera is
   // "moving" for kStillAfter after its last change, and a big mesh is then drawn coarse.
   std::vector<double> last_camera_key_;
+  uint64_t camera_topology_ = 0;  ///< the mesh (topology revision) last_camera_key_ was taken on
   std::chrono::steady_clock::time_point camera_changed_{};
   bool camera_moving() const {
     return std::chrono::steady_clock::now() - camera_changed_ < kStillAfter;
@@ -625,27 +626,27 @@ void Studio::draw_frame() {
                                            double(v.height), v.center_x, v.center_y, v.scale});
       if (v.perspective) {
         camera_key.insert(camera_key.end(), v.view_matrix.begin(), v.view_matrix.end());
-        camera_key.insert(camera_key.end(), v.projection_matrix.begin(),
-                          v.projection_matrix.end());
+        camera_key.insert(camera_key.end(), v.projection_matrix.begin(), v.projection_matrix.end());
       }
-      key.insert(key.end(),
-                 {double(style.colormap), double(style.reversed), style.range[0], style.range[1],
-                  double(style.edges), double(style.nodes), double(style.ghost),
-                  double(style.highlight), style.highlight_range[0], style.highlight_range[1],
-                  double(before)});
+      key.insert(key.end(), {double(style.colormap), double(style.reversed), style.range[0],
+                             style.range[1], double(style.edges), double(style.nodes),
+                             double(style.ghost), double(style.highlight), style.highlight_range[0],
+                             style.highlight_range[1], double(before)});
     }
     const Document::Revisions& rev = doc_.revisions();
-    key.insert(key.end(), {double(rev.points), double(rev.quality), double(rev.flags),
-                           double(rev.topology), double(original_topology_),
-                           double(int(original_metric_))});
+    key.insert(key.end(),
+               {double(rev.points), double(rev.quality), double(rev.flags), double(rev.topology),
+                double(original_topology_), double(int(original_metric_))});
   }
   key.insert(key.begin(), camera_key.begin(), camera_key.end());
   const auto now = std::chrono::steady_clock::now();
+  const uint64_t topology = doc_.has_mesh() ? doc_.revisions().topology : 0;
   if (camera_key != last_camera_key_) {
-    // The first drawing of a mesh is no camera motion.
-    if (!last_camera_key_.empty()) camera_changed_ = now;
+    // The first drawing of a mesh (and its fit) is no camera motion.
+    if (!last_camera_key_.empty() && topology == camera_topology_) camera_changed_ = now;
     last_camera_key_ = camera_key;
   }
+  camera_topology_ = topology;
   auto draw_views = [&](bool coarse, int w, int h) {
     glViewport(0, 0, w, h);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -664,8 +665,9 @@ void Studio::draw_frame() {
     size_t in_view = 0;
     for (const ViewDraw& d : draws)
       in_view += (d.before ? *original_renderer_ : *renderer_).visible_triangles(d.v);
-    // A script never draws coarse: its screenshots show the mesh as it is.
-    if (options_.script_path.empty() && in_view > kCoarseAbove && camera_moving()) {
+    // A script never draws coarse, nor a frame that is screenshot: they show the mesh as it is.
+    if (options_.script_path.empty() && in_view > kCoarseAbove && camera_moving() &&
+        !doc_.pending_screenshot) {
       const int w = std::max(1, int(fb_w * kCoarseResolution));
       const int h = std::max(1, int(fb_h * kCoarseResolution));
       coarse_.begin({}, w, h);
