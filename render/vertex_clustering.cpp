@@ -32,7 +32,7 @@ ClusteredTriangles cluster_triangles(const std::vector<float>& xyz,
       const double c = std::floor((double(xyz[3 * size_t(v) + size_t(a)]) - lo[a]) / cell);
       key = (key << kBits) | (uint64_t(std::max(0.0, c)) & kMask);
     }
-    auto it = cell_rep.emplace(key, v).first;
+    auto it = cell_rep.try_emplace(key, v).first;  // allocates only for a new cell
     return rep[v] = it->second;
   };
   std::unordered_set<uint64_t> seen;

@@ -665,9 +665,11 @@ void Studio::draw_frame() {
     size_t in_view = 0;
     for (const ViewDraw& d : draws)
       in_view += (d.before ? *original_renderer_ : *renderer_).visible_triangles(d.v);
-    // A script never draws coarse, nor a frame that is screenshot: they show the mesh as it is.
-    if (options_.script_path.empty() && in_view > kCoarseAbove && camera_moving() &&
-        !doc_.pending_screenshot) {
+    // Coarse while the camera moves, and while Play runs (a new picture after every cycle: the
+    // full one would hold the window for a second each time on a big mesh). A script never
+    // draws coarse, nor a frame that is screenshot: they show the mesh as it is.
+    if (options_.script_path.empty() && in_view > kCoarseAbove &&
+        (camera_moving() || doc_.playing) && !doc_.pending_screenshot) {
       const int w = std::max(1, int(fb_w * kCoarseResolution));
       const int h = std::max(1, int(fb_h * kCoarseResolution));
       coarse_.begin({}, w, h);
