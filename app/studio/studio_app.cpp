@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <filesystem>
 #include <limits>
 #include <memory>
 
@@ -23,6 +24,7 @@
 #include "app/studio/shortcuts.h"
 #include "app/studio/ui_state.h"
 #include "core/stats.h"
+#include "render/frame_cache.h"
 #include "render/gl.h"
 #include "render/mesh_renderer.h"
 
@@ -93,17 +95,41 @@ class Studio {
   void draw_confirmations();
   void draw_error_banner(const Region& r);
   int script_wait_ = 0;
-  // --timing: per-frame wall time (ms) of frames without and with a re-upload, upload times.
-  std::vector<double> frame_ms_, upload_frame_ms_, upload_ms_;
+  // How the last frame drew the mesh layers (for --timing).
+  enum class FrameKind { Cached, Coarse, Full };
+  FrameKind last_kind_ = FrameKind::Full;
+  // --timing: per-frame wall time (ms) of frames without a re-upload, by how they drew the mesh;
+  // of frames with a re-upload; upload times.
+  std::vector<double> frame_ms_[3], upload_frame_ms_, upload_ms_;
   void print_timing() const;
   std::optional<Command> pending_open_;  ///< an Open waiting for "discard unsaved changes?"
   bool confirm_quit_ = false;
+  bool asking() const { return pending_open_ || confirm_quit_ || ui_.confirm_overwrite; }
+  // Confirmations opened and answered so far; a script's wait-answer holds until one more has
+  // been answered than it had seen (so an answer that came before the line still counts).
+  unsigned asked_ = 0, answered_ = 0, answers_seen_ = 0;
+  bool script_interactive_ = false;  ///< script commands go through request()
+  bool script_waiting_answer_ = false;
   size_t errors_seen_ = 0;
 
   GLFWwindow* window_;
   const StudioOptions& options_;
   std::unique_ptr<render::MeshRenderer> renderer_;
   std::unique_ptr<render::MeshRenderer> original_renderer_;  ///< the split view's "before"
+  render::FrameCache cache_;   ///< the last full drawing of the mesh layers
+  render::FrameCache coarse_;  ///< a coarse frame, at kCoarseResolution of the window's size
+  static constexpr double kCoarseResolution = 0.5;
+  // The camera part of the last frame's drawing key, and when it last changed: the camera is
+  // "moving" for kStillAfter after its last change, and a big mesh is then drawn coarse.
+  std::vector<double> last_camera_key_;
+  uint64_t camera_topology_ = 0;  ///< the mesh (topology revision) last_camera_key_ was taken on
+  std::chrono::steady_clock::time_point camera_changed_{};
+  bool camera_moving() const {
+    return std::chrono::steady_clock::now() - camera_changed_ < kStillAfter;
+  }
+  static constexpr std::chrono::milliseconds kStillAfter{250};
+  /// Above this many display triangles in view, camera frames draw the coarse stand-in.
+  static constexpr size_t kCoarseAbove = 400000;
   uint64_t original_topology_ = ~uint64_t(0);
   Metric original_metric_ = Metric::Auto;
   Document doc_;
@@ -116,6 +142,7 @@ class Studio {
   bool finished_ = false;
   // Left-button drag in the viewport (box select) and hover state.
   bool left_down_ = false;
+  bool box_3d_ = false;  ///< the left drag on a surface is a box select (Alt held at the press)
   ImVec2 left_start_;
   std::optional<size_t> hover_node_, hover_element_;
   struct HoverKey {
@@ -152,22 +179,55 @@ Settings Studio::settings() const {
 }
 
 void Studio::request(const Command& c) {
+  const bool may_ask =
+      c.kind == CommandKind::Open || c.kind == CommandKind::Quit || c.kind == CommandKind::Export;
+  if (may_ask && asking()) return;  // one question at a time
   if (c.kind == CommandKind::Open && doc_.has_mesh() && doc_.dirty()) {
     pending_open_ = c;
+    ++asked_;
     return;
   }
   if (c.kind == CommandKind::Quit && doc_.has_mesh() && doc_.dirty()) {
     confirm_quit_ = true;
+    ++asked_;
+    return;
+  }
+  std::error_code ec;
+  if (c.kind == CommandKind::Export && std::filesystem::exists(c.text, ec)) {
+    ui_.confirm_overwrite = c.text;
+    ++asked_;
     return;
   }
   apply(doc_, c);
 }
 
+// Both dialogs are modal and answer to keys as well as clicks (Esc cancels; O overwrites, D
+// discards), unless a text field has the keyboard.
 void Studio::draw_confirmations() {
-  if (pending_open_ || confirm_quit_) ImGui::OpenPopup("Unsaved changes");
   ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
-                          ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  auto key = [&](int k) { return !io.WantTextInput && ImGui::IsKeyPressed(k, false); };
+  const ImVec2 centre(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f);
+  if (ui_.confirm_overwrite) {
+    ImGui::OpenPopup("Overwrite?");
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    if (ImGui::BeginPopupModal("Overwrite?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+      ImGui::Text("%s exists.", ui_.confirm_overwrite->c_str());
+      ImGui::TextUnformatted("Overwrite it?");
+      const bool overwrite = ImGui::Button("Overwrite (O)") || key(GLFW_KEY_O);
+      ImGui::SameLine();
+      const bool cancel = ImGui::Button("Cancel (Esc)") || key(GLFW_KEY_ESCAPE);
+      if (overwrite) apply(doc_, make(CommandKind::Export, *ui_.confirm_overwrite));
+      if (overwrite || cancel) {
+        ui_.confirm_overwrite.reset();
+        ++answered_;
+        ImGui::CloseCurrentPopup();
+      }
+      ImGui::EndPopup();
+    }
+    return;
+  }
+  if (pending_open_ || confirm_quit_) ImGui::OpenPopup("Unsaved changes");
+  ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize))
     return;
   ImGui::Text("%s has changes that are not exported (cycle %ld).", doc_.path().c_str(),
@@ -176,30 +236,30 @@ void Studio::draw_confirmations() {
                                        : "Quit and drop them?");
   ImGui::SetNextItemWidth(360);
   ImGui::InputText("export to", ui_.export_path, sizeof ui_.export_path);
+  auto close = [&] {
+    pending_open_.reset();
+    confirm_quit_ = false;
+    ++answered_;
+    ImGui::CloseCurrentPopup();
+  };
   if (ImGui::Button("Export, then continue") && ui_.export_path[0]) {
     Command e = make(CommandKind::Export, ui_.export_path);
     if (apply(doc_, e).ok) {
-      if (pending_open_) request(*pending_open_);
+      const std::optional<Command> open = pending_open_;
       if (confirm_quit_) doc_.quit_requested = true;
-      pending_open_.reset();
-      confirm_quit_ = false;
-      ImGui::CloseCurrentPopup();
+      close();
+      if (open) apply(doc_, *open);
     }
   }
   ImGui::SameLine();
-  if (ImGui::Button(pending_open_ ? "Discard and open" : "Discard and quit")) {
+  if (ImGui::Button(pending_open_ ? "Discard and open (D)" : "Discard and quit (D)") ||
+      key(GLFW_KEY_D)) {
     if (pending_open_) apply(doc_, *pending_open_);
     if (confirm_quit_) doc_.quit_requested = true;
-    pending_open_.reset();
-    confirm_quit_ = false;
-    ImGui::CloseCurrentPopup();
+    close();
   }
   ImGui::SameLine();
-  if (ImGui::Button("Cancel")) {
-    pending_open_.reset();
-    confirm_quit_ = false;
-    ImGui::CloseCurrentPopup();
-  }
+  if (ImGui::Button("Cancel (Esc)") || key(GLFW_KEY_ESCAPE)) close();
   ImGui::EndPopup();
 }
 
@@ -343,9 +403,10 @@ void Studio::handle_viewport_input_3d(std::vector<Command>& out, const Region& r
   if (over && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     left_down_ = true;
     left_start_ = mouse;
+    box_3d_ = io.KeyAlt;
   }
   const bool dragging = left_down_ && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 3);
-  if (dragging) {
+  if (dragging && !box_3d_) {
     if (io.KeyShift)
       cam.pan(io.MouseDelta.x, io.MouseDelta.y, vp);
     else
@@ -360,7 +421,9 @@ void Studio::handle_viewport_input_3d(std::vector<Command>& out, const Region& r
                      doc_.revisions().topology,
                      {cam.center.x, cam.center.y, cam.center.z, cam.distance, cam.yaw, cam.pitch,
                       vp.width, vp.height}};
-  if (!pick || dragging) {
+  // While the camera moves over a big mesh the pick (a scan of every triangle) waits.
+  const bool big = renderer_->num_triangles() > kCoarseAbove;
+  if (!pick || dragging || (big && camera_moving())) {
     hover_node_.reset();
     hover_element_.reset();
     hover_key_.reset();
@@ -379,6 +442,16 @@ void Studio::handle_viewport_input_3d(std::vector<Command>& out, const Region& r
     if (moved < 3 && pick) {
       Command c = make(hover_node_ ? CommandKind::TogglePin : CommandKind::Inspect);
       c.n = hover_node_ ? long(*hover_node_) : hover_element_ ? long(*hover_element_) : -1;
+      out.push_back(c);
+    } else if (box_3d_ && pick) {
+      // Alt+drag: the visible nodes in the box, in the view's pixels (Shift adds, Ctrl removes).
+      const Vec2 a = r.local(left_start_);
+      Command c = make(CommandKind::SelectBox);
+      c.a = a.x;
+      c.b = a.y;
+      c.c = local.x;
+      c.d = local.y;
+      c.n = io.KeyShift ? 1 : io.KeyCtrl ? 2 : 0;
       out.push_back(c);
     }
   }
@@ -407,7 +480,7 @@ void Studio::draw_overlays() {
     Vec2 s = doc_.camera.to_screen(xy(p), vp);
     return ImVec2(float(s.x + r.x), float(s.y + r.y));
   };
-  if (left_down_ && !three_d) {
+  if (left_down_ && (!three_d || box_3d_)) {
     ImVec2 m = ImGui::GetIO().MousePos;
     dl->AddRect(left_start_, m, IM_COL32(0, 230, 255, 255), 0, 0, 1.5f);
     dl->AddRectFilled(left_start_, m, IM_COL32(0, 230, 255, 40));
@@ -466,6 +539,7 @@ void Studio::draw_help() {
     row("click node", "pin / unpin it");
     row("click element", "inspect it");
     row("drag (planar)", "box select (Shift adds, Ctrl removes)");
+    row("Alt+drag (surface)", "box select the visible nodes (Shift adds, Ctrl removes)");
     ImGui::EndTable();
   }
   ImGui::End();
@@ -505,9 +579,15 @@ void Studio::draw_frame() {
   glfwGetWindowSize(window_, &win_w, &win_h);
   const double sx = win_w > 0 ? double(fb_w) / win_w : 1.0;
   const double sy = win_h > 0 ? double(fb_h) / win_h : 1.0;
-  glViewport(0, 0, fb_w, fb_h);
   glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  struct ViewDraw {
+    render::ViewTransform v;
+    render::DrawStyle style;
+    bool before;
+  };
+  std::vector<ViewDraw> draws;
+  // Everything the mesh layers' pixels depend on: the camera part, then style and data.
+  std::vector<double> camera_key, key;
   if (doc_.has_mesh()) {
     const std::vector<Region> vs = views();
     for (size_t i = 0; i < vs.size(); ++i) {
@@ -541,9 +621,72 @@ void Studio::draw_frame() {
       }
       const bool before = vs.size() == 2 && i == 0;
       if (before) style.ghost = false;
-      (before ? *original_renderer_ : *renderer_).draw(v, style);
+      draws.push_back({v, style, before});
+      camera_key.insert(camera_key.end(), {double(v.x), double(v.y), double(v.width),
+                                           double(v.height), v.center_x, v.center_y, v.scale});
+      if (v.perspective) {
+        camera_key.insert(camera_key.end(), v.view_matrix.begin(), v.view_matrix.end());
+        camera_key.insert(camera_key.end(), v.projection_matrix.begin(), v.projection_matrix.end());
+      }
+      key.insert(key.end(), {double(style.colormap), double(style.reversed), style.range[0],
+                             style.range[1], double(style.edges), double(style.nodes),
+                             double(style.ghost), double(style.highlight), style.highlight_range[0],
+                             style.highlight_range[1], double(before)});
+    }
+    const Document::Revisions& rev = doc_.revisions();
+    key.insert(key.end(),
+               {double(rev.points), double(rev.quality), double(rev.flags), double(rev.topology),
+                double(original_topology_), double(int(original_metric_))});
+  }
+  key.insert(key.begin(), camera_key.begin(), camera_key.end());
+  const auto now = std::chrono::steady_clock::now();
+  const uint64_t topology = doc_.has_mesh() ? doc_.revisions().topology : 0;
+  if (camera_key != last_camera_key_) {
+    // The first drawing of a mesh (and its fit) is no camera motion.
+    if (!last_camera_key_.empty() && topology == camera_topology_) camera_changed_ = now;
+    last_camera_key_ = camera_key;
+  }
+  camera_topology_ = topology;
+  auto draw_views = [&](bool coarse, int w, int h) {
+    glViewport(0, 0, w, h);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (const ViewDraw& d : draws) {
+      render::MeshRenderer& r = d.before ? *original_renderer_ : *renderer_;
+      if (coarse)
+        r.draw_coarse(render::scaled(d.v, kCoarseResolution), d.style);
+      else
+        r.draw(d.v, d.style);
+    }
+  };
+  if (cache_.holds(key, fb_w, fb_h)) {
+    cache_.blit();
+    last_kind_ = FrameKind::Cached;
+  } else {
+    size_t in_view = 0;
+    for (const ViewDraw& d : draws)
+      in_view += (d.before ? *original_renderer_ : *renderer_).visible_triangles(d.v);
+    // Coarse while the camera moves, and while Play runs (a new picture after every cycle: the
+    // full one would hold the window for a second each time on a big mesh). A script never
+    // draws coarse, nor a frame that is screenshot: they show the mesh as it is.
+    if (options_.script_path.empty() && in_view > kCoarseAbove &&
+        (camera_moving() || doc_.playing) && !doc_.pending_screenshot) {
+      const int w = std::max(1, int(fb_w * kCoarseResolution));
+      const int h = std::max(1, int(fb_h * kCoarseResolution));
+      coarse_.begin({}, w, h);
+      draw_views(true, w, h);
+      coarse_.end();
+      coarse_.blit_scaled(fb_w, fb_h);
+      cache_.invalidate();
+      last_kind_ = FrameKind::Coarse;
+    } else {
+      cache_.begin(key, fb_w, fb_h);
+      draw_views(false, fb_w, fb_h);
+      cache_.end();
+      cache_.blit();
+      last_kind_ = FrameKind::Full;
     }
   }
+  glViewport(0, 0, fb_w, fb_h);
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (doc_.pending_screenshot) {
@@ -564,14 +707,41 @@ void Studio::draw_frame() {
 
 // Applies the next script command; returns false when the script is done or failed.
 bool Studio::run_script_step() {
-  if (script_next_ >= options_.script.size() && script_wait_ == 0) return false;
+  if (script_next_ >= options_.script.size() && script_wait_ == 0 && !script_waiting_answer_)
+    return false;
   if (script_wait_ > 0) {
     --script_wait_;
     return true;
   }
+  if (script_waiting_answer_) {
+    if (answered_ <= answers_seen_ || asking()) return true;
+    answers_seen_ = answered_;
+    script_waiting_answer_ = false;
+  }
+  if (script_next_ >= options_.script.size()) return false;
   const ScriptLine& line = options_.script[script_next_++];
-  if (line.wait_frames > 0) {
-    script_wait_ = line.wait_frames - 1;
+  switch (line.directive) {
+    case ScriptDirective::Frames:
+      script_wait_ = line.wait_frames - 1;
+      return true;
+    case ScriptDirective::Interactive:
+      script_interactive_ = line.on;
+      return true;
+    case ScriptDirective::WaitAnswer:
+      script_waiting_answer_ = true;
+      return true;
+    case ScriptDirective::Drop: {
+      // The same function GLFW calls when files are dropped onto the window.
+      const char* paths[] = {line.path.c_str()};
+      on_drop(window_, 1, paths);
+      return true;
+    }
+    case ScriptDirective::Command:
+      break;
+  }
+  if (script_interactive_) {
+    // As if the user had asked: confirmations may open; failures go to the log and the banner.
+    request(line.command);
     return true;
   }
   CommandResult res = apply(doc_, line.command);
@@ -620,6 +790,7 @@ int Studio::run() {
     }
     if (doc_.view.show_panels) draw_panels(doc_, ui_, commands);
     handle_keys(commands);
+    doc_.viewport3d = views().back().viewport();
     handle_viewport_input(commands);
     const uint64_t topology = doc_.revisions().topology;
     doc_.poll_job();
@@ -665,7 +836,7 @@ int Studio::run() {
       double ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start)
               .count();
-      (seen_.points != points_rev ? upload_frame_ms_ : frame_ms_).push_back(ms);
+      (seen_.points != points_rev ? upload_frame_ms_ : frame_ms_[int(last_kind_)]).push_back(ms);
       if (std::getenv("MESHSMOOTH_STUDIO_FRAME_LOG"))
         std::fprintf(stderr, "frame %d: %.1f ms\n", frames_, ms);
     }
@@ -692,10 +863,12 @@ void Studio::print_timing() const {
   if (doc_.has_mesh())
     std::fprintf(stderr, "timing: %zu nodes, %zu elements, %zu display triangles\n",
                  doc_.mesh().num_nodes(), doc_.mesh().num_elements(), renderer_->num_triangles());
-  // The first frames build fonts and upload the mesh: not steady-state.
-  summary("frame (no upload)", frame_ms_.size() > 3
-                                   ? std::vector<double>(frame_ms_.begin() + 3, frame_ms_.end())
-                                   : frame_ms_);
+  summary("frame, cached mesh", frame_ms_[int(FrameKind::Cached)]);
+  summary("frame, coarse mesh", frame_ms_[int(FrameKind::Coarse)]);
+  // The first full frames build fonts and upload the mesh: not steady-state.
+  const std::vector<double>& full = frame_ms_[int(FrameKind::Full)];
+  summary("frame, full redraw",
+          full.size() > 3 ? std::vector<double>(full.begin() + 3, full.end()) : full);
   summary("frame with upload", upload_frame_ms_);
   summary("upload after change", upload_ms_);
 }
