@@ -9,7 +9,8 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 set(render_cpu_sources ${CMAKE_CURRENT_SOURCE_DIR}/colormap.cpp
                        ${CMAKE_CURRENT_SOURCE_DIR}/triangulate.cpp
                        ${CMAKE_CURRENT_SOURCE_DIR}/vertex_clustering.cpp
-                       ${CMAKE_CURRENT_SOURCE_DIR}/view_culling.cpp)
+                       ${CMAKE_CURRENT_SOURCE_DIR}/view_culling.cpp
+                       ${CMAKE_CURRENT_SOURCE_DIR}/progressive_schedule.cpp)
 add_library(meshsmooth_render_cpu STATIC ${render_cpu_sources})
 target_include_directories(meshsmooth_render_cpu PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(meshsmooth_render_cpu PUBLIC meshsmooth_core PRIVATE meshsmooth_warnings)

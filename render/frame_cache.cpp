@@ -12,7 +12,7 @@ FrameCache::~FrameCache() {
   if (depth_) glDeleteRenderbuffers(1, &depth_);
 }
 
-void FrameCache::begin(const std::vector<double>& key, int width, int height) {
+void FrameCache::bind(int width, int height) {
   if (!fbo_) {
     glGenFramebuffers(1, &fbo_);
     glGenTextures(1, &color_);
@@ -34,10 +34,9 @@ void FrameCache::begin(const std::vector<double>& key, int width, int height) {
       throw std::runtime_error("offscreen framebuffer incomplete");
     width_ = width;
     height_ = height;
+    valid_ = false;
   }
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  key_ = key;
-  valid_ = true;
 }
 
 void FrameCache::end() {

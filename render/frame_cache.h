@@ -22,7 +22,23 @@ class FrameCache {
   }
   /// Binds the offscreen framebuffer (created or resized to width x height) for the drawing of
   /// `key`; the caller clears and draws, then calls end().
-  void begin(const std::vector<double>& key, int width, int height);
+  void begin(const std::vector<double>& key, int width, int height) {
+    bind(width, height);
+    assign(key);
+  }
+  /// True when it holds a complete picture (of whatever key) of this size.
+  bool holds_size(int width, int height) const {
+    return valid_ && width == width_ && height == height_;
+  }
+  /// Binds the offscreen framebuffer (created or resized to width x height; a resize loses the
+  /// picture) without claiming a picture: for a drawing that takes several frames, which calls
+  /// assign() once it is complete.
+  void bind(int width, int height);
+  /// The framebuffer now holds the complete drawing of `key`.
+  void assign(const std::vector<double>& key) {
+    key_ = key;
+    valid_ = true;
+  }
   /// Rebinds the window's framebuffer.
   void end();
   /// Forgets the picture (the next frame redraws).

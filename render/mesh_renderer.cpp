@@ -403,8 +403,8 @@ void MeshRenderer::upload_colormap(ColorMapId id) {
 }
 
 namespace {
-// Viewport, scissor and depth state for one view.
-void begin_view(const ViewTransform& view) {
+// Viewport, scissor and depth state for one view; `clear_depth`: its first drawing (3D).
+void begin_view(const ViewTransform& view, bool clear_depth = true) {
   glViewport(view.x, view.y, view.width, view.height);
   glEnable(GL_SCISSOR_TEST);
   glScissor(view.x, view.y, view.width, view.height);
@@ -414,7 +414,7 @@ void begin_view(const ViewTransform& view) {
     // win the depth test against their own faces (polygon offset) but not against nearer faces.
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
-    glClear(GL_DEPTH_BUFFER_BIT);  // within the scissor rectangle: this view only
+    if (clear_depth) glClear(GL_DEPTH_BUFFER_BIT);  // within the scissor rectangle: this view only
   } else {
     glDisable(GL_DEPTH_TEST);
   }
@@ -482,53 +482,71 @@ void MeshRenderer::bind_fill(const ViewTransform& view, const DrawStyle& style,
   }
 }
 
-void MeshRenderer::draw(const ViewTransform& view, const DrawStyle& style) {
-  if (num_nodes_ == 0) return;
-  begin_view(view);
+std::vector<LayerRuns> MeshRenderer::plan(const ViewTransform& view,
+                                          const DrawStyle& style) const {
+  std::vector<LayerRuns> layers;
+  if (num_nodes_ == 0) return layers;
   const Mat4 mvp = view_mvp(view, origin_x_, origin_y_, origin_z_);
-  if (style.fill) {
-    bind_fill(view, style, tri_elem_tex_);
-    glBindVertexArray(vao_fill_);
-    draw_runs(GL_TRIANGLES, 3, visible_runs(tri_chunks_, mvp),
-              glGetUniformLocation(fill_program_, "primitive_base"));
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glActiveTexture(GL_TEXTURE0);
+  if (style.fill) layers.push_back({Layer::Fill, visible_runs(tri_chunks_, mvp)});
+  // Not culled: the chunks bound the current positions, not the ghost's.
+  if (style.ghost && have_ghost_)
+    layers.push_back({Layer::Ghost, {{0, uint32_t(num_edge_indices_ / 2)}}});
+  if (style.edges) layers.push_back({Layer::Edges, visible_runs(edge_chunks_, mvp)});
+  if (style.nodes == 1) layers.push_back({Layer::Nodes, {{0, uint32_t(num_marked_)}}});
+  if (style.nodes == 2) layers.push_back({Layer::Nodes, visible_runs(node_chunks_, mvp)});
+  return layers;
+}
+
+void MeshRenderer::draw(const ViewTransform& view, const DrawStyle& style) {
+  bool first = true;
+  for (const LayerRuns& l : plan(view, style)) {
+    draw_part(view, style, l.layer, l.runs, first);
+    first = false;
   }
-  if (style.ghost && have_ghost_) {
-    // Not culled: the chunks bound the current positions, not the ghost's.
-    glUseProgram(line_program_);
-    set_view_uniforms(line_program_, view, origin_x_, origin_y_, origin_z_);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glUniform4f(glGetUniformLocation(line_program_, "line_color"), 1.0f, 1.0f, 1.0f, 0.45f);
-    glBindVertexArray(vao_ghost_);
-    glDrawElements(GL_LINES, GLsizei(num_edge_indices_), GL_UNSIGNED_INT, nullptr);
-    glDisable(GL_BLEND);
-  }
-  if (style.edges) {
-    glUseProgram(line_program_);
-    set_view_uniforms(line_program_, view, origin_x_, origin_y_, origin_z_);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glUniform4f(glGetUniformLocation(line_program_, "line_color"), style.edge_color[0],
-                style.edge_color[1], style.edge_color[2], style.edge_color[3]);
-    glBindVertexArray(vao_edges_);
-    draw_runs(GL_LINES, 2, visible_runs(edge_chunks_, mvp), -1);
-    glDisable(GL_BLEND);
-  }
-  if (style.nodes > 0) {
-    glEnable(GL_PROGRAM_POINT_SIZE);
-    glUseProgram(point_program_);
-    set_view_uniforms(point_program_, view, origin_x_, origin_y_, origin_z_);
-    glUniform1i(glGetUniformLocation(point_program_, "mode"), style.nodes);
-    if (style.nodes == 1) {
-      glBindVertexArray(vao_marked_);
-      glDrawElements(GL_POINTS, GLsizei(num_marked_), GL_UNSIGNED_INT, nullptr);
-    } else {
-      glBindVertexArray(vao_points_);
-      for (const auto& r : visible_runs(node_chunks_, mvp))
-        glDrawArrays(GL_POINTS, GLint(r[0]), GLsizei(r[1]));
+}
+
+void MeshRenderer::draw_part(const ViewTransform& view, const DrawStyle& style, Layer layer,
+                             const PrimitiveRuns& runs, bool view_start) {
+  if (num_nodes_ == 0) return;
+  begin_view(view, view_start);
+  switch (layer) {
+    case Layer::Fill:
+      bind_fill(view, style, tri_elem_tex_);
+      glBindVertexArray(vao_fill_);
+      draw_runs(GL_TRIANGLES, 3, runs, glGetUniformLocation(fill_program_, "primitive_base"));
+      glDisable(GL_POLYGON_OFFSET_FILL);
+      glActiveTexture(GL_TEXTURE0);
+      break;
+    case Layer::Ghost:
+    case Layer::Edges: {
+      const bool ghost = layer == Layer::Ghost;
+      glUseProgram(line_program_);
+      set_view_uniforms(line_program_, view, origin_x_, origin_y_, origin_z_);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      if (ghost)
+        glUniform4f(glGetUniformLocation(line_program_, "line_color"), 1.0f, 1.0f, 1.0f, 0.45f);
+      else
+        glUniform4f(glGetUniformLocation(line_program_, "line_color"), style.edge_color[0],
+                    style.edge_color[1], style.edge_color[2], style.edge_color[3]);
+      glBindVertexArray(ghost ? vao_ghost_ : vao_edges_);
+      draw_runs(GL_LINES, 2, runs, -1);
+      glDisable(GL_BLEND);
+      break;
     }
+    case Layer::Nodes:
+      glEnable(GL_PROGRAM_POINT_SIZE);
+      glUseProgram(point_program_);
+      set_view_uniforms(point_program_, view, origin_x_, origin_y_, origin_z_);
+      glUniform1i(glGetUniformLocation(point_program_, "mode"), style.nodes);
+      if (style.nodes == 1) {
+        glBindVertexArray(vao_marked_);
+        draw_runs(GL_POINTS, 1, runs, -1);
+      } else {
+        glBindVertexArray(vao_points_);
+        for (const auto& r : runs) glDrawArrays(GL_POINTS, GLint(r[0]), GLsizei(r[1]));
+      }
+      break;
   }
   end_view();
 }

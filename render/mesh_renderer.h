@@ -20,6 +20,7 @@
 
 #include "core/mesh.h"
 #include "render/colormap.h"
+#include "render/progressive_schedule.h"
 #include "render/view_culling.h"
 
 namespace ms::render {
@@ -51,6 +52,15 @@ struct DrawStyle {
   bool ghost = false;  ///< draw the ghost positions' edges (set_ghost_points)
 };
 
+/// The layers of a full drawing, in the order draw() draws them.
+enum class Layer { Fill, Ghost, Edges, Nodes };
+
+/// What one layer of a full drawing sends: its primitive runs (triangles, edges or nodes).
+struct LayerRuns {
+  Layer layer = Layer::Fill;
+  PrimitiveRuns runs;
+};
+
 class MeshRenderer {
  public:
   MeshRenderer();
@@ -72,8 +82,17 @@ class MeshRenderer {
   /// Positions whose edges are drawn as a ghost (the original mesh), same topology.
   void set_ghost_points(const std::vector<Vec3>& points);
 
-  /// Draws every layer of `style`, skipping chunks outside the view.
+  /// Draws every layer of `style`, skipping chunks outside the view: draw_part() of every run of
+  /// plan(), in order.
   void draw(const ViewTransform& view, const DrawStyle& style);
+  /// The layers draw() draws for this view and style and the runs each sends (culled as draw()
+  /// culls them), so that a caller can draw them piece by piece over several frames.
+  std::vector<LayerRuns> plan(const ViewTransform& view, const DrawStyle& style) const;
+  /// Draws `runs` (pieces of plan()'s runs for the same view and style) of one layer.
+  /// `view_start`: this is the first piece of the view (in 3D its depth is cleared, as draw()
+  /// does). Drawing every piece of plan() in order leaves the framebuffer exactly as draw() does.
+  void draw_part(const ViewTransform& view, const DrawStyle& style, Layer layer,
+                 const PrimitiveRuns& runs, bool view_start);
   /// Draws only the fill, from the coarse triangles (built on the first call after the positions
   /// changed: O(triangles), about 0.3 s for 3 million), skipping chunks outside the view. For the
   /// frames in which the camera moves over a big mesh; edges, nodes and the ghost are left out.
@@ -84,6 +103,9 @@ class MeshRenderer {
   size_t num_triangles() const { return num_tri_indices_ / 3; }
   /// Coarse triangles (0 until draw_coarse() built them).
   size_t num_coarse_triangles() const { return num_coarse_indices_ / 3; }
+  /// The coarse triangles are built for the current positions (draw_coarse() costs only the
+  /// drawing).
+  bool coarse_ready() const { return coarse_valid_; }
 
   /// Triangles per culling chunk, and about how many grid cells the coarse triangles tile the
   /// mesh with (so about twice as many coarse triangles, which draw in ~50 ms under llvmpipe).

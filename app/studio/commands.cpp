@@ -200,6 +200,10 @@ CommandResult apply(Document& doc, const Command& cmd) {
     case CommandKind::ShowPanels:
       doc.view.show_panels = cmd.n != 0;
       return {true, ""};
+    case CommandKind::SetProgressive:
+      if (cmd.n < -1) return fail(doc, "progressive is on, off or a number of chunks >= 1");
+      doc.view.progressive_chunks = cmd.n;
+      return {true, ""};
     case CommandKind::ShowEdges:
       doc.view.show_edges = cmd.n < 0 ? !doc.view.show_edges : cmd.n != 0;
       return {true, ""};

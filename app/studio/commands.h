@@ -21,6 +21,7 @@ enum class CommandKind {
   ShowGhost,    ///< n: 0/1 original edges over the current mesh, -1 toggles
   SplitView,    ///< n: 0/1 original | now side by side
   ShowNodes,    ///< text: "none" | "marked" | "all"
+  SetProgressive,  ///< n: chunks per frame of the full redraw (0 budget, -1 one frame)
   Fit,
   Pin,        ///< n: node index
   Unpin,      ///< n: node index

@@ -36,6 +36,10 @@ struct ViewSettings {
   bool show_panels = true;
   bool ghost = false;  ///< the original mesh's edges over the current one
   bool split = false;  ///< side by side: original | now, with one camera for both
+  /// The full redraw of the mesh layers, in 4,096-primitive chunks per frame: 0 as many as fit
+  /// the frame budget (measured, render/progressive_schedule.h), N > 0 exactly N, -1 all in
+  /// one frame (not progressive).
+  long progressive_chunks = 0;
 };
 
 /// One entry of the undo history: the positions and pins at a moment, and what led there.

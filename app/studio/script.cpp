@@ -55,7 +55,7 @@ const char* script_usage() {
   return "open PATH | export PATH | screenshot PATH | quit\n"
          "metric M | colormap viridis|turbo|coolwarm|grayscale | reverse on|off\n"
          "range auto|unit|LO HI | panels on|off | edges on|off | ghost on|off | split on|off\n"
-         "nodes none|marked|all | fit\n"
+         "nodes none|marked|all | fit | progressive on|off|CHUNKS (full redraw over frames)\n"
          "pin ID | unpin ID | pin-boundary | unpin-all | pin-selection | unpin-selection\n"
          "load-pins PATH | select-box X0 Y0 X1 Y1 | select-range A B | clear-selection\n"
          "inspect ELEMENT (SSO inspector)\n"
@@ -133,6 +133,17 @@ std::optional<Command> parse_script_line(const std::string& raw) {
     want(1, "edges on|off");
     c.kind = CommandKind::ShowEdges;
     c.n = on_off(w[1], "edges");
+  } else if (name == "progressive") {
+    // on: chunks per frame from the frame budget; off: the full redraw in one frame; N: exactly
+    // N chunks a frame (tests: a small mesh still takes several frames).
+    want(1, "progressive on|off|CHUNKS");
+    c.kind = CommandKind::SetProgressive;
+    if (w[1] == "on" || w[1] == "off") {
+      c.n = w[1] == "on" ? 0 : -1;
+    } else {
+      c.n = integer(w[1], "progressive");
+      if (c.n < 1) throw std::invalid_argument("progressive: chunks per frame must be >= 1");
+    }
   } else if (name == "ghost") {
     want(1, "ghost on|off");
     c.kind = CommandKind::ShowGhost;

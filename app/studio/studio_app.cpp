@@ -27,6 +27,7 @@
 #include "render/frame_cache.h"
 #include "render/gl.h"
 #include "render/mesh_renderer.h"
+#include "render/progressive_redraw.h"
 
 namespace ms::studio {
 
@@ -95,12 +96,14 @@ class Studio {
   void draw_confirmations();
   void draw_error_banner(const Region& r);
   int script_wait_ = 0;
-  // How the last frame drew the mesh layers (for --timing).
-  enum class FrameKind { Cached, Coarse, Full };
+  // How the last frame drew the mesh layers (for --timing): from the cache, the coarse stand-in,
+  // the last chunks of a full picture (complete), or chunks of one still in progress.
+  enum class FrameKind { Cached, Coarse, Full, Building };
   FrameKind last_kind_ = FrameKind::Full;
   // --timing: per-frame wall time (ms) of frames without a re-upload, by how they drew the mesh;
-  // of frames with a re-upload; upload times.
-  std::vector<double> frame_ms_[3], upload_frame_ms_, upload_ms_;
+  // of frames with a re-upload; upload times; each full picture's time from its first chunk to
+  // its completion, and its frames.
+  std::vector<double> frame_ms_[4], upload_frame_ms_, upload_ms_, pass_ms_, pass_frames_;
   void print_timing() const;
   std::optional<Command> pending_open_;  ///< an Open waiting for "discard unsaved changes?"
   bool confirm_quit_ = false;
@@ -116,7 +119,12 @@ class Studio {
   const StudioOptions& options_;
   std::unique_ptr<render::MeshRenderer> renderer_;
   std::unique_ptr<render::MeshRenderer> original_renderer_;  ///< the split view's "before"
-  render::FrameCache cache_;   ///< the last full drawing of the mesh layers
+  /// The last complete full drawing of the mesh layers, and the one being drawn over several
+  /// frames (swapped when it is complete); the camera part of cache_'s key.
+  std::unique_ptr<render::FrameCache> cache_ = std::make_unique<render::FrameCache>();
+  std::unique_ptr<render::FrameCache> building_ = std::make_unique<render::FrameCache>();
+  std::vector<double> cache_camera_key_;
+  render::ProgressiveRedraw progressive_;
   render::FrameCache coarse_;  ///< a coarse frame, at kCoarseResolution of the window's size
   static constexpr double kCoarseResolution = 0.5;
   // The camera part of the last frame's drawing key, and when it last changed: the camera is
@@ -658,8 +666,20 @@ void Studio::draw_frame() {
         r.draw(d.v, d.style);
     }
   };
-  if (cache_.holds(key, fb_w, fb_h)) {
-    cache_.blit();
+  const int coarse_w = std::max(1, int(fb_w * kCoarseResolution));
+  const int coarse_h = std::max(1, int(fb_h * kCoarseResolution));
+  // The coarse stand-in for this drawing key, drawn at most once per key.
+  auto show_coarse = [&] {
+    if (!coarse_.holds(key, coarse_w, coarse_h)) {
+      coarse_.begin(key, coarse_w, coarse_h);
+      draw_views(true, coarse_w, coarse_h);
+      coarse_.end();
+    }
+    coarse_.blit_scaled(fb_w, fb_h);
+  };
+  if (cache_->holds(key, fb_w, fb_h)) {
+    progressive_.cancel();  // a pass for another key (the view went back to the cached one)
+    cache_->blit();
     last_kind_ = FrameKind::Cached;
   } else {
     size_t in_view = 0;
@@ -670,26 +690,53 @@ void Studio::draw_frame() {
     // draws coarse, nor a frame that is screenshot: they show the mesh as it is.
     if (options_.script_path.empty() && in_view > kCoarseAbove &&
         (camera_moving() || doc_.playing) && !doc_.pending_screenshot) {
-      const int w = std::max(1, int(fb_w * kCoarseResolution));
-      const int h = std::max(1, int(fb_h * kCoarseResolution));
-      coarse_.begin({}, w, h);
-      draw_views(true, w, h);
-      coarse_.end();
-      coarse_.blit_scaled(fb_w, fb_h);
-      cache_.invalidate();
+      show_coarse();
+      progressive_.cancel();
       last_kind_ = FrameKind::Coarse;
     } else {
-      cache_.begin(key, fb_w, fb_h);
-      draw_views(false, fb_w, fb_h);
-      cache_.end();
-      cache_.blit();
-      last_kind_ = FrameKind::Full;
+      // The full picture, a budget of chunks a frame (all at once while the camera moves over
+      // a mesh small enough to go without the stand-in: a pass would restart every frame).
+      const long setting = doc_.view.progressive_chunks;
+      const size_t max_chunks = setting < 0 || (camera_moving() && options_.script_path.empty())
+                                    ? render::ProgressiveRedraw::kAll
+                                    : size_t(setting);
+      std::vector<render::ViewDraw> views_drawn;
+      for (const ViewDraw& d : draws)
+        views_drawn.push_back(
+            {d.before ? original_renderer_.get() : renderer_.get(), d.v, d.style});
+      const render::ProgressiveStep step =
+          progressive_.advance(*building_, key, fb_w, fb_h, views_drawn, max_chunks);
+      if (step.complete) {
+        std::swap(cache_, building_);
+        cache_camera_key_ = camera_key;
+        cache_->blit();
+        last_kind_ = FrameKind::Full;
+        if (options_.timing) {
+          pass_ms_.push_back(progressive_.pass_ms());
+          pass_frames_.push_back(double(progressive_.pass_frames()));
+        }
+      } else {
+        // Until it is complete: the previous picture where only the data changed (same
+        // camera), else the stand-in if it is built (drawing it costs ~30 ms; building it 0.15-0.3
+        // s, too long for one frame), else the chunks drawn so far.
+        bool coarse_ready = true;
+        for (const render::ViewDraw& d : views_drawn) coarse_ready &= d.renderer->coarse_ready();
+        if (cache_->holds_size(fb_w, fb_h) && cache_camera_key_ == camera_key)
+          cache_->blit();
+        else if (coarse_.holds(key, coarse_w, coarse_h) || coarse_ready)
+          show_coarse();
+        else
+          building_->blit();
+        last_kind_ = FrameKind::Building;
+      }
     }
   }
   glViewport(0, 0, fb_w, fb_h);
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  if (doc_.pending_screenshot) {
+  // A screenshot shows the complete picture: it waits for the last chunks of a full redraw (the
+  // script holds its next line meanwhile).
+  if (doc_.pending_screenshot && last_kind_ != FrameKind::Building) {
     std::string error;
     if (render::save_framebuffer_png(fb_w, fb_h, *doc_.pending_screenshot, &error)) {
       doc_.log(LogLine::Level::Info, "screenshot " + *doc_.pending_screenshot);
@@ -707,6 +754,7 @@ void Studio::draw_frame() {
 
 // Applies the next script command; returns false when the script is done or failed.
 bool Studio::run_script_step() {
+  if (doc_.pending_screenshot) return true;  // until the frame with the complete picture
   if (script_next_ >= options_.script.size() && script_wait_ == 0 && !script_waiting_answer_)
     return false;
   if (script_wait_ > 0) {
@@ -773,7 +821,8 @@ int Studio::run() {
       glfwSetWindowShouldClose(window_, GLFW_FALSE);  // ask first: unsaved work
       confirm_quit_ = true;
     }
-    if (scripted)
+    // While a full picture builds up, the next frame draws its next chunks at once.
+    if (scripted || progressive_.in_progress())
       glfwPollEvents();
     else
       glfwWaitEventsTimeout(0.1);
@@ -869,7 +918,15 @@ void Studio::print_timing() const {
   const std::vector<double>& full = frame_ms_[int(FrameKind::Full)];
   summary("frame, full redraw",
           full.size() > 3 ? std::vector<double>(full.begin() + 3, full.end()) : full);
+  summary("frame, full building up", frame_ms_[int(FrameKind::Building)]);
   summary("frame with upload", upload_frame_ms_);
+  summary("full picture complete", pass_ms_);
+  if (!pass_frames_.empty()) {
+    std::vector<double> f = pass_frames_;
+    std::sort(f.begin(), f.end());
+    std::fprintf(stderr, "timing: full picture frames    n=%-5zu median %.0f  max %.0f\n", f.size(),
+                 f[f.size() / 2], f.back());
+  }
   summary("upload after change", upload_ms_);
 }
 
