@@ -7,7 +7,13 @@
 //   Editor/IdleFrame         nothing changed: the cached mesh picture is blitted, panels drawn
 //   Editor/CameraFrame       the camera moved (a 3-pixel pan each frame): the coarse stand-in
 //   Editor/FullRedraw        after a cycle: positions and quality re-uploaded, every layer drawn
-//                            into the cache, blitted, panels drawn
+//                            into the cache in one frame, blitted, panels drawn (the editor
+//                            with `progressive off`)
+//   Editor/ProgressiveRedraw the same picture as the editor draws it: re-upload, then the chunks
+//                            a frame that fit the adaptive frame budget into a second
+//                            framebuffer, the previous picture shown until it is complete; the
+//                            time is until complete, counters longest_frame_ms (the first frame
+//                            includes the re-upload) and frames (per picture)
 //   Editor/Cycle             one SSO cycle through the editor's path: Document step (undo
 //                            snapshot, quality, convergence) and the re-upload
 //   Editor/CoarseBuild       a camera frame right after the positions changed: it first
@@ -25,6 +31,7 @@
 #include <benchmark/benchmark.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -41,6 +48,7 @@
 #include "render/frame_cache.h"
 #include "render/gl.h"
 #include "render/mesh_renderer.h"
+#include "render/progressive_redraw.h"
 
 namespace ms::bench {
 namespace {
@@ -86,7 +94,12 @@ GLFWwindow* window() {
 struct Scene {
   Document doc;
   std::unique_ptr<render::MeshRenderer> renderer;
-  render::FrameCache cache, coarse;
+  // The complete picture and the one building up (swapped on completion), as in the editor.
+  std::unique_ptr<render::FrameCache> cache = std::make_unique<render::FrameCache>();
+  std::unique_ptr<render::FrameCache> building = std::make_unique<render::FrameCache>();
+  render::FrameCache coarse;
+  render::ProgressiveRedraw progressive;
+  double redraws = 0;  ///< in the progressive frames' key: each pass is a new picture
   studio::UiState ui;
   std::vector<double> camera_key_drawn;
 };
@@ -139,6 +152,16 @@ render::DrawStyle style_of(const Document& doc) {
   return style;
 }
 
+// Starts the panels' frame (the editor draws them every frame).
+void begin_panels(Scene& s) {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  std::vector<Command> ignored;
+  studio::draw_panels(s.doc, s.ui, ignored);
+  ImGui::Render();
+}
+
 enum class Frame { Idle, Camera, Full };
 
 // One editor frame, as studio_app.cpp draws it: the panels, then the mesh layers (from the
@@ -146,18 +169,13 @@ enum class Frame { Idle, Camera, Full };
 // MESHSMOOTH_BENCH_SHOTS=DIR: the first frame of each kind and mesh is also written as a PNG
 // there, to look at what was timed.
 void frame(Scene& s, Frame kind) {
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
-  ImGui::NewFrame();
-  std::vector<Command> ignored;
-  studio::draw_panels(s.doc, s.ui, ignored);
-  ImGui::Render();
+  begin_panels(s);
   const render::ViewTransform v = view_of(s.doc);
   const render::DrawStyle style = style_of(s.doc);
   const std::vector<double> key{v.center_x, v.center_y, v.scale, double(s.doc.revisions().points)};
   glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
-  if (kind == Frame::Idle && s.cache.holds(key, kWidth, kHeight)) {
-    s.cache.blit();
+  if (kind == Frame::Idle && s.cache->holds(key, kWidth, kHeight)) {
+    s.cache->blit();
   } else if (kind == Frame::Camera && s.renderer->visible_triangles(v) > kCoarseAbove) {
     // As the editor: at half the resolution, stretched to the window.
     s.coarse.begin({}, kWidth / 2, kHeight / 2);
@@ -166,14 +184,14 @@ void frame(Scene& s, Frame kind) {
     s.renderer->draw_coarse(render::scaled(v, 0.5), style);
     s.coarse.end();
     s.coarse.blit_scaled(kWidth, kHeight);
-    s.cache.invalidate();
+    s.cache->invalidate();
   } else {
-    s.cache.begin(key, kWidth, kHeight);
+    s.cache->begin(key, kWidth, kHeight);
     glViewport(0, 0, kWidth, kHeight);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     s.renderer->draw(v, style);
-    s.cache.end();
-    s.cache.blit();
+    s.cache->end();
+    s.cache->blit();
   }
   glViewport(0, 0, kWidth, kHeight);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -189,6 +207,27 @@ void frame(Scene& s, Frame kind) {
   glfwSwapBuffers(window());
   glFinish();
   glfwPollEvents();
+}
+
+// One frame of the editor's progressive full redraw (studio_app.cpp draw_frame): the next
+// chunks that fit the frame budget into the building framebuffer, and the previous picture (the
+// camera did not move) until it is complete; panels, swap, glFinish. `spent_ms`: the re-upload's
+// time in this frame, off the budget. True when complete.
+bool progressive_frame(Scene& s, double spent_ms) {
+  begin_panels(s);
+  const render::ViewTransform v = view_of(s.doc);
+  const std::vector<double> key{v.center_x, v.center_y, v.scale, s.redraws};
+  glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
+  const render::ProgressiveStep step = s.progressive.advance(
+      *s.building, key, kWidth, kHeight, {{s.renderer.get(), v, style_of(s.doc)}}, 0, spent_ms);
+  if (step.complete) std::swap(s.cache, s.building);
+  s.cache->blit();
+  glViewport(0, 0, kWidth, kHeight);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  glfwSwapBuffers(window());
+  glFinish();
+  glfwPollEvents();
+  return step.complete;
 }
 
 // The re-upload after positions changed (studio_app.cpp's sync_renderer).
@@ -233,6 +272,30 @@ void BM_FullRedraw(benchmark::State& state) {
   }
 }
 
+void BM_ProgressiveRedraw(benchmark::State& state) {
+  using clock = std::chrono::steady_clock;
+  Scene& s = scene(int(state.range(0)));
+  frame(s, Frame::Full);  // the previous picture, shown while the new one builds up
+  double longest = 0, frames = 0, passes = 0;
+  for (auto _ : state) {
+    auto start = clock::now();
+    reupload(s);  // after a cycle
+    double upload_ms = std::chrono::duration<double, std::milli>(clock::now() - start).count();
+    s.redraws += 1;
+    for (bool complete = false; !complete; upload_ms = 0) {
+      complete = progressive_frame(s, upload_ms);
+      const auto end = clock::now();
+      longest = std::max(longest, std::chrono::duration<double, std::milli>(end - start).count());
+      start = end;
+      ++frames;
+    }
+    ++passes;
+  }
+  state.counters["longest_frame_ms"] = longest;
+  state.counters["frames"] = frames / std::max(1.0, passes);
+  state.counters["chunks_per_frame"] = double(s.progressive.budget().chunks());
+}
+
 void BM_Cycle(benchmark::State& state) {
   Scene& s = scene(int(state.range(0)));
   Command step;
@@ -256,6 +319,7 @@ BENCHMARK(BM_IdleFrame)->Name("Editor/IdleFrame")->FRAME_ARGS->Iterations(40);
 BENCHMARK(BM_CameraFrame)->Name("Editor/CameraFrame")->FRAME_ARGS->Iterations(30);
 BENCHMARK(BM_CoarseBuild)->Name("Editor/CoarseBuild")->FRAME_ARGS->Iterations(3);
 BENCHMARK(BM_FullRedraw)->Name("Editor/FullRedraw")->FRAME_ARGS->Iterations(5);
+BENCHMARK(BM_ProgressiveRedraw)->Name("Editor/ProgressiveRedraw")->FRAME_ARGS->Iterations(5);
 BENCHMARK(BM_SmootherCycle)->Name("Baseline/SmootherCycle")->FRAME_ARGS->Iterations(3);
 BENCHMARK(BM_Cycle)->Name("Editor/Cycle")->FRAME_ARGS->Iterations(3);
 

@@ -39,10 +39,12 @@ class ProgressiveRedraw {
   /// Draws the next chunks of the full picture of `views` for `key` into `target`, which must be
   /// the same framebuffer on every frame of a pass. A new pass (target resized and cleared)
   /// begins when key or size differ from the pass in progress, or none is in progress.
-  /// `max_chunks`: 0 the adaptive budget, kAll everything, else that many. Leaves the window's
-  /// framebuffer bound; on completion target holds the picture for key.
+  /// `max_chunks`: 0 the adaptive budget (less what `spent_ms`, other work of this frame such as
+  /// a re-upload, took of it), kAll everything, else that many. Leaves the window's framebuffer
+  /// bound; on completion target holds the picture for key.
   ProgressiveStep advance(FrameCache& target, const std::vector<double>& key, int width,
-                          int height, const std::vector<ViewDraw>& views, size_t max_chunks);
+                          int height, const std::vector<ViewDraw>& views, size_t max_chunks,
+                          double spent_ms = 0);
   /// Forgets the pass in progress (the next advance() starts over).
   void cancel() { active_ = false; }
   bool in_progress() const { return active_; }

@@ -56,6 +56,12 @@ void ProgressiveSchedule::cancel() {
   cancelled_ = true;
 }
 
+size_t FrameBudget::chunks(double spent_ms) const {
+  if (ms_per_chunk_ <= 0 || spent_ms <= 0) return chunks_;
+  const double left = std::max(0.0, options_.target_ms - spent_ms);
+  return std::min(chunks_, std::max<size_t>(1, size_t(std::floor(left / ms_per_chunk_))));
+}
+
 void FrameBudget::record(size_t chunks, double ms) {
   if (chunks == 0) return;
   const double measured = std::max(ms, 0.0) / double(chunks);

@@ -71,6 +71,9 @@ class FrameBudget {
   explicit FrameBudget(FrameBudgetOptions options = {}) : options_(options) {}
   /// Chunks to draw in the next frame (>= 1).
   size_t chunks() const { return chunks_; }
+  /// The same in a frame that has already spent `spent_ms` of the target on other work (the
+  /// re-upload after a cycle): only the chunks that fit the rest, at least one.
+  size_t chunks(double spent_ms) const;
   /// `chunks` chunks took `ms` to draw (ignored when chunks is 0).
   void record(size_t chunks, double ms);
   /// The current estimate of one chunk's drawing time (ms; negative before any measurement).

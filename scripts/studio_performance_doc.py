@@ -49,11 +49,20 @@ rows = [
     ("idle or UI-only frame (cached picture blitted, panels drawn)", "Editor/IdleFrame"),
     ("camera-interaction frame (coarse stand-in, half resolution)", "Editor/CameraFrame"),
     ("first camera frame after a cycle (rebuilds the stand-in)", "Editor/CoarseBuild"),
-    ("full redraw after a cycle (re-upload, every layer, blit, panels)", "Editor/FullRedraw"),
+    ("full redraw after a cycle in one frame (re-upload, every layer, blit, panels)", "Editor/FullRedraw"),
+    ("progressive full redraw after a cycle: time until the full picture is complete", "Editor/ProgressiveRedraw"),
 ]
 for label, name in rows:
     a, b = t(name + "/mesh:1"), t(name + "/mesh:0")
     lines.append(f"| {label} | {fmt(a)} | {fmt(b)} | {ratio(a, b)} |")
+prog1 = counters.get("Editor/ProgressiveRedraw/mesh:1", {})
+prog0 = counters.get("Editor/ProgressiveRedraw/mesh:0", {})
+longest = lambda c: c.get("longest_frame_ms")
+lines.append("| progressive: longest frame while the full picture builds up (the first includes the "
+             f"re-upload) | {fmt(longest(prog1))} | {fmt(longest(prog0))} | "
+             f"{ratio(longest(prog1), longest(prog0))} |")
+lines.append(f"| progressive: frames per full picture | {prog1.get('frames', 0):.0f} | "
+             f"{prog0.get('frames', 0):.0f} | - |")
 cyc, eng = t("Editor/Cycle/mesh:1"), t("Baseline/SmootherCycle/mesh:1")
 cyc10, eng10 = t("Editor/Cycle/mesh:0"), t("Baseline/SmootherCycle/mesh:0")
 lines += [

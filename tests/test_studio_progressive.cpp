@@ -158,6 +158,20 @@ TEST(StudioProgressive, BudgetConvergesOnTheTargetFromMeasuredTimes) {
   EXPECT_LE(double(b.chunks()) * 0.8, 50.0);
 }
 
+TEST(StudioProgressive, BudgetLeavesOutWhatTheFrameSpentElsewhere) {
+  FrameBudgetOptions o;
+  o.target_ms = 50;
+  o.initial_chunks = 64;
+  FrameBudget b(o);
+  EXPECT_EQ(b.chunks(30), 64u);  // no measurement yet: nothing to convert the time with
+  b.record(40, 40);              // 1 ms a chunk: 50 fit
+  EXPECT_EQ(b.chunks(), 50u);
+  EXPECT_EQ(b.chunks(0), 50u);
+  EXPECT_EQ(b.chunks(30), 20u);  // a 30 ms re-upload leaves 20 ms
+  EXPECT_EQ(b.chunks(90), 1u);   // over the target already: still one chunk, so it progresses
+  EXPECT_EQ(b.chunks(), 50u);    // the next frame has the whole budget again
+}
+
 TEST(StudioProgressive, BudgetNeverBelowOneChunkAndIgnoresEmptyFrames) {
   FrameBudget b;
   b.record(0, 1000);  // nothing drawn: no information

@@ -125,6 +125,7 @@ class Studio {
   std::unique_ptr<render::FrameCache> building_ = std::make_unique<render::FrameCache>();
   std::vector<double> cache_camera_key_;
   render::ProgressiveRedraw progressive_;
+  double upload_ms_this_frame_ = 0;  ///< sync_renderer()'s time in the frame being drawn
   render::FrameCache coarse_;  ///< a coarse frame, at kCoarseResolution of the window's size
   static constexpr double kCoarseResolution = 0.5;
   // The camera part of the last frame's drawing key, and when it last changed: the camera is
@@ -705,7 +706,8 @@ void Studio::draw_frame() {
         views_drawn.push_back(
             {d.before ? original_renderer_.get() : renderer_.get(), d.v, d.style});
       const render::ProgressiveStep step =
-          progressive_.advance(*building_, key, fb_w, fb_h, views_drawn, max_chunks);
+          progressive_.advance(*building_, key, fb_w, fb_h, views_drawn, max_chunks,
+                               upload_ms_this_frame_);
       if (step.complete) {
         std::swap(cache_, building_);
         cache_camera_key_ = camera_key;
@@ -868,12 +870,12 @@ int Studio::run() {
     }
     const auto upload_start = std::chrono::steady_clock::now();
     sync_renderer();
-    if (options_.timing && seen_.points != points_rev) {
-      glFinish();
-      upload_ms_.push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - upload_start)
-              .count());
-    }
+    if (options_.timing && seen_.points != points_rev) glFinish();
+    // The re-upload's time comes off this frame's budget of full-redraw chunks.
+    upload_ms_this_frame_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - upload_start)
+            .count();
+    if (options_.timing && seen_.points != points_rev) upload_ms_.push_back(upload_ms_this_frame_);
     draw_overlays();
     draw_help();
     draw_confirmations();
