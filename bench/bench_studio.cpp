@@ -13,7 +13,8 @@
 //                            a frame that fit the adaptive frame budget into a second
 //                            framebuffer, the previous picture shown until it is complete; the
 //                            time is until complete, counters longest_frame_ms (the first frame
-//                            includes the re-upload) and frames (per picture)
+//                            includes the re-upload), longest_later_frame_ms (the frames after
+//                            it) and frames (per picture)
 //   Editor/Cycle             one SSO cycle through the editor's path: Document step (undo
 //                            snapshot, quality, convergence) and the re-upload
 //   Editor/CoarseBuild       a camera frame right after the positions changed: it first
@@ -276,22 +277,26 @@ void BM_ProgressiveRedraw(benchmark::State& state) {
   using clock = std::chrono::steady_clock;
   Scene& s = scene(int(state.range(0)));
   frame(s, Frame::Full);  // the previous picture, shown while the new one builds up
-  double longest = 0, frames = 0, passes = 0;
+  double longest = 0, longest_later = 0, frames = 0, passes = 0;
   for (auto _ : state) {
     auto start = clock::now();
     reupload(s);  // after a cycle
     double upload_ms = std::chrono::duration<double, std::milli>(clock::now() - start).count();
     s.redraws += 1;
     for (bool complete = false; !complete; upload_ms = 0) {
+      const bool first = upload_ms > 0;
       complete = progressive_frame(s, upload_ms);
       const auto end = clock::now();
-      longest = std::max(longest, std::chrono::duration<double, std::milli>(end - start).count());
+      const double ms = std::chrono::duration<double, std::milli>(end - start).count();
+      longest = std::max(longest, ms);
+      if (!first) longest_later = std::max(longest_later, ms);
       start = end;
       ++frames;
     }
     ++passes;
   }
   state.counters["longest_frame_ms"] = longest;
+  state.counters["longest_later_frame_ms"] = longest_later;  // the frames after the re-upload
   state.counters["frames"] = frames / std::max(1.0, passes);
   state.counters["chunks_per_frame"] = double(s.progressive.budget().chunks());
 }

@@ -51,9 +51,9 @@ ProgressiveStep ProgressiveRedraw::advance(FrameCache& target, const std::vector
   target.end();
   if (schedule_.complete()) {
     target.assign(key);
+    pass_ms_ = pass_ms();
     active_ = false;
     step.complete = true;
-    pass_ms_ = pass_ms();
   }
   return step;
 }

@@ -58,9 +58,12 @@ for label, name in rows:
 prog1 = counters.get("Editor/ProgressiveRedraw/mesh:1", {})
 prog0 = counters.get("Editor/ProgressiveRedraw/mesh:0", {})
 longest = lambda c: c.get("longest_frame_ms")
+later = lambda c: c.get("longest_later_frame_ms") if c.get("frames", 0) > 1 else None
 lines.append("| progressive: longest frame while the full picture builds up (the first includes the "
              f"re-upload) | {fmt(longest(prog1))} | {fmt(longest(prog0))} | "
              f"{ratio(longest(prog1), longest(prog0))} |")
+lines.append("| progressive: longest of the later frames (chunks only, previous picture shown) | "
+             f"{fmt(later(prog1))} | {fmt(later(prog0))} | - |")
 lines.append(f"| progressive: frames per full picture | {prog1.get('frames', 0):.0f} | "
              f"{prog0.get('frames', 0):.0f} | - |")
 cyc, eng = t("Editor/Cycle/mesh:1"), t("Baseline/SmootherCycle/mesh:1")

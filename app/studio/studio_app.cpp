@@ -126,6 +126,7 @@ class Studio {
   std::vector<double> cache_camera_key_;
   render::ProgressiveRedraw progressive_;
   double upload_ms_this_frame_ = 0;  ///< sync_renderer()'s time in the frame being drawn
+  render::ProgressiveStep last_step_;  ///< the last frame's chunks of a full redraw
   render::FrameCache coarse_;  ///< a coarse frame, at kCoarseResolution of the window's size
   static constexpr double kCoarseResolution = 0.5;
   // The camera part of the last frame's drawing key, and when it last changed: the camera is
@@ -695,20 +696,21 @@ void Studio::draw_frame() {
       progressive_.cancel();
       last_kind_ = FrameKind::Coarse;
     } else {
-      // The full picture, a budget of chunks a frame (all at once while the camera moves over
-      // a mesh small enough to go without the stand-in: a pass would restart every frame).
+      // The full picture, a budget of chunks a frame; all at once while the camera moves or
+      // Play runs over a mesh small enough to go without the stand-in (a pass would restart on
+      // every change and the picture would wait for the changes to stop).
       const long setting = doc_.view.progressive_chunks;
-      const size_t max_chunks = setting < 0 || (camera_moving() && options_.script_path.empty())
-                                    ? render::ProgressiveRedraw::kAll
-                                    : size_t(setting);
+      const bool changing = options_.script_path.empty() && (camera_moving() || doc_.playing);
+      const size_t max_chunks =
+          setting < 0 || changing ? render::ProgressiveRedraw::kAll : size_t(setting);
       std::vector<render::ViewDraw> views_drawn;
       for (const ViewDraw& d : draws)
         views_drawn.push_back(
             {d.before ? original_renderer_.get() : renderer_.get(), d.v, d.style});
-      const render::ProgressiveStep step =
+      last_step_ =
           progressive_.advance(*building_, key, fb_w, fb_h, views_drawn, max_chunks,
                                upload_ms_this_frame_);
-      if (step.complete) {
+      if (last_step_.complete) {
         std::swap(cache_, building_);
         cache_camera_key_ = camera_key;
         cache_->blit();
@@ -888,8 +890,13 @@ int Studio::run() {
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start)
               .count();
       (seen_.points != points_rev ? upload_frame_ms_ : frame_ms_[int(last_kind_)]).push_back(ms);
-      if (std::getenv("MESHSMOOTH_STUDIO_FRAME_LOG"))
-        std::fprintf(stderr, "frame %d: %.1f ms\n", frames_, ms);
+      if (std::getenv("MESHSMOOTH_STUDIO_FRAME_LOG")) {
+        if (last_kind_ == FrameKind::Building || last_kind_ == FrameKind::Full)
+          std::fprintf(stderr, "frame %d: %.1f ms (%zu chunks drawn in %.1f ms)\n", frames_, ms,
+                       last_step_.chunks, last_step_.draw_ms);
+        else
+          std::fprintf(stderr, "frame %d: %.1f ms\n", frames_, ms);
+      }
     }
     ++frames_;
     if (scripted && script_done) break;
