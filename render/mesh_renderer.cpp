@@ -482,8 +482,7 @@ void MeshRenderer::bind_fill(const ViewTransform& view, const DrawStyle& style,
   }
 }
 
-std::vector<LayerRuns> MeshRenderer::plan(const ViewTransform& view,
-                                          const DrawStyle& style) const {
+std::vector<LayerRuns> MeshRenderer::plan(const ViewTransform& view, const DrawStyle& style) const {
   std::vector<LayerRuns> layers;
   if (num_nodes_ == 0) return layers;
   const Mat4 mvp = view_mvp(view, origin_x_, origin_y_, origin_z_);

@@ -11,7 +11,8 @@
 //
 // Big meshes: every layer is drawn in runs of chunks that are not wholly outside the view
 // (render/view_culling.h), and draw_coarse() draws a vertex-clustered stand-in of the fill
-// (render/vertex_clustering.h) for the frames in which the camera moves.
+// (render/vertex_clustering.h) for the frames in which the camera moves; plan() and draw_part()
+// let render/progressive_redraw.h draw the full picture over several frames.
 #pragma once
 #include <array>
 #include <cstdint>

@@ -6,8 +6,8 @@ namespace ms::render {
 
 ProgressiveStep ProgressiveRedraw::advance(FrameCache& target, const std::vector<double>& key,
                                            int width, int height,
-                                           const std::vector<ViewDraw>& views,
-                                           size_t max_chunks, double spent_ms) {
+                                           const std::vector<ViewDraw>& views, size_t max_chunks,
+                                           double spent_ms) {
   ProgressiveStep step;
   target.bind(width, height);
   if (!active_ || key != key_ || width != width_ || height != height_) {
@@ -34,7 +34,8 @@ ProgressiveStep ProgressiveRedraw::advance(FrameCache& target, const std::vector
   }
   const auto t0 = std::chrono::steady_clock::now();
   const size_t before = schedule_.chunks_handed_out();
-  for (const DrawPiece& d : schedule_.next(max_chunks == 0 ? budget_.chunks(spent_ms) : max_chunks)) {
+  for (const DrawPiece& d :
+       schedule_.next(max_chunks == 0 ? budget_.chunks(spent_ms) : max_chunks)) {
     const size_t i = part_view_[d.part];
     // A view's first piece clears its depth (3D), as a one-frame draw() does.
     views[i].renderer->draw_part(views[i].view, views[i].style, part_layer_[d.part],

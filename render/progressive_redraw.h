@@ -23,8 +23,8 @@ struct ViewDraw {
 
 /// What one advance() did.
 struct ProgressiveStep {
-  size_t chunks = 0;     ///< chunks drawn this frame
-  double draw_ms = 0;    ///< their drawing time, until glFinish returned
+  size_t chunks = 0;       ///< chunks drawn this frame
+  double draw_ms = 0;      ///< their drawing time, until glFinish returned
   bool restarted = false;  ///< a new pass began this frame
   bool complete = false;   ///< the picture is complete (the target holds it)
 };
@@ -42,8 +42,8 @@ class ProgressiveRedraw {
   /// `max_chunks`: 0 the adaptive budget (less what `spent_ms`, other work of this frame such as
   /// a re-upload, took of it), kAll everything, else that many. Leaves the window's framebuffer
   /// bound; on completion target holds the picture for key.
-  ProgressiveStep advance(FrameCache& target, const std::vector<double>& key, int width,
-                          int height, const std::vector<ViewDraw>& views, size_t max_chunks,
+  ProgressiveStep advance(FrameCache& target, const std::vector<double>& key, int width, int height,
+                          const std::vector<ViewDraw>& views, size_t max_chunks,
                           double spent_ms = 0);
   /// Forgets the pass in progress (the next advance() starts over).
   void cancel() { active_ = false; }
@@ -58,8 +58,8 @@ class ProgressiveRedraw {
  private:
   ProgressiveSchedule schedule_;
   FrameBudget budget_;
-  std::vector<size_t> part_view_;  ///< view index of each part of the schedule
-  std::vector<Layer> part_layer_;  ///< and its layer
+  std::vector<size_t> part_view_;   ///< view index of each part of the schedule
+  std::vector<Layer> part_layer_;   ///< and its layer
   std::vector<bool> view_started_;  ///< a piece of that view was drawn in this pass
   std::vector<double> key_;
   int width_ = 0, height_ = 0;

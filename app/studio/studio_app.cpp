@@ -125,7 +125,7 @@ class Studio {
   std::unique_ptr<render::FrameCache> building_ = std::make_unique<render::FrameCache>();
   std::vector<double> cache_camera_key_;
   render::ProgressiveRedraw progressive_;
-  double upload_ms_this_frame_ = 0;  ///< sync_renderer()'s time in the frame being drawn
+  double upload_ms_this_frame_ = 0;    ///< sync_renderer()'s time in the frame being drawn
   render::ProgressiveStep last_step_;  ///< the last frame's chunks of a full redraw
   render::FrameCache coarse_;  ///< a coarse frame, at kCoarseResolution of the window's size
   static constexpr double kCoarseResolution = 0.5;
@@ -657,24 +657,17 @@ void Studio::draw_frame() {
     last_camera_key_ = camera_key;
   }
   camera_topology_ = topology;
-  auto draw_views = [&](bool coarse, int w, int h) {
-    glViewport(0, 0, w, h);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    for (const ViewDraw& d : draws) {
-      render::MeshRenderer& r = d.before ? *original_renderer_ : *renderer_;
-      if (coarse)
-        r.draw_coarse(render::scaled(d.v, kCoarseResolution), d.style);
-      else
-        r.draw(d.v, d.style);
-    }
-  };
   const int coarse_w = std::max(1, int(fb_w * kCoarseResolution));
   const int coarse_h = std::max(1, int(fb_h * kCoarseResolution));
   // The coarse stand-in for this drawing key, drawn at most once per key.
   auto show_coarse = [&] {
     if (!coarse_.holds(key, coarse_w, coarse_h)) {
       coarse_.begin(key, coarse_w, coarse_h);
-      draw_views(true, coarse_w, coarse_h);
+      glViewport(0, 0, coarse_w, coarse_h);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      for (const ViewDraw& d : draws)
+        (d.before ? *original_renderer_ : *renderer_)
+            .draw_coarse(render::scaled(d.v, kCoarseResolution), d.style);
       coarse_.end();
     }
     coarse_.blit_scaled(fb_w, fb_h);
@@ -707,9 +700,8 @@ void Studio::draw_frame() {
       for (const ViewDraw& d : draws)
         views_drawn.push_back(
             {d.before ? original_renderer_.get() : renderer_.get(), d.v, d.style});
-      last_step_ =
-          progressive_.advance(*building_, key, fb_w, fb_h, views_drawn, max_chunks,
-                               upload_ms_this_frame_);
+      last_step_ = progressive_.advance(*building_, key, fb_w, fb_h, views_drawn, max_chunks,
+                                        upload_ms_this_frame_);
       if (last_step_.complete) {
         std::swap(cache_, building_);
         cache_camera_key_ = camera_key;
