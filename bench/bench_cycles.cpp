@@ -197,9 +197,11 @@ void BM_LaplaceCycle(benchmark::State& state) {
   report(state, source, threads, total, cpu_total);
 }
 
-// The paper's Table 4 run: 50 default cycles (Smoother::step, as `meshsmooth smooth` runs them,
-// without the finish pass) on the Table 4 size mesh with all threads; quality before and after.
+// The paper's Table 4 run: 50 cycles (Smoother::step, as `meshsmooth smooth` runs them, without
+// the finish pass) on the Table 4 size mesh with all threads; quality before and after. Arg 0:
+// the default pipeline's cycles; 1: the paper's variant (eq. 3-7 exactly, the cycles Table 4 times).
 void BM_Table4FiftyCycles(benchmark::State& state) {
+  const bool paper = state.range(0) == 1;
   const Mesh& mesh = table4_mesh();
   int threads = 1;
 #ifdef _OPENMP
@@ -211,6 +213,7 @@ void BM_Table4FiftyCycles(benchmark::State& state) {
   for (auto _ : state) {
     SmoothOptions o;
     o.keep_history = false;
+    if (paper) o.variant = SsoVariant::Paper;
     Smoother s(mesh, o);
     const auto t0 = Clock::now();
     const std::clock_t c0 = std::clock();
@@ -228,13 +231,28 @@ void BM_Table4FiftyCycles(benchmark::State& state) {
   state.counters["min_before"] = min0;
   state.counters["mean_after"] = mean1;
   state.counters["min_after"] = min1;
-  state.SetLabel("table4-triangles");
+  state.SetLabel(paper ? "paper" : "default");
 }
 
-// Scaling sweep: the bare SSO cycle on split quad grids of 10^4 .. 10^7 triangles.
+// Scaling sweep: default Smoother::step() cycles on split quad grids of 10^4 .. 10^7 triangles.
 void BM_SsoScaling(benchmark::State& state) {
   const Mesh& mesh = triangle_grid(size_t(state.range(0)));
-  sso_cycle_on(state, mesh, int(state.range(1)));
+  const int threads = int(state.range(1));
+  set_threads(threads);
+  SmoothOptions o;
+  o.keep_history = false;
+  Smoother s(mesh, o);
+  s.step();  // the first step allocates the cycle's buffers
+  double total = 0, cpu_total = 0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    const double c0 = process_cpu_seconds();
+    CycleReport r = s.step();
+    cpu_total += process_cpu_seconds() - c0;
+    total += std::chrono::duration<double>(Clock::now() - t0).count();
+    benchmark::DoNotOptimize(r);
+  }
+  report(state, mesh, threads, total, cpu_total);
   state.SetLabel("triangle-grid");
 }
 
@@ -324,7 +342,7 @@ BENCHMARK(BM_SsoCycle)->Apply(cycle_args)->Apply(reordered_args);
 BENCHMARK(BM_SmootherStep)->Apply(cycle_args)->Apply(reordered_args);
 BENCHMARK(BM_GetmeCycle)->Apply(cycle_args);
 BENCHMARK(BM_LaplaceCycle)->Apply(cycle_args);
-BENCHMARK(BM_Table4FiftyCycles)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Table4FiftyCycles)->Arg(0)->Arg(1)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SsoScaling)
     ->ArgsProduct({{10000, 100000, 1000000, 10000000}, {1, 2}})
     ->ArgNames({"elements", "threads"})

@@ -33,7 +33,9 @@ def main():
       ", which does not affect the timed code.")
     w("")
 
-    t4 = (by.get("BM_Table4FiftyCycles") or [None])[0]
+    t4_rows = {b.get("label", ""): b for b in by.get("BM_Table4FiftyCycles", [])}
+    t4 = t4_rows.get("default")
+    t4_paper = t4_rows.get("paper")
     w("## The paper's Table 4: 50 SSO cycles on a planar triangle mesh")
     w("")
     w("| | nodes | triangles | initial mean / min | after 50 cycles | 50 cycles, CPU | 50 cycles, GPU |")
@@ -47,20 +49,24 @@ def main():
         gpu_txt = f"{gpu['device_ms_50_cycles']:.2f} ms device ({gpu.get('label', '')})"
     else:
         gpu_txt = "not measured: " + (gpu.get("error_message", "no GPU") if gpu else "no GPU")
-    if t4:
-        c = t4
-        w(f"| meshsmooth, default pipeline cycles ({int(c['threads'])} threads) | "
+    for c, what, gpu_cell in ((t4_paper, "the paper's SSO (eq. 3-7)", "-"),
+                              (t4, "default pipeline cycles", gpu_txt)):
+        if not c:
+            continue
+        w(f"| meshsmooth, {what} ({int(c['threads'])} threads) | "
           f"{int(c['nodes']):,} | {int(c['elements']):,} | "
           f"{c['mean_before']:.3f} / {c['min_before']:.3f} | "
           f"{c['mean_after']:.3f} / {c['min_after']:.3f} | {c['seconds_50_cycles']:.3f} s "
-          f"(CPU time {c['cpu_seconds_50_cycles']:.3f} s) | {gpu_txt} |")
+          f"(CPU time {c['cpu_seconds_50_cycles']:.3f} s) | {gpu_cell} |")
     w("")
-    w("The meshsmooth row is 50 `Smoother::step()` cycles of the default pipeline (SSO with equal "
-      "weights, sigma 2, the validity guard, and the quality and move measurements of every "
-      "cycle's report) on the Delaunay gear plate of `bench/bench_meshes.cpp`, sized to the "
-      "paper's mesh; the finish pass and the polish are not part of the 50 cycles. Quality is the "
-      "radius ratio, as in the paper. The GPU column is the CUDA backend's device time (CUDA "
-      "events) for the same 50 cycles, from `scripts/gpu-check` on a machine with a GPU.")
+    w("The meshsmooth rows are 50 `Smoother::step()` cycles on the Delaunay gear plate of "
+      "`bench/bench_meshes.cpp`, sized to the paper's mesh: the paper's variant (quality-gain "
+      "weights, sigma 1, no guard: the algorithm Table 4 times) and the default pipeline's cycles "
+      "(equal weights, sigma 2, the validity guard); both include the quality and move "
+      "measurements of every cycle's report; the finish pass and the polish are not part of the "
+      "50 cycles. Quality is the radius ratio, as in the paper. The GPU column is the CUDA "
+      "backend's device time (CUDA events) for the default cycles, from `scripts/gpu-check` on a "
+      "machine with a GPU.")
     w("")
 
     w("## One cycle on meshes of about a million elements")
@@ -87,7 +93,7 @@ def main():
           f"{b['x_laplace']:.1f} |")
     w("")
 
-    w("## Scaling: the SSO cycle on split quad grids")
+    w("## Scaling: default SSO steps on split quad grids")
     w("")
     w("| triangles | threads | ms / cycle (wall) | CPU ms / cycle | CPU ns / element |")
     w("|---:|---:|---:|---:|---:|")
@@ -105,6 +111,10 @@ def main():
         w("")
         w(f"- a `Smoother` built from the mesh (moved in) and 3 default steps: "
           f"{mem['smoother_bytes_per_element']:.0f} bytes per element;")
+        if "run_bytes_per_element" in mem:
+            w(f"- the same running the whole default `run()` (50 cycles, the best state kept, the "
+              f"finish pass and the polish), as `meshsmooth smooth` does: "
+              f"{mem['run_bytes_per_element']:.0f} bytes per element;")
         w(f"- the bare SSO cycle's own buffers (corner slots, deformed corners, weights, new "
           f"positions): {mem['cycle_bytes_per_element']:.0f} bytes per element.")
         w("")
@@ -119,10 +129,12 @@ def main():
     w("")
     w("| target | measured | met |")
     w("|---|---|---|")
-    if t4:
-        sec = t4["seconds_50_cycles"]
-        w(f"| 50 SSO cycles on the Table 4 mesh <= 0.5 s | {sec:.2f} s wall "
-          f"(CPU time {t4['cpu_seconds_50_cycles']:.2f} s over {int(t4['threads'])} threads) | "
+    for c, what in ((t4_paper, "paper's SSO"), (t4, "default")):
+        if not c:
+            continue
+        sec = c["seconds_50_cycles"]
+        w(f"| 50 SSO cycles on the Table 4 mesh <= 0.5 s ({what}) | {sec:.2f} s wall "
+          f"(CPU time {c['cpu_seconds_50_cycles']:.2f} s over {int(c['threads'])} threads) | "
           f"{'yes' if sec <= 0.5 else 'no'} |")
     scal = [b for b in by.get("BM_SsoScaling", []) if int(b["threads"]) == 1]
     if len(scal) >= 2:
@@ -133,10 +145,11 @@ def main():
           f"{int(scal[-1]['elements']):,} | cost per element varies {spread:.2f}x over the sweep "
           f"(CPU time, 1 thread) | {'yes' if spread <= 1.5 else 'no'} (within 1.5x counted as linear) |")
     if mem:
-        m = mem["smoother_bytes_per_element"]
-        w(f"| peak memory <= 150 bytes per element beyond the loaded mesh | {m:.0f} bytes "
-          f"(Smoother), {mem['cycle_bytes_per_element']:.0f} bytes (bare cycle) | "
-          f"{'yes' if m <= 150 else 'no'} (Smoother) |")
+        m = max(mem["smoother_bytes_per_element"], mem.get("run_bytes_per_element", 0))
+        w(f"| peak memory <= 150 bytes per element beyond the loaded mesh | "
+          f"{mem['smoother_bytes_per_element']:.0f} bytes (3 steps), "
+          f"{mem.get('run_bytes_per_element', float('nan')):.0f} bytes (whole run) | "
+          f"{'yes' if m <= 150 else 'no'} |")
     if load_b:
         ls = load_b["seconds_per_load"]
         w(f"| loading a 10^6-element OBJ < 1 s | {ls:.2f} s wall, "
