@@ -372,13 +372,30 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   prepared_ = false;
   sso_gather_nodes(mesh_, nullptr, params, movable_, buffers_, proposal_, &xy_);
 
+  // The moves (for the report), summed in fixed chunks of nodes and the chunks in order: the
+  // same bits for any thread count, no per-node array. Measured while the new positions are
+  // written, and again only if the guard or the untangling moves a node afterwards.
+  constexpr long kChunk = 4096;
+  const long chunks = (nn + kChunk - 1) / kChunk;
+  std::vector<double> chunk_sum(size_t(chunks), 0.0), chunk_max(size_t(chunks), 0.0);
+  std::vector<size_t> chunk_count(size_t(chunks), 0);
+  auto add_move = [&](long c, long i) {
+    if (!movable_[size_t(i)]) return;
+    const double d = norm(proposal_[size_t(i)] - xy_[size_t(i)]);
+    chunk_sum[size_t(c)] += d;
+    chunk_max[size_t(c)] = std::max(chunk_max[size_t(c)], d);
+    chunk_count[size_t(c)]++;
+  };
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
-  for (long i = 0; i < nn; ++i) {
-    Vec2& x = proposal_[size_t(i)];
-    if (movable_[size_t(i)] && slide_.slides(size_t(i))) x = slide_.project(size_t(i), x);
-    mesh_.points[size_t(i)].x = x.x;
-    mesh_.points[size_t(i)].y = x.y;
-  }
+  for (long c = 0; c < chunks; ++c)
+    for (long i = c * kChunk; i < std::min(nn, (c + 1) * kChunk); ++i) {
+      Vec2& x = proposal_[size_t(i)];
+      if (movable_[size_t(i)] && slide_.slides(size_t(i))) x = slide_.project(size_t(i), x);
+      mesh_.points[size_t(i)].x = x.x;
+      mesh_.points[size_t(i)].y = x.y;
+      add_move(c, i);
+    }
+  bool moves_measured = true;  // false once a node moves after the writing above
   // Puts node i at x in both position stores.
   auto place = [this](size_t i, Vec2 x) {
     proposal_[i] = x;
@@ -386,19 +403,24 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
     mesh_.points[i].y = x.y;
   };
 
-  // Set when quality_ and valid_ hold the final positions' measures: the guard's last check saw
-  // the final positions, so the report needs no second pass over the elements.
+  // Set when the guard's last check saw the final positions: its measures (valid_, summary) are
+  // the report's, with no second pass over the elements.
   bool measured = false;
   size_t invalid_final = 0;  // with measured: the invalid elements of the final positions
+  MeanMin summary;    // with measured: their mean and minimum quality
   if (r.guarded) {
     pulled_.assign(size_t(nn), 0);
     offending_.resize(size_t(nn));
     for (int round = 0;; ++round) {
       // Round 0 checks the positions the cycle proposes and deforms them for the next cycle in
       // the same pass; pulled-back positions get a plain check.
-      const size_t invalid =
-          round == 0 ? sso_deform_and_check(mesh_, params, buffers_, valid_, quality_, next)
-                     : check_elements(mesh_, options_.metric, &valid_, &quality_);
+      size_t invalid = 0;
+      if (round == 0) {
+        invalid = sso_deform_and_check(mesh_, params, buffers_, valid_, summary, next);
+      } else {
+        invalid = check_elements(mesh_, options_.metric, &valid_, &quality_);
+        mean_and_min(quality_, &summary.mean, &summary.min);
+      }
       if (invalid == 0) {  // nothing to pull back: the usual cycle skips the node pass
         measured = true;
         prepared_ = round == 0;
@@ -427,6 +449,7 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
       // previous, valid position the element is valid again, and each full round puts at least
       // one more node back, so the loop ends.
       const bool partial = round < eff.guard_partial_rounds;
+      moves_measured = false;
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
       for (long i = 0; i < nn; ++i) {
         if (!offending_[size_t(i)]) continue;
@@ -463,6 +486,7 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
         NodeSearchResult b = best_position_for_node(mesh_, uint32_t(i), Metric::MeanRatio);
         if (b.min_quality > q0) {
           place(size_t(i), b.position);
+          moves_measured = false;
           r.nodes_untangled++;
         }
       }
@@ -470,21 +494,14 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
     last_invalid_ = count_invalid_elements(mesh_);
   }
 
-  // The moves, summed in fixed chunks of nodes and the chunks in order: the same bits for any
-  // thread count, no per-node array.
-  constexpr long kChunk = 4096;
-  const long chunks = (nn + kChunk - 1) / kChunk;
-  std::vector<double> chunk_sum(size_t(chunks), 0.0), chunk_max(size_t(chunks), 0.0);
-  std::vector<size_t> chunk_count(size_t(chunks), 0);
+  if (!moves_measured) {
+    std::fill(chunk_sum.begin(), chunk_sum.end(), 0.0);
+    std::fill(chunk_max.begin(), chunk_max.end(), 0.0);
+    std::fill(chunk_count.begin(), chunk_count.end(), size_t(0));
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
-  for (long c = 0; c < chunks; ++c)
-    for (long i = c * kChunk; i < std::min(nn, (c + 1) * kChunk); ++i) {
-      if (!movable_[size_t(i)]) continue;
-      const double d = norm(proposal_[size_t(i)] - xy_[size_t(i)]);
-      chunk_sum[size_t(c)] += d;
-      chunk_max[size_t(c)] = std::max(chunk_max[size_t(c)], d);
-      chunk_count[size_t(c)]++;
-    }
+    for (long c = 0; c < chunks; ++c)
+      for (long i = c * kChunk; i < std::min(nn, (c + 1) * kChunk); ++i) add_move(c, i);
+  }
   double move_sum = 0;
   size_t movable_count = 0;
   for (long c = 0; c < chunks; ++c) {
@@ -494,10 +511,11 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   }
   r.mean_move = movable_count ? move_sum / double(movable_count) : 0.0;
   if (!measured) {  // unguarded (tangled, or the paper variant): the final positions now
-    invalid_final = sso_deform_and_check(mesh_, params, buffers_, valid_, quality_, next);
+    invalid_final = sso_deform_and_check(mesh_, params, buffers_, valid_, summary, next);
     prepared_ = true;
   }
-  mean_and_min(quality_, &r.mean_quality, &r.min_quality);
+  r.mean_quality = summary.mean;
+  r.min_quality = summary.min;
   r.invalid = invalid_final;
   prepared_params_ = params;
   std::swap(xy_, proposal_);  // the positions now are the ones proposed and kept

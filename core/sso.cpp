@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/corner_scratch.h"
+#include "core/stats.h"
 #include "core/sso_triangle.h"
 #include "core/triangle_lanes.h"
 
@@ -129,7 +130,7 @@ bool unit_weights(const SsoCycleParams& params) {
 // Returns the number of invalid elements (0 without `valid`).
 size_t deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleBuffers& buffers,
                        const SsoCycleLayout& layout, std::vector<uint8_t>* valid,
-                       std::vector<double>* quality) {
+                       MeanMin* summary) {
   const std::vector<uint32_t>* incidence = layout.incidence;
   const Vec2* positions = layout.positions ? layout.positions->data() : nullptr;
   const long ne = long(mesh.num_elements());
@@ -143,7 +144,6 @@ size_t deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleB
   // Unit weights need no weight array (8 bytes per element less).
   buffers.element_weight.resize(unit ? 0 : size_t(ne));
   if (valid) valid->resize(size_t(ne));
-  if (quality) quality->resize(size_t(ne));
 
   auto weight_of = [&params](double q_before, double q_after) {
     double w = 1.0;
@@ -155,70 +155,98 @@ size_t deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleB
     return std::max(w, params.gain_floor);
   };
 
+  // The blocks go in chunks of kQualitySumChunk elements: each chunk's quality sum and minimum
+  // are taken in element order, the chunks' in chunk order, exactly as mean_and_min does, so the
+  // summary has mean_and_min's bits without a quality array.
   const long blocks = (ne + kTriangleLanes - 1) / kTriangleLanes;
+  static_assert(kQualitySumChunk % kTriangleLanes == 0, "chunks hold whole blocks");
+  constexpr long kChunkBlocks = long(kQualitySumChunk) / kTriangleLanes;
+  const long chunks = (blocks + kChunkBlocks - 1) / kChunkBlocks;
+  std::vector<double> chunk_sum(summary ? size_t(chunks) : 0), chunk_min(chunk_sum.size());
   size_t invalid = 0;  // an integer sum: the same for any thread count
 #pragma omp parallel for schedule(static) reduction(+ : invalid) if (ne >= kParallelMinItems)
-  for (long b = 0; b < blocks; ++b) {
-    const size_t first = size_t(b) * kTriangleLanes;
-    if (triangle_kernel && triangle_block(mesh, first)) {
-      TriangleLanes in, out;
-      double q_before[kTriangleLanes], q_after[kTriangleLanes];
-      uint8_t ok[kTriangleLanes];
-      if (positions)
-        load_triangle_lanes(mesh, positions, first, &in);
-      else
-        load_triangle_lanes(mesh, first, &in);
-      sso_deform_triangle_lanes(in, params.sigma, &out, q_before, need_q_after ? q_after : nullptr,
-                                valid ? ok : nullptr);
-      const uint32_t c0 = mesh.elem_offsets[first];
-      Vec2* corners = buffers.corners.data();
-      if (incidence) {
-        const uint32_t* to = incidence->data() + c0;
-        for (int l = 0; l < kTriangleLanes; ++l)
-          for (int i = 0; i < 3; ++i) corners[to[3 * l + i]] = {out.x[i][l], out.y[i][l]};
-      } else {
-        for (int l = 0; l < kTriangleLanes; ++l)
-          for (int i = 0; i < 3; ++i) corners[c0 + 3 * l + i] = {out.x[i][l], out.y[i][l]};
-      }
-      if (!unit)
-        for (int l = 0; l < kTriangleLanes; ++l)
-          buffers.element_weight[first + size_t(l)] =
-              weight_of(q_before[l], need_q_after ? q_after[l] : 0.0);
-      if (valid)
-        for (int l = 0; l < kTriangleLanes; ++l) {
-          (*valid)[first + size_t(l)] = ok[l];
-          invalid += ok[l] ? 0 : 1;
-          // The deform's q_before is the element's radius ratio, the quality asked for.
-          if (quality) (*quality)[first + size_t(l)] = q_before[l];
+  for (long c = 0; c < chunks; ++c) {
+    double sum = 0, lowest = 2.0;
+    auto add_quality = [&](double q) {
+      sum += q;
+      lowest = std::min(lowest, q);
+    };
+    for (long b = c * kChunkBlocks; b < std::min(blocks, (c + 1) * kChunkBlocks); ++b) {
+      const size_t first = size_t(b) * kTriangleLanes;
+      if (triangle_kernel && triangle_block(mesh, first)) {
+        TriangleLanes in, out;
+        double q_before[kTriangleLanes], q_after[kTriangleLanes];
+        uint8_t ok[kTriangleLanes];
+        if (positions)
+          load_triangle_lanes(mesh, positions, first, &in);
+        else
+          load_triangle_lanes(mesh, first, &in);
+        sso_deform_triangle_lanes(in, params.sigma, &out, q_before,
+                                  need_q_after ? q_after : nullptr, valid ? ok : nullptr);
+        const uint32_t c0 = mesh.elem_offsets[first];
+        Vec2* corners = buffers.corners.data();
+        if (incidence) {
+          const uint32_t* to = incidence->data() + c0;
+          for (int l = 0; l < kTriangleLanes; ++l)
+            for (int i = 0; i < 3; ++i) corners[to[3 * l + i]] = {out.x[i][l], out.y[i][l]};
+        } else {
+          for (int l = 0; l < kTriangleLanes; ++l)
+            for (int i = 0; i < 3; ++i) corners[c0 + 3 * l + i] = {out.x[i][l], out.y[i][l]};
         }
-      continue;
-    }
-    const size_t last = std::min(first + kTriangleLanes, size_t(ne));
-    for (size_t e = first; e < last; ++e) {
-      const uint32_t* v = mesh.element(e);
-      const int n = mesh.element_size(e);
-      CornerScratch shrunk;
-      SsoFactors f;
-      CornerScratch p;
-      for (int i = 0; i < n; ++i) p[i] = positions ? positions[v[i]] : xy(mesh.points[v[i]]);
-      if (n == 3 && triangle_kernel) {
-        sso_deform_triangle(p, params.sigma, shrunk, &f.q_before,
-                            need_q_after ? &f.q_after : nullptr);
-      } else {
-        f = sso_deform(p, n, params.metric, params.lambda_metric, params.sigma, shrunk);
+        if (!unit)
+          for (int l = 0; l < kTriangleLanes; ++l)
+            buffers.element_weight[first + size_t(l)] =
+                weight_of(q_before[l], need_q_after ? q_after[l] : 0.0);
+        if (valid)
+          for (int l = 0; l < kTriangleLanes; ++l) {
+            (*valid)[first + size_t(l)] = ok[l];
+            invalid += ok[l] ? 0 : 1;
+            // The deform's q_before is the element's radius ratio, the quality asked for.
+            add_quality(q_before[l]);
+          }
+        continue;
       }
-      const uint32_t c0 = mesh.elem_offsets[e];
-      for (int i = 0; i < n; ++i)
-        buffers.corners[incidence ? (*incidence)[c0 + uint32_t(i)] : c0 + uint32_t(i)] = shrunk[i];
-      if (!unit) buffers.element_weight[e] = weight_of(f.q_before, f.q_after);
-      if (valid) {
-        const bool ok = polygon_is_valid(p, n);
-        (*valid)[e] = ok ? 1 : 0;
-        invalid += ok ? 0 : 1;
-        // q_before is polygon_quality(params.metric), element_quality of a planar element.
-        if (quality) (*quality)[e] = f.q_before;
+      const size_t last = std::min(first + kTriangleLanes, size_t(ne));
+      for (size_t e = first; e < last; ++e) {
+        const uint32_t* v = mesh.element(e);
+        const int n = mesh.element_size(e);
+        CornerScratch shrunk;
+        SsoFactors f;
+        CornerScratch p;
+        for (int i = 0; i < n; ++i) p[i] = positions ? positions[v[i]] : xy(mesh.points[v[i]]);
+        if (n == 3 && triangle_kernel) {
+          sso_deform_triangle(p, params.sigma, shrunk, &f.q_before,
+                              need_q_after ? &f.q_after : nullptr);
+        } else {
+          f = sso_deform(p, n, params.metric, params.lambda_metric, params.sigma, shrunk);
+        }
+        const uint32_t c0 = mesh.elem_offsets[e];
+        for (int i = 0; i < n; ++i)
+          buffers.corners[incidence ? (*incidence)[c0 + uint32_t(i)] : c0 + uint32_t(i)] =
+              shrunk[i];
+        if (!unit) buffers.element_weight[e] = weight_of(f.q_before, f.q_after);
+        if (valid) {
+          const bool ok = polygon_is_valid(p, n);
+          (*valid)[e] = ok ? 1 : 0;
+          invalid += ok ? 0 : 1;
+          // q_before is polygon_quality(params.metric), element_quality of a planar element.
+          add_quality(f.q_before);
+        }
       }
     }
+    if (summary) {
+      chunk_sum[size_t(c)] = sum;
+      chunk_min[size_t(c)] = lowest;
+    }
+  }
+  if (summary) {
+    double sum = 0, lowest = 2.0;
+    for (long c = 0; c < chunks; ++c) {
+      sum += chunk_sum[size_t(c)];
+      lowest = std::min(lowest, chunk_min[size_t(c)]);
+    }
+    summary->mean = ne ? sum / double(ne) : 0.0;
+    summary->min = ne ? lowest : 0.0;
   }
   return invalid;
 }
@@ -238,8 +266,8 @@ void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycl
 
 size_t sso_deform_and_check(const Mesh& mesh, const SsoCycleParams& params,
                             SsoCycleBuffers& buffers, std::vector<uint8_t>& valid,
-                            std::vector<double>& quality, const SsoCycleLayout& layout) {
-  return deform_elements(mesh, params, buffers, layout, &valid, &quality);
+                            MeanMin& summary, const SsoCycleLayout& layout) {
+  return deform_elements(mesh, params, buffers, layout, &valid, &summary);
 }
 
 void sso_gather_nodes(const Mesh& mesh, const std::vector<uint32_t>* slots,

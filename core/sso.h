@@ -122,14 +122,19 @@ struct SsoCycleLayout {
 void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleBuffers& buffers,
                          const SsoCycleLayout& layout = {});
 
+/// Mean and minimum element quality (the two a cycle's report needs).
+struct MeanMin {
+  double mean = 0, min = 0;
+};
+
 /// sso_deform_elements fused with the check of the same positions: valid[e] = polygon_is_valid,
-/// quality[e] = element_quality under params.metric, in the same pass over the elements (the
-/// deform computes the quality anyway). Returns the number of invalid elements. The Smoother uses
-/// it on the positions a cycle leaves: the guard's check, the report's quality and the next
-/// cycle's deform at the cost of one.
+/// and the mean and minimum of element_quality under params.metric with mean_and_min's bits, in
+/// the same pass over the elements (the deform computes the quality anyway). Returns the number
+/// of invalid elements. The Smoother uses it on the positions a cycle leaves: the guard's check,
+/// the report's quality and the next cycle's deform at the cost of one.
 size_t sso_deform_and_check(const Mesh& mesh, const SsoCycleParams& params,
                             SsoCycleBuffers& buffers, std::vector<uint8_t>& valid,
-                            std::vector<double>& quality, const SsoCycleLayout& layout = {});
+                            MeanMin& summary, const SsoCycleLayout& layout = {});
 
 /// Stage 2 (step 3, eq. 7): every node with movable[i] != 0 becomes the weighted mean of its
 /// deformed copies in buffers (from stage 1 on the same positions), summed in the fixed CSR order

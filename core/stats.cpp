@@ -110,7 +110,7 @@ QualityStats compute_quality_stats(const Mesh& mesh, Metric metric, const StatsO
 void mean_and_min(const std::vector<double>& quality, double* mean, double* min) {
   // Summed in fixed chunks (in parallel), then the chunk sums in order: the same bits for any
   // thread count, and no serial pass over a million elements after every cycle.
-  constexpr size_t kChunk = 8192;
+  constexpr size_t kChunk = kQualitySumChunk;
   const size_t n = quality.size(), chunks = (n + kChunk - 1) / kChunk;
   std::vector<double> chunk_sum(chunks, 0.0), chunk_min(chunks, 2.0);
 #ifdef _OPENMP

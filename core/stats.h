@@ -50,6 +50,10 @@ std::vector<double> element_qualities(const Mesh& mesh, Metric metric);
 QualityStats quality_stats(const Mesh& mesh, const std::vector<double>& quality,
                            const StatsOptions& options = {});
 
+/// mean_and_min sums in chunks of this many elements (each in order, then the chunk sums in
+/// order): the same bits for any thread count; sso_deform_and_check sums the same way.
+constexpr size_t kQualitySumChunk = 8192;
+
 /// Mean and minimum of a quality vector (0 and 0 when empty). Cost O(size).
 void mean_and_min(const std::vector<double>& quality, double* mean, double* min);
 

@@ -11,6 +11,7 @@
 #include "core/quality.h"
 #include "core/sso.h"
 #include "core/sso_triangle.h"
+#include "core/stats.h"
 #include "core/triangle_lanes.h"
 #include "tests/sso_test_meshes.h"
 
@@ -142,6 +143,59 @@ TEST(TriangleLanes, CycleMatchesElementByElementDeform) {
             << "node " << i << " of a mesh of " << mesh->num_elements() << " elements";
       }
     }
+  }
+}
+
+// The fused deform-and-check reports what the separate passes give, bit for bit: validity as
+// polygon_is_valid, mean and minimum as mean_and_min of element_quality (meshes of more than one
+// summing chunk), and the same corners as the deform alone.
+TEST(TriangleLanes, DeformAndCheckMatchesSeparatePasses) {
+  Mesh mixed = testing::perturbed_grid(110, 100, 0.3, 9, false);
+  {
+    Mesh m;
+    m.dim = 2;
+    m.points = mixed.points;
+    for (size_t e = 0; e < mixed.num_elements(); ++e) {
+      const uint32_t* v = mixed.element(e);
+      if (e % 5 < 3) {
+        m.add_element({v[0], v[1], v[2]});
+        m.add_element({v[0], v[2], v[3]});
+      } else {
+        m.add_element({v[0], v[1], v[2], v[3]});
+      }
+    }
+    validate_mesh(m, "mixed");
+    mixed = m;
+  }
+  const Mesh triangles = testing::perturbed_grid(110, 100, 0.3, 9, true);
+  for (const Mesh* mesh : {&triangles, static_cast<const Mesh*>(&mixed)}) {
+    ASSERT_GT(mesh->num_elements(), 2 * kQualitySumChunk);
+    SsoCycleParams params;
+    params.sigma = 2.0;
+    params.weights = WeightMode::Equal;
+    SsoCycleBuffers fused, alone;
+    std::vector<uint8_t> valid;
+    MeanMin summary;
+    const size_t invalid = sso_deform_and_check(*mesh, params, fused, valid, summary);
+    sso_deform_elements(*mesh, params, alone);
+    ASSERT_EQ(fused.corners.size(), alone.corners.size());
+    EXPECT_EQ(std::memcmp(fused.corners.data(), alone.corners.data(),
+                          alone.corners.size() * sizeof(Vec2)),
+              0);
+    double mean = 0, min = 0;
+    mean_and_min(element_qualities(*mesh, Metric::Auto), &mean, &min);
+    EXPECT_TRUE(same_bits(summary.mean, mean)) << summary.mean << " vs " << mean;
+    EXPECT_TRUE(same_bits(summary.min, min)) << summary.min << " vs " << min;
+    size_t expected_invalid = 0;
+    for (size_t e = 0; e < mesh->num_elements(); ++e) {
+      Vec2 p[kMaxElementSize];
+      const int n = mesh->element_size(e);
+      for (int i = 0; i < n; ++i) p[i] = xy(mesh->points[mesh->element(e)[i]]);
+      const bool ok = polygon_is_valid(p, n);
+      ASSERT_EQ(valid[e], ok ? 1 : 0) << "element " << e;
+      expected_invalid += ok ? 0 : 1;
+    }
+    EXPECT_EQ(invalid, expected_invalid);
   }
 }
 
