@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/huge_pages.h"
 #include "core/io/atomic_file.h"
 #include "core/io/formats.h"
 
@@ -84,6 +85,8 @@ std::string read_whole_file(const std::string& path) {
   std::streamoff size = in.tellg();
   if (size > 0) {
     in.seekg(0, std::ios::beg);
+    data.reserve(size_t(size));
+    advise_huge_pages(data.data(), size_t(size));  // 70 MB files: faults cost more than reading
     data.resize(size_t(size));
     in.read(data.data(), size);
     if (in.gcount() != size) throw file_error(path, 0, "read error");

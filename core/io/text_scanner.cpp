@@ -21,18 +21,37 @@ bool parse_int64(std::string_view tok, int64_t& value) {
   return ec == std::errc() && ptr == end;
 }
 
-void check_text_bytes(std::string_view text, const std::string& name) {
-  for (size_t i = 0; i < text.size(); ++i) {
-    unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c >= 0x20 || c == '\t' || c == '\n' || c == '\r') continue;
-    long long line = 1;
-    for (size_t j = 0; j < i; ++j)
-      if (text[j] == '\n' || (text[j] == '\r' && (j + 1 >= i || text[j + 1] != '\n'))) ++line;
-    char hex[8];
-    std::snprintf(hex, sizeof hex, "0x%02x", c);
-    throw file_error(name, line,
-                     std::string("control character ") + hex + " in a text file (binary data?)");
+size_t find_control_byte(std::string_view text) {
+  // Blocks of 64 bytes tested without an early exit, so the compiler vectorises the test (this
+  // runs over every byte of every text file); only a block that holds a bad byte is searched.
+  constexpr size_t kBlock = 64;
+  const auto bad = [](unsigned char c) {
+    return c < 0x20 && c != '\t' && c != '\n' && c != '\r';
+  };
+  const unsigned char* p = reinterpret_cast<const unsigned char*>(text.data());
+  const size_t n = text.size();
+  for (size_t start = 0; start < n; start += kBlock) {
+    const size_t len = n - start < kBlock ? n - start : kBlock;
+    unsigned char any = 0;
+    for (size_t i = 0; i < len; ++i) any |= static_cast<unsigned char>(bad(p[start + i]));
+    if (!any) continue;
+    for (size_t i = 0; i < len; ++i)
+      if (bad(p[start + i])) return start + i;
   }
+  return std::string_view::npos;
+}
+
+void check_text_bytes(std::string_view text, const std::string& name) {
+  const size_t i = find_control_byte(text);
+  if (i == std::string_view::npos) return;
+  const unsigned char c = static_cast<unsigned char>(text[i]);
+  long long line = 1;
+  for (size_t j = 0; j < i; ++j)
+    if (text[j] == '\n' || (text[j] == '\r' && (j + 1 >= i || text[j + 1] != '\n'))) ++line;
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "0x%02x", c);
+  throw file_error(name, line,
+                   std::string("control character ") + hex + " in a text file (binary data?)");
 }
 
 std::string quote_token(std::string_view tok) {

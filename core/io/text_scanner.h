@@ -71,6 +71,9 @@ class TextScanner {
 bool parse_double(std::string_view tok, double& value);
 /// Parses a whole token as a signed 64-bit integer. False on junk or overflow.
 bool parse_int64(std::string_view tok, int64_t& value);
+/// Offset of the first byte below 0x20 other than tab, LF and CR in `text`, npos when none.
+/// Vectorised; one pass, no allocation.
+size_t find_control_byte(std::string_view text);
 /// Throws "NAME:LINE: control character ..." at the first byte below 0x20 other than tab, LF and
 /// CR in `text` (a binary or corrupt file read as text). One pass, no allocation.
 void check_text_bytes(std::string_view text, const std::string& name);
