@@ -13,6 +13,18 @@
 namespace ms {
 
 Mesh parse_obj(std::string_view data, const std::string& name, ReadReport& report);
+
+struct ObjParseOptions {
+  /// Pieces of whole lines read in parallel; 0: four per OpenMP thread, each at least
+  /// min_chunk_bytes (one piece with one thread). The Mesh and every error are the same for any
+  /// value; 1 reads the file in one pass.
+  size_t chunks = 0;
+  /// Smallest piece when `chunks` is 0 (1 MiB: below that, threads cost more than they save).
+  size_t min_chunk_bytes = size_t(1) << 20;
+};
+/// parse_obj() with the chunking chosen (tests compare chunk counts).
+Mesh parse_obj(std::string_view data, const std::string& name, ReadReport& report,
+               const ObjParseOptions& options);
 Mesh parse_off(std::string_view data, const std::string& name, ReadReport& report);
 Mesh parse_ply(std::string_view data, const std::string& name, ReadReport& report);
 Mesh parse_msh(std::string_view data, const std::string& name, ReadReport& report);
