@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/huge_pages.h"
 
 namespace ms {
 
@@ -14,14 +15,21 @@ void Mesh::add_element(const uint32_t* nodes, int n) {
 
 namespace {
 
+// Below this many elements a loop runs in one thread (starting threads would cost more).
+constexpr long long kParallelElements = 16384;
+
 // The node-to-element CSR: a counting sort of the corners by node, O(corners).
 void build_node_elements(Mesh& mesh) {
   const size_t nn = mesh.num_nodes(), ne = mesh.num_elements();
+  reserve_on_huge_pages(mesh.node_elem_offsets, nn + 1);
+  reserve_on_huge_pages(mesh.node_elems, mesh.elem_nodes.size());
   mesh.node_elem_offsets.assign(nn + 1, 0);
   for (uint32_t v : mesh.elem_nodes) mesh.node_elem_offsets[v + 1]++;
   for (size_t i = 0; i < nn; ++i) mesh.node_elem_offsets[i + 1] += mesh.node_elem_offsets[i];
   mesh.node_elems.resize(mesh.elem_nodes.size());
-  std::vector<uint32_t> fill(mesh.node_elem_offsets.begin(), mesh.node_elem_offsets.end() - 1);
+  std::vector<uint32_t> fill;
+  reserve_on_huge_pages(fill, nn);
+  fill.assign(mesh.node_elem_offsets.begin(), mesh.node_elem_offsets.end() - 1);
   for (size_t e = 0; e < ne; ++e) {
     const uint32_t* v = mesh.element(e);
     for (int i = 0; i < mesh.element_size(e); ++i) mesh.node_elems[fill[v[i]]++] = uint32_t(e);
@@ -42,15 +50,19 @@ struct EdgeProblem {
   std::vector<uint32_t> elements;
 };
 
-// Visits every distinct edge once, from its smaller node, through the node-to-element CSR, so the
-// cost is O(corners x node degree) with no global sort (a million-element mesh in milliseconds).
-// Edges used once are boundary edges; twice must be in opposite directions; more is non-manifold.
-EdgeProblem scan_edges(Mesh& mesh) {
+// The edges seen from nodes [begin, end): boundary edges in scan order and the first problem.
+struct EdgeScan {
+  std::vector<uint32_t> boundary_edges;
   EdgeProblem problem;
-  mesh.boundary.assign(mesh.num_nodes(), 0);
-  mesh.boundary_edges.clear();
+};
+
+// Visits every distinct edge once, from its smaller node, through the node-to-element CSR, so the
+// cost is O(corners x node degree) with no global sort. Edges used once are boundary edges; twice
+// must be in opposite directions; more is non-manifold.
+void scan_edges_from(const Mesh& mesh, uint32_t begin, uint32_t end, EdgeScan& out) {
+  EdgeProblem& problem = out.problem;
   std::vector<EdgeUse> uses;
-  for (uint32_t a = 0; a < mesh.num_nodes(); ++a) {
+  for (uint32_t a = begin; a < end; ++a) {
     uses.clear();
     for (uint32_t j = mesh.node_elem_offsets[a]; j < mesh.node_elem_offsets[a + 1]; ++j) {
       const uint32_t e = mesh.node_elems[j];
@@ -71,9 +83,8 @@ EdgeProblem scan_edges(Mesh& mesh) {
       const uint32_t hi = uses[i].hi;
       if (j - i == 1) {
         const uint32_t from = uses[i].from, to = from == a ? hi : a;
-        mesh.boundary_edges.push_back(from);
-        mesh.boundary_edges.push_back(to);
-        mesh.boundary[a] = mesh.boundary[hi] = 1;
+        out.boundary_edges.push_back(from);
+        out.boundary_edges.push_back(to);
       } else if (problem.kind == EdgeProblem::None &&
                  (j - i > 2 || uses[i].from == uses[i + 1].from)) {
         problem.kind = j - i > 2 ? EdgeProblem::NonManifold : EdgeProblem::Inconsistent;
@@ -84,6 +95,32 @@ EdgeProblem scan_edges(Mesh& mesh) {
       i = j;
     }
   }
+}
+
+// All edges, in node ranges scanned in parallel and joined in node order, so boundary_edges and
+// the problem reported (the first in node order) do not depend on the number of threads.
+EdgeProblem scan_edges(Mesh& mesh) {
+  const uint32_t nn = uint32_t(mesh.num_nodes());
+  constexpr uint32_t kNodesPerRange = 16384;
+  const long long ranges = (long long)((nn + kNodesPerRange - 1) / kNodesPerRange);
+  std::vector<EdgeScan> scans(size_t(std::max(1LL, ranges)));
+#pragma omp parallel for schedule(dynamic, 4) if (ranges > 1)
+  for (long long r = 0; r < ranges; ++r) {
+    const uint32_t begin = uint32_t(r) * kNodesPerRange;
+    scan_edges_from(mesh, begin, std::min(nn, begin + kNodesPerRange), scans[size_t(r)]);
+  }
+  EdgeProblem problem;
+  size_t boundary_corners = 0;
+  for (const EdgeScan& s : scans) boundary_corners += s.boundary_edges.size();
+  mesh.boundary_edges.clear();
+  mesh.boundary_edges.reserve(boundary_corners);
+  mesh.boundary.assign(nn, 0);
+  for (EdgeScan& s : scans) {
+    mesh.boundary_edges.insert(mesh.boundary_edges.end(), s.boundary_edges.begin(),
+                               s.boundary_edges.end());
+    if (problem.kind == EdgeProblem::None) problem = std::move(s.problem);
+  }
+  for (uint32_t v : mesh.boundary_edges) mesh.boundary[v] = 1;
   return problem;
 }
 
@@ -155,20 +192,21 @@ ValidationReport validate_mesh(Mesh& mesh, const std::string& source) {
   for (size_t e = 0; e < ne; ++e) {
     const uint32_t* v = mesh.element(e);
     int n = mesh.element_size(e);
-    const std::string where = "element " + std::to_string(e) + ": ";
+    // The message is built only on failure: this runs once per element of million-element meshes.
+    const auto fail = [&](const std::string& what) {
+      return file_error(source, 0, "element " + std::to_string(e) + ": " + what);
+    };
     if (n < kMinElementSize)
-      throw file_error(source, 0, where + "has " + std::to_string(n) + " nodes (at least 3)");
+      throw fail("has " + std::to_string(n) + " nodes (at least 3)");
     if (n > kMaxElementSize)
-      throw file_error(source, 0, where + "has " + std::to_string(n) + " nodes (at most 64)");
+      throw fail("has " + std::to_string(n) + " nodes (at most 64)");
     for (int i = 0; i < n; ++i) {
       if (v[i] >= nn)
-        throw file_error(source, 0,
-                         where + "node index " + std::to_string(v[i]) + " out of range (mesh has " +
-                             std::to_string(nn) + " nodes)");
+        throw fail("node index " + std::to_string(v[i]) + " out of range (mesh has " +
+                   std::to_string(nn) + " nodes)");
       referenced[v[i]] = 1;
       for (int j = 0; j < i; ++j)
-        if (v[j] == v[i])
-          throw file_error(source, 0, where + "node " + std::to_string(v[i]) + " repeated");
+        if (v[j] == v[i]) throw fail("node " + std::to_string(v[i]) + " repeated");
     }
   }
 
@@ -195,24 +233,39 @@ ValidationReport validate_mesh(Mesh& mesh, const std::string& source) {
   bool planar = true;
   for (size_t i = 1; i < nn && planar; ++i) planar = mesh.points[i].z == mesh.points[0].z;
   mesh.dim = planar ? 2 : 3;
+  const long long elements = (long long)ne;
   if (planar) {
+    // Areas in parallel, their total summed in element order, so that the orientation decision
+    // is the same bits for any number of threads.
+    std::vector<double> area2;
+    reserve_on_huge_pages(area2, ne);
+    area2.resize(ne);
+#pragma omp parallel for schedule(static) if (elements >= kParallelElements)
+    for (long long e = 0; e < elements; ++e) area2[size_t(e)] = signed_area2(mesh, size_t(e));
     double total = 0;
-    for (size_t e = 0; e < ne; ++e) total += signed_area2(mesh, e);
+    for (double a : area2) total += a;
     if (total < 0) {
       reverse_elements(mesh);
       report.flipped = true;
       report.messages.push_back(source +
                                 ": mesh was oriented clockwise; reversed to counter-clockwise");
     }
-    for (size_t e = 0; e < ne; ++e)
-      if (signed_area2(mesh, e) <= 0) report.inverted_elements++;
+    size_t inverted = 0;
+#pragma omp parallel for schedule(static) reduction(+ : inverted) if (elements >= kParallelElements)
+    for (long long e = 0; e < elements; ++e)
+      // Reversed elements are measured again: their shoelace sum runs in another order.
+      if ((report.flipped ? signed_area2(mesh, size_t(e)) : area2[size_t(e)]) <= 0) ++inverted;
+    report.inverted_elements = inverted;
     if (report.inverted_elements)
       report.messages.push_back(source + ": " + std::to_string(report.inverted_elements) +
                                 " inverted or degenerate elements (mesh is tangled)");
     mesh.ref_normals.clear();
   } else {
+    reserve_on_huge_pages(mesh.ref_normals, ne);
     mesh.ref_normals.resize(ne);
-    for (size_t e = 0; e < ne; ++e) mesh.ref_normals[e] = normalized(newell_normal(mesh, e));
+#pragma omp parallel for schedule(static) if (elements >= kParallelElements)
+    for (long long e = 0; e < elements; ++e)
+      mesh.ref_normals[size_t(e)] = normalized(newell_normal(mesh, size_t(e)));
   }
 
   for (size_t i = 0; i < nn; ++i) report.unreferenced_nodes += referenced[i] ? 0 : 1;
