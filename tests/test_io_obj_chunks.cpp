@@ -213,6 +213,35 @@ TEST(IoObjChunks, AChunkStartingWithAByteOrderMarkReadsAsOnePass) {
   }
 }
 
+TEST(IoObjChunks, CoordinatesAreCheckedAsNumbersWhateverTheirForm) {
+  // The strict pass checks plain decimals without converting them and hands every other form
+  // to std::from_chars: both must accept and reject exactly as before.
+  const std::string ones300 = "1" + std::string(299, '0');    // 1e299: plain, finite
+  const std::string ones301 = "1" + std::string(300, '0');    // 1e300: converted, finite
+  const std::string ones400 = "1" + std::string(399, '0');    // 1e399: out of range
+  const std::string tiny = "0." + std::string(298, '0') + "1";  // 1e-299
+  const char* accepted[] = {"+1.5", "-0", "0.5", "12", "-3.25", "1e5", "-1.5E-3", "+7"};
+  const std::pair<std::string, std::string> rejected[] = {
+      {"1e400", "expected a node coordinate, found '1e400'"},
+      {ones400, "expected a node coordinate, found '100000000000000000000000...'"},
+      {"inf", "non-finite node coordinate 'inf'"},
+      {"+-1", "expected a node coordinate, found '+-1'"},
+      {"1.5.2", "expected a node coordinate, found '1.5.2'"},
+      {"-", "expected a node coordinate, found '-'"},
+      {"0x10", "expected a node coordinate, found '0x10'"},
+  };
+  const std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv ";
+  const std::string tail = " 1 0\nf 1 2 3\n";
+  std::vector<std::string> good(std::begin(accepted), std::end(accepted));
+  for (const std::string& t : {ones300, ones301, tiny}) good.push_back(t);
+  for (const std::string& tok : good)
+    for (size_t chunks : {size_t(1), size_t(3)})
+      EXPECT_EQ(error_in_chunks(head + tok + tail, chunks), "") << tok;
+  for (const auto& [tok, what] : rejected)
+    for (size_t chunks : {size_t(1), size_t(3)})
+      EXPECT_EQ(error_in_chunks(head + tok + tail, chunks), "t.obj:4: " + what) << tok;
+}
+
 TEST(IoObjChunks, DefaultChunkingMatchesOnePassOnALargeFile) {
   // Over the 1 MiB default chunk size, so read_mesh()'s own choice (several chunks when OpenMP
   // has several threads) is exercised: a 300 x 300 quad grid, about 2.5 MB.

@@ -63,6 +63,28 @@ int64_t obj_vertex_index(TextScanner& sc, std::string_view tok) {
   return v;
 }
 
+// True for [+|-]digits[.digits] with at most 300 digits: tokens parse_double() accepts as finite
+// doubles whatever the digits (|x| < 1e300, and x = 0 or |x| >= 1e-299), so the common coordinate
+// is checked without being converted; anything else goes to parse_double().
+bool is_plain_finite_decimal(std::string_view tok) {
+  const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  size_t i = 0;
+  const size_t n = tok.size();
+  if (n > 1 && tok[0] == '+' && tok[1] != '-') i = 1;  // as parse_double() does
+  if (i < n && tok[i] == '-') ++i;
+  const size_t int_start = i;
+  while (i < n && digit(tok[i])) ++i;
+  size_t digits = i - int_start;
+  if (digits == 0) return false;
+  if (i < n && tok[i] == '.') {
+    const size_t frac_start = ++i;
+    while (i < n && digit(tok[i])) ++i;
+    if (i == frac_start) return false;
+    digits += i - frac_start;
+  }
+  return i == n && digits <= 300;
+}
+
 // The strict pass over `data`, counting on from `start` (the nodes and faces before `data` when it
 // is one chunk of a file): everything tinyobjloader would accept silently but wrongly is an error
 // here. Line numbers in messages count from the start of `data`.
@@ -79,6 +101,7 @@ ObjCounts check_obj(std::string_view data, const std::string& name, ObjCounts c 
           if (k < 2) throw sc.error("node needs at least x and y coordinates");
           break;
         }
+        if (is_plain_finite_decimal(tok)) continue;
         double x;
         if (!parse_double(tok, x))
           throw sc.error("expected a node coordinate, found " + quote_token(tok));
@@ -277,7 +300,7 @@ bool parse_chunks(std::vector<ObjChunk>& chunks, const std::string& name, Mesh& 
       start.vertices = c.first.vertices;
       c.counts = check_obj(c.text, name, start);
       failed = failed || c.counts.vertices != c.first.vertices + c.vertex_lines;
-    } catch (const MeshError&) {
+    } catch (...) {  // nothing may leave an OpenMP loop; the one-pass read raises it again
       failed = true;  // the whole-file pass gives the message, with the right line and element
     }
   }
@@ -303,7 +326,7 @@ bool parse_chunks(std::vector<ObjChunk>& chunks, const std::string& name, Mesh& 
     try {
       ObjCounts read;
       failed = !read_chunk(chunks[size_t(k)], mesh, name, read) || failed;
-    } catch (const MeshError&) {
+    } catch (...) {
       failed = true;
     }
   }
