@@ -132,6 +132,39 @@ void reverse_elements(Mesh& mesh) {
   }
 }
 
+// 3..64 nodes, each index in range, no node repeated: what element_error() reports otherwise.
+bool element_is_valid(const Mesh& mesh, size_t e) {
+  const uint32_t* v = mesh.element(e);
+  const int n = mesh.element_size(e);
+  if (n < kMinElementSize || n > kMaxElementSize) return false;
+  for (int i = 0; i < n; ++i) {
+    if (v[i] >= mesh.num_nodes()) return false;
+    for (int j = 0; j < i; ++j)
+      if (v[j] == v[i]) return false;
+  }
+  return true;
+}
+
+// The message for the first rule element `e` breaks, in the order the rules are checked.
+MeshError element_error(const Mesh& mesh, size_t e, const std::string& source) {
+  const uint32_t* v = mesh.element(e);
+  const int n = mesh.element_size(e);
+  const size_t nn = mesh.num_nodes();
+  const auto fail = [&](const std::string& what) {
+    return file_error(source, 0, "element " + std::to_string(e) + ": " + what);
+  };
+  if (n < kMinElementSize) return fail("has " + std::to_string(n) + " nodes (at least 3)");
+  if (n > kMaxElementSize) return fail("has " + std::to_string(n) + " nodes (at most 64)");
+  for (int i = 0; i < n; ++i) {
+    if (v[i] >= nn)
+      return fail("node index " + std::to_string(v[i]) + " out of range (mesh has " +
+                  std::to_string(nn) + " nodes)");
+    for (int j = 0; j < i; ++j)
+      if (v[j] == v[i]) return fail("node " + std::to_string(v[i]) + " repeated");
+  }
+  return fail("internal: no rule broken");
+}
+
 }  // namespace
 
 void build_topology(Mesh& mesh) {
@@ -183,32 +216,24 @@ ValidationReport validate_mesh(Mesh& mesh, const std::string& source) {
       mesh.elem_offsets.back() != mesh.elem_nodes.size())
     throw file_error(source, 0, "internal: element offsets are inconsistent");
 
-  for (size_t i = 0; i < nn; ++i) {
-    const Vec3& p = mesh.points[i];
+  // Nodes and elements are checked in parallel for the first one (in order) that breaks a rule;
+  // only that one is then checked again with its message.
+  const long long nodes = (long long)nn, elements = (long long)ne;
+  size_t first_bad_node = nn;
+#pragma omp parallel for schedule(static) reduction(min : first_bad_node) if (nodes >= kParallelElements)
+  for (long long i = 0; i < nodes; ++i) {
+    const Vec3& p = mesh.points[size_t(i)];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw file_error(source, 0, "node " + std::to_string(i) + ": non-finite coordinate");
+      first_bad_node = std::min(first_bad_node, size_t(i));
   }
-  std::vector<uint8_t> referenced(nn, 0);
-  for (size_t e = 0; e < ne; ++e) {
-    const uint32_t* v = mesh.element(e);
-    int n = mesh.element_size(e);
-    // The message is built only on failure: this runs once per element of million-element meshes.
-    const auto fail = [&](const std::string& what) {
-      return file_error(source, 0, "element " + std::to_string(e) + ": " + what);
-    };
-    if (n < kMinElementSize)
-      throw fail("has " + std::to_string(n) + " nodes (at least 3)");
-    if (n > kMaxElementSize)
-      throw fail("has " + std::to_string(n) + " nodes (at most 64)");
-    for (int i = 0; i < n; ++i) {
-      if (v[i] >= nn)
-        throw fail("node index " + std::to_string(v[i]) + " out of range (mesh has " +
-                   std::to_string(nn) + " nodes)");
-      referenced[v[i]] = 1;
-      for (int j = 0; j < i; ++j)
-        if (v[j] == v[i]) throw fail("node " + std::to_string(v[i]) + " repeated");
-    }
-  }
+  if (first_bad_node < nn)
+    throw file_error(source, 0,
+                     "node " + std::to_string(first_bad_node) + ": non-finite coordinate");
+  size_t first_bad_element = ne;
+#pragma omp parallel for schedule(static) reduction(min : first_bad_element) if (elements >= kParallelElements)
+  for (long long e = 0; e < elements; ++e)
+    if (!element_is_valid(mesh, size_t(e))) first_bad_element = std::min(first_bad_element, size_t(e));
+  if (first_bad_element < ne) throw element_error(mesh, first_bad_element, source);
 
   // Connectivity: every edge used once (boundary) or twice in opposite directions.
   build_node_elements(mesh);
@@ -233,7 +258,6 @@ ValidationReport validate_mesh(Mesh& mesh, const std::string& source) {
   bool planar = true;
   for (size_t i = 1; i < nn && planar; ++i) planar = mesh.points[i].z == mesh.points[0].z;
   mesh.dim = planar ? 2 : 3;
-  const long long elements = (long long)ne;
   if (planar) {
     // Areas in parallel, their total summed in element order, so that the orientation decision
     // is the same bits for any number of threads.
@@ -268,7 +292,9 @@ ValidationReport validate_mesh(Mesh& mesh, const std::string& source) {
       mesh.ref_normals[size_t(e)] = normalized(newell_normal(mesh, size_t(e)));
   }
 
-  for (size_t i = 0; i < nn; ++i) report.unreferenced_nodes += referenced[i] ? 0 : 1;
+  // A node no element uses has an empty range in the node-to-element CSR.
+  for (size_t i = 0; i < nn; ++i)
+    report.unreferenced_nodes += mesh.node_elem_offsets[i + 1] == mesh.node_elem_offsets[i];
   if (report.unreferenced_nodes)
     report.messages.push_back(source + ": " + std::to_string(report.unreferenced_nodes) +
                               " nodes are used by no element (kept, numbering unchanged)");

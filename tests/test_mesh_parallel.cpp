@@ -170,6 +170,41 @@ TEST(MeshParallel, FirstProblemInNodeOrderIsReportedForAnyThreadCount) {
   }
 }
 
+TEST(MeshParallel, FirstBadElementAndNodeInOrderAreReportedForAnyThreadCount) {
+  // Elements 40000 (a repeated node) and 50000 (an index out of range), nodes 30000 and 60000
+  // (NaN): the lowest of each is named, and the node check comes first.
+  auto bad_elements = [] {
+    Mesh m = grid();
+    m.elem_nodes[m.elem_offsets[40000] + 2] = m.elem_nodes[m.elem_offsets[40000]];
+    m.elem_nodes[m.elem_offsets[50000] + 1] = 70000;
+    return m;
+  };
+  auto bad_nodes = [&] {
+    Mesh m = bad_elements();
+    m.points[60000].z = std::nan("");
+    m.points[30000].x = std::nan("");
+    return m;
+  };
+  const uint32_t repeated = node(0, 160);  // element 40000 is (0, 160); its first node
+  for (int threads : {1, 2, 4}) {
+    EXPECT_EQ(validate_with_threads(bad_elements(), threads).error,
+              "t: element 40000: node " + std::to_string(repeated) + " repeated")
+        << threads;
+    EXPECT_EQ(validate_with_threads(bad_nodes(), threads).error,
+              "t: node 30000: non-finite coordinate")
+        << threads;
+  }
+}
+
+TEST(MeshParallel, UnreferencedNodesAreCountedFromTheTopology) {
+  Mesh m = grid();
+  m.points.push_back({0.5, 0.5, 0});
+  m.points.push_back({1.5, 0.5, 0});
+  const Validated v = validate_with_threads(std::move(m), 2);
+  ASSERT_EQ(v.error, "");
+  EXPECT_EQ(v.report.unreferenced_nodes, 2u);
+}
+
 TEST(MeshParallel, BuildTopologyMatchesValidation) {
   const Validated one = validate_with_threads(grid(), 1);
   for (int threads : {1, 2, 4}) {
