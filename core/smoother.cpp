@@ -248,6 +248,7 @@ void Smoother::release_cycle_buffers() {
   std::vector<uint8_t>().swap(offending_);
   std::vector<uint8_t>().swap(pulled_);
   std::vector<double>().swap(quality_);
+  std::vector<uint32_t>().swap(recheck_mark_);
 }
 
 void Smoother::positions_changed() {
@@ -411,21 +412,10 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   if (r.guarded) {
     pulled_.assign(size_t(nn), 0);
     offending_.resize(size_t(nn));
-    for (int round = 0;; ++round) {
-      // Round 0 checks the positions the cycle proposes and deforms them for the next cycle in
-      // the same pass; pulled-back positions get a plain check.
-      size_t invalid = 0;
-      if (round == 0) {
-        invalid = sso_deform_and_check(mesh_, params, buffers_, valid_, summary, next);
-      } else {
-        invalid = check_elements(mesh_, options_.metric, &valid_, &quality_);
-        mean_and_min(quality_, &summary.mean, &summary.min);
-      }
-      if (invalid == 0) {  // nothing to pull back: the usual cycle skips the node pass
-        measured = true;
-        prepared_ = round == 0;
-        break;
-      }
+    // The positions the cycle proposes are checked, and deformed for the next cycle, in one pass.
+    size_t invalid = sso_deform_and_check(mesh_, params, buffers_, valid_, summary, next);
+    bool pulled_any = false;
+    for (int round = 0; invalid > 0; ++round) {
       bool any = false;
 #pragma omp parallel for schedule(static) reduction(|| : any) if (nn >= kParallelMinItems)
       for (long i = 0; i < nn; ++i) {
@@ -437,12 +427,7 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
         offending_[size_t(i)] = off;
         any = any || off;
       }
-      if (!any) {  // the invalid elements have no movable node: nothing can be pulled back
-        measured = true;
-        invalid_final = invalid;
-        prepared_ = round == 0;
-        break;
-      }
+      if (!any) break;  // the invalid elements have no movable node: nothing can be pulled back
       r.guard_rounds = round + 1;
       // Halfway back first (the move was mostly right; a full reset would stall the node at the
       // same place every cycle), then fully back: once every node of an element is at its
@@ -450,6 +435,7 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
       // one more node back, so the loop ends.
       const bool partial = round < eff.guard_partial_rounds;
       moves_measured = false;
+      pulled_any = true;
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
       for (long i = 0; i < nn; ++i) {
         if (!offending_[size_t(i)]) continue;
@@ -462,7 +448,32 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
         }
         place(size_t(i), x);
       }
+      // Only the elements around the nodes just pulled can have changed: they are checked again,
+      // each once (serially: a few per cent of the mesh at most), the others keep their verdict.
+      recheck_mark_.resize(size_t(ne), 0);
+      if (++recheck_stamp_ == 0) {  // wrapped: old marks would read as this round's
+        std::fill(recheck_mark_.begin(), recheck_mark_.end(), 0u);
+        recheck_stamp_ = 1;
+      }
+      for (long i = 0; i < nn; ++i) {
+        if (!offending_[size_t(i)]) continue;
+        for (uint32_t j = mesh_.node_elem_offsets[size_t(i)];
+             j < mesh_.node_elem_offsets[size_t(i) + 1]; ++j) {
+          const uint32_t e = mesh_.node_elems[j];
+          if (recheck_mark_[e] == recheck_stamp_) continue;
+          recheck_mark_[e] = recheck_stamp_;
+          const uint8_t v = element_is_valid(mesh_, e) ? 1 : 0;
+          invalid = invalid - (valid_[e] ? 0 : 1) + (v ? 0 : 1);
+          valid_[e] = v;
+        }
+      }
     }
+    // Pulled-back positions: one pass measures them for the report and deforms them for the
+    // next cycle (one pass in all, however many rounds the guard took).
+    if (pulled_any) invalid = sso_deform_and_check(mesh_, params, buffers_, valid_, summary, next);
+    measured = true;
+    invalid_final = invalid;
+    prepared_ = true;
     for (uint8_t p : pulled_) r.nodes_reset += p;
   }
 

@@ -248,6 +248,9 @@ class Smoother {
   bool xy_synced_ = false;
   std::vector<uint8_t> valid_, offending_, pulled_;
   std::vector<double> quality_;
+  /// The guard's re-check after a pull: recheck_mark_[e] == recheck_stamp_ once e was checked.
+  std::vector<uint32_t> recheck_mark_;
+  uint32_t recheck_stamp_ = 0;
   struct Baselines;
   std::unique_ptr<Baselines> baselines_;
   std::unique_ptr<SurfaceSso> surface_;  ///< set for a surface mesh (dim 3)

@@ -341,6 +341,36 @@ TEST(SmootherSso, HistoryUndoAndReset) {
   EXPECT_EQ(std::memcmp(m.points.data(), s.mesh().points.data(), after1.size() * sizeof(Vec3)), 0);
 }
 
+// The guard re-checks only the elements around the nodes it pulled back; its report must still
+// be a full check of the positions it leaves: the invalid count and the mean and minimum quality
+// bit for bit, on meshes where the guard pulls back every cycle.
+TEST(SmootherSso, GuardedStepReportsAFullCheckOfItsResult) {
+  int rounds = 0;
+  for (uint64_t seed : {1u, 2u, 3u})
+    for (double stretch : {2.0, 4.0}) {  // long stretches: many proposals invert an element
+      MixedOptions mo;
+      mo.target_elements = 2000;
+      mo.target_mean = 0.5;
+      mo.seed = seed;
+      const Mesh m = generate_mixed(mo).mesh;
+      if (count_invalid_elements(m) != 0) continue;  // the guard acts on valid meshes only
+      SmoothOptions o;
+      o.keep_history = false;
+      o.stretch = stretch;
+      Smoother s(m, o);
+      for (int c = 0; c < 8; ++c) {
+        const CycleReport r = s.step();
+        rounds += r.guard_rounds;
+        double mean = 0, min = 0;
+        mean_min_quality(s.mesh(), Metric::Auto, &mean, &min);
+        ASSERT_EQ(r.invalid, count_invalid_elements(s.mesh())) << "cycle " << c;
+        ASSERT_EQ(std::memcmp(&r.mean_quality, &mean, sizeof mean), 0) << "cycle " << c;
+        ASSERT_EQ(std::memcmp(&r.min_quality, &min, sizeof min), 0) << "cycle " << c;
+      }
+    }
+  EXPECT_GT(rounds, 0) << "no cycle needed the guard: the test checks nothing";
+}
+
 // A step uses the corners the previous step deformed while checking its result only while
 // nothing changed since: after a live option change, a finish pass, set_positions, reset or
 // jump_to, the next step equals a fresh Smoother's step from the same positions and options.
