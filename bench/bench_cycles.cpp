@@ -343,12 +343,14 @@ BENCHMARK(BM_SmootherStep)->Apply(cycle_args)->Apply(reordered_args);
 BENCHMARK(BM_GetmeCycle)->Apply(cycle_args);
 BENCHMARK(BM_LaplaceCycle)->Apply(cycle_args);
 BENCHMARK(BM_Table4FiftyCycles)->Arg(0)->Arg(1)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+// At least half a second of cycles per size: five cycles of 10^4 elements last a millisecond, and
+// one context switch on a shared machine would decide the figure.
 BENCHMARK(BM_SsoScaling)
     ->ArgsProduct({{10000, 100000, 1000000, 10000000}, {1, 2}})
     ->ArgNames({"elements", "threads"})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
-    ->Iterations(5);
+    ->MinTime(0.5);
 BENCHMARK(BM_PeakMemory)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LoadObj)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
 

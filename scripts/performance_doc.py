@@ -95,11 +95,15 @@ def main():
 
     w("## Scaling: default SSO steps on split quad grids")
     w("")
-    w("| triangles | threads | ms / cycle (wall) | CPU ms / cycle | CPU ns / element |")
+    w("| triangles | threads | ms / cycle (wall) | ns / element (wall) | CPU ms / cycle |")
     w("|---:|---:|---:|---:|---:|")
     for b in sorted(by.get("BM_SsoScaling", []), key=lambda b: (b["threads"], b["elements"])):
         w(f"| {int(b['elements']):,} | {int(b['threads'])} | {b['ms_per_cycle']:.2f} | "
-          f"{b['cpu_ms_per_cycle']:.2f} | {1e6 * b['cpu_ms_per_cycle'] / b['elements']:.1f} |")
+          f"{1e6 * b['ms_per_cycle'] / b['elements']:.1f} | {b['cpu_ms_per_cycle']:.2f} |")
+    w("")
+    w("CPU time is the whole process's: at 10^4 elements a cycle is shorter than the time OpenMP's "
+      "idle threads spin before they sleep, so its CPU time says more about the spinning than the "
+      "cycle; the linearity below is judged on wall time with one thread.")
     w("")
 
     mem = (by.get("BM_PeakMemory") or [None])[0]
@@ -139,11 +143,11 @@ def main():
     scal = [b for b in by.get("BM_SsoScaling", []) if int(b["threads"]) == 1]
     if len(scal) >= 2:
         scal.sort(key=lambda b: b["elements"])
-        per = [b["cpu_ms_per_cycle"] / b["elements"] for b in scal]
+        per = [b["ms_per_cycle"] / b["elements"] for b in scal]
         spread = max(per) / min(per)
         w(f"| cost per cycle linear in the element count, {int(scal[0]['elements']):,} to "
           f"{int(scal[-1]['elements']):,} | cost per element varies {spread:.2f}x over the sweep "
-          f"(CPU time, 1 thread) | {'yes' if spread <= 1.5 else 'no'} (within 1.5x counted as linear) |")
+          f"(wall time, 1 thread) | {'yes' if spread <= 1.5 else 'no'} (within 1.5x counted as linear) |")
     if mem:
         m = max(mem["smoother_bytes_per_element"], mem.get("run_bytes_per_element", 0))
         w(f"| peak memory <= 150 bytes per element beyond the loaded mesh | "
