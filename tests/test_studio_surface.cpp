@@ -13,6 +13,7 @@
 #include "app/studio/picking.h"
 #include "app/studio/script.h"
 #include "core/generate_surface.h"
+#include "tests/studio_test_meshes.h"
 
 namespace ms::studio {
 namespace {
@@ -32,22 +33,8 @@ Camera3D some_camera() {
   return cam;
 }
 
-// A square [0, 1]^2 at height z, as two triangles (ids first, first + 1).
-void add_square(Mesh& m, double z) {
-  const uint32_t b = uint32_t(m.points.size());
-  for (Vec3 p : {Vec3{0, 0, z}, Vec3{1, 0, z}, Vec3{1, 1, z}, Vec3{0, 1, z}}) m.points.push_back(p);
-  m.add_element({b, b + 1, b + 2});
-  m.add_element({b, b + 2, b + 3});
-}
-
-Mesh two_squares() {
-  Mesh m;
-  m.dim = 3;
-  add_square(m, 0.0);
-  add_square(m, 1.0);
-  build_topology(m);
-  return m;
-}
+using testing::add_square;
+using testing::stacked_squares;
 
 }  // namespace
 
@@ -162,7 +149,7 @@ TEST(StudioCamera3D, ZoomKeepsThePointUnderTheCursorAndPanFollowsIt) {
 }
 
 TEST(StudioPicking3D, RayCastFindsTheNearestElementAndHidesNodesBehindIt) {
-  const Mesh m = two_squares();  // elements 0, 1 at z = 0; 2, 3 at z = 1
+  const Mesh m = stacked_squares();  // elements 0, 1 at z = 0; 2, 3 at z = 1
   const Ray down{{0.7, 0.2, 5}, {0, 0, -1}};
   auto hit = ray_cast(m, down);
   ASSERT_TRUE(hit);

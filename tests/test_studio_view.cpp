@@ -12,27 +12,13 @@
 #include "app/studio/picking.h"
 #include "render/vertex_clustering.h"
 #include "render/view_culling.h"
+#include "tests/studio_test_meshes.h"
 
 namespace ms::studio {
 namespace {
 
-// A square [0, 1]^2 at height z, as two triangles.
-void add_square(Mesh& m, double z) {
-  const uint32_t b = uint32_t(m.points.size());
-  for (Vec3 p : {Vec3{0, 0, z}, Vec3{1, 0, z}, Vec3{1, 1, z}, Vec3{0, 1, z}}) m.points.push_back(p);
-  m.add_element({b, b + 1, b + 2});
-  m.add_element({b, b + 2, b + 3});
-}
-
-// Nodes 0-3: the square at z = 0; nodes 4-7: the square at z = 1 (corners in the same order).
-Mesh stacked_squares() {
-  Mesh m;
-  m.dim = 3;
-  add_square(m, 0.0);
-  add_square(m, 1.0);
-  build_topology(m);
-  return m;
-}
+using testing::add_square;
+using testing::stacked_squares;
 
 // Looking down -z at the middle of the stack (the eye on +z), or up from below.
 Camera3D looking(bool down) {
