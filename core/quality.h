@@ -26,6 +26,10 @@ std::optional<Metric> parse_metric(const std::string& name);
 
 /// Radius ratio 2r/R of a triangle: (b+c-a)(c+a-b)(a+b-c)/(abc), signed by the signed area.
 double radius_ratio(Vec2 a, Vec2 b, Vec2 c);
+/// The cosine and sine of the regular n-gon's interior angle (n - 2) pi / n, as the mean ratio
+/// uses them (one table, computed once).
+double regular_corner_cos(int n);
+double regular_corner_sin(int n);
 
 /// Mean ratio of an n-gon p[0..n) (counter-clockwise). At corner k, D_k = [p_{k+1}-p_k,
 /// p_{k-1}-p_k], S_k = D_k W^-1 (W the regular n-gon's corner matrix), q_k = 2 det S_k / |S_k|_F^2.

@@ -139,6 +139,10 @@ size_t deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleB
   // with equal weights the shrunk quality is not needed at all.
   const bool triangle_kernel =
       radius_ratio_metric(params.metric) && radius_ratio_metric(params.lambda_metric);
+  // Quadrilaterals: under auto, radius ratio and mean ratio alike their quality is the mean ratio.
+  auto mean_ratio_for_quads = [](Metric m) { return radius_ratio_metric(m) || m == Metric::MeanRatio; };
+  const bool quad_kernel =
+      mean_ratio_for_quads(params.metric) && mean_ratio_for_quads(params.lambda_metric);
   const bool need_q_after = params.weights == WeightMode::QualityGain;
   const bool unit = unit_weights(params);
   // Unit weights need no weight array (8 bytes per element less).
@@ -203,6 +207,32 @@ size_t deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleB
             invalid += ok[l] ? 0 : 1;
             // The deform's q_before is the element's radius ratio, the quality asked for.
             add_quality(q_before[l]);
+          }
+        continue;
+      }
+      if (quad_kernel && quad_block(mesh, first)) {
+        QuadLanes in, out;
+        double q_before[kTriangleLanes], q_after[kTriangleLanes];
+        uint8_t ok[kTriangleLanes];
+        load_quad_lanes(mesh, positions, first, &in);
+        sso_deform_quad_lanes(in, params.sigma, &out, q_before, need_q_after ? q_after : nullptr,
+                              valid ? ok : nullptr);
+        const uint32_t c0 = mesh.elem_offsets[first];
+        Vec2* corners = buffers.corners.data();
+        for (int l = 0; l < kTriangleLanes; ++l)
+          for (int i = 0; i < 4; ++i) {
+            const uint32_t c = c0 + uint32_t(4 * l + i);
+            corners[incidence ? (*incidence)[c] : c] = {out.x[i][l], out.y[i][l]};
+          }
+        if (!unit)
+          for (int l = 0; l < kTriangleLanes; ++l)
+            buffers.element_weight[first + size_t(l)] =
+                weight_of(q_before[l], need_q_after ? q_after[l] : 0.0);
+        if (valid)
+          for (int l = 0; l < kTriangleLanes; ++l) {
+            (*valid)[first + size_t(l)] = ok[l];
+            invalid += ok[l] ? 0 : 1;
+            add_quality(q_before[l]);  // the mean ratio, every such metric's quadrilateral quality
           }
         continue;
       }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/quality.h"
+
 // One copy of each lane kernel per instruction set, chosen at load time (GCC/Clang function
 // multi-versioning): the build stays portable x86-64 and still uses the machine's widest
 // vectors. Contraction stays off in every copy (-ffp-contract=off), so all copies give the same
@@ -124,6 +126,122 @@ void sso_deform_triangle_lanes(const TriangleLanes& in, double sigma, TriangleLa
     q_after[l] = radius_ratio_lane(std::sqrt(e0x * e0x + e0y * e0y),
                                    std::sqrt(e1x * e1x + e1y * e1y),
                                    std::sqrt(e2x * e2x + e2y * e2y), area2);
+  }
+}
+
+void load_quad_lanes(const Mesh& mesh, const Vec2* positions, size_t first, QuadLanes* lanes) {
+  const uint32_t* v = mesh.elem_nodes.data() + mesh.elem_offsets[first];
+  for (int l = 0; l < kTriangleLanes; ++l)
+    for (int i = 0; i < 4; ++i) {
+      const Vec2 p = positions ? positions[v[4 * l + i]] : xy(mesh.points[v[4 * l + i]]);
+      lanes->x[i][l] = p.x;
+      lanes->y[i][l] = p.y;
+    }
+}
+
+namespace {
+
+// The regular quadrilateral's corner from core/quality.cpp's own table (not recomputed here: a
+// constant-folded cosine could differ from the library's in the last bit).
+struct QuadCorner {
+  double cos, sin;
+};
+QuadCorner quad_corner() { return {regular_corner_cos(4), regular_corner_sin(4)}; }
+
+// mean_ratio(p, 4) of one lane, as selects: its loop stops at the first NaN minimum (then -1),
+// which `nan` keeps here instead.
+inline double mean_ratio_quad_lane(const double* px, const double* py, double ca, double sa) {
+  double sum = 0, qmin = 2.0;
+  bool all_positive = true, nan = false;
+  for (int k = 0; k < 4; ++k) {
+    const int next = (k + 1) & 3, prev = (k + 3) & 3;
+    const double e1x = px[next] - px[k], e1y = py[next] - py[k];
+    const double e2x = px[prev] - px[k], e2y = py[prev] - py[k];
+    const double inv_sa = 1.0 / sa;
+    const double s2x = inv_sa * (e2x - ca * e1x), s2y = inv_sa * (e2y - ca * e1y);
+    const double det = e1x * s2y - e1y * s2x;
+    const double fro2 = (e1x * e1x + e1y * e1y) + (s2x * s2x + s2y * s2y);
+    const double ratio = 2.0 * det / fro2;
+    const double qk = fro2 > 0 ? ratio : 0.0;
+    all_positive = all_positive & (det > 0);
+    sum += qk;
+    const double lowered = !(qk >= qmin) ? qk : qmin;
+    qmin = nan ? qmin : lowered;
+    nan = nan | (qmin != qmin);
+  }
+  const double sel = all_positive ? sum / 4 : (0.0 < qmin ? 0.0 : qmin);
+  const double clamped = sel != sel ? -1.0 : max_of(-1.0, min_of(1.0, sel));
+  return nan ? -1.0 : clamped;
+}
+
+}  // namespace
+
+MS_LANE_CLONES
+void sso_deform_quad_lanes(const QuadLanes& in, double sigma, QuadLanes* shrunk, double* q_before,
+                           double* q_after, uint8_t* valid) {
+  const QuadCorner rc = quad_corner();
+  double ok[kTriangleLanes];
+#pragma omp simd
+  for (int l = 0; l < kTriangleLanes; ++l) {
+    double px[4], py[4];
+    for (int i = 0; i < 4; ++i) px[i] = in.x[i][l], py[i] = in.y[i][l];
+    const double q = mean_ratio_quad_lane(px, py, rc.cos, rc.sin);
+    // polygon_mean_edge_length: |p1 - p0| + |p2 - p1| + |p3 - p2| + |p0 - p3|, from 0, over 4.
+    double edges = 0;
+    for (int i = 0; i < 4; ++i) {
+      const double dx = px[(i + 1) & 3] - px[i], dy = py[(i + 1) & 3] - py[i];
+      edges += std::sqrt(dx * dx + dy * dy);
+    }
+    const double l_mean = edges / 4;
+    const double lambda = sigma * (1.0 - q) * l_mean;  // eq. 4
+    // Eq. 3, 6: stretch_direction(p, 4, i) = unit(rot90ccw(p[i-1] - p[i+1])).
+    double sx[4], sy[4];
+    for (int i = 0; i < 4; ++i) {
+      const double ax = px[(i + 3) & 3] - px[(i + 1) & 3], ay = py[(i + 3) & 3] - py[(i + 1) & 3];
+      const double dx = -ay, dy = ax;
+      const double len = std::sqrt(dx * dx + dy * dy);
+      const double inv = 1.0 / len;
+      sx[i] = px[i] + lambda * (len > 0 ? inv * dx : 0.0);
+      sy[i] = py[i] + lambda * (len > 0 ? inv * dy : 0.0);
+    }
+    // Eq. 5: vertex_centroid is (1.0 / n) * (sum from 0), the mean edge length as above.
+    const double cx = (1.0 / 4) * ((((0.0 + px[0]) + px[1]) + px[2]) + px[3]);
+    const double cy = (1.0 / 4) * ((((0.0 + py[0]) + py[1]) + py[2]) + py[3]);
+    const double csx = (1.0 / 4) * ((((0.0 + sx[0]) + sx[1]) + sx[2]) + sx[3]);
+    const double csy = (1.0 / 4) * ((((0.0 + sy[0]) + sy[1]) + sy[2]) + sy[3]);
+    double stretched_edges = 0;
+    for (int i = 0; i < 4; ++i) {
+      const double dx = sx[(i + 1) & 3] - sx[i], dy = sy[(i + 1) & 3] - sy[i];
+      stretched_edges += std::sqrt(dx * dx + dy * dy);
+    }
+    const double l_stretched = stretched_edges / 4;
+    const double ratio = l_mean / l_stretched;
+    const double k = l_stretched > 0 ? ratio : 1.0;
+    const bool keep = !(l_mean > 0);  // a quadrilateral of zero perimeter stays as it is
+    for (int i = 0; i < 4; ++i) {
+      const double rx = cx + k * (sx[i] - csx), ry = cy + k * (sy[i] - csy);
+      shrunk->x[i][l] = keep ? px[i] : rx;
+      shrunk->y[i][l] = keep ? py[i] : ry;
+    }
+    q_before[l] = q;
+    // polygon_is_valid: every corner's cross(e1, e2) > 0.
+    bool all = true;
+    for (int i = 0; i < 4; ++i) {
+      const double e1x = px[(i + 1) & 3] - px[i], e1y = py[(i + 1) & 3] - py[i];
+      const double e2x = px[(i + 3) & 3] - px[i], e2y = py[(i + 3) & 3] - py[i];
+      all = all & (e1x * e2y - e1y * e2x > 0);
+    }
+    ok[l] = all ? 1.0 : 0.0;
+  }
+  if (valid)
+    for (int l = 0; l < kTriangleLanes; ++l) valid[l] = ok[l] != 0.0 ? 1 : 0;
+  if (!q_after) return;
+#pragma omp simd
+  for (int l = 0; l < kTriangleLanes; ++l) {
+    double px[4], py[4];
+    for (int i = 0; i < 4; ++i) px[i] = shrunk->x[i][l], py[i] = shrunk->y[i][l];
+    // A kept quadrilateral is its input: this is then q_before, as sso_deform's early return.
+    q_after[l] = mean_ratio_quad_lane(px, py, rc.cos, rc.sin);
   }
 }
 

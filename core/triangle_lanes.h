@@ -39,6 +39,31 @@ void sso_deform_triangle_lanes(const TriangleLanes& in, double sigma, TriangleLa
 /// Per lane: valid[l] = polygon_is_valid of the triangle, quality[l] = its radius_ratio.
 void check_triangle_lanes(const TriangleLanes& in, uint8_t* valid, double* quality);
 
+/// Eight quadrilaterals, structure of arrays: corner i of lane l is (x[i][l], y[i][l]).
+struct QuadLanes {
+  double x[4][kTriangleLanes];
+  double y[4][kTriangleLanes];
+};
+
+/// Loads quadrilaterals first .. first + 7 (all quadrilaterals) from `positions` (one per node),
+/// or from mesh.points when positions is null.
+void load_quad_lanes(const Mesh& mesh, const Vec2* positions, size_t first, QuadLanes* lanes);
+
+/// sso_deform(p, 4, MeanRatio, MeanRatio, sigma, shrunk) on each lane, bit for bit: shrunk
+/// corners, the input's mean ratio (mean_ratio(p, 4), which is also element_quality of a planar
+/// quadrilateral under every metric the cycle's kernels take), the shrunk one's when q_after is
+/// not null, and polygon_is_valid of the input when valid is not null.
+void sso_deform_quad_lanes(const QuadLanes& in, double sigma, QuadLanes* shrunk, double* q_before,
+                           double* q_after, uint8_t* valid = nullptr);
+
+/// True when elements first .. first + kTriangleLanes - 1 exist and are all quadrilaterals.
+inline bool quad_block(const Mesh& mesh, size_t first) {
+  if (first + kTriangleLanes > mesh.num_elements()) return false;
+  for (size_t e = first; e < first + kTriangleLanes; ++e)
+    if (mesh.elem_offsets[e + 1] - mesh.elem_offsets[e] != 4) return false;
+  return true;
+}
+
 /// True when elements first .. first + kTriangleLanes - 1 exist and are all triangles.
 inline bool triangle_block(const Mesh& mesh, size_t first) {
   return first + kTriangleLanes <= mesh.num_elements() &&

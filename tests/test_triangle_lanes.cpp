@@ -84,6 +84,59 @@ TEST(TriangleLanes, BitIdenticalOnDegenerateTriangles) {
   for (const auto& block : tri) expect_lanes_match(block, 2.0);
 }
 
+// The quadrilateral lanes against sso_deform(p, 4, MeanRatio, MeanRatio), mean_ratio and
+// polygon_is_valid: convex, non-convex, inverted, bow-tie and degenerate quadrilaterals.
+void expect_quad_lanes_match(const Vec2 (*quad)[4], double sigma) {
+  QuadLanes in{}, out{};
+  for (int l = 0; l < kTriangleLanes; ++l)
+    for (int i = 0; i < 4; ++i) in.x[i][l] = quad[l][i].x, in.y[i][l] = quad[l][i].y;
+  double qb[kTriangleLanes], qa[kTriangleLanes];
+  uint8_t valid[kTriangleLanes];
+  sso_deform_quad_lanes(in, sigma, &out, qb, qa, valid);
+  for (int l = 0; l < kTriangleLanes; ++l) {
+    Vec2 shrunk[4];
+    const SsoFactors f = sso_deform(quad[l], 4, Metric::MeanRatio, Metric::MeanRatio, sigma, shrunk);
+    EXPECT_TRUE(same_bits(qb[l], f.q_before)) << l << ": " << qb[l] << " vs " << f.q_before;
+    EXPECT_TRUE(same_bits(qb[l], mean_ratio(quad[l], 4))) << l;
+    EXPECT_TRUE(same_bits(qa[l], f.q_after)) << l << ": " << qa[l] << " vs " << f.q_after;
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_TRUE(same_bits(out.x[i][l], shrunk[i].x)) << l << " corner " << i;
+      EXPECT_TRUE(same_bits(out.y[i][l], shrunk[i].y)) << l << " corner " << i;
+    }
+    EXPECT_EQ(valid[l], polygon_is_valid(quad[l], 4) ? 1 : 0) << l;
+  }
+}
+
+TEST(TriangleLanes, QuadLanesBitIdenticalToScalarKernels) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), scale(-6.0, 6.0), jitter(-0.45, 0.45);
+  Vec2 quad[kTriangleLanes][4];
+  for (int t = 0; t < 3000; ++t) {
+    for (auto& p : quad) {
+      const double s = std::pow(10.0, scale(rng));
+      if (t % 2) {  // a jittered square: mostly convex, sometimes not
+        const Vec2 sq[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+        for (int i = 0; i < 4; ++i) p[i] = {s * (sq[i].x + jitter(rng)), s * (sq[i].y + jitter(rng))};
+      } else {  // anything: inverted, bow-ties, reflex corners
+        for (Vec2& c : p) c = {s * u(rng), s * u(rng)};
+      }
+    }
+    expect_quad_lanes_match(quad, t % 3 == 0 ? 1.0 : 2.0);
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  const Vec2 degenerate[kTriangleLanes][4] = {
+      {{0, 0}, {1, 0}, {1, 1}, {0, 1}},        // the square: a fixed point
+      {{0, 0}, {1, 0}, {2, 0}, {3, 0}},        // collinear
+      {{2, 2}, {2, 2}, {2, 2}, {2, 2}},        // a point: kept as it is
+      {{0, 0}, {1, 0}, {1, 1}, {1, 1}},        // repeated corner
+      {{0, 0}, {1, 1}, {1, 0}, {0, 1}},        // bow-tie
+      {{0, 0}, {0, 1}, {1, 1}, {1, 0}},        // clockwise
+      {{0, 0}, {inf, 0}, {1, 1}, {0, 1}},      // overflow: NaN quality scores -1
+      {{-0.0, 0}, {1, -0.0}, {1, 1}, {0, 1}},  // signed zeros
+  };
+  expect_quad_lanes_match(degenerate, 2.0);
+}
+
 // The cycle through the lane kernel equals the cycle element by element through sso_deform:
 // a triangle mesh (every block of eight goes through the lanes, and a short tail does not) and a
 // mixed mesh (the blocks holding a quad go element by element), with equal and gain weights.
@@ -107,7 +160,8 @@ TEST(TriangleLanes, CycleMatchesElementByElementDeform) {
     mixed = m;
   }
   const Mesh triangles = testing::perturbed_grid(9, 7, 0.3, 5, true);
-  for (const Mesh* mesh : {&triangles, static_cast<const Mesh*>(&mixed)}) {
+  const Mesh quads = testing::perturbed_grid(9, 7, 0.3, 5, false);  // quadrilateral lanes
+  for (const Mesh* mesh : {&triangles, &quads, static_cast<const Mesh*>(&mixed)}) {
     ASSERT_NE(mesh->num_elements() % kTriangleLanes, 0u);  // a tail block
     for (WeightMode w : {WeightMode::Equal, WeightMode::QualityGain}) {
       SsoCycleParams params;
