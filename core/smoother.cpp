@@ -106,7 +106,7 @@ size_t check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* val
       TriangleLanes in;
       uint8_t v[kTriangleLanes];
       double q[kTriangleLanes];
-      load_triangle_lanes(mesh, first, &in);
+      load_triangle_lanes(mesh, nullptr, first, &in);
       check_triangle_lanes(in, v, q);
       for (int l = 0; l < kTriangleLanes; ++l) {
         invalid += v[l] ? 0 : 1;

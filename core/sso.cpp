@@ -177,63 +177,42 @@ size_t deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleB
     };
     for (long b = c * kChunkBlocks; b < std::min(blocks, (c + 1) * kChunkBlocks); ++b) {
       const size_t first = size_t(b) * kTriangleLanes;
-      if (triangle_kernel && triangle_block(mesh, first)) {
-        TriangleLanes in, out;
-        double q_before[kTriangleLanes], q_after[kTriangleLanes];
-        uint8_t ok[kTriangleLanes];
-        if (positions)
-          load_triangle_lanes(mesh, positions, first, &in);
-        else
-          load_triangle_lanes(mesh, first, &in);
-        sso_deform_triangle_lanes(in, params.sigma, &out, q_before,
-                                  need_q_after ? q_after : nullptr, valid ? ok : nullptr);
+      // A block through a lane kernel: its corners into their slots, weights, verdicts and
+      // qualities (q_before is the element's quality under every metric the kernels take).
+      double q_before[kTriangleLanes], q_after[kTriangleLanes];
+      uint8_t ok[kTriangleLanes];
+      auto store_block = [&](const auto& out, uint32_t corners_per_element) {
         const uint32_t c0 = mesh.elem_offsets[first];
-        Vec2* corners = buffers.corners.data();
-        if (incidence) {
-          const uint32_t* to = incidence->data() + c0;
-          for (int l = 0; l < kTriangleLanes; ++l)
-            for (int i = 0; i < 3; ++i) corners[to[3 * l + i]] = {out.x[i][l], out.y[i][l]};
-        } else {
-          for (int l = 0; l < kTriangleLanes; ++l)
-            for (int i = 0; i < 3; ++i) corners[c0 + 3 * l + i] = {out.x[i][l], out.y[i][l]};
-        }
-        if (!unit)
-          for (int l = 0; l < kTriangleLanes; ++l)
+        for (uint32_t l = 0; l < uint32_t(kTriangleLanes); ++l)
+          for (uint32_t i = 0; i < corners_per_element; ++i) {
+            const uint32_t c = c0 + corners_per_element * l + i;
+            buffers.corners[incidence ? (*incidence)[c] : c] = {out.x[i][l], out.y[i][l]};
+          }
+        for (int l = 0; l < kTriangleLanes; ++l) {
+          if (!unit)
             buffers.element_weight[first + size_t(l)] =
                 weight_of(q_before[l], need_q_after ? q_after[l] : 0.0);
-        if (valid)
-          for (int l = 0; l < kTriangleLanes; ++l) {
+          if (valid) {
             (*valid)[first + size_t(l)] = ok[l];
             invalid += ok[l] ? 0 : 1;
-            // The deform's q_before is the element's radius ratio, the quality asked for.
             add_quality(q_before[l]);
           }
+        }
+      };
+      if (triangle_kernel && triangle_block(mesh, first)) {
+        TriangleLanes in, out;
+        load_triangle_lanes(mesh, positions, first, &in);
+        sso_deform_triangle_lanes(in, params.sigma, &out, q_before,
+                                  need_q_after ? q_after : nullptr, valid ? ok : nullptr);
+        store_block(out, 3);
         continue;
       }
       if (quad_kernel && quad_block(mesh, first)) {
         QuadLanes in, out;
-        double q_before[kTriangleLanes], q_after[kTriangleLanes];
-        uint8_t ok[kTriangleLanes];
         load_quad_lanes(mesh, positions, first, &in);
         sso_deform_quad_lanes(in, params.sigma, &out, q_before, need_q_after ? q_after : nullptr,
                               valid ? ok : nullptr);
-        const uint32_t c0 = mesh.elem_offsets[first];
-        Vec2* corners = buffers.corners.data();
-        for (int l = 0; l < kTriangleLanes; ++l)
-          for (int i = 0; i < 4; ++i) {
-            const uint32_t c = c0 + uint32_t(4 * l + i);
-            corners[incidence ? (*incidence)[c] : c] = {out.x[i][l], out.y[i][l]};
-          }
-        if (!unit)
-          for (int l = 0; l < kTriangleLanes; ++l)
-            buffers.element_weight[first + size_t(l)] =
-                weight_of(q_before[l], need_q_after ? q_after[l] : 0.0);
-        if (valid)
-          for (int l = 0; l < kTriangleLanes; ++l) {
-            (*valid)[first + size_t(l)] = ok[l];
-            invalid += ok[l] ? 0 : 1;
-            add_quality(q_before[l]);  // the mean ratio, every such metric's quadrilateral quality
-          }
+        store_block(out, 4);
         continue;
       }
       const size_t last = std::min(first + kTriangleLanes, size_t(ne));

@@ -34,22 +34,13 @@ inline double radius_ratio_lane(double la, double lb, double lc, double area2) {
 
 }  // namespace
 
-void load_triangle_lanes(const Mesh& mesh, size_t first, TriangleLanes* lanes) {
-  const uint32_t* v = mesh.elem_nodes.data() + mesh.elem_offsets[first];
-  for (int l = 0; l < kTriangleLanes; ++l)
-    for (int i = 0; i < 3; ++i) {
-      const Vec3& p = mesh.points[v[3 * l + i]];
-      lanes->x[i][l] = p.x;
-      lanes->y[i][l] = p.y;
-    }
-}
 
 void load_triangle_lanes(const Mesh& mesh, const Vec2* positions, size_t first,
                          TriangleLanes* lanes) {
   const uint32_t* v = mesh.elem_nodes.data() + mesh.elem_offsets[first];
   for (int l = 0; l < kTriangleLanes; ++l)
     for (int i = 0; i < 3; ++i) {
-      const Vec2 p = positions[v[3 * l + i]];
+      const Vec2 p = positions ? positions[v[3 * l + i]] : xy(mesh.points[v[3 * l + i]]);
       lanes->x[i][l] = p.x;
       lanes->y[i][l] = p.y;
     }

@@ -24,9 +24,7 @@ struct TriangleLanes {
 };
 
 /// Loads triangles first .. first + 7 of a planar mesh whose elements first .. first + 7 are all
-/// triangles.
-void load_triangle_lanes(const Mesh& mesh, size_t first, TriangleLanes* lanes);
-/// The same with the positions taken from `positions` (one per node) instead of mesh.points.
+/// triangles, from `positions` (one per node), or from mesh.points when positions is null.
 void load_triangle_lanes(const Mesh& mesh, const Vec2* positions, size_t first,
                          TriangleLanes* lanes);
 
