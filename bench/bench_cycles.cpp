@@ -93,6 +93,21 @@ void report(benchmark::State& state, const Mesh& mesh, int threads, double secon
   state.SetLabel(mesh_label(int(state.range(0))));
 }
 
+// Times `cycle()` once per benchmark iteration, wall and process CPU, and reports the figures
+// for `mesh` (report() above).
+template <class Cycle>
+void time_cycles(benchmark::State& state, const Mesh& mesh, int threads, Cycle cycle) {
+  double total = 0, cpu_total = 0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    const double c0 = process_cpu_seconds();
+    cycle();
+    cpu_total += process_cpu_seconds() - c0;
+    total += std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  report(state, mesh, threads, total, cpu_total);
+}
+
 SsoCycleParams default_sso_params() {
   // The default pipeline's cycle: equal weights, sigma 2, radius ratio / mean ratio (Auto).
   const SmoothOptions eff = effective_options(SmoothOptions{});
@@ -121,20 +136,14 @@ void sso_cycle_on(benchmark::State& state, const Mesh& source, int threads) {
   const SsoCycleParams params = default_sso_params();
   SsoCycleBuffers buffers;
   std::vector<Vec2> out;
-  double total = 0, cpu_total = 0;
-  for (auto _ : state) {
-    const auto t0 = Clock::now();
-    const double c0 = process_cpu_seconds();
+  time_cycles(state, source, threads, [&] {
     sso_cycle_positions(mesh, slots, params, movable, buffers, out);
     for (size_t i = 0; i < out.size(); ++i) {
       mesh.points[i].x = out[i].x;
       mesh.points[i].y = out[i].y;
     }
-    cpu_total += process_cpu_seconds() - c0;
-    total += std::chrono::duration<double>(Clock::now() - t0).count();
     benchmark::DoNotOptimize(mesh.points.data());
-  }
-  report(state, source, threads, total, cpu_total);
+  });
 }
 
 void BM_SsoCycle(benchmark::State& state) {
@@ -150,16 +159,7 @@ void BM_SmootherStep(benchmark::State& state) {
   SmoothOptions o;
   o.keep_history = false;
   Smoother s(source, o);
-  double total = 0, cpu_total = 0;
-  for (auto _ : state) {
-    const auto t0 = Clock::now();
-    const double c0 = process_cpu_seconds();
-    CycleReport r = s.step();
-    cpu_total += process_cpu_seconds() - c0;
-    total += std::chrono::duration<double>(Clock::now() - t0).count();
-    benchmark::DoNotOptimize(r);
-  }
-  report(state, source, threads, total, cpu_total);
+  time_cycles(state, source, threads, [&] { benchmark::DoNotOptimize(s.step()); });
 }
 
 void BM_GetmeCycle(benchmark::State& state) {
@@ -167,16 +167,7 @@ void BM_GetmeCycle(benchmark::State& state) {
   set_threads(threads);
   const Mesh& source = mesh_by_id(int(state.range(0)));
   Mesh mesh = source;
-  double total = 0, cpu_total = 0;
-  for (auto _ : state) {
-    const auto t0 = Clock::now();
-    const double c0 = process_cpu_seconds();
-    GetmeCycleReport r = getme_simultaneous_cycle(mesh, GetmeSimultaneousOptions{});
-    cpu_total += process_cpu_seconds() - c0;
-    total += std::chrono::duration<double>(Clock::now() - t0).count();
-    benchmark::DoNotOptimize(r);
-  }
-  report(state, source, threads, total, cpu_total);
+  time_cycles(state, source, threads, [&] { benchmark::DoNotOptimize(getme_simultaneous_cycle(mesh, GetmeSimultaneousOptions{})); });
 }
 
 void BM_LaplaceCycle(benchmark::State& state) {
@@ -185,16 +176,7 @@ void BM_LaplaceCycle(benchmark::State& state) {
   const Mesh& source = mesh_by_id(int(state.range(0)));
   Mesh mesh = source;
   const NodeNeighbours nb = build_node_neighbours(mesh);
-  double total = 0, cpu_total = 0;
-  for (auto _ : state) {
-    const auto t0 = Clock::now();
-    const double c0 = process_cpu_seconds();
-    LaplaceCycleReport r = laplace_cycle(mesh, nb);
-    cpu_total += process_cpu_seconds() - c0;
-    total += std::chrono::duration<double>(Clock::now() - t0).count();
-    benchmark::DoNotOptimize(r);
-  }
-  report(state, source, threads, total, cpu_total);
+  time_cycles(state, source, threads, [&] { benchmark::DoNotOptimize(laplace_cycle(mesh, nb)); });
 }
 
 // The paper's Table 4 run: 50 cycles (Smoother::step, as `meshsmooth smooth` runs them, without
@@ -243,16 +225,7 @@ void BM_SsoScaling(benchmark::State& state) {
   o.keep_history = false;
   Smoother s(mesh, o);
   s.step();  // the first step allocates the cycle's buffers
-  double total = 0, cpu_total = 0;
-  for (auto _ : state) {
-    const auto t0 = Clock::now();
-    const double c0 = process_cpu_seconds();
-    CycleReport r = s.step();
-    cpu_total += process_cpu_seconds() - c0;
-    total += std::chrono::duration<double>(Clock::now() - t0).count();
-    benchmark::DoNotOptimize(r);
-  }
-  report(state, mesh, threads, total, cpu_total);
+  time_cycles(state, mesh, threads, [&] { benchmark::DoNotOptimize(s.step()); });
   state.SetLabel("triangle-grid");
 }
 
