@@ -79,10 +79,15 @@ Reordering spatial_order(const Mesh& mesh) {
   return r;
 }
 
+std::vector<uint32_t> renumbered_nodes(const Reordering& order) {
+  std::vector<uint32_t> node_new(order.node_user.size());
+  for (size_t k = 0; k < order.node_user.size(); ++k) node_new[order.node_user[k]] = uint32_t(k);
+  return node_new;
+}
+
 Mesh apply_order(const Mesh& mesh, const Reordering& order) {
   const size_t nn = mesh.num_nodes(), ne = mesh.num_elements();
-  std::vector<uint32_t> node_new(nn);
-  for (size_t k = 0; k < nn; ++k) node_new[order.node_user[k]] = uint32_t(k);
+  const std::vector<uint32_t> node_new = renumbered_nodes(order);
   Mesh out;
   out.dim = mesh.dim;
   out.points.resize(nn);

@@ -26,6 +26,9 @@ struct Reordering {
 /// O(N log N + E log E), memory O(N + E).
 Reordering spatial_order(const Mesh& mesh);
 
+/// The inverse of `order.node_user`: the renumbered index of each of the user's nodes.
+std::vector<uint32_t> renumbered_nodes(const Reordering& order);
+
 /// `mesh` renumbered by `order`: positions, pins, tags, reference normals permuted, every
 /// element's corners in their original cyclic order, topology rebuilt. Same geometry and
 /// orientation, so every element keeps its quality.

@@ -160,8 +160,7 @@ void run_smooth(const SmoothArgs& a) {
   if (reorder) {
     order = spatial_order(mesh);
     Mesh engine = apply_order(mesh, order);
-    std::vector<uint32_t> node_engine(order.node_user.size());
-    for (size_t k = 0; k < order.node_user.size(); ++k) node_engine[order.node_user[k]] = uint32_t(k);
+    const std::vector<uint32_t> node_engine = renumbered_nodes(order);
     for (uint32_t& id : o.pins) id = node_engine[id];
     user_mesh = std::move(mesh);
     mesh = std::move(engine);
