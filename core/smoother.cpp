@@ -13,7 +13,7 @@
 #include "core/sso_surface.h"
 #include "core/stats.h"
 #include "core/surface_finish.h"
-#include "core/triangle_lanes.h"
+#include "core/sso_element_pass.h"
 
 namespace ms {
 
@@ -92,36 +92,34 @@ bool element_is_valid(const Mesh& mesh, size_t e) {
 size_t check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* valid,
                       std::vector<double>* quality) {
   const long ne = long(mesh.num_elements());
-  if (valid) valid->resize(size_t(ne));
+  std::vector<uint8_t> own_valid;
+  std::vector<uint8_t>& verdicts = valid ? *valid : own_valid;
+  verdicts.resize(size_t(ne));
   if (quality) quality->resize(size_t(ne));
-  // Planar triangles under the radius ratio: blocks of eight through the lane kernel (the same
-  // bits as polygon_is_valid and radius_ratio); everything else element by element.
-  const bool lanes = mesh.dim == 2 && (metric == Metric::Auto || metric == Metric::RadiusRatio);
-  const long blocks = (ne + kTriangleLanes - 1) / kTriangleLanes;
   size_t invalid = 0;  // an integer sum: the same for any thread count
+  if (mesh.dim == 2) {
+    // Planar: the cycle's own check (core/sso_element_pass.h), triangles eight at a time.
+    SsoCycleParams params;
+    params.metric = metric;
+    const detail::ElementPass pass(mesh, params, nullptr, nullptr);
+    double* q = quality ? quality->data() : nullptr;
+    auto keep = [q](size_t e, double value) {
+      if (q) q[e] = value;
+    };
+    constexpr long kRun = 1024;
+    const long runs = (ne + kRun - 1) / kRun;
 #pragma omp parallel for schedule(static) reduction(+ : invalid) if (ne >= kParallelMinItems)
-  for (long b = 0; b < blocks; ++b) {
-    const size_t first = size_t(b) * kTriangleLanes;
-    if (lanes && triangle_block(mesh, first)) {
-      TriangleLanes in;
-      uint8_t v[kTriangleLanes];
-      double q[kTriangleLanes];
-      load_triangle_lanes(mesh, nullptr, first, &in);
-      check_triangle_lanes(in, v, q);
-      for (int l = 0; l < kTriangleLanes; ++l) {
-        invalid += v[l] ? 0 : 1;
-        if (valid) (*valid)[first + size_t(l)] = v[l];
-        if (quality) (*quality)[first + size_t(l)] = q[l];
-      }
-      continue;
-    }
-    const size_t last = std::min(first + kTriangleLanes, size_t(ne));
-    for (size_t e = first; e < last; ++e) {
-      const uint8_t v = element_is_valid(mesh, e) ? 1 : 0;
-      invalid += v ? 0 : 1;
-      if (valid) (*valid)[e] = v;
-      if (quality) (*quality)[e] = element_quality(mesh, e, metric);
-    }
+    for (long r = 0; r < runs; ++r)
+      invalid += pass.check(size_t(r * kRun), size_t(std::min(ne, (r + 1) * kRun)),
+                            verdicts.data(), keep);
+    return invalid;
+  }
+#pragma omp parallel for schedule(static) reduction(+ : invalid) if (ne >= kParallelMinItems)
+  for (long e = 0; e < ne; ++e) {
+    const uint8_t v = element_is_valid(mesh, size_t(e)) ? 1 : 0;
+    invalid += v ? 0 : 1;
+    verdicts[size_t(e)] = v;
+    if (quality) (*quality)[size_t(e)] = element_quality(mesh, size_t(e), metric);
   }
   return invalid;
 }
@@ -150,7 +148,7 @@ Smoother::Smoother(Mesh mesh, SmoothOptions options)
   if (mesh_.node_elem_offsets.size() != mesh_.num_nodes() + 1) build_topology(mesh_);
   if (mesh_.dim != 2) surface_ = std::make_unique<SurfaceSso>(mesh_, SurfaceSsoOptions{});
   original_points_ = mesh_.points;
-  if (mesh_.dim == 2) incidence_ = corner_incidences(incidence_corner_slots(mesh_));
+  if (mesh_.dim == 2) blocks_ = build_sso_blocks(mesh_);
   refresh_constraints();
   if (options_.keep_history) {
     history_.push_back(mesh_.points);
@@ -241,7 +239,7 @@ void Smoother::measure(CycleReport& r) {
 
 void Smoother::release_cycle_buffers() {
   positions_changed();
-  buffers_ = SsoCycleBuffers();
+  block_buffers_ = SsoBlockBuffers();
   std::vector<Vec2>().swap(xy_);
   std::vector<Vec2>().swap(proposal_);
   std::vector<uint8_t>().swap(valid_);
@@ -253,7 +251,6 @@ void Smoother::release_cycle_buffers() {
 
 void Smoother::positions_changed() {
   known_invalid_ = kUnknown;
-  prepared_ = false;
   xy_synced_ = false;
 }
 
@@ -366,37 +363,19 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
     for (long i = 0; i < nn; ++i) xy_[size_t(i)] = xy(mesh_.points[size_t(i)]);
     xy_synced_ = true;
   }
-  const SsoCycleLayout now{&xy_, &incidence_}, next{&proposal_, &incidence_};
-  // Stage 1: prepared by the last step on these very positions with these parameters (its check
-  // doubled as this cycle's deform), else done now.
-  if (!(prepared_ && prepared_params_ == params)) sso_deform_elements(mesh_, params, buffers_, now);
-  prepared_ = false;
-  sso_gather_nodes(mesh_, nullptr, params, movable_, buffers_, proposal_, &xy_);
-
-  // The moves (for the report), summed in fixed chunks of nodes and the chunks in order: the
-  // same bits for any thread count, no per-node array. Measured while the new positions are
-  // written, and again only if the guard or the untangling moves a node afterwards.
-  constexpr long kChunk = 4096;
-  const long chunks = (nn + kChunk - 1) / kChunk;
-  std::vector<double> chunk_sum(size_t(chunks), 0.0), chunk_max(size_t(chunks), 0.0);
-  std::vector<size_t> chunk_count(size_t(chunks), 0);
-  auto add_move = [&](long c, long i) {
-    if (!movable_[size_t(i)]) return;
-    const double d = norm(proposal_[size_t(i)] - xy_[size_t(i)]);
-    chunk_sum[size_t(c)] += d;
-    chunk_max[size_t(c)] = std::max(chunk_max[size_t(c)], d);
-    chunk_count[size_t(c)]++;
-  };
-#pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
-  for (long c = 0; c < chunks; ++c)
-    for (long i = c * kChunk; i < std::min(nn, (c + 1) * kChunk); ++i) {
-      Vec2& x = proposal_[size_t(i)];
-      if (movable_[size_t(i)] && slide_.slides(size_t(i))) x = slide_.project(size_t(i), x);
-      mesh_.points[size_t(i)].x = x.x;
-      mesh_.points[size_t(i)].y = x.y;
-      add_move(c, i);
-    }
-  bool moves_measured = true;  // false once a node moves after the writing above
+  // Deform, gather and check in cache-sized blocks (core/sso_blocks.h): every new position goes
+  // into mesh_.points as it is made, the moves are summed on the way, and valid_ and quality_
+  // describe the new positions.
+  const SsoBlockedCycle cycle =
+      sso_cycle_blocked(mesh_, blocks_, params, movable_, xy_, block_buffers_, proposal_,
+                        SsoNodeOutput{&slide_, &mesh_.points}, SsoBlockCheck{&valid_, &quality_});
+  MoveSummary moves = cycle.moves;
+  size_t invalid = cycle.invalid;
+  bool moves_measured = true;  // false once a node moves after the cycle
+  // What describes the final positions: quality_ (and valid_) as the cycle checked them, or,
+  // once nodes moved after it, a fresh check's summary; nothing when they moved after that.
+  enum class Measured { ByCycle, Summary, No } measured = Measured::ByCycle;
+  MeanMin summary;
   // Puts node i at x in both position stores.
   auto place = [this](size_t i, Vec2 x) {
     proposal_[i] = x;
@@ -404,17 +383,9 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
     mesh_.points[i].y = x.y;
   };
 
-  // Set when the guard's last check saw the final positions: its measures (valid_, summary) are
-  // the report's, with no second pass over the elements.
-  bool measured = false;
-  size_t invalid_final = 0;  // with measured: the invalid elements of the final positions
-  MeanMin summary;    // with measured: their mean and minimum quality
-  if (r.guarded) {
+  if (r.guarded && invalid > 0) {
     pulled_.assign(size_t(nn), 0);
     offending_.resize(size_t(nn));
-    // The positions the cycle proposes are checked, and deformed for the next cycle, in one pass.
-    size_t invalid = sso_deform_and_check(mesh_, params, buffers_, valid_, summary, next);
-    bool pulled_any = false;
     for (int round = 0; invalid > 0; ++round) {
       bool any = false;
 #pragma omp parallel for schedule(static) reduction(|| : any) if (nn >= kParallelMinItems)
@@ -435,7 +406,6 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
       // one more node back, so the loop ends.
       const bool partial = round < eff.guard_partial_rounds;
       moves_measured = false;
-      pulled_any = true;
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
       for (long i = 0; i < nn; ++i) {
         if (!offending_[size_t(i)]) continue;
@@ -468,12 +438,12 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
         }
       }
     }
-    // Pulled-back positions: one pass measures them for the report and deforms them for the
-    // next cycle (one pass in all, however many rounds the guard took).
-    if (pulled_any) invalid = sso_deform_and_check(mesh_, params, buffers_, valid_, summary, next);
-    measured = true;
-    invalid_final = invalid;
-    prepared_ = true;
+    // Pulled-back positions: one pass measures them for the report (one in all, however many
+    // rounds the guard took).
+    if (!moves_measured) {
+      invalid = sso_check_positions(mesh_, params.metric, &proposal_, valid_, summary);
+      measured = Measured::Summary;
+    }
     for (uint8_t p : pulled_) r.nodes_reset += p;
   }
 
@@ -482,11 +452,10 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   // maximises the minimum quality of its elements. Quality is signed, so this pushes inverted and
   // non-convex elements towards valid; a move is taken only if that minimum rises.
   if (!r.guarded && eff.variant == SsoVariant::Default) {
-    const size_t invalid_now = count_invalid_elements(mesh_);
-    if (invalid_now > 0 && invalid_now >= last_invalid_) {
+    if (invalid > 0 && invalid >= last_invalid_) {
       std::vector<uint8_t> touch(static_cast<size_t>(nn), 0);
       for (long e = 0; e < ne; ++e)
-        if (!element_is_valid(mesh_, size_t(e))) {
+        if (!valid_[size_t(e)]) {
           const uint32_t* v = mesh_.element(size_t(e));
           for (int k = 0; k < mesh_.element_size(size_t(e)); ++k) touch[v[k]] = movable_[v[k]];
         }
@@ -498,37 +467,22 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
         if (b.min_quality > q0) {
           place(size_t(i), b.position);
           moves_measured = false;
+          measured = Measured::No;
           r.nodes_untangled++;
         }
       }
     }
-    last_invalid_ = count_invalid_elements(mesh_);
+    if (measured == Measured::No) invalid = sso_check_positions(mesh_, params.metric, &proposal_, valid_, summary);
+    last_invalid_ = invalid;
   }
 
-  if (!moves_measured) {
-    std::fill(chunk_sum.begin(), chunk_sum.end(), 0.0);
-    std::fill(chunk_max.begin(), chunk_max.end(), 0.0);
-    std::fill(chunk_count.begin(), chunk_count.end(), size_t(0));
-#pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
-    for (long c = 0; c < chunks; ++c)
-      for (long i = c * kChunk; i < std::min(nn, (c + 1) * kChunk); ++i) add_move(c, i);
-  }
-  double move_sum = 0;
-  size_t movable_count = 0;
-  for (long c = 0; c < chunks; ++c) {
-    move_sum += chunk_sum[size_t(c)];
-    r.max_move = std::max(r.max_move, chunk_max[size_t(c)]);
-    movable_count += chunk_count[size_t(c)];
-  }
-  r.mean_move = movable_count ? move_sum / double(movable_count) : 0.0;
-  if (!measured) {  // unguarded (tangled, or the paper variant): the final positions now
-    invalid_final = sso_deform_and_check(mesh_, params, buffers_, valid_, summary, next);
-    prepared_ = true;
-  }
+  if (!moves_measured) moves = sso_block_moves(blocks_, movable_, xy_, proposal_, block_buffers_);
+  r.max_move = moves.max;
+  r.mean_move = moves.count ? moves.sum / double(moves.count) : 0.0;
+  if (measured == Measured::ByCycle) mean_and_min(quality_, &summary.mean, &summary.min);
   r.mean_quality = summary.mean;
   r.min_quality = summary.min;
-  r.invalid = invalid_final;
-  prepared_params_ = params;
+  r.invalid = invalid;
   std::swap(xy_, proposal_);  // the positions now are the ones proposed and kept
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

@@ -18,6 +18,7 @@
 #include "core/polish.h"
 #include "core/quality.h"
 #include "core/sso.h"
+#include "core/sso_blocks.h"
 
 namespace ms {
 
@@ -223,9 +224,9 @@ class Smoother {
   SmoothOptions options_;
   std::vector<uint8_t> movable_;
   BoundarySlide slide_;
-  /// Where each deformed corner goes in node order (corner_incidences; planar meshes).
-  std::vector<uint32_t> incidence_;
-  SsoCycleBuffers buffers_;
+  /// The planar cycle's blocks of elements (core/sso_blocks.h; planar meshes).
+  SsoBlocks blocks_;
+  SsoBlockBuffers block_buffers_;
   std::vector<Vec2> proposal_;
   std::vector<std::vector<Vec3>> history_;
   std::vector<int> history_cycles_;
@@ -235,11 +236,7 @@ class Smoother {
   /// Invalid elements of the current positions, as the last step measured them; kUnknown once
   /// anything else moved the nodes (finish, polish, reset, jump_to, set_positions).
   size_t known_invalid_ = kUnknown;
-  /// buffers_ holds the deformed corners of the current positions under prepared_params_ (the
-  /// last step's check deformed them for the next cycle).
-  bool prepared_ = false;
-  SsoCycleParams prepared_params_;
-  /// Anything but the planar step moved the nodes: forget what was measured or prepared on them.
+  /// Anything but the planar step moved the nodes: forget what was measured on them.
   void positions_changed();
   /// Frees the per-cycle buffers (the next step allocates them again).
   void release_cycle_buffers();

@@ -4,9 +4,8 @@
 #include <cmath>
 
 #include "core/corner_scratch.h"
+#include "core/sso_element_pass.h"
 #include "core/stats.h"
-#include "core/sso_triangle.h"
-#include "core/triangle_lanes.h"
 
 namespace ms {
 
@@ -115,205 +114,76 @@ std::vector<uint32_t> incidence_corner_slots(const Mesh& mesh) {
   return slots;
 }
 
-namespace {
-
-bool radius_ratio_metric(Metric m) { return m == Metric::Auto || m == Metric::RadiusRatio; }
-
-bool unit_weights(const SsoCycleParams& params) {
-  return params.weights == WeightMode::Equal && params.gain_floor <= 1.0;
-}
-
-// Stage 1 (Algorithm 1, step 2), optionally with the validity test and quality of every element
-// (`valid` not null): each element deformed on its own, into its own slots. Blocks of
-// kTriangleLanes elements that are all triangles go through the lane kernel (the same bits as
-// sso_deform_triangle, polygon_is_valid and radius_ratio), any other block element by element.
-// Returns the number of invalid elements (0 without `valid`).
-size_t deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleBuffers& buffers,
-                       const SsoCycleLayout& layout, std::vector<uint8_t>* valid,
-                       MeanMin* summary) {
-  const std::vector<uint32_t>* incidence = layout.incidence;
-  const Vec2* positions = layout.positions ? layout.positions->data() : nullptr;
+void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params,
+                         SsoCycleBuffers& buffers) {
   const long ne = long(mesh.num_elements());
   buffers.corners.resize(mesh.elem_nodes.size());
-  // Triangles under the radius ratio take the specialised kernel (bit-identical to sso_deform);
-  // with equal weights the shrunk quality is not needed at all.
-  const bool triangle_kernel =
-      radius_ratio_metric(params.metric) && radius_ratio_metric(params.lambda_metric);
-  // Quadrilaterals: under auto, radius ratio and mean ratio alike their quality is the mean ratio.
-  auto mean_ratio_for_quads = [](Metric m) { return radius_ratio_metric(m) || m == Metric::MeanRatio; };
-  const bool quad_kernel =
-      mean_ratio_for_quads(params.metric) && mean_ratio_for_quads(params.lambda_metric);
-  const bool need_q_after = params.weights == WeightMode::QualityGain;
-  const bool unit = unit_weights(params);
   // Unit weights need no weight array (8 bytes per element less).
-  buffers.element_weight.resize(unit ? 0 : size_t(ne));
-  if (valid) valid->resize(size_t(ne));
+  buffers.element_weight.resize(detail::unit_weights(params) ? 0 : size_t(ne));
+  const detail::ElementPass pass(mesh, params, nullptr,
+                                 buffers.element_weight.empty() ? nullptr
+                                                                : buffers.element_weight.data());
+  Vec2* corners = buffers.corners.data();
+  auto store = [corners](uint32_t c, Vec2 copy) { corners[c] = copy; };
+  // Runs of elements, so that each call pipelines the loads of its lane blocks.
+  constexpr size_t kRun = 1024;
+  const long runs = long((size_t(ne) + kRun - 1) / kRun);
+#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
+  for (long r = 0; r < runs; ++r)
+    pass.deform(size_t(r) * kRun, std::min(size_t(r + 1) * kRun, size_t(ne)), store);
+}
 
-  auto weight_of = [&params](double q_before, double q_after) {
-    double w = 1.0;
-    switch (params.weights) {
-      case WeightMode::QualityGain: w = q_after - q_before; break;
-      case WeightMode::Equal: w = 1.0; break;
-      case WeightMode::OneMinusQ: w = std::pow(std::max(0.0, 1.0 - q_before), params.eta); break;
-    }
-    return std::max(w, params.gain_floor);
-  };
-
-  // The blocks go in chunks of kQualitySumChunk elements: each chunk's quality sum and minimum
-  // are taken in element order, the chunks' in chunk order, exactly as mean_and_min does, so the
-  // summary has mean_and_min's bits without a quality array.
-  const long blocks = (ne + kTriangleLanes - 1) / kTriangleLanes;
-  static_assert(kQualitySumChunk % kTriangleLanes == 0, "chunks hold whole blocks");
-  constexpr long kChunkBlocks = long(kQualitySumChunk) / kTriangleLanes;
-  const long chunks = (blocks + kChunkBlocks - 1) / kChunkBlocks;
-  std::vector<double> chunk_sum(summary ? size_t(chunks) : 0), chunk_min(chunk_sum.size());
+size_t sso_check_positions(const Mesh& mesh, Metric metric, const std::vector<Vec2>* positions,
+                           std::vector<uint8_t>& valid, MeanMin& summary) {
+  const long ne = long(mesh.num_elements());
+  valid.resize(size_t(ne));
+  SsoCycleParams params;
+  params.metric = metric;
+  const detail::ElementPass pass(mesh, params, positions ? positions->data() : nullptr, nullptr);
+  // Chunks of kQualitySumChunk elements: each chunk's quality sum and minimum are taken in
+  // element order, the chunks' in chunk order, exactly as mean_and_min does, so the summary has
+  // mean_and_min's bits without a quality array.
+  const long chunks = long((size_t(ne) + kQualitySumChunk - 1) / kQualitySumChunk);
+  std::vector<double> chunk_sum(static_cast<size_t>(chunks)), chunk_min(chunk_sum.size());
   size_t invalid = 0;  // an integer sum: the same for any thread count
 #pragma omp parallel for schedule(static) reduction(+ : invalid) if (ne >= kParallelMinItems)
   for (long c = 0; c < chunks; ++c) {
     double sum = 0, lowest = 2.0;
-    auto add_quality = [&](double q) {
-      sum += q;
-      lowest = std::min(lowest, q);
-    };
-    for (long b = c * kChunkBlocks; b < std::min(blocks, (c + 1) * kChunkBlocks); ++b) {
-      const size_t first = size_t(b) * kTriangleLanes;
-      // A block through a lane kernel: its corners into their slots, weights, verdicts and
-      // qualities (q_before is the element's quality under every metric the kernels take).
-      double q_before[kTriangleLanes], q_after[kTriangleLanes];
-      uint8_t ok[kTriangleLanes];
-      auto store_block = [&](const auto& out, uint32_t corners_per_element) {
-        const uint32_t c0 = mesh.elem_offsets[first];
-        for (uint32_t l = 0; l < uint32_t(kTriangleLanes); ++l)
-          for (uint32_t i = 0; i < corners_per_element; ++i) {
-            const uint32_t c = c0 + corners_per_element * l + i;
-            buffers.corners[incidence ? (*incidence)[c] : c] = {out.x[i][l], out.y[i][l]};
-          }
-        for (int l = 0; l < kTriangleLanes; ++l) {
-          if (!unit)
-            buffers.element_weight[first + size_t(l)] =
-                weight_of(q_before[l], need_q_after ? q_after[l] : 0.0);
-          if (valid) {
-            (*valid)[first + size_t(l)] = ok[l];
-            invalid += ok[l] ? 0 : 1;
-            add_quality(q_before[l]);
-          }
-        }
-      };
-      if (triangle_kernel && triangle_block(mesh, first)) {
-        TriangleLanes in, out;
-        load_triangle_lanes(mesh, positions, first, &in);
-        sso_deform_triangle_lanes(in, params.sigma, &out, q_before,
-                                  need_q_after ? q_after : nullptr, valid ? ok : nullptr);
-        store_block(out, 3);
-        continue;
-      }
-      if (quad_kernel && quad_block(mesh, first)) {
-        QuadLanes in, out;
-        load_quad_lanes(mesh, positions, first, &in);
-        sso_deform_quad_lanes(in, params.sigma, &out, q_before, need_q_after ? q_after : nullptr,
-                              valid ? ok : nullptr);
-        store_block(out, 4);
-        continue;
-      }
-      const size_t last = std::min(first + kTriangleLanes, size_t(ne));
-      for (size_t e = first; e < last; ++e) {
-        const uint32_t* v = mesh.element(e);
-        const int n = mesh.element_size(e);
-        CornerScratch shrunk;
-        SsoFactors f;
-        CornerScratch p;
-        for (int i = 0; i < n; ++i) p[i] = positions ? positions[v[i]] : xy(mesh.points[v[i]]);
-        if (n == 3 && triangle_kernel) {
-          sso_deform_triangle(p, params.sigma, shrunk, &f.q_before,
-                              need_q_after ? &f.q_after : nullptr);
-        } else {
-          f = sso_deform(p, n, params.metric, params.lambda_metric, params.sigma, shrunk);
-        }
-        const uint32_t c0 = mesh.elem_offsets[e];
-        for (int i = 0; i < n; ++i)
-          buffers.corners[incidence ? (*incidence)[c0 + uint32_t(i)] : c0 + uint32_t(i)] =
-              shrunk[i];
-        if (!unit) buffers.element_weight[e] = weight_of(f.q_before, f.q_after);
-        if (valid) {
-          const bool ok = polygon_is_valid(p, n);
-          (*valid)[e] = ok ? 1 : 0;
-          invalid += ok ? 0 : 1;
-          // q_before is polygon_quality(params.metric), element_quality of a planar element.
-          add_quality(f.q_before);
-        }
-      }
-    }
-    if (summary) {
-      chunk_sum[size_t(c)] = sum;
-      chunk_min[size_t(c)] = lowest;
-    }
+    invalid += pass.check(size_t(c) * kQualitySumChunk,
+                          std::min(size_t(c + 1) * kQualitySumChunk, size_t(ne)), valid.data(),
+                          [&](size_t, double q) {
+                            sum += q;
+                            lowest = std::min(lowest, q);
+                          });
+    chunk_sum[size_t(c)] = sum;
+    chunk_min[size_t(c)] = lowest;
   }
-  if (summary) {
-    double sum = 0, lowest = 2.0;
-    for (long c = 0; c < chunks; ++c) {
-      sum += chunk_sum[size_t(c)];
-      lowest = std::min(lowest, chunk_min[size_t(c)]);
-    }
-    summary->mean = ne ? sum / double(ne) : 0.0;
-    summary->min = ne ? lowest : 0.0;
+  double sum = 0, lowest = 2.0;
+  for (long c = 0; c < chunks; ++c) {
+    sum += chunk_sum[size_t(c)];
+    lowest = std::min(lowest, chunk_min[size_t(c)]);
   }
+  summary.mean = ne ? sum / double(ne) : 0.0;
+  summary.min = ne ? lowest : 0.0;
   return invalid;
 }
 
-}  // namespace
-
-std::vector<uint32_t> corner_incidences(const std::vector<uint32_t>& slots) {
-  std::vector<uint32_t> incidence(slots.size());
-  for (size_t j = 0; j < slots.size(); ++j) incidence[slots[j]] = uint32_t(j);
-  return incidence;
-}
-
-void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleBuffers& buffers,
-                         const SsoCycleLayout& layout) {
-  deform_elements(mesh, params, buffers, layout, nullptr, nullptr);
-}
-
-size_t sso_deform_and_check(const Mesh& mesh, const SsoCycleParams& params,
-                            SsoCycleBuffers& buffers, std::vector<uint8_t>& valid,
-                            MeanMin& summary, const SsoCycleLayout& layout) {
-  return deform_elements(mesh, params, buffers, layout, &valid, &summary);
-}
-
-void sso_gather_nodes(const Mesh& mesh, const std::vector<uint32_t>* slots,
+void sso_gather_nodes(const Mesh& mesh, const std::vector<uint32_t>& slots,
                       const SsoCycleParams& params, const std::vector<uint8_t>& movable,
-                      const SsoCycleBuffers& buffers, std::vector<Vec2>& out,
-                      const std::vector<Vec2>* positions) {
+                      const SsoCycleBuffers& buffers, std::vector<Vec2>& out) {
   const long nn = long(mesh.num_nodes());
   out.resize(size_t(nn));
-  const bool unit = unit_weights(params);
+  const bool unit = detail::unit_weights(params);
+  auto copy = [&](uint32_t j) { return buffers.corners[slots[j]]; };
+  auto weight = [&](uint32_t j) { return buffers.element_weight[mesh.node_elems[j]]; };
   // Stage 2 (step 3, eq. 7): each node gathers its copies in CSR order (deterministic).
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
   for (long i = 0; i < nn; ++i) {
     const uint32_t begin = mesh.node_elem_offsets[size_t(i)];
     const uint32_t end = mesh.node_elem_offsets[size_t(i) + 1];
-    if (!movable[size_t(i)] || begin == end) {
-      out[size_t(i)] = positions ? (*positions)[size_t(i)] : xy(mesh.points[size_t(i)]);
-      continue;
-    }
-    Vec2 sum{};
-    double wsum = 0;
-    // Node order (no slots): the copies lie at begin .. end, read in one stream.
-    auto copy = [&](uint32_t j) { return buffers.corners[slots ? (*slots)[j] : j]; };
-    if (unit) {
-      // Every weight is exactly 1: 1 * x == x and the count sums exactly, so skipping the
-      // weight reads gives the same bits.
-      for (uint32_t j = begin; j < end; ++j) {
-        sum += copy(j);
-        wsum += 1.0;
-      }
-    } else {
-      for (uint32_t j = begin; j < end; ++j) {
-        const double w = buffers.element_weight[mesh.node_elems[j]];
-        sum += w * copy(j);
-        wsum += w;
-      }
-    }
-    out[size_t(i)] = (1.0 / wsum) * sum;
+    out[size_t(i)] = movable[size_t(i)] && begin < end
+                         ? detail::node_mean(begin, end, unit, copy, weight)
+                         : xy(mesh.points[size_t(i)]);
   }
 }
 
@@ -321,7 +191,7 @@ void sso_cycle_positions(const Mesh& mesh, const std::vector<uint32_t>& slots,
                          const SsoCycleParams& params, const std::vector<uint8_t>& movable,
                          SsoCycleBuffers& buffers, std::vector<Vec2>& out) {
   sso_deform_elements(mesh, params, buffers);
-  sso_gather_nodes(mesh, &slots, params, movable, buffers, out);
+  sso_gather_nodes(mesh, slots, params, movable, buffers, out);
 }
 
 bool operator==(const SsoCycleParams& a, const SsoCycleParams& b) {

@@ -100,52 +100,30 @@ struct SsoCycleBuffers {
   std::vector<double> element_weight;  ///< eq. 7 weight of each element (empty: unit weights)
 };
 
-/// The same parameters (the deformed corners of one are valid for the other).
-bool operator==(const SsoCycleParams& a, const SsoCycleParams& b);
-
-/// The inverse of incidence_corner_slots: for every corner c (an index into elem_nodes) the
-/// incidence j of node_elems it belongs to. With it, stage 1 stores the deformed corners in node
-/// order and stage 2 reads each node's copies as one contiguous run instead of gathering them.
-std::vector<uint32_t> corner_incidences(const std::vector<uint32_t>& slots);
-
-/// Where stage 1 reads the positions and stores the corners. By default the positions are
-/// mesh.points and the corners lie in element order (aligned with elem_nodes); `positions` (one per
-/// node) replaces mesh.points, `incidence` (corner_incidences) stores the corners in node order
-/// (aligned with node_elems).
-struct SsoCycleLayout {
-  const std::vector<Vec2>* positions = nullptr;
-  const std::vector<uint32_t>* incidence = nullptr;
-};
-
 /// Stage 1 of a cycle (Algorithm 1, step 2): every element deformed on its own (eq. 3-6) into
-/// buffers.corners, with its eq. 7 weight.
-void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleBuffers& buffers,
-                         const SsoCycleLayout& layout = {});
+/// buffers.corners, aligned with elem_nodes, with its eq. 7 weight.
+void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleBuffers& buffers);
+
+/// Stage 2 (step 3, eq. 7): every node with movable[i] != 0 becomes the weighted mean of its
+/// deformed copies in buffers (from stage 1 on the same positions), summed in the fixed CSR order
+/// of node_elems (`slots`: incidence_corner_slots); every other node keeps its position. Writes xy
+/// positions to `out`.
+void sso_gather_nodes(const Mesh& mesh, const std::vector<uint32_t>& slots,
+                      const SsoCycleParams& params, const std::vector<uint8_t>& movable,
+                      const SsoCycleBuffers& buffers, std::vector<Vec2>& out);
 
 /// Mean and minimum element quality (the two a cycle's report needs).
 struct MeanMin {
   double mean = 0, min = 0;
 };
 
-/// sso_deform_elements fused with the check of the same positions: valid[e] = polygon_is_valid,
-/// and the mean and minimum of element_quality under params.metric with mean_and_min's bits, in
-/// the same pass over the elements (the deform computes the quality anyway). Returns the number
-/// of invalid elements. The Smoother uses it on the positions a cycle leaves: the guard's check,
-/// the report's quality and the next cycle's deform at the cost of one.
-size_t sso_deform_and_check(const Mesh& mesh, const SsoCycleParams& params,
-                            SsoCycleBuffers& buffers, std::vector<uint8_t>& valid,
-                            MeanMin& summary, const SsoCycleLayout& layout = {});
-
-/// Stage 2 (step 3, eq. 7): every node with movable[i] != 0 becomes the weighted mean of its
-/// deformed copies in buffers (from stage 1 on the same positions), summed in the fixed CSR order
-/// of node_elems; every other node keeps its position. Writes xy positions to `out`. `slots`
-/// (incidence_corner_slots) for corners in element order, null for corners in node order: the same
-/// copies in the same order, so the same bits. `positions` as in SsoCycleLayout (where the
-/// nodes that do not move are read).
-void sso_gather_nodes(const Mesh& mesh, const std::vector<uint32_t>* slots,
-                      const SsoCycleParams& params, const std::vector<uint8_t>& movable,
-                      const SsoCycleBuffers& buffers, std::vector<Vec2>& out,
-                      const std::vector<Vec2>* positions = nullptr);
+/// The check of a planar state in one pass over the elements: valid[e] = polygon_is_valid, and
+/// the mean and minimum of element_quality under `metric` with mean_and_min's bits (no quality
+/// array). `positions` (one per node) replaces mesh.points when not null. Returns the number of
+/// invalid elements. Triangles under the radius ratio go eight at a time through
+/// check_triangle_lanes.
+size_t sso_check_positions(const Mesh& mesh, Metric metric, const std::vector<Vec2>* positions,
+                           std::vector<uint8_t>& valid, MeanMin& summary);
 
 /// One SSO cycle on a planar mesh: every element is deformed independently (eq. 3-6), then every
 /// node with movable[i] != 0 becomes the weighted mean of its deformed copies (eq. 7), gathered in

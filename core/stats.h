@@ -51,7 +51,7 @@ QualityStats quality_stats(const Mesh& mesh, const std::vector<double>& quality,
                            const StatsOptions& options = {});
 
 /// mean_and_min sums in chunks of this many elements (each in order, then the chunk sums in
-/// order): the same bits for any thread count; sso_deform_and_check sums the same way.
+/// order): the same bits for any thread count; sso_check_positions sums the same way.
 constexpr size_t kQualitySumChunk = 8192;
 
 /// Mean and minimum of a quality vector (0 and 0 when empty). Cost O(size).

@@ -35,27 +35,16 @@ inline double radius_ratio_lane(double la, double lb, double lc, double area2) {
 }  // namespace
 
 
-void load_triangle_lanes(const Mesh& mesh, const Vec2* positions, size_t first,
-                         TriangleLanes* lanes) {
-  const uint32_t* v = mesh.elem_nodes.data() + mesh.elem_offsets[first];
-  for (int l = 0; l < kTriangleLanes; ++l)
-    for (int i = 0; i < 3; ++i) {
-      const Vec2 p = positions ? positions[v[3 * l + i]] : xy(mesh.points[v[3 * l + i]]);
-      lanes->x[i][l] = p.x;
-      lanes->y[i][l] = p.y;
-    }
-}
-
 MS_LANE_CLONES
-void sso_deform_triangle_lanes(const TriangleLanes& in, double sigma, TriangleLanes* shrunk,
+void sso_deform_triangle_lanes(const LaneCorners& in, double sigma, TriangleLanes* shrunk,
                                double* q_before, double* q_after, uint8_t* valid) {
   const double third = 1.0 / 3;
   double ok[kTriangleLanes];  // as in check_triangle_lanes: no byte stores in the lane loop
 #pragma omp simd
   for (int l = 0; l < kTriangleLanes; ++l) {
-    const double p0x = in.x[0][l], p0y = in.y[0][l];
-    const double p1x = in.x[1][l], p1y = in.y[1][l];
-    const double p2x = in.x[2][l], p2y = in.y[2][l];
+    const double p0x = in.x(3, l, 0), p0y = in.y(3, l, 0);
+    const double p1x = in.x(3, l, 1), p1y = in.y(3, l, 1);
+    const double p2x = in.x(3, l, 2), p2y = in.y(3, l, 2);
     // sso_deform_triangle, line by line.
     const double d0x = p2x - p1x, d0y = p2y - p1y;
     const double d1x = p0x - p2x, d1y = p0y - p2y;
@@ -120,16 +109,6 @@ void sso_deform_triangle_lanes(const TriangleLanes& in, double sigma, TriangleLa
   }
 }
 
-void load_quad_lanes(const Mesh& mesh, const Vec2* positions, size_t first, QuadLanes* lanes) {
-  const uint32_t* v = mesh.elem_nodes.data() + mesh.elem_offsets[first];
-  for (int l = 0; l < kTriangleLanes; ++l)
-    for (int i = 0; i < 4; ++i) {
-      const Vec2 p = positions ? positions[v[4 * l + i]] : xy(mesh.points[v[4 * l + i]]);
-      lanes->x[i][l] = p.x;
-      lanes->y[i][l] = p.y;
-    }
-}
-
 namespace {
 
 // The regular quadrilateral's corner from core/quality.cpp's own table (not recomputed here: a
@@ -168,14 +147,14 @@ inline double mean_ratio_quad_lane(const double* px, const double* py, double ca
 }  // namespace
 
 MS_LANE_CLONES
-void sso_deform_quad_lanes(const QuadLanes& in, double sigma, QuadLanes* shrunk, double* q_before,
-                           double* q_after, uint8_t* valid) {
+void sso_deform_quad_lanes(const LaneCorners& in, double sigma, QuadLanes* shrunk,
+                           double* q_before, double* q_after, uint8_t* valid) {
   const QuadCorner rc = quad_corner();
   double ok[kTriangleLanes];
 #pragma omp simd
   for (int l = 0; l < kTriangleLanes; ++l) {
     double px[4], py[4];
-    for (int i = 0; i < 4; ++i) px[i] = in.x[i][l], py[i] = in.y[i][l];
+    for (int i = 0; i < 4; ++i) px[i] = in.x(4, l, i), py[i] = in.y(4, l, i);
     const double q = mean_ratio_quad_lane(px, py, rc.cos, rc.sin);
     // polygon_mean_edge_length: |p1 - p0| + |p2 - p1| + |p3 - p2| + |p0 - p3|, from 0, over 4.
     double edges = 0;
@@ -237,14 +216,14 @@ void sso_deform_quad_lanes(const QuadLanes& in, double sigma, QuadLanes* shrunk,
 }
 
 MS_LANE_CLONES
-void check_triangle_lanes(const TriangleLanes& in, uint8_t* valid, double* quality) {
+void check_triangle_lanes(const LaneCorners& in, uint8_t* valid, double* quality) {
   // The verdicts as doubles first: a byte store in the lane loop would ask for 16-lane vectors.
   double ok[kTriangleLanes];
 #pragma omp simd
   for (int l = 0; l < kTriangleLanes; ++l) {
-    const double p0x = in.x[0][l], p0y = in.y[0][l];
-    const double p1x = in.x[1][l], p1y = in.y[1][l];
-    const double p2x = in.x[2][l], p2y = in.y[2][l];
+    const double p0x = in.x(3, l, 0), p0y = in.y(3, l, 0);
+    const double p1x = in.x(3, l, 1), p1y = in.y(3, l, 1);
+    const double p2x = in.x(3, l, 2), p2y = in.y(3, l, 2);
     // polygon_is_valid's three corner crosses.
     const double c0 = (p1x - p0x) * (p2y - p0y) - (p1y - p0y) * (p2x - p0x);
     const double c1 = (p2x - p1x) * (p0y - p1y) - (p2y - p1y) * (p0x - p1x);

@@ -17,42 +17,60 @@ namespace ms {
 
 constexpr int kTriangleLanes = 8;
 
-/// Eight triangles, structure of arrays: corner i of lane l is (x[i][l], y[i][l]).
+/// Eight triangles' shrunk corners, structure of arrays: corner i of lane l is
+/// (x[i][l], y[i][l]).
 struct TriangleLanes {
   double x[3][kTriangleLanes];
   double y[3][kTriangleLanes];
 };
 
-/// Loads triangles first .. first + 7 of a planar mesh whose elements first .. first + 7 are all
-/// triangles, from `positions` (one per node), or from mesh.points when positions is null.
-void load_triangle_lanes(const Mesh& mesh, const Vec2* positions, size_t first,
-                         TriangleLanes* lanes);
+/// Where a lane kernel reads its corners: corner i of lane l of an n-gon block is node
+/// nodes[n * l + i], at (coords[stride * node], coords[stride * node + 1]). The kernels read them
+/// straight into vector registers: filling a structure of arrays first and loading it as vectors
+/// stalled on the store buffer (scalar stores cannot be forwarded to a vector load), a third of
+/// the kernel's time.
+struct LaneCorners {
+  const double* coords = nullptr;  ///< x of node 0; a Vec2 array (stride 2) or points (stride 3)
+  size_t stride = 2;
+  const uint32_t* nodes = nullptr;  ///< n * kTriangleLanes node ids
+  double x(int n, int l, int i) const { return coords[stride * nodes[n * l + i]]; }
+  double y(int n, int l, int i) const { return coords[stride * nodes[n * l + i] + 1]; }
+};
+
+/// The corners of elements first .. first + 7 of a planar mesh (all of the same size), read from
+/// `positions` (one per node), or from mesh.points when positions is null.
+inline LaneCorners lane_corners(const Mesh& mesh, const Vec2* positions, size_t first) {
+  static_assert(sizeof(Vec2) == 2 * sizeof(double) && sizeof(Vec3) == 3 * sizeof(double),
+                "packed coordinates");
+  LaneCorners c;
+  c.coords = positions ? &positions[0].x : &mesh.points[0].x;
+  c.stride = positions ? 2 : 3;
+  c.nodes = mesh.elem_nodes.data() + mesh.elem_offsets[first];
+  return c;
+}
 
 /// sso_deform_triangle on each lane: shrunk corners, the input's radius ratio (which is
 /// radius_ratio of the input, bit for bit), (q_after not null) the shrunk triangle's, and (valid
 /// not null) polygon_is_valid of the input.
-void sso_deform_triangle_lanes(const TriangleLanes& in, double sigma, TriangleLanes* shrunk,
+void sso_deform_triangle_lanes(const LaneCorners& in, double sigma, TriangleLanes* shrunk,
                                double* q_before, double* q_after, uint8_t* valid = nullptr);
 
 /// Per lane: valid[l] = polygon_is_valid of the triangle, quality[l] = its radius_ratio.
-void check_triangle_lanes(const TriangleLanes& in, uint8_t* valid, double* quality);
+void check_triangle_lanes(const LaneCorners& in, uint8_t* valid, double* quality);
 
-/// Eight quadrilaterals, structure of arrays: corner i of lane l is (x[i][l], y[i][l]).
+/// Eight quadrilaterals' shrunk corners, structure of arrays: corner i of lane l is
+/// (x[i][l], y[i][l]).
 struct QuadLanes {
   double x[4][kTriangleLanes];
   double y[4][kTriangleLanes];
 };
 
-/// Loads quadrilaterals first .. first + 7 (all quadrilaterals) from `positions` (one per node),
-/// or from mesh.points when positions is null.
-void load_quad_lanes(const Mesh& mesh, const Vec2* positions, size_t first, QuadLanes* lanes);
-
 /// sso_deform(p, 4, MeanRatio, MeanRatio, sigma, shrunk) on each lane, bit for bit: shrunk
 /// corners, the input's mean ratio (mean_ratio(p, 4), which is also element_quality of a planar
 /// quadrilateral under every metric the cycle's kernels take), the shrunk one's when q_after is
 /// not null, and polygon_is_valid of the input when valid is not null.
-void sso_deform_quad_lanes(const QuadLanes& in, double sigma, QuadLanes* shrunk, double* q_before,
-                           double* q_after, uint8_t* valid = nullptr);
+void sso_deform_quad_lanes(const LaneCorners& in, double sigma, QuadLanes* shrunk,
+                           double* q_before, double* q_after, uint8_t* valid = nullptr);
 
 /// True when elements first .. first + kTriangleLanes - 1 exist and are all quadrilaterals.
 inline bool quad_block(const Mesh& mesh, size_t first) {

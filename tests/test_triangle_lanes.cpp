@@ -7,8 +7,10 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "core/quality.h"
+#include "core/smoother.h"
 #include "core/sso.h"
 #include "core/sso_triangle.h"
 #include "core/stats.h"
@@ -20,15 +22,44 @@ namespace {
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+// Eight n-gons as the kernels read them: packed positions (stride 2) or mesh points (stride 3),
+// with their corners numbered out of order, as in a mesh.
+template <int n>
+struct LaneInput {
+  std::vector<Vec2> positions;
+  std::vector<Vec3> points;
+  uint32_t nodes[n * kTriangleLanes];
+  explicit LaneInput(const Vec2 (*poly)[n]) {
+    constexpr int count = n * kTriangleLanes;
+    positions.resize(count);
+    points.resize(count);
+    for (int k = 0; k < count; ++k) {
+      const uint32_t node = uint32_t((k * 5 + 3) % count);  // 5 is prime to 24 and 32
+      nodes[k] = node;
+      positions[node] = poly[k / n][k % n];
+      points[node] = {poly[k / n][k % n].x, poly[k / n][k % n].y, 7.0};
+    }
+  }
+  LaneCorners packed() const { return {&positions[0].x, 2, nodes}; }
+  LaneCorners from_points() const { return {&points[0].x, 3, nodes}; }
+};
+
 // Runs both lane kernels on eight triangles and compares every output with the scalar kernels.
 void expect_lanes_match(const Vec2 (*tri)[3], double sigma) {
-  TriangleLanes in{}, out{};
-  for (int l = 0; l < kTriangleLanes; ++l)
-    for (int i = 0; i < 3; ++i) in.x[i][l] = tri[l][i].x, in.y[i][l] = tri[l][i].y;
+  const LaneInput<3> input(tri);
+  TriangleLanes out{}, out_points{};
   double qb[kTriangleLanes], qa[kTriangleLanes], quality[kTriangleLanes];
-  uint8_t valid[kTriangleLanes], deform_valid[kTriangleLanes];
-  sso_deform_triangle_lanes(in, sigma, &out, qb, qa, deform_valid);
-  check_triangle_lanes(in, valid, quality);
+  double qb_points[kTriangleLanes], quality_points[kTriangleLanes];
+  uint8_t valid[kTriangleLanes], deform_valid[kTriangleLanes], valid_points[kTriangleLanes];
+  sso_deform_triangle_lanes(input.packed(), sigma, &out, qb, qa, deform_valid);
+  check_triangle_lanes(input.packed(), valid, quality);
+  // The same corners read from mesh points (stride 3) give the same bits.
+  sso_deform_triangle_lanes(input.from_points(), sigma, &out_points, qb_points, nullptr);
+  check_triangle_lanes(input.from_points(), valid_points, quality_points);
+  EXPECT_EQ(std::memcmp(&out, &out_points, sizeof out), 0);
+  EXPECT_EQ(std::memcmp(qb, qb_points, sizeof qb), 0);
+  EXPECT_EQ(std::memcmp(quality, quality_points, sizeof quality), 0);
+  EXPECT_EQ(std::memcmp(valid, valid_points, sizeof valid), 0);
   for (int l = 0; l < kTriangleLanes; ++l) {
     Vec2 shrunk[3];
     double q_before = 0, q_after = 0;
@@ -87,12 +118,14 @@ TEST(TriangleLanes, BitIdenticalOnDegenerateTriangles) {
 // The quadrilateral lanes against sso_deform(p, 4, MeanRatio, MeanRatio), mean_ratio and
 // polygon_is_valid: convex, non-convex, inverted, bow-tie and degenerate quadrilaterals.
 void expect_quad_lanes_match(const Vec2 (*quad)[4], double sigma) {
-  QuadLanes in{}, out{};
-  for (int l = 0; l < kTriangleLanes; ++l)
-    for (int i = 0; i < 4; ++i) in.x[i][l] = quad[l][i].x, in.y[i][l] = quad[l][i].y;
-  double qb[kTriangleLanes], qa[kTriangleLanes];
+  const LaneInput<4> input(quad);
+  QuadLanes out{}, out_points{};
+  double qb[kTriangleLanes], qa[kTriangleLanes], qb_points[kTriangleLanes];
   uint8_t valid[kTriangleLanes];
-  sso_deform_quad_lanes(in, sigma, &out, qb, qa, valid);
+  sso_deform_quad_lanes(input.packed(), sigma, &out, qb, qa, valid);
+  sso_deform_quad_lanes(input.from_points(), sigma, &out_points, qb_points, nullptr);
+  EXPECT_EQ(std::memcmp(&out, &out_points, sizeof out), 0);
+  EXPECT_EQ(std::memcmp(qb, qb_points, sizeof qb), 0);
   for (int l = 0; l < kTriangleLanes; ++l) {
     Vec2 shrunk[4];
     const SsoFactors f = sso_deform(quad[l], 4, Metric::MeanRatio, Metric::MeanRatio, sigma, shrunk);
@@ -200,10 +233,10 @@ TEST(TriangleLanes, CycleMatchesElementByElementDeform) {
   }
 }
 
-// The fused deform-and-check reports what the separate passes give, bit for bit: validity as
-// polygon_is_valid, mean and minimum as mean_and_min of element_quality (meshes of more than one
-// summing chunk), and the same corners as the deform alone.
-TEST(TriangleLanes, DeformAndCheckMatchesSeparatePasses) {
+// The check of a state reports what element_quality, mean_and_min and polygon_is_valid give,
+// bit for bit (meshes of more than one summing chunk), read from the mesh points or from packed
+// positions that differ from them; check_elements (the Smoother's measure) agrees too.
+TEST(TriangleLanes, CheckPositionsMatchesSeparatePasses) {
   Mesh mixed = testing::perturbed_grid(110, 100, 0.3, 9, false);
   {
     Mesh m;
@@ -224,32 +257,44 @@ TEST(TriangleLanes, DeformAndCheckMatchesSeparatePasses) {
   const Mesh triangles = testing::perturbed_grid(110, 100, 0.3, 9, true);
   for (const Mesh* mesh : {&triangles, static_cast<const Mesh*>(&mixed)}) {
     ASSERT_GT(mesh->num_elements(), 2 * kQualitySumChunk);
-    SsoCycleParams params;
-    params.sigma = 2.0;
-    params.weights = WeightMode::Equal;
-    SsoCycleBuffers fused, alone;
-    std::vector<uint8_t> valid;
-    MeanMin summary;
-    const size_t invalid = sso_deform_and_check(*mesh, params, fused, valid, summary);
-    sso_deform_elements(*mesh, params, alone);
-    ASSERT_EQ(fused.corners.size(), alone.corners.size());
-    EXPECT_EQ(std::memcmp(fused.corners.data(), alone.corners.data(),
-                          alone.corners.size() * sizeof(Vec2)),
-              0);
-    double mean = 0, min = 0;
-    mean_and_min(element_qualities(*mesh, Metric::Auto), &mean, &min);
-    EXPECT_TRUE(same_bits(summary.mean, mean)) << summary.mean << " vs " << mean;
-    EXPECT_TRUE(same_bits(summary.min, min)) << summary.min << " vs " << min;
-    size_t expected_invalid = 0;
-    for (size_t e = 0; e < mesh->num_elements(); ++e) {
-      Vec2 p[kMaxElementSize];
-      const int n = mesh->element_size(e);
-      for (int i = 0; i < n; ++i) p[i] = xy(mesh->points[mesh->element(e)[i]]);
-      const bool ok = polygon_is_valid(p, n);
-      ASSERT_EQ(valid[e], ok ? 1 : 0) << "element " << e;
-      expected_invalid += ok ? 0 : 1;
+    // Packed positions: the mesh's, with some nodes pushed far enough to invert elements.
+    Mesh moved = *mesh;
+    for (size_t i = 0; i < moved.num_nodes(); i += 37) moved.points[i].x += 0.03;
+    std::vector<Vec2> positions(moved.num_nodes());
+    for (size_t i = 0; i < moved.num_nodes(); ++i) positions[i] = xy(moved.points[i]);
+    for (Metric metric : {Metric::Auto, Metric::MeanRatio}) {
+      for (const std::vector<Vec2>* packed : {static_cast<const std::vector<Vec2>*>(nullptr),
+                                              static_cast<const std::vector<Vec2>*>(&positions)}) {
+        const Mesh& state = packed ? moved : *mesh;
+        std::vector<uint8_t> valid;
+        MeanMin summary;
+        const size_t invalid = sso_check_positions(*mesh, metric, packed, valid, summary);
+        double mean = 0, min = 0;
+        mean_and_min(element_qualities(state, metric), &mean, &min);
+        EXPECT_TRUE(same_bits(summary.mean, mean)) << summary.mean << " vs " << mean;
+        EXPECT_TRUE(same_bits(summary.min, min)) << summary.min << " vs " << min;
+        size_t expected_invalid = 0;
+        for (size_t e = 0; e < state.num_elements(); ++e) {
+          Vec2 p[kMaxElementSize];
+          const int n = state.element_size(e);
+          for (int i = 0; i < n; ++i) p[i] = xy(state.points[state.element(e)[i]]);
+          const bool ok = polygon_is_valid(p, n);
+          ASSERT_EQ(valid[e], ok ? 1 : 0) << "element " << e;
+          expected_invalid += ok ? 0 : 1;
+        }
+        EXPECT_EQ(invalid, expected_invalid);
+        if (packed) {
+          EXPECT_GT(invalid, 0u);  // the moved nodes did invert elements
+        }
+        std::vector<uint8_t> valid_elements;
+        std::vector<double> quality;
+        EXPECT_EQ(check_elements(state, metric, &valid_elements, &quality), expected_invalid);
+        EXPECT_EQ(valid_elements, valid);
+        EXPECT_EQ(std::memcmp(quality.data(), element_qualities(state, metric).data(),
+                              quality.size() * sizeof(double)),
+                  0);
+      }
     }
-    EXPECT_EQ(invalid, expected_invalid);
   }
 }
 

@@ -1,0 +1,291 @@
+#include "core/sso_blocks.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "core/sso_element_pass.h"
+#include "core/triangle_lanes.h"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace ms {
+
+namespace {
+
+constexpr uint32_t kNone = 0xffffffffu;
+/// Seam nodes are gathered, and their moves summed, in chunks of this many nodes.
+constexpr size_t kSeamChunk = 1024;
+
+int thread_index() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
+int max_threads() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+void add_move(MoveSummary& m, Vec2 before, Vec2 after) {
+  const double d = norm(after - before);
+  m.sum += d;
+  m.max = std::max(m.max, d);
+  m.count++;
+}
+
+size_t seam_chunks(const SsoBlocks& blocks) {
+  return (blocks.seam_nodes.size() + kSeamChunk - 1) / kSeamChunk;
+}
+
+// The per-block and per-seam-chunk sums, in that order.
+MoveSummary total_moves(const std::vector<MoveSummary>& parts) {
+  MoveSummary t;
+  for (const MoveSummary& m : parts) {
+    t.sum += m.sum;
+    t.max = std::max(t.max, m.max);
+    t.count += m.count;
+  }
+  return t;
+}
+
+}  // namespace
+
+SsoBlocks build_sso_blocks(const Mesh& mesh, uint32_t block_elements) {
+  if (block_elements == 0 || block_elements % kTriangleLanes != 0)
+    throw std::invalid_argument("build_sso_blocks: block size " + std::to_string(block_elements) +
+                                " is not a positive multiple of " + std::to_string(kTriangleLanes));
+  if (mesh.elem_nodes.size() >= SsoBlocks::kSeam)
+    throw std::invalid_argument("build_sso_blocks: " + std::to_string(mesh.elem_nodes.size()) +
+                                " corners; at most 2^31 - 1 are supported");
+  SsoBlocks b;
+  b.block_elements = block_elements;
+  const size_t nn = mesh.num_nodes(), ne = mesh.num_elements();
+  const size_t nblocks = (ne + block_elements - 1) / block_elements;
+  // The block holding all of a node's elements, or kNone for a seam or lone node.
+  std::vector<uint32_t> owner(nn, kNone);
+  for (size_t i = 0; i < nn; ++i) {
+    const uint32_t begin = mesh.node_elem_offsets[i], end = mesh.node_elem_offsets[i + 1];
+    if (begin == end) {
+      b.lone_nodes.push_back(uint32_t(i));
+      continue;
+    }
+    uint32_t lo = kNone, hi = 0;
+    for (uint32_t j = begin; j < end; ++j) {
+      const uint32_t block = mesh.node_elems[j] / block_elements;
+      lo = std::min(lo, block);
+      hi = std::max(hi, block);
+    }
+    if (lo == hi) {
+      owner[i] = lo;
+    } else {
+      b.seam_nodes.push_back(uint32_t(i));
+    }
+  }
+  // Interior nodes by block (a counting sort, so each block's stay ascending), and where each
+  // node's first copy goes: its block's running count, or its place in the seam buffer.
+  b.block_node_offsets.assign(nblocks + 1, 0);
+  for (size_t i = 0; i < nn; ++i)
+    if (owner[i] != kNone) b.block_node_offsets[owner[i] + 1]++;
+  for (size_t k = 0; k < nblocks; ++k) b.block_node_offsets[k + 1] += b.block_node_offsets[k];
+  b.block_nodes.resize(b.block_node_offsets.back());
+  std::vector<uint32_t> first_slot(nn, 0), fill(b.block_node_offsets.begin(),
+                                               b.block_node_offsets.end() - 1);
+  std::vector<uint32_t> block_copies(nblocks, 0);
+  for (size_t i = 0; i < nn; ++i) {
+    if (owner[i] == kNone) continue;
+    b.block_nodes[fill[owner[i]]++] = uint32_t(i);
+    first_slot[i] = block_copies[owner[i]];
+    block_copies[owner[i]] += mesh.node_elem_offsets[i + 1] - mesh.node_elem_offsets[i];
+  }
+  for (uint32_t c : block_copies) b.scratch_corners = std::max(b.scratch_corners, c);
+  b.seam_offsets.assign(b.seam_nodes.size() + 1, 0);
+  for (size_t k = 0; k < b.seam_nodes.size(); ++k) {
+    const uint32_t i = b.seam_nodes[k];
+    first_slot[i] = b.seam_offsets[k] | SsoBlocks::kSeam;
+    b.seam_offsets[k + 1] =
+        b.seam_offsets[k] + mesh.node_elem_offsets[i + 1] - mesh.node_elem_offsets[i];
+  }
+  // Elements with a seam node.
+  for (size_t e = 0; e < ne; ++e) {
+    const uint32_t* v = mesh.element(e);
+    const int n = mesh.element_size(e);
+    bool seam = false;
+    for (int k = 0; k < n && !seam; ++k) seam = owner[v[k]] == kNone;
+    if (!seam) continue;
+    b.seam_elements.push_back(uint32_t(e));
+  }
+  // Each incidence j of node i (element e) is corner elem_offsets[e] + (place of i in e); its copy
+  // goes to first_slot[i] + (j - begin). Every corner is one incidence, so each is written once.
+  b.corner_slot.resize(mesh.elem_nodes.size());
+  const long nodes = long(nn);
+#pragma omp parallel for schedule(static) if (nodes >= kParallelMinItems)
+  for (long i = 0; i < nodes; ++i) {
+    const uint32_t begin = mesh.node_elem_offsets[size_t(i)];
+    const uint32_t end = mesh.node_elem_offsets[size_t(i) + 1];
+    for (uint32_t j = begin; j < end; ++j) {
+      const uint32_t e = mesh.node_elems[j];
+      const uint32_t* v = mesh.element(e);
+      uint32_t local = 0;
+      while (v[local] != uint32_t(i)) ++local;
+      b.corner_slot[mesh.elem_offsets[e] + local] = first_slot[size_t(i)] + (j - begin);
+    }
+  }
+  return b;
+}
+
+SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
+                                  const SsoCycleParams& params, const std::vector<uint8_t>& movable,
+                                  const std::vector<Vec2>& positions, SsoBlockBuffers& buffers,
+                                  std::vector<Vec2>& out, const SsoNodeOutput& output,
+                                  const SsoBlockCheck& check) {
+  const size_t ne = mesh.num_elements();
+  const long nblocks = long(blocks.num_blocks());
+  const long nseam = long(seam_chunks(blocks));
+  out.resize(mesh.num_nodes());
+  const bool unit = detail::unit_weights(params);
+  buffers.element_weight.resize(unit ? 0 : ne);
+  buffers.seam.resize(blocks.seam_corners());
+  buffers.scratch.resize(size_t(std::max(1, max_threads())));
+  for (std::vector<Vec2>& s : buffers.scratch) s.resize(blocks.scratch_corners);
+  buffers.moves.assign(size_t(nblocks + nseam), MoveSummary{});
+
+  double* weights = unit ? nullptr : buffers.element_weight.data();
+  const detail::ElementPass pass(mesh, params, positions.data(), weights);
+  // The check reads the new positions; an element is checked once all its nodes have them.
+  const bool checking = check.valid && check.quality;
+  if (checking) {
+    check.valid->resize(ne);
+    check.quality->resize(ne);
+  }
+  const detail::ElementPass check_pass(mesh, params, out.data(), nullptr);
+  uint8_t* valid = checking ? check.valid->data() : nullptr;
+  double* quality = checking ? check.quality->data() : nullptr;
+  auto keep_quality = [quality](size_t e, double q) { quality[e] = q; };
+  long invalid = 0;  // block checks count seam elements, which the seam check takes back
+  auto weight = [&](uint32_t j) { return weights[mesh.node_elems[j]]; };
+  // Eq. 7's mean for a movable node, then the output's projection and copies, and its move.
+  auto place = [&](uint32_t i, Vec2 x, MoveSummary& moves) {
+    if (output.slide && output.slide->slides(i)) x = output.slide->project(i, x);
+    out[i] = x;
+    if (output.points) {
+      (*output.points)[i].x = x.x;
+      (*output.points)[i].y = x.y;
+    }
+    add_move(moves, positions[i], x);
+  };
+  Vec2* seam = buffers.seam.data();
+  const uint32_t* slot = blocks.corner_slot.data();
+  const uint32_t* offsets = mesh.node_elem_offsets.data();
+#pragma omp parallel if (long(ne) >= kParallelMinItems) reduction(+ : invalid)
+  {
+    Vec2* scratch = buffers.scratch[size_t(thread_index())].data();
+    auto store = [&](uint32_t c, Vec2 copy) {
+      const uint32_t s = slot[c];
+      if (s & SsoBlocks::kSeam) {
+        seam[s & ~SsoBlocks::kSeam] = copy;
+      } else {
+        scratch[s] = copy;
+      }
+    };
+    // Dynamic: blocks differ in cost (seam copies, element kinds), and no result depends on
+    // which thread takes which block.
+#pragma omp for schedule(dynamic, 1)
+    for (long k = 0; k < nblocks; ++k) {
+      const size_t first = size_t(k) * blocks.block_elements;
+      pass.deform(first, std::min(first + blocks.block_elements, ne), store);
+      // The block's interior nodes, while their copies are in cache.
+      uint32_t base = 0;
+      MoveSummary moves;  // a local: a sum in memory would wait on its own stores
+      for (uint32_t n = blocks.block_node_offsets[size_t(k)];
+           n < blocks.block_node_offsets[size_t(k) + 1]; ++n) {
+        const uint32_t i = blocks.block_nodes[n];
+        const uint32_t begin = offsets[i], end = offsets[i + 1];
+        if (movable[i]) {
+          auto copy = [&](uint32_t j) { return scratch[base + (j - begin)]; };
+          place(i, detail::node_mean(begin, end, unit, copy, weight), moves);
+        } else {
+          out[i] = positions[i];
+        }
+        base += end - begin;
+      }
+      buffers.moves[size_t(k)] = moves;
+      // The block's elements, while their positions are in cache. Those with a seam node see its
+      // old position: they are checked again below, and their verdicts here are taken back.
+      if (checking)
+        invalid += long(check_pass.check(first, std::min(first + blocks.block_elements, ne),
+                                         valid, keep_quality));
+    }
+    // Every block is deformed (the barrier above): the seam nodes now have all their copies.
+#pragma omp for schedule(dynamic, 1)
+    for (long k = 0; k < nseam; ++k) {
+      MoveSummary moves;
+      const size_t last = std::min(size_t(k + 1) * kSeamChunk, blocks.seam_nodes.size());
+      for (size_t n = size_t(k) * kSeamChunk; n < last; ++n) {
+        const uint32_t i = blocks.seam_nodes[n];
+        const uint32_t begin = offsets[i], end = offsets[i + 1];
+        if (movable[i]) {
+          const uint32_t base = blocks.seam_offsets[n];
+          auto copy = [&](uint32_t j) { return seam[base + (j - begin)]; };
+          place(i, detail::node_mean(begin, end, unit, copy, weight), moves);
+        } else {
+          out[i] = positions[i];
+        }
+      }
+      buffers.moves[size_t(nblocks + k)] = moves;
+    }
+    // Every node is final (the barrier above): the elements with seam nodes again.
+    if (checking) {
+      const size_t count = blocks.seam_elements.size();
+      const long groups = long((count + kSeamChunk - 1) / kSeamChunk);
+#pragma omp for schedule(dynamic, 1)
+      for (long g = 0; g < groups; ++g) {
+        const uint32_t* list = blocks.seam_elements.data() + size_t(g) * kSeamChunk;
+        const size_t n = std::min(kSeamChunk, count - size_t(g) * kSeamChunk);
+        for (size_t k = 0; k < n; ++k) invalid -= valid[list[k]] ? 0 : 1;
+        invalid += long(check_pass.check_list(list, n, valid, keep_quality));
+      }
+    }
+  }
+  for (uint32_t i : blocks.lone_nodes) out[i] = positions[i];
+  SsoBlockedCycle result;
+  result.moves = total_moves(buffers.moves);
+  result.invalid = size_t(invalid);
+  return result;
+}
+
+MoveSummary sso_block_moves(const SsoBlocks& blocks, const std::vector<uint8_t>& movable,
+                            const std::vector<Vec2>& before, const std::vector<Vec2>& after,
+                            SsoBlockBuffers& buffers) {
+  const long nblocks = long(blocks.num_blocks());
+  const long parts = nblocks + long(seam_chunks(blocks));
+  buffers.moves.assign(size_t(parts), MoveSummary{});
+#pragma omp parallel for schedule(static) if (long(before.size()) >= kParallelMinItems)
+  for (long k = 0; k < parts; ++k) {
+    const uint32_t* nodes;
+    size_t count;
+    if (k < nblocks) {
+      nodes = blocks.block_nodes.data() + blocks.block_node_offsets[size_t(k)];
+      count = blocks.block_node_offsets[size_t(k) + 1] - blocks.block_node_offsets[size_t(k)];
+    } else {
+      const size_t first = size_t(k - nblocks) * kSeamChunk;
+      nodes = blocks.seam_nodes.data() + first;
+      count = std::min(kSeamChunk, blocks.seam_nodes.size() - first);
+    }
+    MoveSummary moves;
+    for (size_t n = 0; n < count; ++n)
+      if (movable[nodes[n]]) add_move(moves, before[nodes[n]], after[nodes[n]]);
+    buffers.moves[size_t(k)] = moves;
+  }
+  return total_moves(buffers.moves);
+}
+
+}  // namespace ms

@@ -1,0 +1,110 @@
+// The planar SSO cycle (Algorithm 1) in cache-sized blocks of elements (issue 6). The plain cycle
+// (core/sso.h) deforms every element into a per-corner buffer, then gathers every node from it:
+// the buffer (16 bytes per corner, 43 MB on the paper's Table 4 mesh) goes to memory and back,
+// most of a cycle's traffic on a machine whose cores wait on memory. Here the elements are cut
+// into blocks of consecutive elements; a node all of whose elements lie in one block (an
+// "interior" node: most nodes, when the mesh is numbered for locality, core/reorder.h) is gathered
+// right after its block is deformed, from a per-thread scratch buffer that stays in cache. Only
+// the copies of "seam" nodes, whose elements lie in several blocks, go to a shared buffer, gathered
+// after all blocks. Every node sums the same copies in the same CSR order as sso_gather_nodes, so
+// the positions are the plain cycle's bit for bit, for any thread count and any block size.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/boundary.h"
+#include "core/geometry.h"
+#include "core/mesh.h"
+#include "core/sso.h"
+
+namespace ms {
+
+/// Elements per block: the deformed copies of a block of triangles (about 3 per element, 16 bytes
+/// each) take 192 KiB, well inside a core's L2 cache, and a block of 4096 triangles in a local
+/// numbering leaves about 5 % of the nodes on seams (docs/performance.md).
+constexpr uint32_t kSsoBlockElements = 4096;
+
+/// Where every deformed corner goes and which nodes each block gathers. Built once per mesh
+/// (connectivity only); memory 4 bytes per corner plus 4-8 per node.
+struct SsoBlocks {
+  static constexpr uint32_t kSeam = 0x80000000u;  ///< corner_slot flag: a seam copy
+  uint32_t block_elements = kSsoBlockElements;
+  /// Per corner c (an index into elem_nodes): the slot of its copy, in its block's scratch buffer
+  /// for an interior node, or kSeam | slot in the seam buffer. A node's copies are consecutive
+  /// slots in its CSR order.
+  std::vector<uint32_t> corner_slot;
+  /// Interior nodes of block b: block_nodes[block_node_offsets[b] .. block_node_offsets[b + 1]),
+  /// ascending; their copies lie in the scratch buffer in that order.
+  std::vector<uint32_t> block_node_offsets, block_nodes;
+  /// Seam nodes, ascending; seam node k's copies start at seam_offsets[k] in the seam buffer.
+  std::vector<uint32_t> seam_nodes, seam_offsets;
+  /// Elements with a seam node, ascending: the check of a cycle's new positions takes every
+  /// element right after its block, and these again once the seam nodes are gathered.
+  std::vector<uint32_t> seam_elements;
+  std::vector<uint32_t> lone_nodes;  ///< nodes in no element (they keep their position)
+  uint32_t scratch_corners = 0;      ///< the most copies of interior nodes in one block
+
+  size_t num_blocks() const { return block_node_offsets.empty() ? 0 : block_node_offsets.size() - 1; }
+  size_t seam_corners() const { return seam_offsets.empty() ? 0 : seam_offsets.back(); }
+};
+
+/// Cuts the elements of `mesh` (topology built) into blocks of `block_elements` consecutive
+/// elements (a positive multiple of kTriangleLanes). Throws std::invalid_argument otherwise, or
+/// when the mesh has 2^31 corners or more. Cost O(corners), parallel over nodes.
+SsoBlocks build_sso_blocks(const Mesh& mesh, uint32_t block_elements = kSsoBlockElements);
+
+/// Sum, maximum and count of the node moves of a cycle, over the movable nodes.
+struct MoveSummary {
+  double sum = 0, max = 0;
+  size_t count = 0;
+};
+
+/// Buffers reused by sso_cycle_blocked across cycles (no allocation per cycle).
+struct SsoBlockBuffers {
+  std::vector<std::vector<Vec2>> scratch;  ///< one per thread: a block's interior copies
+  std::vector<Vec2> seam;                  ///< the seam nodes' copies
+  std::vector<double> element_weight;      ///< eq. 7 weight of each element (empty: unit weights)
+  std::vector<MoveSummary> moves;          ///< per block, then per chunk of seam nodes
+};
+
+/// What happens to a movable node's new position before it is stored.
+struct SsoNodeOutput {
+  /// Slide mode: sliding nodes are projected back onto the boundary as loaded.
+  const BoundarySlide* slide = nullptr;
+  /// Also written here (x and y), so that a mesh's points stay current without a second pass.
+  std::vector<Vec3>* points = nullptr;
+};
+
+/// Where sso_cycle_blocked puts its check of the new positions.
+struct SsoBlockCheck {
+  std::vector<uint8_t>* valid = nullptr;   ///< valid[e] = polygon_is_valid
+  std::vector<double>* quality = nullptr;  ///< quality[e] = element_quality under params.metric
+};
+
+/// What sso_cycle_blocked measured.
+struct SsoBlockedCycle {
+  MoveSummary moves;
+  size_t invalid = 0;  ///< with a check: the elements of `out` that are not valid
+};
+
+/// One SSO cycle (eq. 3-7) from `positions` (one per node) into `out`, bit-identical to
+/// sso_cycle_positions on the same positions (then output.slide's projection): every node with
+/// movable[i] != 0 becomes the weighted mean of its deformed copies, every other node keeps its
+/// position. Returns the moves (|out[i] - positions[i]| over movable nodes), summed per block and
+/// per seam chunk, in that fixed order: the same bits for any thread count. With `check`, also
+/// checks `out` as sso_check_positions does (the same verdicts and qualities), most of each block
+/// while its positions are in cache.
+SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
+                                  const SsoCycleParams& params, const std::vector<uint8_t>& movable,
+                                  const std::vector<Vec2>& positions, SsoBlockBuffers& buffers,
+                                  std::vector<Vec2>& out, const SsoNodeOutput& output = {},
+                                  const SsoBlockCheck& check = {});
+
+/// The moves from `before` to `after` summed exactly as sso_cycle_blocked sums them (after the
+/// guard moved nodes back, say).
+MoveSummary sso_block_moves(const SsoBlocks& blocks, const std::vector<uint8_t>& movable,
+                            const std::vector<Vec2>& before, const std::vector<Vec2>& after,
+                            SsoBlockBuffers& buffers);
+
+}  // namespace ms

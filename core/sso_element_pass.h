@@ -1,0 +1,224 @@
+// The per-element half of an SSO cycle (Algorithm 1, step 2: every element deformed on its own,
+// eq. 3-6, with its eq. 7 weight), and the per-element check of a state (validity and quality),
+// over a range of elements. Shared by the cycle in element order (core/sso.cpp) and the blocked
+// cycle (core/sso_blocks.cpp), which differ only in where the deformed corners are stored: the
+// caller passes that as `store(corner, copy)`. Internal to core.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "core/corner_scratch.h"
+#include "core/mesh.h"
+#include "core/sso.h"
+#include "core/sso_triangle.h"
+#include "core/triangle_lanes.h"
+
+namespace ms::detail {
+
+inline bool radius_ratio_metric(Metric m) { return m == Metric::Auto || m == Metric::RadiusRatio; }
+
+/// Every weight is 1 (the gather can skip the weight reads: 1 * x == x, and counts sum exactly).
+inline bool unit_weights(const SsoCycleParams& params) {
+  return params.weights == WeightMode::Equal && params.gain_floor <= 1.0;
+}
+
+/// Eq. 7 for one node whose copies are incidences begin .. end - 1 of node_elems: the weighted
+/// mean of copy(j), weights weight(j), summed in that (CSR) order. Both gathers use it, so their
+/// bits agree.
+template <class Copy, class Weight>
+Vec2 node_mean(uint32_t begin, uint32_t end, bool unit, Copy&& copy, Weight&& weight) {
+  Vec2 sum{};
+  double wsum = 0;
+  if (unit) {
+    // Every weight is exactly 1: 1 * x == x and the count sums exactly, so skipping the weight
+    // reads gives the same bits.
+    for (uint32_t j = begin; j < end; ++j) {
+      sum += copy(j);
+      wsum += 1.0;
+    }
+  } else {
+    for (uint32_t j = begin; j < end; ++j) {
+      const double w = weight(j);
+      sum += w * copy(j);
+      wsum += w;
+    }
+  }
+  return (1.0 / wsum) * sum;
+}
+
+class ElementPass {
+ public:
+  /// `positions` (one per node) or, when null, mesh.points; `element_weight` receives eq. 7's
+  /// weight of every element deformed (null with unit weights).
+  ElementPass(const Mesh& mesh, const SsoCycleParams& params, const Vec2* positions,
+              double* element_weight)
+      : mesh_(mesh), params_(params), positions_(positions), weight_(element_weight) {
+    // Triangles under the radius ratio take the specialised kernel (bit-identical to
+    // sso_deform); with equal weights the shrunk quality is not needed at all.
+    triangle_kernel_ =
+        radius_ratio_metric(params.metric) && radius_ratio_metric(params.lambda_metric);
+    // Quadrilaterals: under auto, radius ratio and mean ratio alike their quality is the mean
+    // ratio.
+    auto mean_ratio_for_quads = [](Metric m) {
+      return radius_ratio_metric(m) || m == Metric::MeanRatio;
+    };
+    quad_kernel_ = mean_ratio_for_quads(params.metric) && mean_ratio_for_quads(params.lambda_metric);
+    need_q_after_ = params.weights == WeightMode::QualityGain;
+  }
+
+  /// Deforms elements first .. last - 1 (first a multiple of kTriangleLanes): corner c's shrunk
+  /// copy goes to store(c, copy), c an index into elem_nodes, and each element's eq. 7 weight to
+  /// element_weight. Blocks of kTriangleLanes triangles or quadrilaterals go through the lane
+  /// kernels (the same bits as sso_deform_triangle / sso_deform), any other block element by
+  /// element.
+  template <class Store>
+  void deform(size_t first, size_t last, Store&& store) const {
+    double q_before[kTriangleLanes], q_after[kTriangleLanes];
+    double* q_after_or_null = need_q_after_ ? q_after : nullptr;
+    // A block through a lane kernel: its corners stored, and its weights (q_before is the
+    // element's quality under every metric the kernels take).
+    auto store_block = [&](size_t block, const auto& out, uint32_t corners_per_element) {
+      const uint32_t c0 = mesh_.elem_offsets[block];
+      for (uint32_t l = 0; l < uint32_t(kTriangleLanes); ++l)
+        for (uint32_t i = 0; i < corners_per_element; ++i)
+          store(c0 + corners_per_element * l + i, Vec2{out.x[i][l], out.y[i][l]});
+      if (weight_)
+        for (int l = 0; l < kTriangleLanes; ++l)
+          weight_[block + size_t(l)] = weight_of(q_before[l], need_q_after_ ? q_after[l] : 0.0);
+    };
+    for (size_t block = first; block < last; block += kTriangleLanes) {
+      const Lanes kind = lanes_for(block, last, true);
+      if (kind == Lanes::Triangles) {
+        TriangleLanes out;
+        sso_deform_triangle_lanes(lane_corners(mesh_, positions_, block), params_.sigma, &out,
+                                  q_before, q_after_or_null);
+        store_block(block, out, 3);
+      } else if (kind == Lanes::Quads) {
+        QuadLanes out;
+        sso_deform_quad_lanes(lane_corners(mesh_, positions_, block), params_.sigma, &out,
+                              q_before, q_after_or_null);
+        store_block(block, out, 4);
+      } else {
+        for (size_t e = block; e < std::min(block + kTriangleLanes, last); ++e)
+          deform_one(e, store);
+      }
+    }
+  }
+
+  /// The check alone (no deform): valid[e] = polygon_is_valid and add_quality(e, q), q the
+  /// quality under params.metric (the deform's bits), for elements first .. last - 1 in order.
+  /// Returns the number of invalid elements.
+  template <class AddQuality>
+  size_t check(size_t first, size_t last, uint8_t* valid, AddQuality&& add_quality) const {
+    size_t invalid = 0;
+    const bool lanes = radius_ratio_metric(params_.metric);
+    for (size_t block = first; block < last; block += kTriangleLanes) {
+      if (lanes && lanes_for(block, last, false) == Lanes::Triangles) {
+        double q[kTriangleLanes];
+        check_triangle_lanes(lane_corners(mesh_, positions_, block), valid + block, q);
+        for (int l = 0; l < kTriangleLanes; ++l) {
+          invalid += valid[block + size_t(l)] ? 0 : 1;
+          add_quality(block + size_t(l), q[l]);
+        }
+      } else {
+        for (size_t e = block; e < std::min(block + kTriangleLanes, last); ++e)
+          invalid += check_one(e, valid, add_quality) ? 0 : 1;
+      }
+    }
+    return invalid;
+  }
+
+  /// check() on the listed elements, elements[0 .. count), in that order; groups of
+  /// kTriangleLanes triangles go through the lane kernel. Returns the number of invalid ones.
+  template <class AddQuality>
+  size_t check_list(const uint32_t* elements, size_t count, uint8_t* valid,
+                    AddQuality&& add_quality) const {
+    size_t invalid = 0;
+    for (size_t k = 0; k < count; k += kTriangleLanes) {
+      const uint32_t* group = elements + k;
+      bool lanes = radius_ratio_metric(params_.metric) && k + kTriangleLanes <= count;
+      for (int l = 0; l < kTriangleLanes && lanes; ++l) lanes = mesh_.element_size(group[l]) == 3;
+      if (lanes) {
+        uint32_t nodes[3 * kTriangleLanes];
+        for (int l = 0; l < kTriangleLanes; ++l)
+          for (int i = 0; i < 3; ++i) nodes[3 * l + i] = mesh_.element(group[l])[i];
+        LaneCorners corners = lane_corners(mesh_, positions_, 0);
+        corners.nodes = nodes;
+        uint8_t ok[kTriangleLanes];
+        double q[kTriangleLanes];
+        check_triangle_lanes(corners, ok, q);
+        for (int l = 0; l < kTriangleLanes; ++l) {
+          valid[group[l]] = ok[l];
+          invalid += ok[l] ? 0 : 1;
+          add_quality(group[l], q[l]);
+        }
+        continue;
+      }
+      for (size_t n = k; n < std::min(k + kTriangleLanes, count); ++n)
+        invalid += check_one(elements[n], valid, add_quality) ? 0 : 1;
+    }
+    return invalid;
+  }
+
+  /// The check of element e alone (check()'s bits); returns its verdict.
+  template <class AddQuality>
+  bool check_one(size_t e, uint8_t* valid, AddQuality&& add_quality) const {
+    const uint32_t* v = mesh_.element(e);
+    const int n = mesh_.element_size(e);
+    CornerScratch p;
+    for (int i = 0; i < n; ++i) p[i] = corner(v[i]);
+    const bool good = polygon_is_valid(p, n);
+    valid[e] = good ? 1 : 0;
+    add_quality(e, polygon_quality(params_.metric, p, n));
+    return good;
+  }
+
+ private:
+  // Which lane kernel takes a block of kTriangleLanes elements (None: element by element).
+  enum class Lanes { None, Triangles, Quads };
+  Lanes lanes_for(size_t block, size_t last, bool deforming) const {
+    if (block + kTriangleLanes > last) return Lanes::None;
+    if ((deforming ? triangle_kernel_ : true) && triangle_block(mesh_, block))
+      return Lanes::Triangles;
+    if (deforming && quad_kernel_ && quad_block(mesh_, block)) return Lanes::Quads;
+    return Lanes::None;
+  }
+  template <class Store>
+  void deform_one(size_t e, Store& store) const {
+    const uint32_t* v = mesh_.element(e);
+    const int n = mesh_.element_size(e);
+    CornerScratch shrunk, p;
+    SsoFactors f;
+    for (int i = 0; i < n; ++i) p[i] = corner(v[i]);
+    if (n == 3 && triangle_kernel_) {
+      sso_deform_triangle(p, params_.sigma, shrunk, &f.q_before,
+                          need_q_after_ ? &f.q_after : nullptr);
+    } else {
+      f = sso_deform(p, n, params_.metric, params_.lambda_metric, params_.sigma, shrunk);
+    }
+    const uint32_t c0 = mesh_.elem_offsets[e];
+    for (int i = 0; i < n; ++i) store(c0 + uint32_t(i), shrunk[i]);
+    if (weight_) weight_[e] = weight_of(f.q_before, f.q_after);
+  }
+  Vec2 corner(uint32_t node) const {
+    return positions_ ? positions_[node] : xy(mesh_.points[node]);
+  }
+  double weight_of(double q_before, double q_after) const {
+    double w = 1.0;
+    switch (params_.weights) {
+      case WeightMode::QualityGain: w = q_after - q_before; break;
+      case WeightMode::Equal: w = 1.0; break;
+      case WeightMode::OneMinusQ: w = std::pow(std::max(0.0, 1.0 - q_before), params_.eta); break;
+    }
+    return std::max(w, params_.gain_floor);
+  }
+
+  const Mesh& mesh_;
+  const SsoCycleParams& params_;
+  const Vec2* positions_;
+  double* weight_;
+  bool triangle_kernel_ = false, quad_kernel_ = false, need_q_after_ = false;
+};
+
+}  // namespace ms::detail
