@@ -25,6 +25,7 @@
 #include "core/laplace.h"
 #include "core/smoother.h"
 #include "core/sso.h"
+#include "core/sso_blocks.h"
 
 namespace ms::bench {
 namespace {
@@ -159,6 +160,9 @@ void BM_SmootherStep(benchmark::State& state) {
   SmoothOptions o;
   o.keep_history = false;
   Smoother s(source, o);
+  // One step first: the first pays for allocating and faulting in the cycle's buffers, which
+  // the 50-cycle run below includes and a per-cycle figure should not.
+  benchmark::DoNotOptimize(s.step());
   time_cycles(state, source, threads, [&] { benchmark::DoNotOptimize(s.step()); });
 }
 
@@ -179,12 +183,14 @@ void BM_LaplaceCycle(benchmark::State& state) {
   time_cycles(state, source, threads, [&] { benchmark::DoNotOptimize(laplace_cycle(mesh, nb)); });
 }
 
-// The paper's Table 4 run: 50 cycles (Smoother::step, as `meshsmooth smooth` runs them, without
-// the finish pass) on the Table 4 size mesh with all threads; quality before and after. Arg 0:
-// the default pipeline's cycles; 1: the paper's variant (eq. 3-7 exactly, the cycles Table 4 times).
+// The paper's Table 4 run: 50 cycles (Smoother::step, without the finish pass) on the Table 4
+// size mesh with all threads; quality before and after. Arg 0: the default pipeline's cycles; 1:
+// the paper's variant (eq. 3-7 exactly, the cycles Table 4 times); 2, 3: the same on the mesh
+// renumbered along the Hilbert curve, as `meshsmooth smooth` runs it (--reorder auto).
 void BM_Table4FiftyCycles(benchmark::State& state) {
-  const bool paper = state.range(0) == 1;
-  const Mesh& mesh = table4_mesh();
+  const bool paper = state.range(0) % 2 == 1;
+  const bool curve = state.range(0) >= 2;
+  const Mesh& mesh = curve ? table4_mesh_curve_ordered() : table4_mesh();
   int threads = 1;
 #ifdef _OPENMP
   threads = omp_get_num_procs();
@@ -213,7 +219,7 @@ void BM_Table4FiftyCycles(benchmark::State& state) {
   state.counters["min_before"] = min0;
   state.counters["mean_after"] = mean1;
   state.counters["min_after"] = min1;
-  state.SetLabel(paper ? "paper" : "default");
+  state.SetLabel(std::string(paper ? "paper" : "default") + (curve ? ", curve order" : ""));
 }
 
 // Scaling sweep: default Smoother::step() cycles on split quad grids of 10^4 .. 10^7 triangles.
@@ -233,6 +239,29 @@ void BM_SsoScaling(benchmark::State& state) {
 // so the mesh itself is not counted twice) running 3 default steps; the same running the whole
 // default run() (cycles, best state kept, finish pass, polish), as `meshsmooth smooth` does; and
 // the bare cycle's own buffers (slots, corners, weights, new positions).
+// The blocked cycle the Smoother runs (core/sso_blocks.h): the same positions as the plain
+// cycle, with the new positions written back and the check of them (validity and qualities).
+void BM_SsoBlockedCycle(benchmark::State& state) {
+  const int threads = int(state.range(1));
+  set_threads(threads);
+  const Mesh& source = mesh_by_id(int(state.range(0)));
+  Mesh mesh = source;
+  const SsoBlocks blocks = build_sso_blocks(mesh);
+  const std::vector<uint8_t> movable = free_nodes(mesh);
+  const SsoCycleParams params = default_sso_params();
+  SsoBlockBuffers buffers;
+  std::vector<Vec2> now(mesh.num_nodes()), next;
+  for (size_t i = 0; i < now.size(); ++i) now[i] = xy(mesh.points[i]);
+  std::vector<uint8_t> valid;
+  std::vector<double> quality;
+  time_cycles(state, source, threads, [&] {
+    sso_cycle_blocked(mesh, blocks, params, movable, now, buffers, next,
+                      SsoNodeOutput{nullptr, &mesh.points}, SsoBlockCheck{&valid, &quality});
+    std::swap(now, next);
+    benchmark::DoNotOptimize(mesh.points.data());
+  });
+}
+
 void BM_PeakMemory(benchmark::State& state) {
   const Mesh& source = table4_mesh();
   const double ne = double(source.num_elements());
@@ -261,11 +290,15 @@ void BM_PeakMemory(benchmark::State& state) {
     {
       const long long base = heap_live_bytes();
       reset_heap_peak();
-      const std::vector<uint32_t> slots = incidence_corner_slots(source);
+      const SsoBlocks blocks = build_sso_blocks(source);
       const std::vector<uint8_t> movable = free_nodes(source);
-      SsoCycleBuffers buffers;
-      std::vector<Vec2> out;
-      sso_cycle_positions(source, slots, default_sso_params(), movable, buffers, out);
+      std::vector<Vec2> now(source.num_nodes()), next;
+      for (size_t i = 0; i < now.size(); ++i) now[i] = xy(source.points[i]);
+      SsoBlockBuffers buffers;
+      std::vector<uint8_t> valid;
+      std::vector<double> quality;
+      sso_cycle_blocked(source, blocks, default_sso_params(), movable, now, buffers, next, {},
+                        SsoBlockCheck{&valid, &quality});
       cycle_bytes = double(heap_peak_bytes() - base);
     }
   }
@@ -312,10 +345,11 @@ void reordered_args(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(BM_SsoCycle)->Apply(cycle_args)->Apply(reordered_args);
+BENCHMARK(BM_SsoBlockedCycle)->Apply(cycle_args)->Apply(reordered_args);
 BENCHMARK(BM_SmootherStep)->Apply(cycle_args)->Apply(reordered_args);
 BENCHMARK(BM_GetmeCycle)->Apply(cycle_args);
 BENCHMARK(BM_LaplaceCycle)->Apply(cycle_args);
-BENCHMARK(BM_Table4FiftyCycles)->Arg(0)->Arg(1)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Table4FiftyCycles)->DenseRange(0, 3)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 // At least half a second of cycles per size: five cycles of 10^4 elements last a millisecond, and
 // one context switch on a shared machine would decide the figure.
 BENCHMARK(BM_SsoScaling)

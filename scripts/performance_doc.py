@@ -36,6 +36,8 @@ def main():
     t4_rows = {b.get("label", ""): b for b in by.get("BM_Table4FiftyCycles", [])}
     t4 = t4_rows.get("default")
     t4_paper = t4_rows.get("paper")
+    t4_curve = t4_rows.get("default, curve order")
+    t4_paper_curve = t4_rows.get("paper, curve order")
     w("## The paper's Table 4: 50 SSO cycles on a planar triangle mesh")
     w("")
     w("| | nodes | triangles | initial mean / min | after 50 cycles | 50 cycles, CPU | 50 cycles, GPU |")
@@ -50,7 +52,9 @@ def main():
     else:
         gpu_txt = "not measured: " + (gpu.get("error_message", "no GPU") if gpu else "no GPU")
     for c, what, gpu_cell in ((t4_paper, "the paper's SSO (eq. 3-7)", "-"),
-                              (t4, "default pipeline cycles", gpu_txt)):
+                              (t4, "default pipeline cycles", gpu_txt),
+                              (t4_paper_curve, "the paper's SSO, curve order", "-"),
+                              (t4_curve, "default pipeline cycles, curve order", "-")):
         if not c:
             continue
         w(f"| meshsmooth, {what} ({int(c['threads'])} threads) | "
@@ -64,7 +68,10 @@ def main():
       "weights, sigma 1, no guard: the algorithm Table 4 times) and the default pipeline's cycles "
       "(equal weights, sigma 2, the validity guard); both include the quality and move "
       "measurements of every cycle's report; the finish pass and the polish are not part of the "
-      "50 cycles. Quality is the radius ratio, as in the paper. The GPU column is the CUDA "
+      "50 cycles. The curve-order rows run on the same mesh renumbered along a Hilbert curve "
+      "(`core/reorder.h`), as `meshsmooth smooth` does by default from 10^5 elements "
+      "(`--reorder auto`, the file's numbering restored on output). "
+      "Quality is the radius ratio, as in the paper. The GPU column is the CUDA "
       "backend's device time (CUDA events) for the default cycles, from `scripts/gpu-check` on a "
       "machine with a GPU.")
     w("")
@@ -77,7 +84,8 @@ def main():
     w("")
     w("| mesh | method | threads | ms / cycle | CPU ms / cycle | elements / s | x Laplace |")
     w("|---|---|---:|---:|---:|---:|---:|")
-    names = [("BM_SsoCycle", "SSO cycle (eq. 3-7)"),
+    names = [("BM_SsoCycle", "SSO cycle (eq. 3-7), two passes"),
+             ("BM_SsoBlockedCycle", "SSO cycle in blocks + check of the result"),
              ("BM_SmootherStep", "SSO default step (cycle + guard + report)"),
              ("BM_GetmeCycle", "GETMe simultaneous cycle"),
              ("BM_LaplaceCycle", "plain Laplacian cycle")]
@@ -119,8 +127,9 @@ def main():
             w(f"- the same running the whole default `run()` (50 cycles, the best state kept, the "
               f"finish pass and the polish), as `meshsmooth smooth` does: "
               f"{mem['run_bytes_per_element']:.0f} bytes per element;")
-        w(f"- the bare SSO cycle's own buffers (corner slots, deformed corners, weights, new "
-          f"positions): {mem['cycle_bytes_per_element']:.0f} bytes per element.")
+        w(f"- the blocked SSO cycle's own buffers (corner slots, block and seam lists, seam "
+          f"copies, per-thread scratch, positions now and next, verdicts and qualities): "
+          f"{mem['cycle_bytes_per_element']:.0f} bytes per element.")
         w("")
     load_b = (by.get("BM_LoadObj") or [None])[0]
     if load_b:
@@ -133,7 +142,8 @@ def main():
     w("")
     w("| target | measured | met |")
     w("|---|---|---|")
-    for c, what in ((t4_paper, "paper's SSO"), (t4, "default")):
+    for c, what in ((t4_paper, "paper's SSO"), (t4, "default"),
+                    (t4_paper_curve, "paper's SSO, curve order"), (t4_curve, "default, curve order")):
         if not c:
             continue
         sec = c["seconds_50_cycles"]
