@@ -240,7 +240,8 @@ void BM_SsoScaling(benchmark::State& state) {
 // default run() (cycles, best state kept, finish pass, polish), as `meshsmooth smooth` does; and
 // the bare cycle's own buffers (slots, corners, weights, new positions).
 // The blocked cycle the Smoother runs (core/sso_blocks.h): the same positions as the plain
-// cycle, with the new positions written back and the check of them (validity and qualities).
+// cycle, with the check of the positions it starts from (validity and qualities) and the new
+// positions written back, as a step does.
 void BM_SsoBlockedCycle(benchmark::State& state) {
   const int threads = int(state.range(1));
   set_threads(threads);
@@ -255,8 +256,12 @@ void BM_SsoBlockedCycle(benchmark::State& state) {
   std::vector<uint8_t> valid;
   std::vector<double> quality;
   time_cycles(state, source, threads, [&] {
-    sso_cycle_blocked(mesh, blocks, params, movable, now, buffers, next,
-                      SsoNodeOutput{nullptr, &mesh.points}, SsoBlockCheck{&valid, &quality});
+    sso_cycle_blocked(mesh, blocks, params, movable, now, buffers, next, nullptr,
+                      SsoBlockCheck{&valid, &quality});
+    for (size_t i = 0; i < next.size(); ++i) {
+      mesh.points[i].x = next[i].x;
+      mesh.points[i].y = next[i].y;
+    }
     std::swap(now, next);
     benchmark::DoNotOptimize(mesh.points.data());
   });
@@ -297,7 +302,7 @@ void BM_PeakMemory(benchmark::State& state) {
       SsoBlockBuffers buffers;
       std::vector<uint8_t> valid;
       std::vector<double> quality;
-      sso_cycle_blocked(source, blocks, default_sso_params(), movable, now, buffers, next, {},
+      sso_cycle_blocked(source, blocks, default_sso_params(), movable, now, buffers, next, nullptr,
                         SsoBlockCheck{&valid, &quality});
       cycle_bytes = double(heap_peak_bytes() - base);
     }

@@ -161,6 +161,7 @@ Smoother::Smoother(Smoother&&) noexcept = default;
 Smoother& Smoother::operator=(Smoother&&) noexcept = default;
 
 void Smoother::refresh_constraints() {
+  prepared_ = false;  // the cycle computed ahead moved nodes under the old constraints
   const size_t nn = mesh_.num_nodes();
   for (uint32_t id : options_.pins) {
     if (id >= nn)
@@ -242,6 +243,7 @@ void Smoother::release_cycle_buffers() {
   block_buffers_ = SsoBlockBuffers();
   std::vector<Vec2>().swap(xy_);
   std::vector<Vec2>().swap(proposal_);
+  std::vector<Vec2>().swap(ahead_);
   std::vector<uint8_t>().swap(valid_);
   std::vector<uint8_t>().swap(offending_);
   std::vector<uint8_t>().swap(pulled_);
@@ -251,6 +253,7 @@ void Smoother::release_cycle_buffers() {
 
 void Smoother::positions_changed() {
   known_invalid_ = kUnknown;
+  prepared_ = false;
   xy_synced_ = false;
 }
 
@@ -341,13 +344,6 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   CycleReport r;
   const long nn = long(mesh_.num_nodes());
   const long ne = long(mesh_.num_elements());
-  // The guard protects validity; while the mesh is tangled it would freeze the very moves that
-  // untangle it, so it only acts from the first valid state on. The count is the last cycle's
-  // when nothing moved the nodes since.
-  if (known_invalid_ == kUnknown) known_invalid_ = count_invalid_elements(mesh_);
-  r.guarded = eff.guard && known_invalid_ == 0;
-  known_invalid_ = kUnknown;
-
   SsoCycleParams params;
   params.metric = eff.metric;
   params.lambda_metric = eff.lambda_metric;
@@ -355,25 +351,48 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   params.weights = eff.weights;
   params.eta = eff.weight_eta;
   params.gain_floor = eff.gain_floor;
-  // The cycle works on two packed position arrays, xy_ (now) and proposal_ (next), swapped at the
-  // end; mesh_.points gets every change too, so it is always current.
+  // Three packed position arrays: xy_ (now), proposal_ (this cycle's result) and ahead_ (the
+  // cycle after, computed while the proposal was checked); mesh_.points gets every change too,
+  // so it is always current.
   if (!xy_synced_) {
     xy_.resize(size_t(nn));
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
     for (long i = 0; i < nn; ++i) xy_[size_t(i)] = xy(mesh_.points[size_t(i)]);
     xy_synced_ = true;
   }
-  // Deform, gather and check in cache-sized blocks (core/sso_blocks.h): every new position goes
-  // into mesh_.points as it is made, the moves are summed on the way, and valid_ and quality_
-  // describe the new positions.
-  const SsoBlockedCycle cycle =
-      sso_cycle_blocked(mesh_, blocks_, params, movable_, xy_, block_buffers_, proposal_,
-                        SsoNodeOutput{&slide_, &mesh_.points}, SsoBlockCheck{&valid_, &quality_});
-  MoveSummary moves = cycle.moves;
-  size_t invalid = cycle.invalid;
+  // The proposal (eq. 3-7 from the positions now, core/sso_blocks.h): computed by the last step
+  // when nothing changed since, else now, with the check of the positions now for free.
+  MoveSummary moves;
+  if (prepared_ && prepared_params_ == params) {
+    std::swap(proposal_, ahead_);
+    moves = ahead_moves_;
+  } else {
+    const SsoBlockedCycle now = sso_cycle_blocked(mesh_, blocks_, params, movable_, xy_,
+                                                  block_buffers_, proposal_, &slide_,
+                                                  SsoBlockCheck{&valid_, &quality_});
+    known_invalid_ = now.invalid;
+    moves = now.moves;
+  }
+  prepared_ = false;
+  // The guard protects validity; while the mesh is tangled it would freeze the very moves that
+  // untangle it, so it only acts from the first valid state on.
+  r.guarded = eff.guard && known_invalid_ == 0;
+  known_invalid_ = kUnknown;
+#pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
+  for (long i = 0; i < nn; ++i)
+    if (movable_[size_t(i)]) {
+      mesh_.points[size_t(i)].x = proposal_[size_t(i)].x;
+      mesh_.points[size_t(i)].y = proposal_[size_t(i)].y;
+    }
+  // The proposal checked (validity and qualities: valid_, quality_), and the next cycle computed
+  // from it, in one pass; the next cycle is kept if the proposal stays as it is.
+  const SsoBlockedCycle ahead = sso_cycle_blocked(mesh_, blocks_, params, movable_, proposal_,
+                                                  block_buffers_, ahead_, &slide_,
+                                                  SsoBlockCheck{&valid_, &quality_});
+  size_t invalid = ahead.invalid;
   bool moves_measured = true;  // false once a node moves after the cycle
-  // What describes the final positions: quality_ (and valid_) as the cycle checked them, or,
-  // once nodes moved after it, a fresh check's summary; nothing when they moved after that.
+  // What describes the final positions: quality_ (and valid_) as the pass checked them, or,
+  // once nodes moved after it, a fresh check's summary.
   enum class Measured { ByCycle, Summary, No } measured = Measured::ByCycle;
   MeanMin summary;
   // Puts node i at x in both position stores.
@@ -472,7 +491,8 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
         }
       }
     }
-    if (measured == Measured::No) invalid = sso_check_positions(mesh_, params.metric, &proposal_, valid_, summary);
+    if (measured == Measured::No)
+      invalid = sso_check_positions(mesh_, params.metric, &proposal_, valid_, summary);
     last_invalid_ = invalid;
   }
 
@@ -483,6 +503,10 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   r.mean_quality = summary.mean;
   r.min_quality = summary.min;
   r.invalid = invalid;
+  // The cycle after is the one ahead_ holds unless a node moved after the pass computed it.
+  prepared_ = moves_measured;
+  prepared_params_ = params;
+  ahead_moves_ = ahead.moves;
   std::swap(xy_, proposal_);  // the positions now are the ones proposed and kept
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

@@ -228,6 +228,12 @@ class Smoother {
   SsoBlocks blocks_;
   SsoBlockBuffers block_buffers_;
   std::vector<Vec2> proposal_;
+  /// The cycle after the current positions, computed by the last step while it checked them
+  /// (prepared_: still valid; under prepared_params_, with its moves ahead_moves_).
+  std::vector<Vec2> ahead_;
+  bool prepared_ = false;
+  SsoCycleParams prepared_params_;
+  MoveSummary ahead_moves_;
   std::vector<std::vector<Vec3>> history_;
   std::vector<int> history_cycles_;
   int cycle_ = 0;
@@ -236,7 +242,7 @@ class Smoother {
   /// Invalid elements of the current positions, as the last step measured them; kUnknown once
   /// anything else moved the nodes (finish, polish, reset, jump_to, set_positions).
   size_t known_invalid_ = kUnknown;
-  /// Anything but the planar step moved the nodes: forget what was measured on them.
+  /// Anything but the planar step moved the nodes: forget what was measured or computed on them.
   void positions_changed();
   /// Frees the per-cycle buffers (the next step allocates them again).
   void release_cycle_buffers();

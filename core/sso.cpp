@@ -125,12 +125,12 @@ void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params,
                                                                 : buffers.element_weight.data());
   Vec2* corners = buffers.corners.data();
   auto store = [corners](uint32_t c, Vec2 copy) { corners[c] = copy; };
-  // Runs of elements, so that each call pipelines the loads of its lane blocks.
   constexpr size_t kRun = 1024;
   const long runs = long((size_t(ne) + kRun - 1) / kRun);
 #pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
   for (long r = 0; r < runs; ++r)
-    pass.deform(size_t(r) * kRun, std::min(size_t(r + 1) * kRun, size_t(ne)), store);
+    pass.deform(size_t(r) * kRun, std::min(size_t(r + 1) * kRun, size_t(ne)), store, nullptr,
+                [](size_t, double) {});
 }
 
 size_t sso_check_positions(const Mesh& mesh, Metric metric, const std::vector<Vec2>* positions,

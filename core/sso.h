@@ -100,6 +100,9 @@ struct SsoCycleBuffers {
   std::vector<double> element_weight;  ///< eq. 7 weight of each element (empty: unit weights)
 };
 
+/// The same parameters (a cycle computed under one is the cycle under the other).
+bool operator==(const SsoCycleParams& a, const SsoCycleParams& b);
+
 /// Stage 1 of a cycle (Algorithm 1, step 2): every element deformed on its own (eq. 3-6) into
 /// buffers.corners, aligned with elem_nodes, with its eq. 7 weight.
 void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleBuffers& buffers);

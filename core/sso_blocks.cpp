@@ -114,15 +114,6 @@ SsoBlocks build_sso_blocks(const Mesh& mesh, uint32_t block_elements) {
     b.seam_offsets[k + 1] =
         b.seam_offsets[k] + mesh.node_elem_offsets[i + 1] - mesh.node_elem_offsets[i];
   }
-  // Elements with a seam node.
-  for (size_t e = 0; e < ne; ++e) {
-    const uint32_t* v = mesh.element(e);
-    const int n = mesh.element_size(e);
-    bool seam = false;
-    for (int k = 0; k < n && !seam; ++k) seam = owner[v[k]] == kNone;
-    if (!seam) continue;
-    b.seam_elements.push_back(uint32_t(e));
-  }
   // Each incidence j of node i (element e) is corner elem_offsets[e] + (place of i in e); its copy
   // goes to first_slot[i] + (j - begin). Every corner is one incidence, so each is written once.
   b.corner_slot.resize(mesh.elem_nodes.size());
@@ -145,7 +136,7 @@ SsoBlocks build_sso_blocks(const Mesh& mesh, uint32_t block_elements) {
 SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
                                   const SsoCycleParams& params, const std::vector<uint8_t>& movable,
                                   const std::vector<Vec2>& positions, SsoBlockBuffers& buffers,
-                                  std::vector<Vec2>& out, const SsoNodeOutput& output,
+                                  std::vector<Vec2>& out, const BoundarySlide* slide,
                                   const SsoBlockCheck& check) {
   const size_t ne = mesh.num_elements();
   const long nblocks = long(blocks.num_blocks());
@@ -157,34 +148,28 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
   buffers.scratch.resize(size_t(std::max(1, max_threads())));
   for (std::vector<Vec2>& s : buffers.scratch) s.resize(blocks.scratch_corners);
   buffers.moves.assign(size_t(nblocks + nseam), MoveSummary{});
-
-  double* weights = unit ? nullptr : buffers.element_weight.data();
-  const detail::ElementPass pass(mesh, params, positions.data(), weights);
-  // The check reads the new positions; an element is checked once all its nodes have them.
   const bool checking = check.valid && check.quality;
   if (checking) {
     check.valid->resize(ne);
     check.quality->resize(ne);
   }
-  const detail::ElementPass check_pass(mesh, params, out.data(), nullptr);
   uint8_t* valid = checking ? check.valid->data() : nullptr;
   double* quality = checking ? check.quality->data() : nullptr;
   auto keep_quality = [quality](size_t e, double q) { quality[e] = q; };
-  long invalid = 0;  // block checks count seam elements, which the seam check takes back
+
+  double* weights = unit ? nullptr : buffers.element_weight.data();
+  const detail::ElementPass pass(mesh, params, positions.data(), weights);
   auto weight = [&](uint32_t j) { return weights[mesh.node_elems[j]]; };
-  // Eq. 7's mean for a movable node, then the output's projection and copies, and its move.
+  // A movable node's new position: projected in slide mode, stored, its move counted.
   auto place = [&](uint32_t i, Vec2 x, MoveSummary& moves) {
-    if (output.slide && output.slide->slides(i)) x = output.slide->project(i, x);
+    if (slide && slide->slides(i)) x = slide->project(i, x);
     out[i] = x;
-    if (output.points) {
-      (*output.points)[i].x = x.x;
-      (*output.points)[i].y = x.y;
-    }
     add_move(moves, positions[i], x);
   };
   Vec2* seam = buffers.seam.data();
   const uint32_t* slot = blocks.corner_slot.data();
   const uint32_t* offsets = mesh.node_elem_offsets.data();
+  size_t invalid = 0;
 #pragma omp parallel if (long(ne) >= kParallelMinItems) reduction(+ : invalid)
   {
     Vec2* scratch = buffers.scratch[size_t(thread_index())].data();
@@ -201,7 +186,8 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
 #pragma omp for schedule(dynamic, 1)
     for (long k = 0; k < nblocks; ++k) {
       const size_t first = size_t(k) * blocks.block_elements;
-      pass.deform(first, std::min(first + blocks.block_elements, ne), store);
+      invalid += pass.deform(first, std::min(first + blocks.block_elements, ne), store, valid,
+                             keep_quality);
       // The block's interior nodes, while their copies are in cache.
       uint32_t base = 0;
       MoveSummary moves;  // a local: a sum in memory would wait on its own stores
@@ -218,11 +204,6 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
         base += end - begin;
       }
       buffers.moves[size_t(k)] = moves;
-      // The block's elements, while their positions are in cache. Those with a seam node see its
-      // old position: they are checked again below, and their verdicts here are taken back.
-      if (checking)
-        invalid += long(check_pass.check(first, std::min(first + blocks.block_elements, ne),
-                                         valid, keep_quality));
     }
     // Every block is deformed (the barrier above): the seam nodes now have all their copies.
 #pragma omp for schedule(dynamic, 1)
@@ -242,23 +223,11 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
       }
       buffers.moves[size_t(nblocks + k)] = moves;
     }
-    // Every node is final (the barrier above): the elements with seam nodes again.
-    if (checking) {
-      const size_t count = blocks.seam_elements.size();
-      const long groups = long((count + kSeamChunk - 1) / kSeamChunk);
-#pragma omp for schedule(dynamic, 1)
-      for (long g = 0; g < groups; ++g) {
-        const uint32_t* list = blocks.seam_elements.data() + size_t(g) * kSeamChunk;
-        const size_t n = std::min(kSeamChunk, count - size_t(g) * kSeamChunk);
-        for (size_t k = 0; k < n; ++k) invalid -= valid[list[k]] ? 0 : 1;
-        invalid += long(check_pass.check_list(list, n, valid, keep_quality));
-      }
-    }
   }
   for (uint32_t i : blocks.lone_nodes) out[i] = positions[i];
   SsoBlockedCycle result;
   result.moves = total_moves(buffers.moves);
-  result.invalid = size_t(invalid);
+  result.invalid = invalid;
   return result;
 }
 

@@ -39,9 +39,6 @@ struct SsoBlocks {
   std::vector<uint32_t> block_node_offsets, block_nodes;
   /// Seam nodes, ascending; seam node k's copies start at seam_offsets[k] in the seam buffer.
   std::vector<uint32_t> seam_nodes, seam_offsets;
-  /// Elements with a seam node, ascending: the check of a cycle's new positions takes every
-  /// element right after its block, and these again once the seam nodes are gathered.
-  std::vector<uint32_t> seam_elements;
   std::vector<uint32_t> lone_nodes;  ///< nodes in no element (they keep their position)
   uint32_t scratch_corners = 0;      ///< the most copies of interior nodes in one block
 
@@ -68,15 +65,7 @@ struct SsoBlockBuffers {
   std::vector<MoveSummary> moves;          ///< per block, then per chunk of seam nodes
 };
 
-/// What happens to a movable node's new position before it is stored.
-struct SsoNodeOutput {
-  /// Slide mode: sliding nodes are projected back onto the boundary as loaded.
-  const BoundarySlide* slide = nullptr;
-  /// Also written here (x and y), so that a mesh's points stay current without a second pass.
-  std::vector<Vec3>* points = nullptr;
-};
-
-/// Where sso_cycle_blocked puts its check of the new positions.
+/// Where sso_cycle_blocked puts its check of the positions it starts from.
 struct SsoBlockCheck {
   std::vector<uint8_t>* valid = nullptr;   ///< valid[e] = polygon_is_valid
   std::vector<double>* quality = nullptr;  ///< quality[e] = element_quality under params.metric
@@ -84,21 +73,23 @@ struct SsoBlockCheck {
 
 /// What sso_cycle_blocked measured.
 struct SsoBlockedCycle {
-  MoveSummary moves;
-  size_t invalid = 0;  ///< with a check: the elements of `out` that are not valid
+  MoveSummary moves;   ///< |out[i] - positions[i]| over the movable nodes
+  size_t invalid = 0;  ///< with a check: the invalid elements of `positions`
 };
 
 /// One SSO cycle (eq. 3-7) from `positions` (one per node) into `out`, bit-identical to
-/// sso_cycle_positions on the same positions (then output.slide's projection): every node with
-/// movable[i] != 0 becomes the weighted mean of its deformed copies, every other node keeps its
-/// position. Returns the moves (|out[i] - positions[i]| over movable nodes), summed per block and
-/// per seam chunk, in that fixed order: the same bits for any thread count. With `check`, also
-/// checks `out` as sso_check_positions does (the same verdicts and qualities), most of each block
-/// while its positions are in cache.
+/// sso_cycle_positions on the same positions: every node with movable[i] != 0 becomes the
+/// weighted mean of its deformed copies (then, when `slide` says it slides, projected back onto
+/// the boundary), every other node keeps its position. The moves are summed per block and per
+/// seam chunk, in that fixed order: the same bits for any thread count.
+/// With `check`, the same pass also checks `positions`, at no cost beyond the stores: the deform
+/// computes every element's quality, and the validity takes three products more
+/// (sso_check_positions' verdicts and qualities, bit for bit). The Smoother thus checks the
+/// positions a cycle proposed while it computes the cycle after.
 SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
                                   const SsoCycleParams& params, const std::vector<uint8_t>& movable,
                                   const std::vector<Vec2>& positions, SsoBlockBuffers& buffers,
-                                  std::vector<Vec2>& out, const SsoNodeOutput& output = {},
+                                  std::vector<Vec2>& out, const BoundarySlide* slide = nullptr,
                                   const SsoBlockCheck& check = {});
 
 /// The moves from `before` to `after` summed exactly as sso_cycle_blocked sums them (after the

@@ -69,41 +69,55 @@ class ElementPass {
 
   /// Deforms elements first .. last - 1 (first a multiple of kTriangleLanes): corner c's shrunk
   /// copy goes to store(c, copy), c an index into elem_nodes, and each element's eq. 7 weight to
-  /// element_weight. Blocks of kTriangleLanes triangles or quadrilaterals go through the lane
-  /// kernels (the same bits as sso_deform_triangle / sso_deform), any other block element by
-  /// element.
-  template <class Store>
-  void deform(size_t first, size_t last, Store&& store) const {
+  /// element_weight. With `valid` not null, also checks the positions deformed, for free: valid[e]
+  /// = polygon_is_valid and add_quality(e, q), q the element's quality under params.metric (the
+  /// deform computes it anyway). Blocks of kTriangleLanes triangles or quadrilaterals go through
+  /// the lane kernels (the same bits as sso_deform_triangle / sso_deform, polygon_is_valid and the
+  /// quality), any other block element by element. Returns the number of invalid elements (0
+  /// without `valid`).
+  template <class Store, class AddQuality>
+  size_t deform(size_t first, size_t last, Store&& store, uint8_t* valid,
+                AddQuality&& add_quality) const {
+    size_t invalid = 0;
     double q_before[kTriangleLanes], q_after[kTriangleLanes];
+    uint8_t ok[kTriangleLanes];
     double* q_after_or_null = need_q_after_ ? q_after : nullptr;
-    // A block through a lane kernel: its corners stored, and its weights (q_before is the
-    // element's quality under every metric the kernels take).
+    uint8_t* ok_or_null = valid ? ok : nullptr;
+    // A block through a lane kernel: its corners stored, weights, verdicts and qualities (q_before
+    // is the element's quality under every metric the kernels take).
     auto store_block = [&](size_t block, const auto& out, uint32_t corners_per_element) {
       const uint32_t c0 = mesh_.elem_offsets[block];
       for (uint32_t l = 0; l < uint32_t(kTriangleLanes); ++l)
         for (uint32_t i = 0; i < corners_per_element; ++i)
           store(c0 + corners_per_element * l + i, Vec2{out.x[i][l], out.y[i][l]});
-      if (weight_)
-        for (int l = 0; l < kTriangleLanes; ++l)
+      for (int l = 0; l < kTriangleLanes; ++l) {
+        if (weight_)
           weight_[block + size_t(l)] = weight_of(q_before[l], need_q_after_ ? q_after[l] : 0.0);
+        if (valid) {
+          valid[block + size_t(l)] = ok[l];
+          invalid += ok[l] ? 0 : 1;
+          add_quality(block + size_t(l), q_before[l]);
+        }
+      }
     };
     for (size_t block = first; block < last; block += kTriangleLanes) {
       const Lanes kind = lanes_for(block, last, true);
       if (kind == Lanes::Triangles) {
         TriangleLanes out;
         sso_deform_triangle_lanes(lane_corners(mesh_, positions_, block), params_.sigma, &out,
-                                  q_before, q_after_or_null);
+                                  q_before, q_after_or_null, ok_or_null);
         store_block(block, out, 3);
       } else if (kind == Lanes::Quads) {
         QuadLanes out;
         sso_deform_quad_lanes(lane_corners(mesh_, positions_, block), params_.sigma, &out,
-                              q_before, q_after_or_null);
+                              q_before, q_after_or_null, ok_or_null);
         store_block(block, out, 4);
       } else {
         for (size_t e = block; e < std::min(block + kTriangleLanes, last); ++e)
-          deform_one(e, store);
+          invalid += deform_one(e, store, valid, add_quality);
       }
     }
+    return invalid;
   }
 
   /// The check alone (no deform): valid[e] = polygon_is_valid and add_quality(e, q), q the
@@ -125,38 +139,6 @@ class ElementPass {
         for (size_t e = block; e < std::min(block + kTriangleLanes, last); ++e)
           invalid += check_one(e, valid, add_quality) ? 0 : 1;
       }
-    }
-    return invalid;
-  }
-
-  /// check() on the listed elements, elements[0 .. count), in that order; groups of
-  /// kTriangleLanes triangles go through the lane kernel. Returns the number of invalid ones.
-  template <class AddQuality>
-  size_t check_list(const uint32_t* elements, size_t count, uint8_t* valid,
-                    AddQuality&& add_quality) const {
-    size_t invalid = 0;
-    for (size_t k = 0; k < count; k += kTriangleLanes) {
-      const uint32_t* group = elements + k;
-      bool lanes = radius_ratio_metric(params_.metric) && k + kTriangleLanes <= count;
-      for (int l = 0; l < kTriangleLanes && lanes; ++l) lanes = mesh_.element_size(group[l]) == 3;
-      if (lanes) {
-        uint32_t nodes[3 * kTriangleLanes];
-        for (int l = 0; l < kTriangleLanes; ++l)
-          for (int i = 0; i < 3; ++i) nodes[3 * l + i] = mesh_.element(group[l])[i];
-        LaneCorners corners = lane_corners(mesh_, positions_, 0);
-        corners.nodes = nodes;
-        uint8_t ok[kTriangleLanes];
-        double q[kTriangleLanes];
-        check_triangle_lanes(corners, ok, q);
-        for (int l = 0; l < kTriangleLanes; ++l) {
-          valid[group[l]] = ok[l];
-          invalid += ok[l] ? 0 : 1;
-          add_quality(group[l], q[l]);
-        }
-        continue;
-      }
-      for (size_t n = k; n < std::min(k + kTriangleLanes, count); ++n)
-        invalid += check_one(elements[n], valid, add_quality) ? 0 : 1;
     }
     return invalid;
   }
@@ -184,8 +166,9 @@ class ElementPass {
     if (deforming && quad_kernel_ && quad_block(mesh_, block)) return Lanes::Quads;
     return Lanes::None;
   }
-  template <class Store>
-  void deform_one(size_t e, Store& store) const {
+  // One element through the scalar kernels; returns 1 when it is checked and invalid.
+  template <class Store, class AddQuality>
+  size_t deform_one(size_t e, Store& store, uint8_t* valid, AddQuality& add_quality) const {
     const uint32_t* v = mesh_.element(e);
     const int n = mesh_.element_size(e);
     CornerScratch shrunk, p;
@@ -200,6 +183,12 @@ class ElementPass {
     const uint32_t c0 = mesh_.elem_offsets[e];
     for (int i = 0; i < n; ++i) store(c0 + uint32_t(i), shrunk[i]);
     if (weight_) weight_[e] = weight_of(f.q_before, f.q_after);
+    if (!valid) return 0;
+    const bool good = polygon_is_valid(p, n);
+    valid[e] = good ? 1 : 0;
+    // q_before is polygon_quality(params.metric), element_quality of a planar element.
+    add_quality(e, f.q_before);
+    return good ? 0 : 1;
   }
   Vec2 corner(uint32_t node) const {
     return positions_ ? positions_[node] : xy(mesh_.points[node]);

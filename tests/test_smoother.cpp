@@ -371,10 +371,11 @@ TEST(SmootherSso, GuardedStepReportsAFullCheckOfItsResult) {
   EXPECT_GT(rounds, 0) << "no cycle needed the guard: the test checks nothing";
 }
 
-// A step uses the corners the previous step deformed while checking its result only while
-// nothing changed since: after a live option change, a finish pass, set_positions, reset or
-// jump_to, the next step equals a fresh Smoother's step from the same positions and options.
-TEST(SmootherSso, PreparedCornersNeverOutliveTheirPositionsOrOptions) {
+// A step uses the cycle the previous step computed while checking its result only while nothing
+// changed since: after a live option change, a pin, a change of boundary mode, a finish pass,
+// set_positions, reset or jump_to, the next steps equal a fresh Smoother's steps from the same
+// positions, pins and options.
+TEST(SmootherSso, PreparedCycleNeverOutlivesItsPositionsOrOptions) {
   for (bool tri : {true, false}) {
     const Mesh m = testing::perturbed_grid(9, 8, 0.35, 4, tri);
     SmoothOptions o;
@@ -383,9 +384,12 @@ TEST(SmootherSso, PreparedCornersNeverOutliveTheirPositionsOrOptions) {
     auto expect_fresh = [&](Smoother& s, const char* what) {
       Mesh from = m;
       from.points = s.mesh().points;
+      from.pinned = s.mesh().pinned;
       Smoother fresh(from, s.options());
-      s.step();
-      fresh.step();
+      for (int k = 0; k < 2; ++k) {  // two: a stale cycle can hide in positions not yet shown
+        s.step();
+        fresh.step();
+      }
       EXPECT_EQ(std::memcmp(s.mesh().points.data(), fresh.mesh().points.data(),
                             m.num_nodes() * sizeof(Vec3)),
                 0)
@@ -397,6 +401,17 @@ TEST(SmootherSso, PreparedCornersNeverOutliveTheirPositionsOrOptions) {
     expect_fresh(s, "stretch changed");
     s.options().weights = WeightMode::QualityGain;
     expect_fresh(s, "weights changed");
+    uint32_t interior = 0;
+    while (m.boundary[interior]) ++interior;
+    s.set_pinned(interior, true);  // the editor's pin: that node must not move any more
+    expect_fresh(s, "after a pin");
+    s.options().boundary = BoundaryMode::Slide;
+    s.refresh_constraints();
+    expect_fresh(s, "boundary mode changed");
+    // Back to fixed: a fresh engine would slide along the moved boundary, not the loaded one.
+    s.options().boundary = BoundaryMode::Fixed;
+    s.refresh_constraints();
+    expect_fresh(s, "boundary mode changed back");
     s.finish();
     expect_fresh(s, "after the finish pass");
     s.polish();

@@ -16,6 +16,7 @@
 #include "core/smoother.h"
 #include "core/sso.h"
 #include "core/sso_blocks.h"
+#include "core/stats.h"
 #include "core/triangle_lanes.h"
 #include "tests/sso_test_meshes.h"
 
@@ -159,16 +160,6 @@ TEST(SsoBlocks, EveryNodeAndCornerHasOnePlace) {
         }
       }
       for (int u : seam_used) ASSERT_EQ(u, 1);
-      // Seam elements: exactly those with a seam node.
-      std::vector<uint8_t> is_seam_node(nn, 0);
-      for (uint32_t i : b.seam_nodes) is_seam_node[i] = 1;
-      std::vector<uint32_t> expected;
-      for (size_t e = 0; e < ne; ++e) {
-        const uint32_t* v = mesh.element(e);
-        if (std::any_of(v, v + mesh.element_size(e), [&](uint32_t i) { return is_seam_node[i]; }))
-          expected.push_back(uint32_t(e));
-      }
-      EXPECT_EQ(b.seam_elements, expected);
     }
   }
 }
@@ -208,15 +199,11 @@ TEST(SsoBlocks, CycleBitIdenticalToPlainCycle) {
           SsoCycleBuffers plain_buffers;
           std::vector<Vec2> expected;
           sso_cycle_positions(mesh, slots, params, movable, plain_buffers, expected);
-          Mesh state = mesh;  // the expected positions as a mesh, for the check
-          for (size_t i = 0; i < state.num_nodes(); ++i) {
-            state.points[i].x = expected[i].x;
-            state.points[i].y = expected[i].y;
-          }
+          // The check is of the positions the cycle starts from.
           std::vector<uint8_t> expected_valid;
           std::vector<double> expected_quality;
           const size_t expected_invalid =
-              check_elements(state, metric, &expected_valid, &expected_quality);
+              check_elements(mesh, metric, &expected_valid, &expected_quality);
           const std::vector<Vec2> before = positions_of(mesh);
           for (int threads : {1, 2, 4}) {
 #ifdef _OPENMP
@@ -224,20 +211,14 @@ TEST(SsoBlocks, CycleBitIdenticalToPlainCycle) {
 #endif
             SsoBlockBuffers buffers;
             std::vector<Vec2> out;
-            std::vector<Vec3> points = mesh.points;
             std::vector<uint8_t> valid;
             std::vector<double> quality;
-            const SsoBlockedCycle r =
-                sso_cycle_blocked(mesh, blocks, params, movable, before, buffers, out,
-                                  SsoNodeOutput{nullptr, &points}, SsoBlockCheck{&valid, &quality});
+            const SsoBlockedCycle r = sso_cycle_blocked(mesh, blocks, params, movable, before,
+                                                        buffers, out, nullptr,
+                                                        SsoBlockCheck{&valid, &quality});
             ASSERT_TRUE(same_bits(out, expected))
                 << mesh.num_elements() << " elements, block " << block << ", " << threads
                 << " threads";
-            for (size_t i = 0; i < points.size(); ++i) {
-              ASSERT_EQ(points[i].x, out[i].x);
-              ASSERT_EQ(points[i].y, out[i].y);
-              ASSERT_EQ(points[i].z, mesh.points[i].z);
-            }
             EXPECT_EQ(r.invalid, expected_invalid);
             EXPECT_EQ(valid, expected_valid);
             ASSERT_EQ(std::memcmp(quality.data(), expected_quality.data(),
@@ -268,8 +249,9 @@ TEST(SsoBlocks, CycleBitIdenticalToPlainCycle) {
 #endif
 }
 
-// A cycle that inverts elements, with most of them on seams: the check counts each once.
-TEST(SsoBlocks, CheckCountsInvalidElementsOnSeamsOnce) {
+// A tangled state in a shuffled numbering (most elements touch seam nodes): the check counts
+// and marks the invalid elements as the separate check does.
+TEST(SsoBlocks, CheckOfATangledStateMatchesTheSeparateCheck) {
   const Mesh mesh = shuffled(testing::perturbed_grid(30, 30, 0.45, 11, true), 12);
   std::vector<Vec2> start = positions_of(mesh);
   for (size_t i = 0; i < start.size(); i += 5)
@@ -283,13 +265,17 @@ TEST(SsoBlocks, CheckCountsInvalidElementsOnSeamsOnce) {
   std::vector<uint8_t> valid;
   std::vector<double> quality;
   const SsoBlockedCycle r = sso_cycle_blocked(mesh, blocks, params, movable, start, buffers, out,
-                                              {}, SsoBlockCheck{&valid, &quality});
+                                              nullptr, SsoBlockCheck{&valid, &quality});
   std::vector<uint8_t> again;
   MeanMin summary;
-  const size_t invalid = sso_check_positions(mesh, params.metric, &out, again, summary);
+  const size_t invalid = sso_check_positions(mesh, params.metric, &start, again, summary);
   EXPECT_GT(invalid, 0u);
   EXPECT_EQ(r.invalid, invalid);
   EXPECT_EQ(valid, again);
+  double mean = 0, min = 0;
+  mean_and_min(quality, &mean, &min);
+  EXPECT_EQ(mean, summary.mean);
+  EXPECT_EQ(min, summary.min);
 }
 
 // Slide mode: sliding nodes are projected as the Smoother's write-back did.
@@ -320,7 +306,7 @@ TEST(SsoBlocks, SlidingNodesAreProjectedOntoTheBoundary) {
   SsoBlockBuffers buffers;
   std::vector<Vec2> out;
   sso_cycle_blocked(mesh, build_sso_blocks(mesh, 32), params, movable, start, buffers, out,
-                    SsoNodeOutput{&slide, nullptr});
+                    &slide);
   EXPECT_TRUE(same_bits(out, expected));
 }
 
