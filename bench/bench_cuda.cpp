@@ -16,7 +16,7 @@ namespace {
 
 void BM_CudaSso50Cycles(benchmark::State& state) {
 #ifdef MESHSMOOTH_HAVE_CUDA
-  const CudaDeviceInfo info = cuda_device_info();
+  const CudaProbe info = cuda_device_info();
   if (!info.available) {
     state.SkipWithError(("no CUDA device: " + info.message).c_str());
     return;
@@ -25,18 +25,18 @@ void BM_CudaSso50Cycles(benchmark::State& state) {
   SmoothOptions o;
   o.keep_history = false;
   const Smoother cpu(mesh, o);  // for the movable flags, exactly as the CLI
-  const SmoothOptions eff = effective_options(o);
+  const BackendCycleParams params = backend_cycle_params(effective_options(o));
   double device_ms = 0, upload_s = 0, download_s = 0;
   using Clock = std::chrono::steady_clock;
   for (auto _ : state) {
     const auto t0 = Clock::now();
-    CudaSsoBackend gpu(mesh, cpu.movable(), sso_cycle_params(eff), eff.guard,
-                       eff.guard_partial_rounds);
+    CudaSsoBackend gpu;
+    gpu.upload(mesh, cpu.movable(), params);
     const auto t1 = Clock::now();
     device_ms = gpu.run(50);
-    Mesh out = mesh;
+    std::vector<Vec3> out = mesh.points;
     const auto t2 = Clock::now();
-    gpu.download(out);
+    gpu.download_positions(out);
     download_s = std::chrono::duration<double>(Clock::now() - t2).count();
     upload_s = std::chrono::duration<double>(t1 - t0).count();
   }

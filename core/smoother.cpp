@@ -10,6 +10,7 @@
 #include "core/getme.h"
 #include "core/laplace.h"
 #include "core/node_search.h"
+#include "core/smoother_device.h"
 #include "core/sso_surface.h"
 #include "core/stats.h"
 #include "core/surface_finish.h"
@@ -156,6 +157,8 @@ Smoother::Smoother(Mesh mesh, SmoothOptions options)
     history_.push_back(mesh_.points);
     history_cycles_.push_back(0);
   }
+  // Device cuda: refuses now, before any work, when no device can run the cycles.
+  if (options_.device != CycleDevice::Cpu) cycle_on_device(effective_options(options_));
 }
 
 Smoother::~Smoother() = default;
@@ -194,6 +197,7 @@ void Smoother::refresh_constraints() {
     surface_->refresh_constraints(mesh_.pinned);
     movable_ = surface_->movable();
   }
+  if (device_) device_->movable_current = false;
 }
 
 void Smoother::set_pinned(uint32_t node, bool pinned) {
@@ -229,6 +233,7 @@ void Smoother::set_positions(std::vector<Vec3> points) {
 }
 
 std::vector<double> Smoother::qualities() const {
+  sync_host();
   std::vector<double> q(mesh_.num_elements());
   for (size_t e = 0; e < q.size(); ++e) q[e] = element_quality(mesh_, e, options_.metric);
   return q;
@@ -255,12 +260,19 @@ void Smoother::positions_changed() {
   known_invalid_ = kUnknown;
   prepared_ = false;
   xy_synced_ = false;
+  if (device_) device_->positions_current = device_->host_stale = false;
 }
 
 CycleReport Smoother::step() {
   const SmoothOptions eff = effective_options(options_);
-  if (eff.method != SmoothMethod::Sso || surface_) positions_changed();  // other code moves nodes
-  CycleReport r = eff.method == SmoothMethod::Sso ? sso_step(eff) : baseline_step(eff);
+  CycleReport r;
+  if (cycle_on_device(eff)) {
+    r = device_step(eff);
+  } else {
+    host_takes_positions();  // after device cycles: the CPU continues from their positions
+    if (eff.method != SmoothMethod::Sso || surface_) positions_changed();  // other code moves nodes
+    r = eff.method == SmoothMethod::Sso ? sso_step(eff) : baseline_step(eff);
+  }
   known_invalid_ = r.invalid;  // measured on the positions the step leaves
   r.cycle = ++cycle_;
   snapshot();
@@ -535,6 +547,7 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
 }
 
 FinishReport Smoother::finish() {
+  sync_host();
   positions_changed();  // the pass moves nodes
   const SmoothOptions eff = effective_options(options_);
   if (surface_) {  // the surface worst-element pass: in each element's plane, projected, guarded
@@ -584,12 +597,14 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
   // pass) gained at most 0.0006 in mean together on the bunny, 0.0003 on the jittered bunny, and
   // cost about half of the bunnies' run time.
   if (surface_ && eff.tol > 0) eff.tol = std::max(eff.tol, kSurfaceTol);
+  sync_host();
   mean_min_quality(mesh_, options_.metric, &rep.mean_before, &rep.min_before);
   rep.initial_invalid = count_invalid_elements(mesh_);
   rep.was_tangled = rep.initial_invalid > 0;
 
   // The best state: fewest invalid elements, then the highest mean quality.
-  std::vector<Vec3> best = mesh_.points;
+  BestState best;  // on the device after device cycles: no transfer per improving cycle
+  remember_best(best);
   size_t best_invalid = rep.initial_invalid;
   double best_mean = rep.mean_before;
   double previous_mean = rep.mean_before;
@@ -608,7 +623,7 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
       rep.untangled_at_cycle = r.cycle;
     }
     if (r.invalid < best_invalid || (r.invalid == best_invalid && r.mean_quality > best_mean)) {
-      best = mesh_.points;
+      remember_best(best);
       best_invalid = r.invalid;
       best_mean = r.mean_quality;
       rep.best_cycle = int(rep.cycles.size());
@@ -627,14 +642,14 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
   const bool keep_best = (eff.method == SmoothMethod::Sso && eff.variant == SsoVariant::Default) ||
                          eff.method == SmoothMethod::Getme;
   if (keep_best && rep.best_cycle != int(rep.cycles.size())) {
-    mesh_.points.swap(best);
-    positions_changed();
+    restore_best(best);
     known_invalid_ = best_invalid;
     snapshot();
   }
   // Neither the best state nor the cycle's buffers are needed past the cycles: freed before the
   // finish pass and the polish allocate theirs (the corners alone are 48 bytes per triangle).
-  std::vector<Vec3>().swap(best);
+  best = BestState();
+  sync_host();  // the one download of a run: the finish pass and the polish work on the host
   release_cycle_buffers();
   // Finish first (it lifts the minimum), then the polish, whose floor is that lifted minimum:
   // polishing first measured a lower final minimum (the finish pass then had less room).
@@ -686,6 +701,7 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
 }
 
 PolishReport Smoother::polish() {
+  sync_host();
   positions_changed();
   if (surface_) return PolishReport{};  // the polish moves nodes in the plane
   const SmoothOptions eff = effective_options(options_);
@@ -699,6 +715,7 @@ PolishReport Smoother::polish() {
 }
 
 std::vector<WorstElement> Smoother::explain_worst(size_t k) const {
+  sync_host();
   std::vector<WorstElement> worst = explain_worst_elements(mesh_, movable_, options_.metric, k);
   if (surface_)
     for (WorstElement& w : worst)  // the node search behind ceilings works in the plane
@@ -713,6 +730,7 @@ std::vector<WorstElement> Smoother::explain_worst(size_t k) const {
 
 void Smoother::snapshot() {
   if (!options_.keep_history) return;
+  sync_host();
   history_.push_back(mesh_.points);
   history_cycles_.push_back(cycle_);
 }

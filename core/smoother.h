@@ -1,8 +1,9 @@
 // The Smoother: owns a planar mesh being smoothed, its options and a history of position
 // snapshots. step() runs one cycle of the selected method and reports it; run() loops steps with
 // the stopping rules, keeps the best valid state and runs the finish pass. The CLI, the editor (one
-// step per click or frame, live tuning of options, undo / jump to cycle) and a later CUDA backend
-// all sit behind this interface.
+// step per click or frame, live tuning of options, undo / jump to cycle) and the CUDA backend
+// (SmoothOptions::device; core/cycle_backend.h, core/smoother_device.cpp) all sit behind this
+// interface.
 #pragma once
 #include <atomic>
 #include <cstdint>
@@ -27,6 +28,13 @@ enum class SsoVariant {
   Paper,    ///< exactly eq. 3-7: quality-gain weights, no guard, no finish pass
 };
 enum class BoundaryMode { Fixed, Slide };
+/// Where the planar SSO cycles run (docs/gpu.md).
+enum class CycleDevice {
+  Cpu,   ///< here, on all cores
+  Cuda,  ///< on the CUDA device; the Smoother throws MeshError when there is none, or when the
+         ///< options are not supported there (slide boundary, a metric the device lacks, ...)
+  Auto,  ///< the CUDA device when one is present and the options are supported, else the CPU
+};
 
 const char* method_name(SmoothMethod m);  ///< "sso", "getme", "smart-laplace", "laplace"
 const char* variant_name(SsoVariant v);   ///< "default", "paper"
@@ -34,9 +42,12 @@ const char* boundary_name(BoundaryMode b);  ///< "fixed", "slide"
 bool parse_method(const std::string& s, SmoothMethod* out);
 bool parse_variant(const std::string& s, SsoVariant* out);
 bool parse_boundary(const std::string& s, BoundaryMode* out);
+const char* cycle_device_name(CycleDevice d);  ///< "cpu", "cuda", "auto"
+bool parse_cycle_device(const std::string& s, CycleDevice* out);
 bool parse_weight_mode(const std::string& s, WeightMode* out);
 
 class SurfaceSso;
+class CycleBackend;
 
 /// The least stopping tolerance (mean quality gain per cycle) on surfaces: each surface cycle
 /// runs the geometric guard, and below 1e-4 the gains only move the fourth decimal of the mean.
@@ -105,8 +116,13 @@ struct SmoothOptions {
   /// Pinned nodes (in addition to mesh.pinned), 0-based ids.
   std::vector<uint32_t> pins;
   /// Keep a position snapshot after every step (undo / jump to cycle). Memory: one copy of the
-  /// positions per cycle.
+  /// positions per cycle; with a device, one download per cycle.
   bool keep_history = true;
+  /// Where the planar SSO cycles run. Cpu: the CLI's default (the results need no device). On a
+  /// device the finish pass and the polish still run on the CPU, and so do the cycles that may
+  /// need the untangling node search: default-variant cycles without the guard (a tangled mesh,
+  /// or guard off).
+  CycleDevice device = CycleDevice::Cpu;
 };
 
 /// The options as they act: the paper variant forces quality-gain weights, lambda by the same
@@ -148,6 +164,19 @@ struct RunReport {
 
 using ProgressCallback = std::function<void(const CycleReport&)>;
 
+/// Where the Smoother's cycles ran and what moving the positions cost (options().device).
+struct DeviceStatus {
+  std::string backend;          ///< the device backend's name; empty when none is in use
+  bool last_on_device = false;  ///< the last cycle ran on the device (before any: it will)
+  /// Why the cycles run on the CPU although options().device asks for a device; empty otherwise.
+  std::string cpu_reason;
+  int cycles_on_device = 0;
+  double device_ms = 0;    ///< the backend's own clock over its cycles (CUDA events)
+  double transfer_ms = 0;  ///< wall clock of uploads and downloads
+  size_t uploads = 0;      ///< position uploads (the first, with the mesh, included)
+  size_t downloads = 0;    ///< position downloads
+};
+
 class Smoother {
  public:
   /// Takes a planar mesh, or a surface mesh (dim 3: SSO-QEM, core/sso_surface.h; method sso
@@ -159,7 +188,8 @@ class Smoother {
   Smoother(Smoother&&) noexcept;
   Smoother& operator=(Smoother&&) noexcept;
 
-  const Mesh& mesh() const { return mesh_; }
+  /// The current state. After device cycles, the first read downloads the positions.
+  const Mesh& mesh() const;
   /// The positions as constructed: reset() goes back to them, slide mode slides along their
   /// boundary, set_positions() never changes them.
   const std::vector<Vec3>& original_points() const { return original_points_; }
@@ -211,10 +241,37 @@ class Smoother {
   const std::vector<uint8_t>& movable() const { return movable_; }
   const BoundarySlide& slide() const { return slide_; }
 
+  /// Which device runs the cycles, for a report or a status line.
+  const DeviceStatus& device_status() const;
+  /// One line: "GPU <name>", "CPU", or "CPU (<why not the GPU>)".
+  std::string device_label() const;
+  /// Runs the planar cycles on `backend` whenever options().device is cuda or auto (instead of
+  /// the CUDA backend the Smoother makes itself; tests pass one that runs on the CPU).
+  void use_backend(std::unique_ptr<CycleBackend> backend);
+
  private:
   CycleReport sso_step(const SmoothOptions& eff);
   CycleReport surface_step(const SmoothOptions& eff);  ///< SSO-QEM (core/sso_surface.h)
   CycleReport baseline_step(const SmoothOptions& eff);
+  // The device (core/smoother_device.cpp).
+  struct Device;
+  std::unique_ptr<Device> device_;  ///< set once options().device asked for one
+  void ensure_backend();
+  /// Why the options cannot run on the backend (empty: they can).
+  std::string device_refusal(const SmoothOptions& eff) const;
+  bool cycle_on_device(const SmoothOptions& eff);  ///< the next cycle runs on the device
+  CycleReport device_step(const SmoothOptions& eff);
+  /// Brings mesh_.points up to date after device cycles (logically const: a cache refill).
+  void sync_host() const;
+  /// The host is about to move the nodes: the device's positions come back and go stale.
+  void host_takes_positions();
+  /// run()'s best state, kept on the host or as the backend's checkpoint.
+  struct BestState {
+    std::vector<Vec3> points;
+    bool on_device = false;
+  };
+  void remember_best(BestState& best);
+  void restore_best(BestState& best);
   void measure(CycleReport& r);  ///< quality and invalid count of the current positions
   void snapshot();
 
@@ -240,6 +297,8 @@ class Smoother {
   bool prepared_ = false;
   SsoCycleParams prepared_params_;
   /// Anything but the planar step moved the nodes: forget what was measured or prepared on them.
+  /// The host's positions are then the state (the device's are stale): callers that read them
+  /// first call sync_host().
   void positions_changed();
   /// Frees the per-cycle buffers (the next step allocates them again).
   void release_cycle_buffers();

@@ -12,7 +12,6 @@
 #include "app/cli/commands.h"
 #include "app/cli/json_report.h"
 #include "app/cli/progress.h"
-#include "app/cli/smooth_cuda.h"
 #include "core/error.h"
 #include "core/reorder.h"
 #include "core/smoother.h"
@@ -135,6 +134,8 @@ void run_smooth(const SmoothArgs& a) {
   o.project = a.project;
   o.feature_angle_deg = a.feature_angle;
   o.max_deviation = a.max_deviation;
+  if (!parse_cycle_device(a.device, &o.device))
+    throw MeshError("--device: unknown '" + a.device + "' (cpu, cuda, auto)");
 #ifdef _OPENMP
   if (a.threads > 0) omp_set_num_threads(a.threads);
 #endif
@@ -166,6 +167,7 @@ void run_smooth(const SmoothArgs& a) {
     mesh = std::move(engine);
   }
 
+  // Device cuda: throws "no CUDA device: ..." here (one line, exit 2) when there is none.
   Smoother smoother(std::move(mesh), o);
   const SmoothOptions eff = effective_options(o);
   Progress progress("smooth", uint64_t(eff.cycles));
@@ -175,9 +177,7 @@ void run_smooth(const SmoothArgs& a) {
                   c.min_quality, c.invalid);
     progress.update(uint64_t(c.cycle), detail);
   };
-  DeviceRun device_run;
-  if (a.device == "cuda") device_run = run_on_cuda(smoother, on_cycle);
-  RunReport rep = a.device == "cuda" ? device_run.report : smoother.run(on_cycle);
+  RunReport rep = smoother.run(on_cycle);
   progress.finish();
 
   if (reorder) restore_positions(smoother.mesh(), order, user_mesh);
@@ -203,10 +203,16 @@ void run_smooth(const SmoothArgs& a) {
     j["cycles"] = cycles;
     j["device"] = {{"kind", a.device}};
     j["reordered"] = reorder;
-    if (a.device == "cuda")
-      j["device"].update({{"name", device_run.device},
-                          {"device_ms", device_run.device_ms},
-                          {"transfer_ms", device_run.transfer_ms}});
+    if (o.device != CycleDevice::Cpu) {
+      const DeviceStatus& d = smoother.device_status();
+      j["device"].update({{"name", d.backend},
+                          {"device_ms", d.device_ms},
+                          {"transfer_ms", d.transfer_ms},
+                          {"cycles_on_device", d.cycles_on_device},
+                          {"uploads", d.uploads},
+                          {"downloads", d.downloads},
+                          {"cpu_reason", d.cpu_reason}});
+    }
     j["run"] = {{"cycles_run", rep.cycles.size()},      {"best_cycle", rep.best_cycle},
                 {"stop_reason", rep.stop_reason},       {"initial_invalid", rep.initial_invalid},
                 {"was_tangled", rep.was_tangled},       {"untangled", rep.untangled},
@@ -324,9 +330,10 @@ void setup(CLI::App& app) {
                   "file's (auto: from 100000 elements)")
       ->check(CLI::IsMember({"auto", "on", "off"}));
   cmd->add_option("--device", a->device,
-                  "cpu | cuda: SSO cycles on the CUDA GPU, finish pass on the CPU (default cpu; "
-                  "without a GPU: exit 2, 'no CUDA device: ...')")
-      ->check(CLI::IsMember({"cpu", "cuda"}));
+                  "cpu | cuda | auto: SSO cycles on the CUDA GPU, finish pass on the CPU "
+                  "(default cpu; cuda without a GPU: exit 2, 'no CUDA device: ...'; auto: the GPU "
+                  "when present)")
+      ->check(CLI::IsMember({"cpu", "cuda", "auto"}));
   cmd->callback([a] { run_smooth(*a); });
 }
 

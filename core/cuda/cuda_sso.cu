@@ -5,6 +5,7 @@
 // to the CPU's (IEEE double +, *, / and sqrt are correctly rounded on both).
 #include <cuda_runtime.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -190,62 +191,28 @@ __global__ void validity_kernel(const D2* pos, const uint32_t* offsets, const ui
 }
 
 // Guard round: every movable node of an invalid element is pulled back, halfway while
-// `partial`, else fully to its previous position (Smoother::sso_step).
+// `partial`, else fully to its previous position (Smoother::sso_step). counts[0] gets the nodes
+// pulled this round, counts[1] the nodes pulled for the first time in this cycle.
 __global__ void pull_back_kernel(D2* pos, const D2* previous, const uint32_t* ne_offsets,
                                  const uint32_t* ne_elems, const uint8_t* movable,
                                  const uint8_t* bad, long nn, bool partial, uint8_t* pulled,
-                                 unsigned int* offending_count) {
+                                 unsigned int* counts) {
   const long i = long(blockIdx.x) * blockDim.x + threadIdx.x;
   if (i >= nn || !movable[i]) return;
   uint8_t off = 0;
   for (uint32_t j = ne_offsets[i]; j < ne_offsets[i + 1]; ++j) off |= bad[ne_elems[j]];
   if (!off) return;
-  atomicAdd(offending_count, 1u);
+  atomicAdd(&counts[0], 1u);  // integer counts: order-independent
+  if (!pulled[i]) atomicAdd(&counts[1], 1u);
   pulled[i] = 1;
   const D2 cur = pos[i], prev = previous[i];
   pos[i] = partial ? mul(0.5, add(cur, prev)) : prev;
 }
 
-template <int MaxN>
-__global__ void quality_partials_kernel(const D2* pos, const uint32_t* offsets,
-                                        const uint32_t* nodes, long ne, bool mean_ratio_only,
-                                        double* block_sum, double* block_min) {
+// Folds every thread's (sum, min) over the block, in a fixed tree order; thread 0 writes the
+// block's into out_sum[blockIdx.x], out_min[blockIdx.x].
+__device__ void block_sum_min(double sum, double m, double* out_sum, double* out_min) {
   __shared__ double s_sum[kBlock], s_min[kBlock];
-  const long e = long(blockIdx.x) * blockDim.x + threadIdx.x;
-  double q = 0, m = 2.0;
-  if (e < ne) {
-    const uint32_t begin = offsets[e];
-    const int n = int(offsets[e + 1] - begin);
-    D2 p[MaxN];
-    for (int i = 0; i < n; ++i) p[i] = pos[nodes[begin + i]];
-    q = quality(mean_ratio_only, p, n);
-    m = q;
-  }
-  s_sum[threadIdx.x] = q;
-  s_min[threadIdx.x] = m;
-  __syncthreads();
-  for (int s = kBlock / 2; s > 0; s >>= 1) {
-    if (int(threadIdx.x) < s) {
-      s_sum[threadIdx.x] += s_sum[threadIdx.x + s];
-      s_min[threadIdx.x] = std_min(s_min[threadIdx.x], s_min[threadIdx.x + s]);
-    }
-    __syncthreads();
-  }
-  if (threadIdx.x == 0) {
-    block_sum[blockIdx.x] = s_sum[0];
-    block_min[blockIdx.x] = s_min[0];
-  }
-}
-
-// One block folds the per-block partials into [0] (sum) and [1] (min).
-__global__ void quality_final_kernel(const double* block_sum, const double* block_min, long nb,
-                                     double* result) {
-  __shared__ double s_sum[kBlock], s_min[kBlock];
-  double sum = 0, m = 2.0;
-  for (long b = threadIdx.x; b < nb; b += kBlock) {
-    sum += block_sum[b];
-    m = std_min(m, block_min[b]);
-  }
   s_sum[threadIdx.x] = sum;
   s_min[threadIdx.x] = m;
   __syncthreads();
@@ -257,9 +224,47 @@ __global__ void quality_final_kernel(const double* block_sum, const double* bloc
     __syncthreads();
   }
   if (threadIdx.x == 0) {
-    result[0] = s_sum[0];
-    result[1] = s_min[0];
+    out_sum[blockIdx.x] = s_sum[0];
+    out_min[blockIdx.x] = s_min[0];
   }
+}
+
+template <int MaxN>
+__global__ void quality_partials_kernel(const D2* pos, const uint32_t* offsets,
+                                        const uint32_t* nodes, long ne, bool mean_ratio_only,
+                                        double* block_sum, double* block_min) {
+  const long e = long(blockIdx.x) * blockDim.x + threadIdx.x;
+  double q = 0, m = 2.0;
+  if (e < ne) {
+    const uint32_t begin = offsets[e];
+    const int n = int(offsets[e + 1] - begin);
+    D2 p[MaxN];
+    for (int i = 0; i < n; ++i) p[i] = pos[nodes[begin + i]];
+    q = quality(mean_ratio_only, p, n);
+    m = q;
+  }
+  block_sum_min(q, m, block_sum, block_min);
+}
+
+// The cycle's node moves |pos - previous| over movable nodes: their sum, and the minimum of
+// their negatives (so that the (sum, min) reduction gives the largest move too).
+__global__ void move_partials_kernel(const D2* pos, const D2* previous, const uint8_t* movable,
+                                     long nn, double* block_sum, double* block_min) {
+  const long i = long(blockIdx.x) * blockDim.x + threadIdx.x;
+  double d = 0;
+  if (i < nn && movable[i]) d = norm(sub(pos[i], previous[i]));
+  block_sum_min(d, -d, block_sum, block_min);
+}
+
+// One block folds the per-block partials into [0] (sum) and [1] (min).
+__global__ void partials_final_kernel(const double* block_sum, const double* block_min, long nb,
+                                      double* result) {
+  double sum = 0, m = 2.0;
+  for (long b = threadIdx.x; b < nb; b += kBlock) {
+    sum += block_sum[b];
+    m = std_min(m, block_min[b]);
+  }
+  block_sum_min(sum, m, result, result + 1);
 }
 
 template <class T>
@@ -281,8 +286,9 @@ unsigned blocks_for(long items) { return unsigned((items + kBlock - 1) / kBlock)
 
 }  // namespace
 
-CudaDeviceInfo cuda_device_info() {
-  CudaDeviceInfo info;
+
+CudaProbe cuda_device_info() {
+  CudaProbe info;
   int count = 0;
   const cudaError_t e = cudaGetDeviceCount(&count);
   if (e != cudaSuccess) {
@@ -300,18 +306,21 @@ CudaDeviceInfo cuda_device_info() {
   return info;
 }
 
+// Everything on the device for one uploaded mesh.
 struct CudaSsoBackend::Impl {
   long nn = 0, ne = 0;
   bool small = true;  // every element has at most 8 corners: the MaxN = 8 kernels
   DeviceParams prm{};
+  bool mean_ratio_report = false;  // the report's metric is the mean ratio
   bool guard = true;
   int partial_rounds = 2;
-  D2 *pos = nullptr, *previous = nullptr, *corners = nullptr;
+  size_t movable_count = 0;  // mean_move divides by it, as the CPU cycle
+  D2 *pos = nullptr, *previous = nullptr, *corners = nullptr, *checkpoint = nullptr;
   uint32_t *offsets = nullptr, *nodes = nullptr, *ne_offsets = nullptr, *ne_elems = nullptr,
            *slots = nullptr;
   uint8_t *movable = nullptr, *bad = nullptr, *pulled = nullptr;
   double *weight = nullptr, *block_sum = nullptr, *block_min = nullptr, *result = nullptr;
-  unsigned int* counter = nullptr;
+  unsigned int* counter = nullptr;  // [0]: invalid or offending count, [1]: nodes pulled
 
   unsigned count_invalid() {
     check(cudaMemset(counter, 0, sizeof(unsigned)), "memset");
@@ -325,70 +334,76 @@ struct CudaSsoBackend::Impl {
     return h;
   }
 
+  // Mean and minimum quality of the positions (mean ratio or the auto / radius-ratio metric).
+  void quality(bool mean_ratio, double* mean, double* min) {
+    const unsigned nb = blocks_for(ne);
+    if (small)
+      quality_partials_kernel<8>
+          <<<nb, kBlock>>>(pos, offsets, nodes, ne, mean_ratio, block_sum, block_min);
+    else
+      quality_partials_kernel<kMaxElementSize>
+          <<<nb, kBlock>>>(pos, offsets, nodes, ne, mean_ratio, block_sum, block_min);
+    partials_final_kernel<<<1, kBlock>>>(block_sum, block_min, long(nb), result);
+    double h[2] = {0, 0};
+    check(cudaMemcpy(h, result, sizeof h, cudaMemcpyDeviceToHost), "quality");
+    *mean = ne ? h[0] / double(ne) : 0.0;
+    *min = ne ? h[1] : 0.0;
+  }
+
+  // Largest and mean move of the movable nodes in the last cycle.
+  void moves(double* max_move, double* mean_move) {
+    const unsigned nb = blocks_for(nn);
+    move_partials_kernel<<<nb, kBlock>>>(pos, previous, movable, nn, block_sum, block_min);
+    partials_final_kernel<<<1, kBlock>>>(block_sum, block_min, long(nb), result);
+    double h[2] = {0, 0};
+    check(cudaMemcpy(h, result, sizeof h, cudaMemcpyDeviceToHost), "moves");
+    *max_move = -h[1];
+    *mean_move = movable_count ? h[0] / double(movable_count) : 0.0;
+  }
+
+  // One cycle: deform, gather, and the guard from a valid state on.
+  CycleReport cycle() {
+    CycleReport r;
+    // As the Smoother: the guard acts only from a valid state on (SSO untangles unguarded).
+    r.guarded = guard && count_invalid() == 0;
+    if (small)
+      deform_kernel<8>
+          <<<blocks_for(ne), kBlock>>>(pos, offsets, nodes, ne, prm, corners, weight);
+    else
+      deform_kernel<kMaxElementSize>
+          <<<blocks_for(ne), kBlock>>>(pos, offsets, nodes, ne, prm, corners, weight);
+    gather_kernel<<<blocks_for(nn), kBlock>>>(pos, previous, ne_offsets, ne_elems, slots,
+                                              movable, corners, weight, nn);
+    check(cudaGetLastError(), "cycle kernels");
+    if (!r.guarded) return r;
+    check(cudaMemset(pulled, 0, size_t(nn)), "memset");
+    check(cudaMemset(counter + 1, 0, sizeof(unsigned)), "memset");
+    for (int round = 0;; ++round) {
+      if (count_invalid() == 0) break;
+      check(cudaMemset(counter, 0, sizeof(unsigned)), "memset");
+      pull_back_kernel<<<blocks_for(nn), kBlock>>>(pos, previous, ne_offsets, ne_elems, movable,
+                                                   bad, nn, round < partial_rounds, pulled,
+                                                   counter);
+      unsigned offending = 0;
+      check(cudaMemcpy(&offending, counter, sizeof offending, cudaMemcpyDeviceToHost), "guard");
+      if (offending == 0) break;  // invalid elements with no movable node: nothing to pull back
+      r.guard_rounds = round + 1;
+    }
+    unsigned pulled_nodes = 0;
+    check(cudaMemcpy(&pulled_nodes, counter + 1, sizeof pulled_nodes, cudaMemcpyDeviceToHost),
+          "pulled");
+    r.nodes_reset = pulled_nodes;
+    return r;
+  }
+
   ~Impl() {
-    for (void* p : {(void*)pos, (void*)previous, (void*)corners, (void*)offsets, (void*)nodes,
-                    (void*)ne_offsets, (void*)ne_elems, (void*)slots, (void*)movable, (void*)bad,
-                    (void*)pulled, (void*)weight, (void*)block_sum, (void*)block_min,
-                    (void*)result, (void*)counter})
+    for (void* p : {(void*)pos, (void*)previous, (void*)corners, (void*)checkpoint,
+                    (void*)offsets, (void*)nodes, (void*)ne_offsets, (void*)ne_elems,
+                    (void*)slots, (void*)movable, (void*)bad, (void*)pulled, (void*)weight,
+                    (void*)block_sum, (void*)block_min, (void*)result, (void*)counter})
       if (p) cudaFree(p);
   }
 };
-
-CudaSsoBackend::CudaSsoBackend(const Mesh& mesh, const std::vector<uint8_t>& movable,
-                               const SsoCycleParams& params, bool guard, int guard_partial_rounds)
-    : impl_(std::make_unique<Impl>()) {
-  const CudaDeviceInfo info = cuda_device_info();
-  if (!info.available) throw MeshError("no CUDA device: " + info.message);
-  if (mesh.dim != 2) throw MeshError("--device cuda: planar meshes only");
-  auto supported = [](Metric m) {
-    return m == Metric::Auto || m == Metric::RadiusRatio || m == Metric::MeanRatio;
-  };
-  const bool mr = params.metric == Metric::MeanRatio;
-  const bool lambda_same = params.lambda_metric == params.metric ||
-                           (!mr && params.lambda_metric != Metric::MeanRatio);
-  if (!supported(params.metric) || !supported(params.lambda_metric) || !lambda_same)
-    throw MeshError("--device cuda: metric not supported on the device (auto, radius-ratio, "
-                    "mean-ratio; lambda by the same metric)");
-  if (params.weights == WeightMode::OneMinusQ)
-    throw MeshError("--device cuda: weights one-minus-q not supported on the device");
-  Impl& d = *impl_;
-  d.nn = long(mesh.num_nodes());
-  d.ne = long(mesh.num_elements());
-  d.prm = {mr, params.weights == WeightMode::QualityGain, params.sigma, params.gain_floor};
-  d.guard = guard;
-  for (size_t e = 0; e < mesh.num_elements(); ++e) d.small = d.small && mesh.element_size(e) <= 8;
-  d.partial_rounds = guard_partial_rounds;
-
-  double cosines[kMaxElementSize + 1] = {}, sines[kMaxElementSize + 1] = {};
-  for (int k = kMinElementSize; k <= kMaxElementSize; ++k) {
-    const double a = kPi * double(k - 2) / double(k);  // as core/quality.cpp's table
-    cosines[k] = std::cos(a);
-    sines[k] = std::sin(a);
-  }
-  check(cudaMemcpyToSymbol(c_regular_cos, cosines, sizeof cosines), "constants");
-  check(cudaMemcpyToSymbol(c_regular_sin, sines, sizeof sines), "constants");
-
-  std::vector<D2> xy(size_t(d.nn));
-  for (size_t i = 0; i < xy.size(); ++i) xy[i] = {mesh.points[i].x, mesh.points[i].y};
-  d.pos = device_copy(xy);
-  d.previous = device_alloc<D2>(size_t(d.nn));
-  d.corners = device_alloc<D2>(mesh.elem_nodes.size());
-  d.offsets = device_copy(mesh.elem_offsets);
-  d.nodes = device_copy(mesh.elem_nodes);
-  d.ne_offsets = device_copy(mesh.node_elem_offsets);
-  d.ne_elems = device_copy(mesh.node_elems);
-  d.slots = device_copy(incidence_corner_slots(mesh));
-  d.movable = device_copy(movable);
-  d.bad = device_alloc<uint8_t>(size_t(d.ne));
-  d.pulled = device_alloc<uint8_t>(size_t(d.nn));
-  d.weight = device_alloc<double>(size_t(d.ne));
-  d.block_sum = device_alloc<double>(blocks_for(d.ne));
-  d.block_min = device_alloc<double>(blocks_for(d.ne));
-  d.result = device_alloc<double>(2);
-  d.counter = device_alloc<unsigned int>(1);
-}
-
-CudaSsoBackend::~CudaSsoBackend() = default;
 
 namespace {
 // Device time between construction and stop(), in milliseconds.
@@ -411,83 +426,170 @@ struct EventTimer {
     cudaEventDestroy(stop_event);
   }
 };
-}  // namespace
 
-CudaCycleReport CudaSsoBackend::cycle(double* device_ms) {
-  EventTimer timer;
-  CudaCycleReport r = cycle_untimed();
-  if (device_ms) *device_ms += timer.stop();
-  return r;
+bool device_metric(Metric m) {
+  return m == Metric::Auto || m == Metric::RadiusRatio || m == Metric::MeanRatio;
 }
 
-CudaCycleReport CudaSsoBackend::cycle_untimed() {
-  Impl& d = *impl_;
-  CudaCycleReport r;
-  // As the Smoother: the guard acts only from a valid state on (SSO untangles unguarded).
-  r.guarded = d.guard && d.count_invalid() == 0;
-  if (d.small)
-    deform_kernel<8><<<blocks_for(d.ne), kBlock>>>(d.pos, d.offsets, d.nodes, d.ne, d.prm,
-                                                   d.corners, d.weight);
-  else
-    deform_kernel<kMaxElementSize><<<blocks_for(d.ne), kBlock>>>(d.pos, d.offsets, d.nodes, d.ne,
-                                                                 d.prm, d.corners, d.weight);
-  gather_kernel<<<blocks_for(d.nn), kBlock>>>(d.pos, d.previous, d.ne_offsets, d.ne_elems,
-                                              d.slots, d.movable, d.corners, d.weight, d.nn);
-  check(cudaGetLastError(), "cycle kernels");
-  if (!r.guarded) return r;
-  check(cudaMemset(d.pulled, 0, size_t(d.nn)), "memset");
-  for (int round = 0;; ++round) {
-    if (d.count_invalid() == 0) break;
-    check(cudaMemset(d.counter, 0, sizeof(unsigned)), "memset");
-    pull_back_kernel<<<blocks_for(d.nn), kBlock>>>(d.pos, d.previous, d.ne_offsets, d.ne_elems,
-                                                   d.movable, d.bad, d.nn,
-                                                   round < d.partial_rounds, d.pulled, d.counter);
-    unsigned offending = 0;
-    check(cudaMemcpy(&offending, d.counter, sizeof offending, cudaMemcpyDeviceToHost), "guard");
-    if (offending == 0) break;  // invalid elements with no movable node: nothing to pull back
-    r.guard_rounds = round + 1;
+std::vector<D2> packed_xy(const std::vector<Vec3>& points) {
+  std::vector<D2> xy(points.size());
+  for (size_t i = 0; i < xy.size(); ++i) xy[i] = {points[i].x, points[i].y};
+  return xy;
+}
+}  // namespace
+
+CudaSsoBackend::CudaSsoBackend() {
+  const CudaProbe info = cuda_device_info();
+  if (!info.available) throw MeshError("no CUDA device: " + info.message);
+  name_ = info.message;
+}
+
+CudaSsoBackend::~CudaSsoBackend() = default;
+
+const CudaSsoBackend::Impl& CudaSsoBackend::state() const {
+  if (!impl_) throw std::logic_error("CudaSsoBackend: no mesh uploaded");
+  return *impl_;
+}
+
+std::string CudaSsoBackend::unsupported(const BackendCycleParams& params) const {
+  const SsoCycleParams& p = params.cycle;
+  const bool mr = p.metric == Metric::MeanRatio;
+  const bool lambda_same =
+      p.lambda_metric == p.metric || (!mr && p.lambda_metric != Metric::MeanRatio);
+  if (!device_metric(p.metric) || !device_metric(p.lambda_metric) || !lambda_same)
+    return "metric not supported on the device (auto, radius-ratio, mean-ratio; lambda by the "
+           "same metric)";
+  if (p.weights == WeightMode::OneMinusQ)
+    return "weights one-minus-q not supported on the device";
+  return "";
+}
+
+void CudaSsoBackend::upload(const Mesh& mesh, const std::vector<uint8_t>& movable,
+                            const BackendCycleParams& params) {
+  if (mesh.dim != 2) throw MeshError("device cuda: planar meshes only");
+  const std::string why = unsupported(params);
+  if (!why.empty()) throw MeshError("device cuda: " + why);
+  impl_.reset();  // frees the previous mesh's buffers first
+  auto d = std::make_unique<Impl>();
+  d->nn = long(mesh.num_nodes());
+  d->ne = long(mesh.num_elements());
+  for (size_t e = 0; e < mesh.num_elements(); ++e)
+    d->small = d->small && mesh.element_size(e) <= 8;
+
+  double cosines[kMaxElementSize + 1] = {}, sines[kMaxElementSize + 1] = {};
+  for (int k = kMinElementSize; k <= kMaxElementSize; ++k) {
+    const double a = kPi * double(k - 2) / double(k);  // as core/quality.cpp's table
+    cosines[k] = std::cos(a);
+    sines[k] = std::sin(a);
   }
-  std::vector<uint8_t> pulled(size_t(d.nn));
-  check(cudaMemcpy(pulled.data(), d.pulled, pulled.size(), cudaMemcpyDeviceToHost), "pulled");
-  for (uint8_t p : pulled) r.nodes_reset += p;
+  check(cudaMemcpyToSymbol(c_regular_cos, cosines, sizeof cosines), "constants");
+  check(cudaMemcpyToSymbol(c_regular_sin, sines, sizeof sines), "constants");
+
+  d->pos = device_copy(packed_xy(mesh.points));
+  d->previous = device_alloc<D2>(size_t(d->nn));
+  d->corners = device_alloc<D2>(mesh.elem_nodes.size());
+  d->offsets = device_copy(mesh.elem_offsets);
+  d->nodes = device_copy(mesh.elem_nodes);
+  d->ne_offsets = device_copy(mesh.node_elem_offsets);
+  d->ne_elems = device_copy(mesh.node_elems);
+  d->slots = device_copy(incidence_corner_slots(mesh));
+  d->movable = device_alloc<uint8_t>(size_t(d->nn));
+  d->bad = device_alloc<uint8_t>(size_t(d->ne));
+  d->pulled = device_alloc<uint8_t>(size_t(d->nn));
+  d->weight = device_alloc<double>(size_t(d->ne));
+  const size_t most_blocks = std::max(blocks_for(d->ne), blocks_for(d->nn));
+  d->block_sum = device_alloc<double>(most_blocks);
+  d->block_min = device_alloc<double>(most_blocks);
+  d->result = device_alloc<double>(2);
+  d->counter = device_alloc<unsigned int>(2);
+  impl_ = std::move(d);
+  set_movable(movable);
+  set_params(params);
+}
+
+void CudaSsoBackend::upload_positions(const std::vector<Vec3>& points) {
+  const Impl& d = state();
+  if (long(points.size()) != d.nn) throw std::logic_error("CudaSsoBackend: node count changed");
+  const std::vector<D2> xy = packed_xy(points);
+  check(cudaMemcpy(d.pos, xy.data(), xy.size() * sizeof(D2), cudaMemcpyHostToDevice), "upload");
+}
+
+void CudaSsoBackend::set_movable(const std::vector<uint8_t>& movable) {
+  state();
+  Impl& d = *impl_;
+  if (long(movable.size()) != d.nn) throw std::logic_error("CudaSsoBackend: node count changed");
+  check(cudaMemcpy(d.movable, movable.data(), movable.size(), cudaMemcpyHostToDevice), "upload");
+  d.movable_count = 0;
+  for (uint8_t m : movable) d.movable_count += m ? 1 : 0;
+}
+
+void CudaSsoBackend::set_params(const BackendCycleParams& params) {
+  const std::string why = unsupported(params);
+  if (!why.empty()) throw MeshError("device cuda: " + why);
+  state();
+  Impl& d = *impl_;
+  const SsoCycleParams& p = params.cycle;
+  d.prm = {p.metric == Metric::MeanRatio, p.weights == WeightMode::QualityGain, p.sigma,
+           p.gain_floor};
+  d.mean_ratio_report = p.metric == Metric::MeanRatio;
+  d.guard = params.guard;
+  d.partial_rounds = params.guard_partial_rounds;
+}
+
+CycleReport CudaSsoBackend::cycle() {
+  state();
+  Impl& d = *impl_;
+  EventTimer timer;
+  CycleReport r = d.cycle();
+  d.quality(d.mean_ratio_report, &r.mean_quality, &r.min_quality);
+  r.invalid = d.count_invalid();
+  d.moves(&r.max_move, &r.mean_move);
+  device_ms_ += timer.stop();
   return r;
 }
 
 double CudaSsoBackend::run(int cycles) {
+  state();
   EventTimer timer;
-  for (int c = 0; c < cycles; ++c) cycle_untimed();
-  return timer.stop();
+  for (int c = 0; c < cycles; ++c) impl_->cycle();
+  const double ms = timer.stop();
+  device_ms_ += ms;
+  return ms;
 }
 
-void CudaSsoBackend::download(Mesh& mesh) const {
-  const Impl& d = *impl_;
+void CudaSsoBackend::download_positions(std::vector<Vec3>& points) const {
+  const Impl& d = state();
+  if (long(points.size()) != d.nn) throw std::logic_error("CudaSsoBackend: node count changed");
   std::vector<D2> xy(size_t(d.nn));
   check(cudaMemcpy(xy.data(), d.pos, xy.size() * sizeof(D2), cudaMemcpyDeviceToHost),
         "download");
   for (size_t i = 0; i < xy.size(); ++i) {
-    mesh.points[i].x = xy[i].x;
-    mesh.points[i].y = xy[i].y;
+    points[i].x = xy[i].x;
+    points[i].y = xy[i].y;
   }
 }
 
-void CudaSsoBackend::quality(Metric metric, double* mean, double* min, size_t* invalid) const {
+void CudaSsoBackend::store_checkpoint() {
+  state();
   Impl& d = *impl_;
-  if (metric != Metric::Auto && metric != Metric::RadiusRatio && metric != Metric::MeanRatio)
-    throw MeshError("--device cuda: quality metric not supported on the device");
-  const unsigned nb = blocks_for(d.ne);
-  const bool mr = metric == Metric::MeanRatio;
-  if (d.small)
-    quality_partials_kernel<8>
-        <<<nb, kBlock>>>(d.pos, d.offsets, d.nodes, d.ne, mr, d.block_sum, d.block_min);
-  else
-    quality_partials_kernel<kMaxElementSize>
-        <<<nb, kBlock>>>(d.pos, d.offsets, d.nodes, d.ne, mr, d.block_sum, d.block_min);
-  quality_final_kernel<<<1, kBlock>>>(d.block_sum, d.block_min, long(nb), d.result);
-  double h[2] = {0, 0};
-  check(cudaMemcpy(h, d.result, sizeof h, cudaMemcpyDeviceToHost), "quality");
-  *mean = d.ne ? h[0] / double(d.ne) : 0.0;
-  *min = d.ne ? h[1] : 0.0;
-  *invalid = d.count_invalid();
+  if (!d.checkpoint) d.checkpoint = device_alloc<D2>(size_t(d.nn));
+  check(cudaMemcpy(d.checkpoint, d.pos, size_t(d.nn) * sizeof(D2), cudaMemcpyDeviceToDevice),
+        "checkpoint");
+}
+
+void CudaSsoBackend::restore_checkpoint() {
+  const Impl& d = state();
+  if (!d.checkpoint) throw std::logic_error("CudaSsoBackend: no checkpoint stored");
+  check(cudaMemcpy(d.pos, d.checkpoint, size_t(d.nn) * sizeof(D2), cudaMemcpyDeviceToDevice),
+        "checkpoint");
+}
+
+void CudaSsoBackend::quality(Metric metric, double* mean, double* min, size_t* invalid) const {
+  state();
+  if (!device_metric(metric))
+    throw MeshError("device cuda: quality metric not supported on the device");
+  impl_->quality(metric == Metric::MeanRatio, mean, min);
+  *invalid = impl_->count_invalid();
 }
 
 }  // namespace ms

@@ -1,83 +1,73 @@
-// The CUDA backend of the SSO cycle (issue 6), behind a plain C++ interface: no CUDA type or
-// header leaks out, so core users (the CLI, the tests, the editor) compile without nvcc.
+// The CUDA backend of the SSO cycle (issue 6): the CycleBackend (core/cycle_backend.h) behind
+// which the Smoother runs its planar cycles with `SmoothOptions::device` cuda or auto. A plain
+// C++ interface: no CUDA type or header leaks out, so core users compile without nvcc.
 //
 // The mesh is uploaded once; positions stay on the device across cycles; each cycle is one
 // kernel deforming every element into a per-corner buffer (eq. 3-6) and one gathering every node
 // from its incident elements in CSR order (eq. 7, no atomics), then the validity guard on the
 // device (the Smoother's: once the mesh is valid, offending nodes are pulled back halfway, then
-// fully). Every element and node does the same double-precision operations in the same order as
-// the CPU code (device code built with -fmad=false, the host has no contraction either), so the
-// positions equal the CPU Smoother's cycles bit for bit; tests/test_cuda.cpp asserts 1e-12.
+// fully), then the report's figures (mean and minimum quality, invalid count, node moves) by
+// device reductions. Every element and node does the same double-precision operations in the
+// same order as the CPU code (device code built with -fmad=false, the host has no contraction
+// either), so the positions equal the CPU Smoother's cycles bit for bit; tests/test_cuda.cpp
+// asserts 1e-12. The reductions sum in a tree order, so the mean quality and mean move may differ
+// from the CPU's in their last bits.
 //
 // Supported: planar meshes of any element size, metrics auto / radius-ratio / mean-ratio, weights
 // equal / quality-gain, fixed boundary. Not on the device: slide boundary, the tangled-mesh node
-// search, the finish pass and the polish (sequential by design; they run on the CPU afterwards).
+// search, the finish pass and the polish (the Smoother runs them on the CPU).
 #pragma once
 #include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/cycle_backend.h"
 #include "core/mesh.h"
-#include "core/smoother.h"
-#include "core/sso.h"
 
 namespace ms {
 
 /// Whether a CUDA device can be used: `available` false with the reason in `message` (no
-/// device, no driver, built without CUDA); otherwise the device's name in `message`.
-struct CudaDeviceInfo {
-  bool available = false;
-  std::string message;
-};
-CudaDeviceInfo cuda_device_info();
+/// device, no driver); otherwise the device's name in `message`.
+CudaProbe cuda_device_info();
 
-/// The cycle parameters Smoother::sso_step uses for `effective` (effective_options()).
-inline SsoCycleParams sso_cycle_params(const SmoothOptions& effective) {
-  SsoCycleParams p;
-  p.metric = effective.metric;
-  p.lambda_metric = effective.lambda_metric;
-  p.sigma = effective.stretch;
-  p.weights = effective.weights;
-  p.eta = effective.weight_eta;
-  p.gain_floor = effective.gain_floor;
-  return p;
-}
-
-/// One device cycle's outcome (the CycleReport fields the device computes).
-struct CudaCycleReport {
-  bool guarded = false;    ///< the mesh was valid before the cycle, so the guard acted
-  int guard_rounds = 0;    ///< rounds of pulling back
-  size_t nodes_reset = 0;  ///< nodes pulled back (partially or fully)
-};
-
-class CudaSsoBackend {
+class CudaSsoBackend final : public CycleBackend {
  public:
-  /// Uploads the mesh (planar, topology built), the movable flags (Smoother::movable()) and the
-  /// cycle's parameters. Throws MeshError when no device is usable or an option is not supported
-  /// on the device (see the header comment), std::runtime_error on a CUDA failure.
-  CudaSsoBackend(const Mesh& mesh, const std::vector<uint8_t>& movable,
-                 const SsoCycleParams& params, bool guard = true, int guard_partial_rounds = 2);
-  ~CudaSsoBackend();
+  /// Throws MeshError "no CUDA device: ..." when no device is usable.
+  CudaSsoBackend();
+  ~CudaSsoBackend() override;
   CudaSsoBackend(const CudaSsoBackend&) = delete;
   CudaSsoBackend& operator=(const CudaSsoBackend&) = delete;
 
-  /// One SSO cycle on the device positions; adds its device time in milliseconds (CUDA events)
-  /// to *device_ms when given.
-  CudaCycleReport cycle(double* device_ms = nullptr);
-  /// `cycles` cycles; returns the device time they took in milliseconds (CUDA events).
+  std::string name() const override { return name_; }
+  std::string unsupported(const BackendCycleParams& params) const override;
+  /// Throws MeshError for a surface mesh or unsupported parameters, std::runtime_error on a
+  /// CUDA failure (as every member below).
+  void upload(const Mesh& mesh, const std::vector<uint8_t>& movable,
+              const BackendCycleParams& params) override;
+  void upload_positions(const std::vector<Vec3>& points) override;
+  void set_movable(const std::vector<uint8_t>& movable) override;
+  void set_params(const BackendCycleParams& params) override;
+  CycleReport cycle() override;
+  void download_positions(std::vector<Vec3>& points) const override;
+  void store_checkpoint() override;
+  void restore_checkpoint() override;
+  double device_ms() const override { return device_ms_; }
+
+  /// `cycles` bare cycles (no report figures), for the benchmark; returns their device time in
+  /// milliseconds (CUDA events).
   double run(int cycles);
-  /// Copies the device positions into mesh.points (x, y; z untouched). Same mesh as uploaded.
-  void download(Mesh& mesh) const;
   /// Mean and minimum element quality of the device positions under `metric` (auto,
   /// radius-ratio or mean-ratio), by a device reduction, and the number of invalid elements.
   /// The mean is summed in a tree order, so its last bits may differ from mean_min_quality's.
   void quality(Metric metric, double* mean, double* min, size_t* invalid) const;
 
  private:
-  CudaCycleReport cycle_untimed();
   struct Impl;
+  const Impl& state() const;  ///< throws std::logic_error before upload()
+  std::string name_;
   std::unique_ptr<Impl> impl_;
+  double device_ms_ = 0;
 };
 
 }  // namespace ms

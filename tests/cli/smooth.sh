@@ -52,4 +52,21 @@ for m in laplace smart-laplace getme; do
   "$BIN" smooth "$T/in.off" -o "$T/m.off" --method $m 2>/dev/null || fail "method $m"
 done
 "$BIN" smooth "$T/in.off" -o "$T/p.off" --variant paper --boundary slide 2>/dev/null || fail "paper/slide"
+# --device cuda goes through the Smoother: the cycles on the GPU, or without one a single line
+# and exit 2; --device auto then runs on the CPU and gives the CPU's bytes.
+set +e
+"$BIN" smooth "$T/in.off" -o "$T/g.off" --device cuda 2>"$T/err"; rc=$?
+set -e
+if [ $rc -eq 0 ]; then
+  [ -s "$T/g.off" ] || fail "cuda: no output"
+else
+  [ $rc -eq 2 ] && [ "$(wc -l < "$T/err")" -eq 1 ] && grep -q "^meshsmooth: no CUDA device: " "$T/err" \
+    || fail "cuda without a GPU: exit $rc: $(cat "$T/err")"
+  "$BIN" smooth "$T/in.off" -o "$T/a.off" --device auto --report "$T/a.json" 2>/dev/null \
+    || fail "auto without a GPU"
+  cmp -s "$T/t1.off" "$T/a.off" || fail "auto without a GPU differs from the CPU"
+  python3 -c 'import json, sys; d = json.load(open(sys.argv[1]))["device"]
+assert d["kind"] == "auto" and d["cycles_on_device"] == 0 and d["cpu_reason"].startswith("no CUDA device: "), d' \
+    "$T/a.json" || fail "auto report"
+fi
 echo "smooth.sh: ok"
