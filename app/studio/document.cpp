@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/cycle_backend.h"
 #include "core/stats.h"
 
 namespace ms::studio {
@@ -59,6 +60,13 @@ void Document::load(Mesh mesh, std::string path) {
   smoother_.reset();
   smoother_stale_ = true;
   playing = false;
+  // Until the engine decides (at the first cycle), what the machine offers.
+  if (smooth_.device == CycleDevice::Cpu || cycle_backend_factory) {
+    cycle_device_ = smooth_.device == CycleDevice::Cpu ? "CPU" : "";
+  } else {
+    static const CudaProbe probe = probe_cuda();  // one probe per process: it may take a while
+    cycle_device_ = probe.available ? "GPU " + probe.message : "CPU (no CUDA device: " + probe.message + ")";
+  }
   quality_change_.assign(mesh_->num_elements(), 0.0);
   recompute_quality(false);
   refresh_auto_range();
@@ -212,6 +220,7 @@ Smoother& Document::smoother() {
     Mesh as_loaded = *mesh_;
     as_loaded.points = original_;
     smoother_ = std::make_unique<Smoother>(std::move(as_loaded), o);
+    if (cycle_backend_factory) smoother_->use_backend(cycle_backend_factory());
     smoother_stale_ = true;
   }
   if (smoother_stale_) {
@@ -228,6 +237,13 @@ Smoother& Document::smoother() {
   live.keep_history = false;
   if (constraints) smoother_->refresh_constraints();
   return *smoother_;
+}
+
+void Document::note_cycle_device() {
+  const std::string label = smoother_->device_label();
+  if (label == cycle_device_) return;
+  cycle_device_ = label;
+  log(LogLine::Level::Info, "cycles on " + label);
 }
 
 void Document::record_convergence() {
@@ -274,7 +290,10 @@ void Document::adopt_cycles(const std::vector<CycleReport>& reports, std::vector
                              "cycle " + std::to_string(at + 1)});
   }
   trim_history();
+  // The one read of the engine's positions after the last cycle (with a GPU, its download; the
+  // intermediate cycles were read once each for their undo steps).
   mesh_->points = smoother_->mesh().points;
+  note_cycle_device();
   // The convergence plot gets every cycle, from the engine's own measurements.
   if (convergence_.size() > size_t(cycle_) + 1) convergence_.resize(size_t(cycle_) + 1);
   const auto error_after = [&](int i) { return size_t(i) < errors.size() ? errors[size_t(i)] : -1.0; };

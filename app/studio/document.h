@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -117,9 +118,17 @@ class Document {
 
   // --- smoothing ---
   /// Options of the next cycle (live: a change applies from the next step). The metric is kept
-  /// equal to metric(). keep_history is off: the document keeps its own undo history.
+  /// equal to metric(). keep_history is off: the document keeps its own undo history. The
+  /// device is auto: the cycles run on the GPU when one is present and the options are
+  /// supported there, else on the CPU (cycle_device() says which).
   const SmoothOptions& smooth_options() const { return smooth_; }
   SmoothOptions& smooth_options() { return smooth_; }
+  /// Where the cycles run, one line for the UI: "GPU <name>", "CPU" or "CPU (<why not the
+  /// GPU>)". Before the first cycle: what the machine offers; then where the last cycle ran.
+  const std::string& cycle_device() const { return cycle_device_; }
+  /// Makes the backend the engine runs its cycles on instead of the CUDA one (tests: a CPU
+  /// backend standing in for the GPU). Applies from the next engine built (load()).
+  std::function<std::unique_ptr<CycleBackend>()> cycle_backend_factory;
   /// Runs n cycles as one undoable step. Throws MeshError when the engine refuses the mesh
   /// (a surface mesh).
   std::vector<CycleReport> step(int n);
@@ -218,6 +227,8 @@ class Document {
                     CycleSnapshots snapshots, const std::vector<double>& errors);
   void recompute_quality(bool as_cycle);
   void trim_history();
+  /// Takes cycle_device_ from the engine, logging a change.
+  void note_cycle_device();
 
   std::optional<Mesh> mesh_;
   std::string path_;
@@ -230,7 +241,12 @@ class Document {
   size_t num_selected_ = 0;
   long cycle_ = 0;
   std::deque<Snapshot> undo_, redo_;
-  SmoothOptions smooth_;
+  SmoothOptions smooth_ = [] {
+    SmoothOptions o;
+    o.device = CycleDevice::Auto;
+    return o;
+  }();
+  std::string cycle_device_;
   /// The engine, built once per loaded mesh from the loaded positions (its reference surface);
   /// smoother() hands it the document's pins and positions when they changed other than by its
   /// own cycles (undo, pin edits, reset): smoother_stale_.

@@ -129,6 +129,9 @@ void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
   ImGui::SameLine();
   if (ImGui::Button("Reset")) out.push_back(cmd(CommandKind::Reset));
   ImGui::Text("cycle %ld%s", doc.cycle(), doc.playing ? "  (playing)" : "");
+  ImGui::TextWrapped("cycles on: %s",
+                     doc.cycle_device().empty() ? "(decided at the first cycle)"
+                                                : doc.cycle_device().c_str());
   if (doc.busy()) {
     auto [done, total] = doc.job_progress();
     char label[64];
