@@ -110,15 +110,7 @@ void time_cycles(benchmark::State& state, const Mesh& mesh, int threads, Cycle c
 
 SsoCycleParams default_sso_params() {
   // The default pipeline's cycle: equal weights, sigma 2, radius ratio / mean ratio (Auto).
-  const SmoothOptions eff = effective_options(SmoothOptions{});
-  SsoCycleParams p;
-  p.metric = eff.metric;
-  p.lambda_metric = eff.lambda_metric;
-  p.sigma = eff.stretch;
-  p.weights = eff.weights;
-  p.eta = eff.weight_eta;
-  p.gain_floor = eff.gain_floor;
-  return p;
+  return sso_cycle_params(effective_options(SmoothOptions{}));
 }
 
 std::vector<uint8_t> free_nodes(const Mesh& mesh) {

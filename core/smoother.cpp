@@ -75,6 +75,17 @@ SmoothOptions effective_options(const SmoothOptions& options) {
   return eff;
 }
 
+SsoCycleParams sso_cycle_params(const SmoothOptions& effective) {
+  SsoCycleParams p;
+  p.metric = effective.metric;
+  p.lambda_metric = effective.lambda_metric;
+  p.sigma = effective.stretch;
+  p.weights = effective.weights;
+  p.eta = effective.weight_eta;
+  p.gain_floor = effective.gain_floor;
+  return p;
+}
+
 // ---- mesh-wide measures -------------------------------------------------------------------------
 
 namespace {
@@ -322,12 +333,7 @@ CycleReport Smoother::baseline_step(const SmoothOptions& eff) {
 CycleReport Smoother::surface_step(const SmoothOptions& eff) {
   const auto t0 = std::chrono::steady_clock::now();
   SurfaceSsoOptions& so = surface_->options();
-  so.cycle.metric = eff.metric;
-  so.cycle.lambda_metric = eff.lambda_metric;
-  so.cycle.sigma = eff.stretch;
-  so.cycle.weights = eff.weights;
-  so.cycle.eta = eff.weight_eta;
-  so.cycle.gain_floor = eff.gain_floor;
+  so.cycle = sso_cycle_params(eff);
   so.guard = eff.guard;
   so.guard_partial_rounds = eff.guard_partial_rounds;
   // The paper's Algorithm 2: eq. 8-10 as the only shape control (no projection, raw moves, no

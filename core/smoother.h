@@ -128,6 +128,9 @@ struct SmoothOptions {
 /// The options as they act: the paper variant forces quality-gain weights, lambda by the same
 /// metric, no guard, no polish and no finish pass.
 SmoothOptions effective_options(const SmoothOptions& options);
+/// The eq. 3-7 parameters of a cycle under `effective` (effective_options()): metric, lambda
+/// metric, stretch sigma, eq. 7 weights.
+SsoCycleParams sso_cycle_params(const SmoothOptions& effective);
 
 struct CycleReport {
   int cycle = 0;              ///< 1-based count of cycles done

@@ -47,12 +47,7 @@ bool parse_cycle_device(const std::string& s, CycleDevice* out) {
 
 BackendCycleParams backend_cycle_params(const SmoothOptions& effective) {
   BackendCycleParams p;
-  p.cycle.metric = effective.metric;
-  p.cycle.lambda_metric = effective.lambda_metric;
-  p.cycle.sigma = effective.stretch;
-  p.cycle.weights = effective.weights;
-  p.cycle.eta = effective.weight_eta;
-  p.cycle.gain_floor = effective.gain_floor;
+  p.cycle = sso_cycle_params(effective);
   p.guard = effective.guard;
   p.guard_partial_rounds = effective.guard_partial_rounds;
   return p;

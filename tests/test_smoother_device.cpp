@@ -293,65 +293,58 @@ TEST(SmootherDevice, SwitchingDeviceLiveContinuesFromTheSameState) {
   EXPECT_NE(dev.device_status().cpu_reason.find("sso"), std::string::npos);
 }
 
+/// The plain CPU Smoother and one on the test backend, from the same mesh and options.
+struct CpuAndDevice {
+  std::unique_ptr<BackendCalls> owned_calls = std::make_unique<BackendCalls>();
+  BackendCalls& calls = *owned_calls;
+  Smoother cpu, dev;
+  CpuAndDevice(const Mesh& mesh, const SmoothOptions& o)
+      : cpu(mesh, o), dev(on_test_backend(mesh, o, owned_calls.get())) {}
+};
+
+/// Under `o`, both smoothers step alike and the backend runs no cycle; `dev` is left for more.
+void expect_runs_on_cpu(CpuAndDevice& s, int steps, const std::string& what) {
+  step_both(s.cpu, s.dev, steps, what);
+  EXPECT_EQ(s.calls.cycles, 0) << what;
+  EXPECT_FALSE(s.dev.device_status().cpu_reason.empty()) << what;
+  EXPECT_EQ(s.dev.device_label().rfind("CPU (", 0), 0u) << what << ": " << s.dev.device_label();
+}
+
+/// With device cuda, the next step refuses with a message naming `what`.
+void expect_cuda_refuses(Smoother& dev, const std::string& what) {
+  dev.options().device = CycleDevice::Cuda;
+  try {
+    dev.step();
+    ADD_FAILURE() << "device cuda ran " << what;
+  } catch (const MeshError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("device cuda: ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
 TEST(SmootherDevice, UnsupportedOptionsRunOnTheCpuOrRefuse) {
   const Mesh mesh = testing::perturbed_grid(7, 7, 0.3, 4, false);
-  {  // Slide boundary: auto falls back to the CPU and says why; cuda refuses.
-    SmoothOptions o = cycles_only();
-    o.boundary = BoundaryMode::Slide;
-    BackendCalls calls;
-    Smoother cpu(mesh, o);
-    Smoother dev = on_test_backend(mesh, o, &calls);
-    step_both(cpu, dev, 3, "slide");
-    EXPECT_EQ(calls.cycles, 0);
-    EXPECT_NE(dev.device_label().find("slide"), std::string::npos) << dev.device_label();
-    dev.options().device = CycleDevice::Cuda;
-    EXPECT_THROW(dev.step(), MeshError);
-  }
-  {  // A metric the backend lacks.
-    SmoothOptions o = cycles_only();
-    o.metric = Metric::ScaledJacobian;
-    BackendCalls calls;
-    Smoother cpu(mesh, o);
-    Smoother dev = on_test_backend(mesh, o, &calls);
-    step_both(cpu, dev, 2, "scaled-jacobian");
-    EXPECT_EQ(calls.cycles, 0);
-    dev.options().device = CycleDevice::Cuda;
-    try {
-      dev.step();
-      ADD_FAILURE() << "device cuda ran a metric its backend lacks";
-    } catch (const MeshError& e) {
-      EXPECT_NE(std::string(e.what()).find("scaled-jacobian"), std::string::npos) << e.what();
-    }
-  }
-  {  // Baselines run on the CPU.
-    SmoothOptions o = cycles_only();
-    o.method = SmoothMethod::Getme;
-    BackendCalls calls;
-    Smoother cpu(mesh, o);
-    Smoother dev = on_test_backend(mesh, o, &calls);
-    step_both(cpu, dev, 2, "getme");
-    EXPECT_EQ(calls.cycles, 0);
-  }
-  {  // Surfaces (SSO-QEM) run on the CPU.
-    NoisySphereOptions n;
-    n.subdivisions = 2;
-    const Mesh sphere = generate_noisy_sphere(n).mesh;
-    BackendCalls calls;
-    Smoother cpu(sphere, cycles_only());
-    Smoother dev = on_test_backend(sphere, cycles_only(), &calls);
-    step_both(cpu, dev, 2, "surface");
-    EXPECT_EQ(calls.cycles, 0);
-    EXPECT_EQ(calls.uploads, 0);
-  }
-  {  // Default variant without the guard: the node search may be needed, so the CPU.
-    SmoothOptions o = cycles_only();
-    o.guard = false;
-    BackendCalls calls;
-    Smoother cpu(mesh, o);
-    Smoother dev = on_test_backend(mesh, o, &calls);
-    step_both(cpu, dev, 2, "no guard");
-    EXPECT_EQ(calls.cycles, 0);
-  }
+  SmoothOptions slide = cycles_only(), jacobian = cycles_only(), getme = cycles_only(),
+                unguarded = cycles_only();
+  slide.boundary = BoundaryMode::Slide;
+  jacobian.metric = Metric::ScaledJacobian;  // a metric the backend lacks
+  getme.method = SmoothMethod::Getme;
+  unguarded.guard = false;  // the default variant's node search may be needed: the CPU
+  CpuAndDevice s(mesh, slide), j(mesh, jacobian), g(mesh, getme), u(mesh, unguarded);
+  expect_runs_on_cpu(s, 3, "slide");
+  expect_cuda_refuses(s.dev, "slide");
+  expect_runs_on_cpu(j, 2, "scaled-jacobian");
+  expect_cuda_refuses(j.dev, "scaled-jacobian");
+  expect_runs_on_cpu(g, 2, "getme");
+  expect_cuda_refuses(g.dev, "sso");
+  expect_runs_on_cpu(u, 2, "guard off");
+  // Surfaces (SSO-QEM) run on the CPU, and nothing goes up.
+  NoisySphereOptions n;
+  n.subdivisions = 2;
+  CpuAndDevice sphere(generate_noisy_sphere(n).mesh, cycles_only());
+  expect_runs_on_cpu(sphere, 2, "surface");
+  EXPECT_EQ(sphere.calls.uploads, 0);
+  expect_cuda_refuses(sphere.dev, "surface");
 }
 
 TEST(SmootherDevice, TangledCyclesRunOnTheCpuThenTheDevice) {
