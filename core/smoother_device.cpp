@@ -9,11 +9,12 @@
 // again. Pin and boundary changes (refresh_constraints) re-send the movable flags, and every
 // device cycle compares the options' cycle parameters with the backend's and re-sends them when
 // they changed (live tuning), so the device never runs on a state the host has left.
+#include "core/smoother_device.h"
+
 #include <chrono>
 
 #include "core/error.h"
 #include "core/smoother.h"
-#include "core/smoother_device.h"
 #ifdef MESHSMOOTH_HAVE_CUDA
 #include "core/cuda/cuda_sso.h"
 #endif
@@ -32,9 +33,12 @@ double ms_since(Clock::time_point t0) {
 
 const char* cycle_device_name(CycleDevice d) {
   switch (d) {
-    case CycleDevice::Cpu: return "cpu";
-    case CycleDevice::Cuda: return "cuda";
-    case CycleDevice::Auto: return "auto";
+    case CycleDevice::Cpu:
+      return "cpu";
+    case CycleDevice::Cuda:
+      return "cuda";
+    case CycleDevice::Auto:
+      return "auto";
   }
   return "?";
 }

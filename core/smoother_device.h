@@ -14,13 +14,13 @@ namespace ms {
 /// `!positions_current` are never both true.
 struct Smoother::Device {
   std::unique_ptr<CycleBackend> backend;
-  bool tried = false;           ///< make_cuda_backend was called (or a backend was given)
-  std::string missing;          ///< why there is no backend
-  bool uploaded = false;        ///< the backend holds this mesh
+  bool tried = false;              ///< make_cuda_backend was called (or a backend was given)
+  std::string missing;             ///< why there is no backend
+  bool uploaded = false;           ///< the backend holds this mesh
   bool positions_current = false;  ///< the backend's positions are the state
-  bool host_stale = false;      ///< mesh_.points is behind the backend's positions
+  bool host_stale = false;         ///< mesh_.points is behind the backend's positions
   bool movable_current = false;    ///< the backend's movable flags are movable_
-  BackendCycleParams params;    ///< the backend's parameters (with uploaded)
+  BackendCycleParams params;       ///< the backend's parameters (with uploaded)
   DeviceStatus status;
 };
 

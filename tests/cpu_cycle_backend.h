@@ -13,10 +13,10 @@
 namespace ms::testing {
 
 struct BackendCalls {
-  int uploads = 0;            ///< upload(): the mesh and everything
-  int position_uploads = 0;   ///< upload_positions()
-  int movable_uploads = 0;    ///< set_movable()
-  int param_uploads = 0;      ///< set_params()
+  int uploads = 0;           ///< upload(): the mesh and everything
+  int position_uploads = 0;  ///< upload_positions()
+  int movable_uploads = 0;   ///< set_movable()
+  int param_uploads = 0;     ///< set_params()
   int cycles = 0;
   mutable int downloads = 0;  ///< download_positions()
   int checkpoints = 0, restores = 0;
@@ -31,8 +31,8 @@ class CpuCycleBackend final : public CycleBackend {
   std::string unsupported(const BackendCycleParams& p) const override {
     // The inner Smoother runs unguarded cycles as the paper variant (no node search, as the
     // device), which forces quality-gain weights and lambda by the same metric.
-    if (!p.guard && (p.cycle.weights != WeightMode::QualityGain ||
-                     p.cycle.lambda_metric != p.cycle.metric))
+    if (!p.guard &&
+        (p.cycle.weights != WeightMode::QualityGain || p.cycle.lambda_metric != p.cycle.metric))
       return "unguarded cycles need quality-gain weights here";
     if (p.cycle.metric == Metric::ScaledJacobian)
       return "scaled-jacobian not supported by the test backend";

@@ -20,10 +20,10 @@
 namespace ms {
 namespace {
 
-#define SKIP_WITHOUT_GPU()                                                     \
-  do {                                                                         \
-    const CudaProbe probe = probe_cuda();                                      \
-    if (!probe.available) GTEST_SKIP() << probe.message;                       \
+#define SKIP_WITHOUT_GPU()                               \
+  do {                                                   \
+    const CudaProbe probe = probe_cuda();                \
+    if (!probe.available) GTEST_SKIP() << probe.message; \
   } while (0)
 
 SmoothOptions cycles_only(WeightMode weights) {
@@ -39,8 +39,8 @@ double worst_relative_difference(const std::vector<Vec3>& a, const std::vector<V
   double worst = 0;
   for (size_t i = 0; i < a.size(); ++i) {
     const double scale = std::max({1.0, std::fabs(a[i].x), std::fabs(a[i].y)});
-    worst = std::max({worst, std::fabs(a[i].x - b[i].x) / scale,
-                      std::fabs(a[i].y - b[i].y) / scale});
+    worst =
+        std::max({worst, std::fabs(a[i].x - b[i].x) / scale, std::fabs(a[i].y - b[i].y) / scale});
   }
   return worst;
 }
@@ -81,6 +81,7 @@ void expect_backend_matches_cpu(const Mesh& mesh, WeightMode weights) {
 // The Smoother on the device against the CPU Smoother: 50 steps, then a default run() whose
 // positions come back once.
 void expect_smoother_matches_cpu(const Mesh& mesh, WeightMode weights) {
+  ASSERT_EQ(count_invalid_elements(mesh), 0u) << "valid: every cycle guarded, on the device";
   SmoothOptions o = cycles_only(weights);
   Smoother cpu(mesh, o);
   o.device = CycleDevice::Cuda;

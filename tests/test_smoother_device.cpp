@@ -29,7 +29,7 @@ std::vector<Mesh> device_meshes() {
   for (uint32_t seed = 1; seed <= 2; ++seed) {
     out.push_back(testing::perturbed_grid(8, 7, 0.3, seed, false));  // quadrilaterals
     out.push_back(testing::perturbed_grid(8, 7, 0.3, seed, true));   // triangles
-    out.push_back(testing::honeycomb(4, 5, 0.25, seed));              // hexagons
+    out.push_back(testing::honeycomb(4, 5, 0.25, seed));             // hexagons
   }
   MixedOptions m;
   m.target_elements = 300;
@@ -107,8 +107,8 @@ TEST(SmootherDevice, StepsMatchTheCpuSmootherOnEveryMesh) {
         BackendCalls calls;
         Smoother cpu(meshes[k], o);
         Smoother dev = on_test_backend(meshes[k], o, &calls);
-        const std::string where = "mesh " + std::to_string(k) + " " + variant_name(v) + " " +
-                                  weight_mode_name(w);
+        const std::string where =
+            "mesh " + std::to_string(k) + " " + variant_name(v) + " " + weight_mode_name(w);
         step_both(cpu, dev, 20, where);
         EXPECT_EQ(calls.cycles, 20) << where;  // every cycle on the backend
         EXPECT_EQ(calls.uploads, 1) << where;

@@ -16,7 +16,9 @@
 namespace ms::studio {
 namespace {
 
-Mesh grid() { return ms::testing::perturbed_grid(8, 8, 0.3, 2, true); }
+Mesh grid() {
+  return ms::testing::perturbed_grid(8, 8, 0.3, 2, true);
+}
 
 Command command(CommandKind k, long n = 0) {
   Command c;
@@ -71,17 +73,32 @@ TEST(StudioDevice, OnADeviceTheDocumentSaysSoAndReadsOncePerCycle) {
   EXPECT_EQ(calls.position_uploads, 1);
   EXPECT_TRUE(same_positions(doc.mesh().points, cpu_after(5)));
   // An option the device lacks: the next cycles run on the CPU, and the document says why.
-  ASSERT_TRUE(apply(doc, [] {
-                Command c = command(CommandKind::SetBoundary);
-                c.text = "slide";
-                return c;
-              }()).ok);
+  Command slide = command(CommandKind::SetBoundary);
+  slide.text = "slide";
+  ASSERT_TRUE(apply(doc, slide).ok);
   ASSERT_TRUE(apply(doc, command(CommandKind::Step, 1)).ok);
   EXPECT_EQ(calls.cycles, 6);
   EXPECT_NE(doc.cycle_device().find("slide"), std::string::npos) << doc.cycle_device();
   bool logged = false;
-  for (const LogLine& l : doc.log_lines()) logged = logged || l.text.rfind("cycles on CPU (", 0) == 0;
+  for (const LogLine& l : doc.log_lines())
+    logged = logged || l.text.rfind("cycles on CPU (", 0) == 0;
   EXPECT_TRUE(logged) << "no log line says the cycles moved to the CPU";
+}
+
+TEST(StudioDevice, BackgroundCyclesOnADeviceMatchTheCpu) {
+  ms::testing::BackendCalls calls;
+  Document doc;
+  doc.cycle_backend_factory = [&calls] {
+    return std::make_unique<ms::testing::CpuCycleBackend>(&calls);
+  };
+  doc.background_jobs = true;
+  doc.load(grid(), "grid");
+  ASSERT_TRUE(apply(doc, command(CommandKind::Step, 4)).ok);
+  doc.finish_job();  // the engine ran on the worker thread
+  EXPECT_EQ(doc.cycle(), 4);
+  EXPECT_EQ(calls.cycles, 4);
+  EXPECT_EQ(calls.downloads, 4);
+  EXPECT_TRUE(same_positions(doc.mesh().points, cpu_after(4)));
 }
 
 }  // namespace

@@ -324,7 +324,9 @@ std::vector<CycleReport> Document::step(int n) {
   for (int i = 0; i < n; ++i) {
     reports.push_back(s.step());
     if (meter_) errors.push_back(meter_->measure(s.mesh()));
-    if (i + 1 < n) snapshots.keep(s.mesh().points, i + 1);
+    // Each kept cycle is an undo step, shown: the one read of its positions (with a GPU, the
+    // one download); a cycle the history budget cannot keep is not read at all.
+    if (i + 1 < n && snapshots.max_keep > 0) snapshots.keep(s.mesh().points, i + 1);
   }
   adopt_cycles(reports, {}, std::move(snapshots), errors);
   return reports;
@@ -344,7 +346,8 @@ void Document::start_step_job(int n) {
       for (int i = 0; i < job->total && !job->cancel.load(); ++i) {
         job->reports.push_back(job->smoother->step());
         if (job->meter) job->errors.push_back(job->meter->measure(job->smoother->mesh()));
-        if (i + 1 < job->total) job->snapshots.keep(job->smoother->mesh().points, i + 1);
+        if (i + 1 < job->total && job->snapshots.max_keep > 0)
+          job->snapshots.keep(job->smoother->mesh().points, i + 1);
         job->done.store(i + 1);
       }
       if (!job->reports.empty()) job->quality = element_qualities(job->smoother->mesh(), metric);

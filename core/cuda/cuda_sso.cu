@@ -286,7 +286,6 @@ unsigned blocks_for(long items) { return unsigned((items + kBlock - 1) / kBlock)
 
 }  // namespace
 
-
 CudaProbe cuda_device_info() {
   CudaProbe info;
   int count = 0;
