@@ -191,7 +191,8 @@ class Smoother {
   Smoother(Smoother&&) noexcept;
   Smoother& operator=(Smoother&&) noexcept;
 
-  /// The current state. After device cycles, the first read downloads the positions.
+  /// The current state. After device cycles, the first read downloads the positions (so, like
+  /// every other member, call it from one thread at a time).
   const Mesh& mesh() const;
   /// The positions as constructed: reset() goes back to them, slide mode slides along their
   /// boundary, set_positions() never changes them.

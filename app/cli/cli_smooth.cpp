@@ -271,15 +271,21 @@ void run_smooth(const SmoothArgs& a) {
   if (rep.was_tangled)
     tangle = rep.untangled ? ", untangled at cycle " + std::to_string(rep.untangled_at_cycle)
                            : ", still tangled";
+  // With a device asked for: how many cycles ran there and where the last one ran (auto and
+  // tangled meshes may use the CPU).
+  std::string where;
+  if (o.device != CycleDevice::Cpu)
+    where = ", " + std::to_string(smoother.device_status().cycles_on_device) +
+            " on the device, the last on " + smoother.device_label();
   std::fprintf(stderr,
                "meshsmooth: smooth (%s%s): mean %.4f -> %.4f, min %.4f -> %.4f, invalid %zu -> "
-               "%zu, %zu cycles, %.2f s%s\n",
+               "%zu, %zu cycles%s, %.2f s%s\n",
                method_name(o.method),
                o.method == SmoothMethod::Sso ? (std::string(", ") + variant_name(o.variant)).c_str()
                                              : "",
                before.total.mean, after.total.mean, before.total.min, after.total.min,
-               rep.initial_invalid, rep.invalid_after, rep.cycles.size(), rep.seconds,
-               tangle.c_str());
+               rep.initial_invalid, rep.invalid_after, rep.cycles.size(), where.c_str(),
+               rep.seconds, tangle.c_str());
 }
 
 void setup(CLI::App& app) {
