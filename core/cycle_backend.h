@@ -26,11 +26,12 @@ struct BackendCycleParams {
   SsoCycleParams cycle;
   bool guard = true;
   int guard_partial_rounds = 2;
-  bool operator==(const BackendCycleParams& o) const {
-    return cycle == o.cycle && guard == o.guard && guard_partial_rounds == o.guard_partial_rounds;
-  }
-  bool operator!=(const BackendCycleParams& o) const { return !(*this == o); }
 };
+/// Every field equal (a change of any of them must reach the backend before the next cycle).
+bool operator==(const BackendCycleParams& a, const BackendCycleParams& b);
+inline bool operator!=(const BackendCycleParams& a, const BackendCycleParams& b) {
+  return !(a == b);
+}
 
 /// The backend parameters of the Smoother's cycle under `effective` (effective_options()).
 BackendCycleParams backend_cycle_params(const SmoothOptions& effective);

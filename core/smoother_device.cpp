@@ -49,6 +49,13 @@ bool parse_cycle_device(const std::string& s, CycleDevice* out) {
   return false;
 }
 
+bool operator==(const BackendCycleParams& a, const BackendCycleParams& b) {
+  const SsoCycleParams &p = a.cycle, &q = b.cycle;
+  return p.metric == q.metric && p.lambda_metric == q.lambda_metric && p.sigma == q.sigma &&
+         p.weights == q.weights && p.eta == q.eta && p.gain_floor == q.gain_floor &&
+         a.guard == b.guard && a.guard_partial_rounds == b.guard_partial_rounds;
+}
+
 BackendCycleParams backend_cycle_params(const SmoothOptions& effective) {
   BackendCycleParams p;
   p.cycle = sso_cycle_params(effective);
