@@ -314,6 +314,7 @@ struct CudaSsoBackend::Impl {
   bool guard = true;
   int partial_rounds = 2;
   size_t movable_count = 0;  // mean_move divides by it, as the CPU cycle
+  long known_invalid = -1;   // invalid elements of pos as the last cycle counted them; -1: unknown
   D2 *pos = nullptr, *previous = nullptr, *corners = nullptr, *checkpoint = nullptr;
   uint32_t *offsets = nullptr, *nodes = nullptr, *ne_offsets = nullptr, *ne_elems = nullptr,
            *slots = nullptr;
@@ -360,11 +361,12 @@ struct CudaSsoBackend::Impl {
     *mean_move = movable_count ? h[0] / double(movable_count) : 0.0;
   }
 
-  // One cycle: deform, gather, and the guard from a valid state on.
+  // One cycle: deform, gather, and the guard from a valid state on; sets r.invalid too.
   CycleReport cycle() {
     CycleReport r;
     // As the Smoother: the guard acts only from a valid state on (SSO untangles unguarded).
-    r.guarded = guard && count_invalid() == 0;
+    const long invalid_before = known_invalid >= 0 ? known_invalid : long(count_invalid());
+    r.guarded = guard && invalid_before == 0;
     if (small)
       deform_kernel<8>
           <<<blocks_for(ne), kBlock>>>(pos, offsets, nodes, ne, prm, corners, weight);
@@ -374,20 +376,29 @@ struct CudaSsoBackend::Impl {
     gather_kernel<<<blocks_for(nn), kBlock>>>(pos, previous, ne_offsets, ne_elems, slots,
                                               movable, corners, weight, nn);
     check(cudaGetLastError(), "cycle kernels");
-    if (!r.guarded) return r;
+    if (!r.guarded) {
+      r.invalid = count_invalid();
+      known_invalid = long(r.invalid);
+      return r;
+    }
     check(cudaMemset(pulled, 0, size_t(nn)), "memset");
     check(cudaMemset(counter + 1, 0, sizeof(unsigned)), "memset");
+    unsigned invalid = 0;  // of the positions as they are after each round
     for (int round = 0;; ++round) {
-      if (count_invalid() == 0) break;
+      invalid = count_invalid();
+      if (invalid == 0) break;
       check(cudaMemset(counter, 0, sizeof(unsigned)), "memset");
       pull_back_kernel<<<blocks_for(nn), kBlock>>>(pos, previous, ne_offsets, ne_elems, movable,
                                                    bad, nn, round < partial_rounds, pulled,
                                                    counter);
       unsigned offending = 0;
       check(cudaMemcpy(&offending, counter, sizeof offending, cudaMemcpyDeviceToHost), "guard");
-      if (offending == 0) break;  // invalid elements with no movable node: nothing to pull back
+      // Invalid elements with no movable node: nothing was pulled, `invalid` still holds.
+      if (offending == 0) break;
       r.guard_rounds = round + 1;
     }
+    r.invalid = invalid;
+    known_invalid = long(invalid);
     unsigned pulled_nodes = 0;
     check(cudaMemcpy(&pulled_nodes, counter + 1, sizeof pulled_nodes, cudaMemcpyDeviceToHost),
           "pulled");
@@ -511,6 +522,7 @@ void CudaSsoBackend::upload_positions(const std::vector<Vec3>& points) {
   if (long(points.size()) != d.nn) throw std::logic_error("CudaSsoBackend: node count changed");
   const std::vector<D2> xy = packed_xy(points);
   check(cudaMemcpy(d.pos, xy.data(), xy.size() * sizeof(D2), cudaMemcpyHostToDevice), "upload");
+  impl_->known_invalid = -1;
 }
 
 void CudaSsoBackend::set_movable(const std::vector<uint8_t>& movable) {
@@ -541,7 +553,6 @@ CycleReport CudaSsoBackend::cycle() {
   EventTimer timer;
   CycleReport r = d.cycle();
   d.quality(d.mean_ratio_report, &r.mean_quality, &r.min_quality);
-  r.invalid = d.count_invalid();
   d.moves(&r.max_move, &r.mean_move);
   device_ms_ += timer.stop();
   return r;
@@ -581,6 +592,7 @@ void CudaSsoBackend::restore_checkpoint() {
   if (!d.checkpoint) throw std::logic_error("CudaSsoBackend: no checkpoint stored");
   check(cudaMemcpy(d.pos, d.checkpoint, size_t(d.nn) * sizeof(D2), cudaMemcpyDeviceToDevice),
         "checkpoint");
+  impl_->known_invalid = -1;
 }
 
 void CudaSsoBackend::quality(Metric metric, double* mean, double* min, size_t* invalid) const {
