@@ -4,9 +4,9 @@
 // cycle it is stale (Device::host_stale), and sync_host() downloads it the first time anything on
 // the host reads it: mesh(), a history snapshot (keep_history), the finish pass and the polish,
 // explain_worst(), qualities(), a CPU cycle, the end of run(). Whatever moves the nodes on the host
-// goes through positions_changed() (set_positions, reset, jump_to, finish, polish, the CPU
-// cycles), which makes the device's copy stale; the next device cycle uploads the positions
-// again. Pin and boundary changes (refresh_constraints) re-send the movable flags, and every
+// makes the device's copy stale: positions_changed() (set_positions, reset, jump_to, finish,
+// polish, run()'s best state) and host_takes_positions() (before a CPU cycle); the next device
+// cycle uploads the positions again. Pin and boundary changes (refresh_constraints) re-send the movable flags, and every
 // device cycle compares the options' cycle parameters with the backend's and re-sends them when
 // they changed (live tuning), so the device never runs on a state the host has left.
 #include "core/smoother_device.h"
