@@ -1,6 +1,7 @@
 #include "core/sso_blocks.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -173,13 +174,16 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
 #pragma omp parallel if (long(ne) >= kParallelMinItems) reduction(+ : invalid)
   {
     Vec2* scratch = buffers.scratch[size_t(thread_index())].data();
+    // The buffer chosen by a mask, not a branch (which the compiler makes of a ?: here): whether
+    // a corner is a seam node's follows no pattern the branch predictor could learn, and the
+    // mispredictions measured as a fifth of the cycle.
+    const uintptr_t seam_address = reinterpret_cast<uintptr_t>(seam);
+    const uintptr_t scratch_address = reinterpret_cast<uintptr_t>(scratch);
     auto store = [&](uint32_t c, Vec2 copy) {
       const uint32_t s = slot[c];
-      if (s & SsoBlocks::kSeam) {
-        seam[s & ~SsoBlocks::kSeam] = copy;
-      } else {
-        scratch[s] = copy;
-      }
+      const uintptr_t mask = uintptr_t(0) - uintptr_t(s >> 31);  // all ones for a seam copy
+      Vec2* buffer = reinterpret_cast<Vec2*>((seam_address & mask) | (scratch_address & ~mask));
+      buffer[s & ~SsoBlocks::kSeam] = copy;
     };
     // Dynamic: blocks differ in cost (seam copies, element kinds), and no result depends on
     // which thread takes which block.
