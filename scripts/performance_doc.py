@@ -85,7 +85,7 @@ def main():
     w("| mesh | method | threads | ms / cycle | CPU ms / cycle | elements / s | x Laplace |")
     w("|---|---|---:|---:|---:|---:|---:|")
     names = [("BM_SsoCycle", "SSO cycle (eq. 3-7), two passes"),
-             ("BM_SsoBlockedCycle", "SSO cycle in blocks + check of the result"),
+             ("BM_SsoBlockedCycle", "SSO cycle in blocks, with the check of its start"),
              ("BM_SmootherStep", "SSO default step (cycle + guard + report)"),
              ("BM_GetmeCycle", "GETMe simultaneous cycle"),
              ("BM_LaplaceCycle", "plain Laplacian cycle")]
