@@ -5,13 +5,16 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <algorithm>
 #include <map>
+#include <numeric>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/mesh.h"
+#include "core/reorder.h"
 
 namespace ms::testing {
 
@@ -110,6 +113,20 @@ inline Mesh reentrant_l_shape() {
   m.add_element({4, 0, 7});
   validate_mesh(m, "reentrant_l_shape");
   return m;
+}
+
+/// The mesh with its nodes and elements in a random order (same geometry): the numbering a
+/// locality-blind mesh writer might give.
+inline Mesh shuffled(const Mesh& mesh, uint64_t seed) {
+  Reordering order;
+  order.node_user.resize(mesh.num_nodes());
+  order.elem_user.resize(mesh.num_elements());
+  std::iota(order.node_user.begin(), order.node_user.end(), 0u);
+  std::iota(order.elem_user.begin(), order.elem_user.end(), 0u);
+  std::mt19937_64 rng(seed);
+  std::shuffle(order.node_user.begin(), order.node_user.end(), rng);
+  std::shuffle(order.elem_user.begin(), order.elem_user.end(), rng);
+  return apply_order(mesh, order);
 }
 
 }  // namespace ms::testing

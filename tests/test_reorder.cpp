@@ -14,6 +14,7 @@
 #include "core/quality.h"
 #include "core/reorder.h"
 #include "core/smoother.h"
+#include "tests/sso_test_meshes.h"
 
 namespace ms {
 namespace {
@@ -35,18 +36,6 @@ std::vector<Mesh> meshes() {
   return out;
 }
 
-// The mesh with its nodes and elements in a random order (same geometry).
-Mesh shuffled(const Mesh& mesh, uint64_t seed) {
-  Reordering r;
-  r.node_user.resize(mesh.num_nodes());
-  r.elem_user.resize(mesh.num_elements());
-  std::iota(r.node_user.begin(), r.node_user.end(), 0u);
-  std::iota(r.elem_user.begin(), r.elem_user.end(), 0u);
-  std::mt19937_64 rng(seed);
-  std::shuffle(r.node_user.begin(), r.node_user.end(), rng);
-  std::shuffle(r.elem_user.begin(), r.elem_user.end(), rng);
-  return apply_order(mesh, r);
-}
 
 // Mean |i - j| over element edges (i, j): how far apart in memory an element's corners lie.
 double mean_edge_index_gap(const Mesh& mesh) {
@@ -117,7 +106,7 @@ TEST(Reorder, RoundTripAndSmoothingCommute) {
 
 TEST(Reorder, CurveOrderIsMoreLocalThanAShuffle) {
   for (const Mesh& mesh : meshes()) {
-    const Mesh mixed_up = shuffled(mesh, 3);
+    const Mesh mixed_up = testing::shuffled(mesh, 3);
     const Mesh ordered = apply_order(mixed_up, spatial_order(mixed_up));
     // A random numbering puts an element's corners about N/3 apart; a Hilbert curve about
     // sqrt(N).

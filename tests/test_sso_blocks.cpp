@@ -6,13 +6,10 @@
 
 #include <algorithm>
 #include <cstring>
-#include <numeric>
-#include <random>
 #include <stdexcept>
 #include <vector>
 
 #include "core/boundary.h"
-#include "core/reorder.h"
 #include "core/smoother.h"
 #include "core/sso.h"
 #include "core/sso_blocks.h"
@@ -51,18 +48,6 @@ Mesh mixed_grid(int nx, int ny, uint32_t seed) {
   return m;
 }
 
-// The same mesh with nodes and elements in a random order: nearly every node becomes a seam node.
-Mesh shuffled(const Mesh& mesh, uint32_t seed) {
-  Reordering order;
-  order.node_user.resize(mesh.num_nodes());
-  order.elem_user.resize(mesh.num_elements());
-  std::iota(order.node_user.begin(), order.node_user.end(), 0u);
-  std::iota(order.elem_user.begin(), order.elem_user.end(), 0u);
-  std::mt19937 rng(seed);
-  std::shuffle(order.node_user.begin(), order.node_user.end(), rng);
-  std::shuffle(order.elem_user.begin(), order.elem_user.end(), rng);
-  return apply_order(mesh, order);
-}
 
 // A mesh with one more node that no element uses.
 Mesh with_lone_node(Mesh mesh) {
@@ -77,8 +62,8 @@ std::vector<Mesh> test_meshes() {
   meshes.push_back(testing::perturbed_grid(30, 20, 0.3, 2, false));
   meshes.push_back(mixed_grid(30, 20, 3));
   meshes.push_back(testing::honeycomb(12, 10, 0.2, 4));
-  meshes.push_back(shuffled(testing::perturbed_grid(40, 30, 0.3, 5, true), 6));
-  meshes.push_back(shuffled(mixed_grid(30, 20, 7), 8));
+  meshes.push_back(testing::shuffled(testing::perturbed_grid(40, 30, 0.3, 5, true), 6));
+  meshes.push_back(testing::shuffled(mixed_grid(30, 20, 7), 8));
   meshes.push_back(with_lone_node(testing::perturbed_grid(20, 20, 0.3, 9, true)));
   return meshes;
 }
@@ -130,6 +115,12 @@ TEST(SsoBlocks, EveryNodeAndCornerHasOnePlace) {
 
       // Each node's copies take consecutive slots in CSR order: seam slots cover the seam buffer
       // once, interior slots their block's scratch once.
+      auto slot_of = [&](uint32_t i, uint32_t j) {  // the slot of node i's incidence j
+        const uint32_t e = mesh.node_elems[j];
+        const uint32_t* v = mesh.element(e);
+        const uint32_t local = uint32_t(std::find(v, v + mesh.element_size(e), i) - v);
+        return b.corner_slot[mesh.elem_offsets[e] + local];
+      };
       std::vector<int> seam_used(b.seam_corners(), 0);
       for (size_t k = 0; k < b.num_blocks(); ++k) {
         std::vector<int> used(b.scratch_corners, 0);
@@ -137,10 +128,7 @@ TEST(SsoBlocks, EveryNodeAndCornerHasOnePlace) {
         for (uint32_t n = b.block_node_offsets[k]; n < b.block_node_offsets[k + 1]; ++n) {
           const uint32_t i = b.block_nodes[n];
           for (uint32_t j = mesh.node_elem_offsets[i]; j < mesh.node_elem_offsets[i + 1]; ++j) {
-            const uint32_t e = mesh.node_elems[j];
-            const uint32_t* v = mesh.element(e);
-            const uint32_t local = uint32_t(std::find(v, v + mesh.element_size(e), i) - v);
-            const uint32_t slot = b.corner_slot[mesh.elem_offsets[e] + local];
+            const uint32_t slot = slot_of(i, j);
             ASSERT_EQ(slot, base + (j - mesh.node_elem_offsets[i]));
             used[slot]++;
           }
@@ -151,10 +139,7 @@ TEST(SsoBlocks, EveryNodeAndCornerHasOnePlace) {
       for (size_t s = 0; s < b.seam_nodes.size(); ++s) {
         const uint32_t i = b.seam_nodes[s];
         for (uint32_t j = mesh.node_elem_offsets[i]; j < mesh.node_elem_offsets[i + 1]; ++j) {
-          const uint32_t e = mesh.node_elems[j];
-          const uint32_t* v = mesh.element(e);
-          const uint32_t local = uint32_t(std::find(v, v + mesh.element_size(e), i) - v);
-          const uint32_t slot = b.corner_slot[mesh.elem_offsets[e] + local];
+          const uint32_t slot = slot_of(i, j);
           ASSERT_EQ(slot, SsoBlocks::kSeam | (b.seam_offsets[s] + (j - mesh.node_elem_offsets[i])));
           seam_used[slot & ~SsoBlocks::kSeam]++;
         }
@@ -166,7 +151,7 @@ TEST(SsoBlocks, EveryNodeAndCornerHasOnePlace) {
 
 TEST(SsoBlocks, ShuffledNumberingPutsMostNodesOnSeams) {
   const Mesh local = testing::perturbed_grid(40, 30, 0.3, 5, true);
-  const Mesh random = shuffled(local, 6);
+  const Mesh random = testing::shuffled(local, 6);
   const SsoBlocks a = build_sso_blocks(local, 1024), b = build_sso_blocks(random, 1024);
   EXPECT_LT(a.seam_nodes.size(), local.num_nodes() / 8);
   EXPECT_GT(b.seam_nodes.size(), random.num_nodes() / 2);
@@ -252,7 +237,7 @@ TEST(SsoBlocks, CycleBitIdenticalToPlainCycle) {
 // A tangled state in a shuffled numbering (most elements touch seam nodes): the check counts
 // and marks the invalid elements as the separate check does.
 TEST(SsoBlocks, CheckOfATangledStateMatchesTheSeparateCheck) {
-  const Mesh mesh = shuffled(testing::perturbed_grid(30, 30, 0.45, 11, true), 12);
+  const Mesh mesh = testing::shuffled(testing::perturbed_grid(30, 30, 0.45, 11, true), 12);
   std::vector<Vec2> start = positions_of(mesh);
   for (size_t i = 0; i < start.size(); i += 5)
     if (!mesh.boundary[i]) start[i].x += 0.05;  // far enough to tangle the mesh
