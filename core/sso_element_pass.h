@@ -5,6 +5,7 @@
 // caller passes that as `store(corner, copy)`. Internal to core.
 #pragma once
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -23,6 +24,15 @@ inline bool unit_weights(const SsoCycleParams& params) {
   return params.weights == WeightMode::Equal && params.gain_floor <= 1.0;
 }
 
+/// 1.0 / n for n = 0 .. 63 (entry 0 unused), folded by the compiler with the same IEEE rounding
+/// as the division at run time.
+constexpr std::array<double, 64> make_reciprocals() {
+  std::array<double, 64> r{};
+  for (size_t n = 1; n < r.size(); ++n) r[n] = 1.0 / double(n);
+  return r;
+}
+inline constexpr std::array<double, 64> kReciprocals = make_reciprocals();
+
 /// Eq. 7 for one node whose copies are incidences begin .. end - 1 of node_elems: the weighted
 /// mean of copy(j), weights weight(j), summed in that (CSR) order. Both gathers use it, so their
 /// bits agree.
@@ -32,11 +42,11 @@ Vec2 node_mean(uint32_t begin, uint32_t end, bool unit, Copy&& copy, Weight&& we
   double wsum = 0;
   if (unit) {
     // Every weight is exactly 1: 1 * x == x and the count sums exactly, so skipping the weight
-    // reads gives the same bits.
-    for (uint32_t j = begin; j < end; ++j) {
-      sum += copy(j);
-      wsum += 1.0;
-    }
+    // reads gives the same bits; and 1 / count comes from a table of correctly rounded
+    // reciprocals, the very value the division gives, without a division per node.
+    for (uint32_t j = begin; j < end; ++j) sum += copy(j);
+    const uint32_t count = end - begin;
+    return (count < kReciprocals.size() ? kReciprocals[count] : 1.0 / double(count)) * sum;
   } else {
     for (uint32_t j = begin; j < end; ++j) {
       const double w = weight(j);
