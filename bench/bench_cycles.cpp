@@ -232,8 +232,8 @@ void BM_SsoScaling(benchmark::State& state) {
 // default run() (cycles, best state kept, finish pass, polish), as `meshsmooth smooth` does; and
 // the bare cycle's own buffers (slots, corners, weights, new positions).
 // The blocked cycle the Smoother runs (core/sso_blocks.h): the same positions as the plain
-// cycle, with the check of the positions it starts from (validity and qualities) and the new
-// positions written back, as a step does.
+// cycle, with the check of the positions it starts from (validity, mean and minimum quality)
+// and those positions written into the mesh points, as a step does.
 void BM_SsoBlockedCycle(benchmark::State& state) {
   const int threads = int(state.range(1));
   set_threads(threads);
@@ -246,14 +246,10 @@ void BM_SsoBlockedCycle(benchmark::State& state) {
   std::vector<Vec2> now(mesh.num_nodes()), next;
   for (size_t i = 0; i < now.size(); ++i) now[i] = xy(mesh.points[i]);
   std::vector<uint8_t> valid;
-  std::vector<double> quality;
+  MeanMin summary;
   time_cycles(state, source, threads, [&] {
     sso_cycle_blocked(mesh, blocks, params, movable, now, buffers, next, nullptr,
-                      SsoBlockCheck{&valid, &quality});
-    for (size_t i = 0; i < next.size(); ++i) {
-      mesh.points[i].x = next[i].x;
-      mesh.points[i].y = next[i].y;
-    }
+                      SsoBlockCheck{&valid, &summary}, &mesh.points);
     std::swap(now, next);
     benchmark::DoNotOptimize(mesh.points.data());
   });
@@ -293,9 +289,9 @@ void BM_PeakMemory(benchmark::State& state) {
       for (size_t i = 0; i < now.size(); ++i) now[i] = xy(source.points[i]);
       SsoBlockBuffers buffers;
       std::vector<uint8_t> valid;
-      std::vector<double> quality;
+      MeanMin summary;
       sso_cycle_blocked(source, blocks, default_sso_params(), movable, now, buffers, next, nullptr,
-                        SsoBlockCheck{&valid, &quality});
+                        SsoBlockCheck{&valid, &summary});
       cycle_bytes = double(heap_peak_bytes() - base);
     }
   }

@@ -381,7 +381,7 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   } else {
     const SsoBlockedCycle now = sso_cycle_blocked(mesh_, blocks_, params, movable_, xy_,
                                                   block_buffers_, proposal_, &slide_,
-                                                  SsoBlockCheck{&valid_, &quality_});
+                                                  SsoBlockCheck{&valid_, nullptr});
     known_invalid_ = now.invalid;
     moves = now.moves;
   }
@@ -390,23 +390,18 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   // untangle it, so it only acts from the first valid state on.
   r.guarded = eff.guard && known_invalid_ == 0;
   known_invalid_ = kUnknown;
-#pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
-  for (long i = 0; i < nn; ++i)
-    if (movable_[size_t(i)]) {
-      mesh_.points[size_t(i)].x = proposal_[size_t(i)].x;
-      mesh_.points[size_t(i)].y = proposal_[size_t(i)].y;
-    }
-  // The proposal checked (validity and qualities: valid_, quality_), and the next cycle computed
-  // from it, in one pass; the next cycle is kept if the proposal stays as it is.
-  const SsoBlockedCycle ahead = sso_cycle_blocked(mesh_, blocks_, params, movable_, proposal_,
-                                                  block_buffers_, ahead_, &slide_,
-                                                  SsoBlockCheck{&valid_, &quality_});
+  // The proposal checked (validity: valid_, and the report's quality), written into mesh_.points,
+  // and the next cycle computed from it, in one pass; the next cycle is kept if the proposal
+  // stays as it is.
+  MeanMin summary;
+  const SsoBlockedCycle ahead =
+      sso_cycle_blocked(mesh_, blocks_, params, movable_, proposal_, block_buffers_, ahead_,
+                        &slide_, SsoBlockCheck{&valid_, &summary}, &mesh_.points);
   size_t invalid = ahead.invalid;
   bool moves_measured = true;  // false once a node moves after the cycle
-  // What describes the final positions: quality_ (and valid_) as the pass checked them, or,
-  // once nodes moved after it, a fresh check's summary.
-  enum class Measured { ByCycle, Summary, No } measured = Measured::ByCycle;
-  MeanMin summary;
+  // Whether `summary` (and valid_) describe the final positions: yes as the pass checked them,
+  // and again after a fresh check once nodes moved after it.
+  bool measured = true;
   // Puts node i at x in both position stores.
   auto place = [this](size_t i, Vec2 x) {
     proposal_[i] = x;
@@ -471,10 +466,8 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
     }
     // Pulled-back positions: one pass measures them for the report (one in all, however many
     // rounds the guard took).
-    if (!moves_measured) {
+    if (!moves_measured)
       invalid = sso_check_positions(mesh_, params.metric, &proposal_, valid_, summary);
-      measured = Measured::Summary;
-    }
     for (uint8_t p : pulled_) r.nodes_reset += p;
   }
 
@@ -498,20 +491,18 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
         if (b.min_quality > q0) {
           place(size_t(i), b.position);
           moves_measured = false;
-          measured = Measured::No;
+          measured = false;
           r.nodes_untangled++;
         }
       }
     }
-    if (measured == Measured::No)
-      invalid = sso_check_positions(mesh_, params.metric, &proposal_, valid_, summary);
+    if (!measured) invalid = sso_check_positions(mesh_, params.metric, &proposal_, valid_, summary);
     last_invalid_ = invalid;
   }
 
   if (!moves_measured) moves = sso_block_moves(blocks_, movable_, xy_, proposal_, block_buffers_);
   r.max_move = moves.max;
   r.mean_move = moves.count ? moves.sum / double(moves.count) : 0.0;
-  if (measured == Measured::ByCycle) mean_and_min(quality_, &summary.mean, &summary.min);
   r.mean_quality = summary.mean;
   r.min_quality = summary.min;
   r.invalid = invalid;

@@ -138,7 +138,7 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
                                   const SsoCycleParams& params, const std::vector<uint8_t>& movable,
                                   const std::vector<Vec2>& positions, SsoBlockBuffers& buffers,
                                   std::vector<Vec2>& out, const BoundarySlide* slide,
-                                  const SsoBlockCheck& check) {
+                                  const SsoBlockCheck& check, std::vector<Vec3>* points) {
   const size_t ne = mesh.num_elements();
   const long nblocks = long(blocks.num_blocks());
   const long nseam = long(seam_chunks(blocks));
@@ -149,23 +149,38 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
   buffers.scratch.resize(size_t(std::max(1, max_threads())));
   for (std::vector<Vec2>& s : buffers.scratch) s.resize(blocks.scratch_corners);
   buffers.moves.assign(size_t(nblocks + nseam), MoveSummary{});
-  const bool checking = check.valid && check.quality;
-  if (checking) {
+  uint8_t* valid = nullptr;
+  if (check.valid) {
     check.valid->resize(ne);
-    check.quality->resize(ne);
+    valid = check.valid->data();
   }
-  uint8_t* valid = checking ? check.valid->data() : nullptr;
-  double* quality = checking ? check.quality->data() : nullptr;
-  auto keep_quality = [quality](size_t e, double q) { quality[e] = q; };
+  // The summary: each chunk of kQualitySumChunk elements summed in element order inside its
+  // block (the deform reports its elements in order), the chunk sums in order at the end,
+  // exactly as mean_and_min sums.
+  if (check.summary && blocks.block_elements % kQualitySumChunk != 0)
+    throw std::invalid_argument("sso_cycle_blocked: a quality summary needs blocks of a multiple of " +
+                                std::to_string(kQualitySumChunk) + " elements, not " +
+                                std::to_string(blocks.block_elements));
+  const size_t chunks = (ne + kQualitySumChunk - 1) / kQualitySumChunk;
+  buffers.quality_chunks.assign(check.summary ? chunks : 0, MeanMin{0.0, 2.0});
+  MeanMin* chunk_sums = buffers.quality_chunks.data();
+  const bool summing = check.summary != nullptr;
 
   double* weights = unit ? nullptr : buffers.element_weight.data();
   const detail::ElementPass pass(mesh, params, positions.data(), weights);
   auto weight = [&](uint32_t j) { return weights[mesh.node_elems[j]]; };
-  // A movable node's new position: projected in slide mode, stored, its move counted.
+  // A movable node's new position: projected in slide mode, stored, its move counted; and the
+  // position it starts from mirrored into `points`.
+  Vec3* mirror = points ? points->data() : nullptr;
   auto place = [&](uint32_t i, Vec2 x, MoveSummary& moves) {
     if (slide && slide->slides(i)) x = slide->project(i, x);
     out[i] = x;
-    add_move(moves, positions[i], x);
+    const Vec2 from = positions[i];
+    add_move(moves, from, x);
+    if (mirror) {
+      mirror[i].x = from.x;
+      mirror[i].y = from.y;
+    }
   };
   Vec2* seam = buffers.seam.data();
   const uint32_t* slot = blocks.corner_slot.data();
@@ -190,8 +205,21 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
 #pragma omp for schedule(dynamic, 1)
     for (long k = 0; k < nblocks; ++k) {
       const size_t first = size_t(k) * blocks.block_elements;
-      invalid += pass.deform(first, std::min(first + blocks.block_elements, ne), store, valid,
-                             keep_quality);
+      const size_t last = std::min(first + blocks.block_elements, ne);
+      if (summing) {
+        // Chunk by chunk, the running sum and minimum in registers.
+        for (size_t c0 = first; c0 < last; c0 += kQualitySumChunk) {
+          double sum = 0, lowest = 2.0;
+          invalid += pass.deform(c0, std::min(c0 + kQualitySumChunk, last), store, valid,
+                                 [&](size_t, double q) {
+                                   sum += q;
+                                   lowest = std::min(lowest, q);
+                                 });
+          chunk_sums[c0 / kQualitySumChunk] = MeanMin{sum, lowest};
+        }
+      } else {
+        invalid += pass.deform(first, last, store, valid, [](size_t, double) {});
+      }
       // The block's interior nodes, while their copies are in cache.
       uint32_t base = 0;
       MoveSummary moves;  // a local: a sum in memory would wait on its own stores
@@ -229,6 +257,15 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
     }
   }
   for (uint32_t i : blocks.lone_nodes) out[i] = positions[i];
+  if (summing) {
+    double sum = 0, lowest = 2.0;
+    for (const MeanMin& c : buffers.quality_chunks) {
+      sum += c.mean;
+      lowest = std::min(lowest, c.min);
+    }
+    check.summary->mean = ne ? sum / double(ne) : 0.0;
+    check.summary->min = ne ? lowest : 0.0;
+  }
   SsoBlockedCycle result;
   result.moves = total_moves(buffers.moves);
   result.invalid = invalid;

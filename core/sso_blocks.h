@@ -17,13 +17,15 @@
 #include "core/geometry.h"
 #include "core/mesh.h"
 #include "core/sso.h"
+#include "core/stats.h"
 
 namespace ms {
 
-/// Elements per block: the deformed copies of a block of triangles (about 3 per element, 16 bytes
-/// each) take 192 KiB, well inside a core's L2 cache, and a block of 4096 triangles in a local
-/// numbering leaves about 5 % of the nodes on seams (docs/performance.md).
-constexpr uint32_t kSsoBlockElements = 4096;
+/// Elements per block: mean_and_min's summing chunk (core/stats.h), so that a block's quality sum
+/// is that chunk's and the check needs no quality array. The deformed copies of a block of
+/// triangles (about 3 per element, 16 bytes each) take 384 KiB, inside a core's L2 cache, and a
+/// block of 8192 triangles in a local numbering leaves about 5 % of the nodes on seams.
+constexpr uint32_t kSsoBlockElements = uint32_t(kQualitySumChunk);
 
 /// Where every deformed corner goes and which nodes each block gathers. Built once per mesh
 /// (connectivity only); memory 4 bytes per corner plus 4-8 per node.
@@ -63,12 +65,15 @@ struct SsoBlockBuffers {
   std::vector<Vec2> seam;                  ///< the seam nodes' copies
   std::vector<double> element_weight;      ///< eq. 7 weight of each element (empty: unit weights)
   std::vector<MoveSummary> moves;          ///< per block, then per chunk of seam nodes
+  std::vector<MeanMin> quality_chunks;     ///< the check's sum and minimum per summing chunk
 };
 
 /// Where sso_cycle_blocked puts its check of the positions it starts from.
 struct SsoBlockCheck {
-  std::vector<uint8_t>* valid = nullptr;   ///< valid[e] = polygon_is_valid
-  std::vector<double>* quality = nullptr;  ///< quality[e] = element_quality under params.metric
+  std::vector<uint8_t>* valid = nullptr;  ///< valid[e] = polygon_is_valid
+  /// Mean and minimum element quality under params.metric, mean_and_min's bits; needs blocks of
+  /// a multiple of kQualitySumChunk elements.
+  MeanMin* summary = nullptr;
 };
 
 /// What sso_cycle_blocked measured.
@@ -84,13 +89,17 @@ struct SsoBlockedCycle {
 /// seam chunk, in that fixed order: the same bits for any thread count.
 /// With `check`, the same pass also checks `positions`, at no cost beyond the stores: the deform
 /// computes every element's quality, and the validity takes three products more
-/// (sso_check_positions' verdicts and qualities, bit for bit). The Smoother thus checks the
-/// positions a cycle proposed while it computes the cycle after.
+/// (sso_check_positions' verdicts and summary, bit for bit). The Smoother thus checks the
+/// positions a cycle proposed while it computes the cycle after. With `points`, x and y of every
+/// movable node are set to `positions` on the way (the state the pass starts from), so that a
+/// mesh's points follow it without a pass of their own. Throws std::invalid_argument for a
+/// summary with blocks that are not a multiple of kQualitySumChunk.
 SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
                                   const SsoCycleParams& params, const std::vector<uint8_t>& movable,
                                   const std::vector<Vec2>& positions, SsoBlockBuffers& buffers,
                                   std::vector<Vec2>& out, const BoundarySlide* slide = nullptr,
-                                  const SsoBlockCheck& check = {});
+                                  const SsoBlockCheck& check = {},
+                                  std::vector<Vec3>* points = nullptr);
 
 /// The moves from `before` to `after` summed exactly as sso_cycle_blocked sums them (after the
 /// guard moved nodes back, say).

@@ -128,7 +128,7 @@ def main():
               f"finish pass and the polish), as `meshsmooth smooth` does: "
               f"{mem['run_bytes_per_element']:.0f} bytes per element;")
         w(f"- the blocked SSO cycle's own buffers (corner slots, block and seam lists, seam "
-          f"copies, per-thread scratch, positions now and next, verdicts and qualities): "
+          f"copies, per-thread scratch, positions now and next, verdicts): "
           f"{mem['cycle_bytes_per_element']:.0f} bytes per element.")
         w("")
     load_b = (by.get("BM_LoadObj") or [None])[0]

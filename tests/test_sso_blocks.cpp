@@ -65,6 +65,9 @@ std::vector<Mesh> test_meshes() {
   meshes.push_back(testing::shuffled(testing::perturbed_grid(40, 30, 0.3, 5, true), 6));
   meshes.push_back(testing::shuffled(mixed_grid(30, 20, 7), 8));
   meshes.push_back(with_lone_node(testing::perturbed_grid(20, 20, 0.3, 9, true)));
+  // Several blocks of the default size, so that the quality summary spans blocks.
+  meshes.push_back(testing::perturbed_grid(120, 100, 0.3, 10, true));
+  meshes.push_back(testing::shuffled(mixed_grid(100, 80, 11), 12));
   return meshes;
 }
 
@@ -173,8 +176,9 @@ TEST(SsoBlocks, CycleBitIdenticalToPlainCycle) {
   for (const Mesh& mesh : test_meshes()) {
     const std::vector<uint8_t> movable = free_nodes(mesh, 17);
     const std::vector<uint32_t> slots = incidence_corner_slots(mesh);
-    for (uint32_t block : {8u, 64u, 4096u}) {
+    for (uint32_t block : {8u, 64u, 4096u, kSsoBlockElements, 2 * kSsoBlockElements}) {
       const SsoBlocks blocks = build_sso_blocks(mesh, block);
+      const bool summary_here = block % kQualitySumChunk == 0;
       for (WeightMode weights : {WeightMode::Equal, WeightMode::QualityGain, WeightMode::OneMinusQ})
         for (Metric metric : {Metric::Auto, Metric::MeanRatio}) {
           SsoCycleParams params;
@@ -189,6 +193,8 @@ TEST(SsoBlocks, CycleBitIdenticalToPlainCycle) {
           std::vector<double> expected_quality;
           const size_t expected_invalid =
               check_elements(mesh, metric, &expected_valid, &expected_quality);
+          double expected_mean = 0, expected_min = 0;
+          mean_and_min(expected_quality, &expected_mean, &expected_min);
           const std::vector<Vec2> before = positions_of(mesh);
           for (int threads : {1, 2, 4}) {
 #ifdef _OPENMP
@@ -197,18 +203,28 @@ TEST(SsoBlocks, CycleBitIdenticalToPlainCycle) {
             SsoBlockBuffers buffers;
             std::vector<Vec2> out;
             std::vector<uint8_t> valid;
-            std::vector<double> quality;
-            const SsoBlockedCycle r = sso_cycle_blocked(mesh, blocks, params, movable, before,
-                                                        buffers, out, nullptr,
-                                                        SsoBlockCheck{&valid, &quality});
+            MeanMin summary{-5.0, -5.0};
+            // Points one would not find by chance: the pass must set x and y of every movable
+            // node to its starting position and leave everything else.
+            std::vector<Vec3> points(mesh.num_nodes(), Vec3{7.0, 8.0, 9.0});
+            const SsoBlockedCycle r = sso_cycle_blocked(
+                mesh, blocks, params, movable, before, buffers, out, nullptr,
+                SsoBlockCheck{&valid, summary_here ? &summary : nullptr}, &points);
             ASSERT_TRUE(same_bits(out, expected))
                 << mesh.num_elements() << " elements, block " << block << ", " << threads
                 << " threads";
             EXPECT_EQ(r.invalid, expected_invalid);
             EXPECT_EQ(valid, expected_valid);
-            ASSERT_EQ(std::memcmp(quality.data(), expected_quality.data(),
-                                  quality.size() * sizeof(double)),
-                      0);
+            if (summary_here) {
+              EXPECT_EQ(std::memcmp(&summary.mean, &expected_mean, sizeof(double)), 0);
+              EXPECT_EQ(std::memcmp(&summary.min, &expected_min, sizeof(double)), 0);
+            }
+            for (size_t i = 0; i < points.size(); ++i) {
+              const Vec3 want =
+                  movable[i] ? Vec3{before[i].x, before[i].y, 9.0} : Vec3{7.0, 8.0, 9.0};
+              ASSERT_TRUE(points[i].x == want.x && points[i].y == want.y && points[i].z == want.z)
+                  << "node " << i;
+            }
             // The moves: summed in the blocks' order, the same as sso_block_moves, close to a
             // plain sum, and the same maximum and count.
             const MoveSummary again = sso_block_moves(blocks, movable, before, out, buffers);
@@ -248,19 +264,18 @@ TEST(SsoBlocks, CheckOfATangledStateMatchesTheSeparateCheck) {
   SsoBlockBuffers buffers;
   std::vector<Vec2> out;
   std::vector<uint8_t> valid;
-  std::vector<double> quality;
   const SsoBlockedCycle r = sso_cycle_blocked(mesh, blocks, params, movable, start, buffers, out,
-                                              nullptr, SsoBlockCheck{&valid, &quality});
+                                              nullptr, SsoBlockCheck{&valid, nullptr});
   std::vector<uint8_t> again;
   MeanMin summary;
   const size_t invalid = sso_check_positions(mesh, params.metric, &start, again, summary);
   EXPECT_GT(invalid, 0u);
   EXPECT_EQ(r.invalid, invalid);
   EXPECT_EQ(valid, again);
-  double mean = 0, min = 0;
-  mean_and_min(quality, &mean, &min);
-  EXPECT_EQ(mean, summary.mean);
-  EXPECT_EQ(min, summary.min);
+  // A summary needs blocks of whole summing chunks.
+  EXPECT_THROW(sso_cycle_blocked(mesh, blocks, params, movable, start, buffers, out, nullptr,
+                                 SsoBlockCheck{&valid, &summary}),
+               std::invalid_argument);
 }
 
 // Slide mode: sliding nodes are projected as the Smoother's write-back did.
