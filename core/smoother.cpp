@@ -8,6 +8,7 @@
 #include "core/corner_scratch.h"
 #include "core/error.h"
 #include "core/getme.h"
+#include "core/huge_pages.h"
 #include "core/laplace.h"
 #include "core/node_search.h"
 #include "core/smoother_device.h"
@@ -367,6 +368,10 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   // cycle after, computed while the proposal was checked); mesh_.points gets every change too,
   // so it is always current.
   if (!xy_synced_) {
+    // The step's node arrays on huge pages: first touching 4 KiB pages cost the first step of a
+    // million-element mesh tens of milliseconds (core/huge_pages.h).
+    for (std::vector<Vec2>* v : {&xy_, &proposal_, &ahead_}) reserve_on_huge_pages(*v, size_t(nn));
+    reserve_on_huge_pages(valid_, size_t(ne));
     xy_.resize(size_t(nn));
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
     for (long i = 0; i < nn; ++i) xy_[size_t(i)] = xy(mesh_.points[size_t(i)]);

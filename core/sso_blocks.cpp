@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/huge_pages.h"
 #include "core/sso_element_pass.h"
 #include "core/triangle_lanes.h"
 
@@ -117,6 +118,7 @@ SsoBlocks build_sso_blocks(const Mesh& mesh, uint32_t block_elements) {
   }
   // Each incidence j of node i (element e) is corner elem_offsets[e] + (place of i in e); its copy
   // goes to first_slot[i] + (j - begin). Every corner is one incidence, so each is written once.
+  reserve_on_huge_pages(b.corner_slot, mesh.elem_nodes.size());
   b.corner_slot.resize(mesh.elem_nodes.size());
   const long nodes = long(nn);
 #pragma omp parallel for schedule(static) if (nodes >= kParallelMinItems)
@@ -144,7 +146,9 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
   const long nseam = long(seam_chunks(blocks));
   out.resize(mesh.num_nodes());
   const bool unit = detail::unit_weights(params);
+  if (!unit) reserve_on_huge_pages(buffers.element_weight, ne);
   buffers.element_weight.resize(unit ? 0 : ne);
+  reserve_on_huge_pages(buffers.seam, blocks.seam_corners());
   buffers.seam.resize(blocks.seam_corners());
   buffers.scratch.resize(size_t(std::max(1, max_threads())));
   for (std::vector<Vec2>& s : buffers.scratch) s.resize(blocks.scratch_corners);
