@@ -115,6 +115,26 @@ inline Mesh reentrant_l_shape() {
   return m;
 }
 
+/// The quadrilateral mesh with every element e for which split(e) holds cut into the triangles
+/// (0, 1, 2) and (0, 2, 3): a mixed mesh whose runs of triangles and quadrilaterals the test picks.
+template <class Split>
+inline Mesh split_quads(const Mesh& quads, Split split) {
+  Mesh m;
+  m.dim = 2;
+  m.points = quads.points;
+  for (size_t e = 0; e < quads.num_elements(); ++e) {
+    const uint32_t* v = quads.element(e);
+    if (split(e)) {
+      m.add_element({v[0], v[1], v[2]});
+      m.add_element({v[0], v[2], v[3]});
+    } else {
+      m.add_element({v[0], v[1], v[2], v[3]});
+    }
+  }
+  validate_mesh(m, "split_quads");
+  return m;
+}
+
 /// The mesh with its nodes and elements in a random order (same geometry): the numbering a
 /// locality-blind mesh writer might give.
 inline Mesh shuffled(const Mesh& mesh, uint64_t seed) {

@@ -31,23 +31,9 @@ bool same_bits(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
 // Triangles and quadrilaterals mixed in runs, so that lane blocks of both kinds and mixed blocks
 // all occur.
 Mesh mixed_grid(int nx, int ny, uint32_t seed) {
-  const Mesh quads = testing::perturbed_grid(nx, ny, 0.3, seed, false);
-  Mesh m;
-  m.dim = 2;
-  m.points = quads.points;
-  for (size_t e = 0; e < quads.num_elements(); ++e) {
-    const uint32_t* v = quads.element(e);
-    if ((e / 11) % 2 == 0) {
-      m.add_element({v[0], v[1], v[2]});
-      m.add_element({v[0], v[2], v[3]});
-    } else {
-      m.add_element({v[0], v[1], v[2], v[3]});
-    }
-  }
-  validate_mesh(m, "mixed");
-  return m;
+  return testing::split_quads(testing::perturbed_grid(nx, ny, 0.3, seed, false),
+                              [](size_t e) { return (e / 11) % 2 == 0; });
 }
-
 
 // A mesh with one more node that no element uses.
 Mesh with_lone_node(Mesh mesh) {

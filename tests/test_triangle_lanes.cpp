@@ -174,24 +174,9 @@ TEST(TriangleLanes, QuadLanesBitIdenticalToScalarKernels) {
 // a triangle mesh (every block of eight goes through the lanes, and a short tail does not) and a
 // mixed mesh (the blocks holding a quad go element by element), with equal and gain weights.
 TEST(TriangleLanes, CycleMatchesElementByElementDeform) {
-  Mesh mixed = testing::perturbed_grid(9, 7, 0.3, 5, false);
-  // Split every third quad into two triangles: blocks of eight then mix sizes.
-  {
-    Mesh m;
-    m.dim = 2;
-    m.points = mixed.points;
-    for (size_t e = 0; e < mixed.num_elements(); ++e) {
-      const uint32_t* v = mixed.element(e);
-      if (e % 3 == 0) {
-        m.add_element({v[0], v[1], v[2]});
-        m.add_element({v[0], v[2], v[3]});
-      } else {
-        m.add_element({v[0], v[1], v[2], v[3]});
-      }
-    }
-    validate_mesh(m, "mixed");
-    mixed = m;
-  }
+  // Quadrilaterals with some cut into triangles: blocks of eight then mix sizes.
+  const Mesh mixed = testing::split_quads(testing::perturbed_grid(9, 7, 0.3, 5, false),
+                                          [](size_t e) { return e % 3 == 0; });
   const Mesh triangles = testing::perturbed_grid(9, 7, 0.3, 5, true);
   const Mesh quads = testing::perturbed_grid(9, 7, 0.3, 5, false);  // quadrilateral lanes
   for (const Mesh* mesh : {&triangles, &quads, static_cast<const Mesh*>(&mixed)}) {
@@ -237,23 +222,9 @@ TEST(TriangleLanes, CycleMatchesElementByElementDeform) {
 // bit for bit (meshes of more than one summing chunk), read from the mesh points or from packed
 // positions that differ from them; check_elements (the Smoother's measure) agrees too.
 TEST(TriangleLanes, CheckPositionsMatchesSeparatePasses) {
-  Mesh mixed = testing::perturbed_grid(110, 100, 0.3, 9, false);
-  {
-    Mesh m;
-    m.dim = 2;
-    m.points = mixed.points;
-    for (size_t e = 0; e < mixed.num_elements(); ++e) {
-      const uint32_t* v = mixed.element(e);
-      if (e % 5 < 3) {
-        m.add_element({v[0], v[1], v[2]});
-        m.add_element({v[0], v[2], v[3]});
-      } else {
-        m.add_element({v[0], v[1], v[2], v[3]});
-      }
-    }
-    validate_mesh(m, "mixed");
-    mixed = m;
-  }
+  // Quadrilaterals with some cut into triangles: blocks of eight then mix sizes.
+  const Mesh mixed = testing::split_quads(testing::perturbed_grid(110, 100, 0.3, 9, false),
+                                          [](size_t e) { return e % 5 < 3; });
   const Mesh triangles = testing::perturbed_grid(110, 100, 0.3, 9, true);
   for (const Mesh* mesh : {&triangles, static_cast<const Mesh*>(&mixed)}) {
     ASSERT_GT(mesh->num_elements(), 2 * kQualitySumChunk);
