@@ -227,10 +227,28 @@ void BM_SsoScaling(benchmark::State& state) {
   state.SetLabel("triangle-grid");
 }
 
-// Peak heap bytes per element beyond the loaded mesh: a Smoother built from the mesh (moved in,
-// so the mesh itself is not counted twice) running 3 default steps; the same running the whole
-// default run() (cycles, best state kept, finish pass, polish), as `meshsmooth smooth` does; and
-// the bare cycle's own buffers (slots, corners, weights, new positions).
+// What one blocked cycle needs besides the mesh: the blocks, the movable flags, the positions
+// now and next, the buffers and the check's outputs.
+struct BlockedCycle {
+  SsoBlocks blocks;
+  std::vector<uint8_t> movable;
+  std::vector<Vec2> now, next;
+  SsoBlockBuffers buffers;
+  std::vector<uint8_t> valid;
+  MeanMin summary;
+  explicit BlockedCycle(const Mesh& mesh)
+      : blocks(build_sso_blocks(mesh)), movable(free_nodes(mesh)), now(mesh.num_nodes()) {
+    for (size_t i = 0; i < now.size(); ++i) now[i] = xy(mesh.points[i]);
+  }
+  // One cycle, with the check of its start and (points not null) that start written into
+  // `points`, as a step does; the new positions become the positions now.
+  void run(const Mesh& mesh, std::vector<Vec3>* points) {
+    sso_cycle_blocked(mesh, blocks, default_sso_params(), movable, now, buffers, next, nullptr,
+                      SsoBlockCheck{&valid, &summary}, points);
+    std::swap(now, next);
+  }
+};
+
 // The blocked cycle the Smoother runs (core/sso_blocks.h): the same positions as the plain
 // cycle, with the check of the positions it starts from (validity, mean and minimum quality)
 // and those positions written into the mesh points, as a step does.
@@ -239,22 +257,17 @@ void BM_SsoBlockedCycle(benchmark::State& state) {
   set_threads(threads);
   const Mesh& source = mesh_by_id(int(state.range(0)));
   Mesh mesh = source;
-  const SsoBlocks blocks = build_sso_blocks(mesh);
-  const std::vector<uint8_t> movable = free_nodes(mesh);
-  const SsoCycleParams params = default_sso_params();
-  SsoBlockBuffers buffers;
-  std::vector<Vec2> now(mesh.num_nodes()), next;
-  for (size_t i = 0; i < now.size(); ++i) now[i] = xy(mesh.points[i]);
-  std::vector<uint8_t> valid;
-  MeanMin summary;
+  BlockedCycle cycle(mesh);
   time_cycles(state, source, threads, [&] {
-    sso_cycle_blocked(mesh, blocks, params, movable, now, buffers, next, nullptr,
-                      SsoBlockCheck{&valid, &summary}, &mesh.points);
-    std::swap(now, next);
+    cycle.run(mesh, &mesh.points);
     benchmark::DoNotOptimize(mesh.points.data());
   });
 }
 
+// Peak heap bytes per element beyond the loaded mesh: a Smoother built from the mesh (moved in,
+// so the mesh itself is not counted twice) running 3 default steps; the same running the whole
+// default run() (cycles, best state kept, finish pass, polish), as `meshsmooth smooth` does; and
+// the blocked cycle's own buffers (one cycle with its check).
 void BM_PeakMemory(benchmark::State& state) {
   const Mesh& source = table4_mesh();
   const double ne = double(source.num_elements());
@@ -283,15 +296,8 @@ void BM_PeakMemory(benchmark::State& state) {
     {
       const long long base = heap_live_bytes();
       reset_heap_peak();
-      const SsoBlocks blocks = build_sso_blocks(source);
-      const std::vector<uint8_t> movable = free_nodes(source);
-      std::vector<Vec2> now(source.num_nodes()), next;
-      for (size_t i = 0; i < now.size(); ++i) now[i] = xy(source.points[i]);
-      SsoBlockBuffers buffers;
-      std::vector<uint8_t> valid;
-      MeanMin summary;
-      sso_cycle_blocked(source, blocks, default_sso_params(), movable, now, buffers, next, nullptr,
-                        SsoBlockCheck{&valid, &summary});
+      BlockedCycle cycle(source);
+      cycle.run(source, nullptr);
       cycle_bytes = double(heap_peak_bytes() - base);
     }
   }

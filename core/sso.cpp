@@ -140,31 +140,19 @@ size_t sso_check_positions(const Mesh& mesh, Metric metric, const std::vector<Ve
   SsoCycleParams params;
   params.metric = metric;
   const detail::ElementPass pass(mesh, params, positions ? positions->data() : nullptr, nullptr);
-  // Chunks of kQualitySumChunk elements: each chunk's quality sum and minimum are taken in
-  // element order, the chunks' in chunk order, exactly as mean_and_min does, so the summary has
+  // Chunks of kQualitySumChunk elements, each summed in element order, the chunks in order:
   // mean_and_min's bits without a quality array.
-  const long chunks = long((size_t(ne) + kQualitySumChunk - 1) / kQualitySumChunk);
-  std::vector<double> chunk_sum(static_cast<size_t>(chunks)), chunk_min(chunk_sum.size());
+  std::vector<QualityChunk> chunks((size_t(ne) + kQualitySumChunk - 1) / kQualitySumChunk);
+  const long nchunks = long(chunks.size());
   size_t invalid = 0;  // an integer sum: the same for any thread count
 #pragma omp parallel for schedule(static) reduction(+ : invalid) if (ne >= kParallelMinItems)
-  for (long c = 0; c < chunks; ++c) {
-    double sum = 0, lowest = 2.0;
+  for (long c = 0; c < nchunks; ++c) {
+    QualityChunk& chunk = chunks[size_t(c)];
     invalid += pass.check(size_t(c) * kQualitySumChunk,
                           std::min(size_t(c + 1) * kQualitySumChunk, size_t(ne)), valid.data(),
-                          [&](size_t, double q) {
-                            sum += q;
-                            lowest = std::min(lowest, q);
-                          });
-    chunk_sum[size_t(c)] = sum;
-    chunk_min[size_t(c)] = lowest;
+                          [&chunk](size_t, double q) { chunk.add(q); });
   }
-  double sum = 0, lowest = 2.0;
-  for (long c = 0; c < chunks; ++c) {
-    sum += chunk_sum[size_t(c)];
-    lowest = std::min(lowest, chunk_min[size_t(c)]);
-  }
-  summary.mean = ne ? sum / double(ne) : 0.0;
-  summary.min = ne ? lowest : 0.0;
+  combine_quality_chunks(chunks, size_t(ne), &summary.mean, &summary.min);
   return invalid;
 }
 

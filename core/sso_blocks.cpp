@@ -166,8 +166,8 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
                                 std::to_string(kQualitySumChunk) + " elements, not " +
                                 std::to_string(blocks.block_elements));
   const size_t chunks = (ne + kQualitySumChunk - 1) / kQualitySumChunk;
-  buffers.quality_chunks.assign(check.summary ? chunks : 0, MeanMin{0.0, 2.0});
-  MeanMin* chunk_sums = buffers.quality_chunks.data();
+  buffers.quality_chunks.assign(check.summary ? chunks : 0, QualityChunk{});
+  QualityChunk* chunk_sums = buffers.quality_chunks.data();
   const bool summing = check.summary != nullptr;
 
   double* weights = unit ? nullptr : buffers.element_weight.data();
@@ -213,13 +213,10 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
       if (summing) {
         // Chunk by chunk, the running sum and minimum in registers.
         for (size_t c0 = first; c0 < last; c0 += kQualitySumChunk) {
-          double sum = 0, lowest = 2.0;
+          QualityChunk chunk;
           invalid += pass.deform(c0, std::min(c0 + kQualitySumChunk, last), store, valid,
-                                 [&](size_t, double q) {
-                                   sum += q;
-                                   lowest = std::min(lowest, q);
-                                 });
-          chunk_sums[c0 / kQualitySumChunk] = MeanMin{sum, lowest};
+                                 [&chunk](size_t, double q) { chunk.add(q); });
+          chunk_sums[c0 / kQualitySumChunk] = chunk;
         }
       } else {
         invalid += pass.deform(first, last, store, valid, [](size_t, double) {});
@@ -261,15 +258,8 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
     }
   }
   for (uint32_t i : blocks.lone_nodes) out[i] = positions[i];
-  if (summing) {
-    double sum = 0, lowest = 2.0;
-    for (const MeanMin& c : buffers.quality_chunks) {
-      sum += c.mean;
-      lowest = std::min(lowest, c.min);
-    }
-    check.summary->mean = ne ? sum / double(ne) : 0.0;
-    check.summary->min = ne ? lowest : 0.0;
-  }
+  if (summing)
+    combine_quality_chunks(buffers.quality_chunks, ne, &check.summary->mean, &check.summary->min);
   SsoBlockedCycle result;
   result.moves = total_moves(buffers.moves);
   result.invalid = invalid;

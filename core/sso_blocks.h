@@ -65,7 +65,7 @@ struct SsoBlockBuffers {
   std::vector<Vec2> seam;                  ///< the seam nodes' copies
   std::vector<double> element_weight;      ///< eq. 7 weight of each element (empty: unit weights)
   std::vector<MoveSummary> moves;          ///< per block, then per chunk of seam nodes
-  std::vector<MeanMin> quality_chunks;     ///< the check's sum and minimum per summing chunk
+  std::vector<QualityChunk> quality_chunks;  ///< the check's sum and minimum per summing chunk
 };
 
 /// Where sso_cycle_blocked puts its check of the positions it starts from.

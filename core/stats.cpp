@@ -107,31 +107,30 @@ QualityStats compute_quality_stats(const Mesh& mesh, Metric metric, const StatsO
   return quality_stats(mesh, element_qualities(mesh, metric), options);
 }
 
+void combine_quality_chunks(const std::vector<QualityChunk>& chunks, size_t count, double* mean,
+                            double* min) {
+  double sum = 0, lowest = 2.0;
+  for (const QualityChunk& c : chunks) {
+    sum += c.sum;
+    lowest = std::min(lowest, c.min);
+  }
+  *mean = count == 0 ? 0.0 : sum / double(count);
+  *min = count == 0 ? 0.0 : lowest;
+}
+
 void mean_and_min(const std::vector<double>& quality, double* mean, double* min) {
   // Summed in fixed chunks (in parallel), then the chunk sums in order: the same bits for any
   // thread count, and no serial pass over a million elements after every cycle.
   constexpr size_t kChunk = kQualitySumChunk;
-  const size_t n = quality.size(), chunks = (n + kChunk - 1) / kChunk;
-  std::vector<double> chunk_sum(chunks, 0.0), chunk_min(chunks, 2.0);
+  const size_t n = quality.size();
+  std::vector<QualityChunk> chunks((n + kChunk - 1) / kChunk);
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) if (chunks >= 4)
+#pragma omp parallel for schedule(static) if (chunks.size() >= 4)
 #endif
-  for (long long c = 0; c < (long long)chunks; ++c) {
-    double sum = 0, lowest = 2.0;
-    for (size_t k = size_t(c) * kChunk; k < std::min(n, size_t(c + 1) * kChunk); ++k) {
-      sum += quality[k];
-      lowest = std::min(lowest, quality[k]);
-    }
-    chunk_sum[size_t(c)] = sum;
-    chunk_min[size_t(c)] = lowest;
-  }
-  double sum = 0, lowest = 2.0;
-  for (size_t c = 0; c < chunks; ++c) {
-    sum += chunk_sum[c];
-    lowest = std::min(lowest, chunk_min[c]);
-  }
-  *mean = n == 0 ? 0.0 : sum / double(n);
-  *min = n == 0 ? 0.0 : lowest;
+  for (long long c = 0; c < (long long)chunks.size(); ++c)
+    for (size_t k = size_t(c) * kChunk; k < std::min(n, size_t(c + 1) * kChunk); ++k)
+      chunks[size_t(c)].add(quality[k]);
+  combine_quality_chunks(chunks, n, mean, min);
 }
 
 }  // namespace ms

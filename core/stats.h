@@ -4,6 +4,7 @@
 // statistics are taken from it, so a caller that also needs the values (a VTK export, a smoothing
 // report) evaluates the metric only once.
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -51,8 +52,23 @@ QualityStats quality_stats(const Mesh& mesh, const std::vector<double>& quality,
                            const StatsOptions& options = {});
 
 /// mean_and_min sums in chunks of this many elements (each in order, then the chunk sums in
-/// order): the same bits for any thread count; sso_check_positions sums the same way.
+/// order): the same bits for any thread count. The cycle's checks (sso_check_positions,
+/// sso_cycle_blocked) sum the same way through QualityChunk, without a quality array.
 constexpr size_t kQualitySumChunk = 8192;
+
+/// The sum and minimum of one chunk's qualities, added in element order.
+struct QualityChunk {
+  double sum = 0, min = 2.0;
+  void add(double q) {
+    sum += q;
+    min = std::min(min, q);
+  }
+};
+
+/// Mean and minimum of `count` qualities from their chunks' sums and minima, the chunks in
+/// order (0 and 0 when count is 0): mean_and_min's bits.
+void combine_quality_chunks(const std::vector<QualityChunk>& chunks, size_t count, double* mean,
+                            double* min);
 
 /// Mean and minimum of a quality vector (0 and 0 when empty). Cost O(size).
 void mean_and_min(const std::vector<double>& quality, double* mean, double* min);
