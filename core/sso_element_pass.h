@@ -111,7 +111,7 @@ class ElementPass {
       }
     };
     for (size_t block = first; block < last; block += kTriangleLanes) {
-      const Lanes kind = lanes_for(block, last, true);
+      const Lanes kind = lanes_for(block, last);
       if (kind == Lanes::Triangles) {
         TriangleLanes out;
         sso_deform_triangle_lanes(lane_corners(mesh_, positions_, block), params_.sigma, &out,
@@ -138,7 +138,7 @@ class ElementPass {
     size_t invalid = 0;
     const bool lanes = radius_ratio_metric(params_.metric);
     for (size_t block = first; block < last; block += kTriangleLanes) {
-      if (lanes && lanes_for(block, last, false) == Lanes::Triangles) {
+      if (lanes && block + kTriangleLanes <= last && triangle_block(mesh_, block)) {
         double q[kTriangleLanes];
         check_triangle_lanes(lane_corners(mesh_, positions_, block), valid + block, q);
         for (int l = 0; l < kTriangleLanes; ++l) {
@@ -167,13 +167,12 @@ class ElementPass {
   }
 
  private:
-  // Which lane kernel takes a block of kTriangleLanes elements (None: element by element).
+  // Which lane kernel deforms a block of kTriangleLanes elements (None: element by element).
   enum class Lanes { None, Triangles, Quads };
-  Lanes lanes_for(size_t block, size_t last, bool deforming) const {
+  Lanes lanes_for(size_t block, size_t last) const {
     if (block + kTriangleLanes > last) return Lanes::None;
-    if ((deforming ? triangle_kernel_ : true) && triangle_block(mesh_, block))
-      return Lanes::Triangles;
-    if (deforming && quad_kernel_ && quad_block(mesh_, block)) return Lanes::Quads;
+    if (triangle_kernel_ && triangle_block(mesh_, block)) return Lanes::Triangles;
+    if (quad_kernel_ && quad_block(mesh_, block)) return Lanes::Quads;
     return Lanes::None;
   }
   // One element through the scalar kernels; returns 1 when it is checked and invalid.
