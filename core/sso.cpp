@@ -124,12 +124,12 @@ void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params,
                                  buffers.element_weight.empty() ? nullptr
                                                                 : buffers.element_weight.data());
   Vec2* corners = buffers.corners.data();
-  auto store = [corners](uint32_t c, Vec2 copy) { corners[c] = copy; };
+  auto place = [corners](uint32_t c) { return corners + c; };
   constexpr size_t kRun = 1024;
   const long runs = long((size_t(ne) + kRun - 1) / kRun);
 #pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
   for (long r = 0; r < runs; ++r)
-    pass.deform(size_t(r) * kRun, std::min(size_t(r + 1) * kRun, size_t(ne)), store, nullptr,
+    pass.deform(size_t(r) * kRun, std::min(size_t(r + 1) * kRun, size_t(ne)), place, nullptr,
                 [](size_t, double) {});
 }
 

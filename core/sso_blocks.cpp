@@ -198,11 +198,11 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
     // mispredictions measured as a fifth of the cycle.
     const uintptr_t seam_address = reinterpret_cast<uintptr_t>(seam);
     const uintptr_t scratch_address = reinterpret_cast<uintptr_t>(scratch);
-    auto store = [&](uint32_t c, Vec2 copy) {
+    auto copy_place = [&](uint32_t c) {
       const uint32_t s = slot[c];
       const uintptr_t mask = uintptr_t(0) - uintptr_t(s >> 31);  // all ones for a seam copy
       Vec2* buffer = reinterpret_cast<Vec2*>((seam_address & mask) | (scratch_address & ~mask));
-      buffer[s & ~SsoBlocks::kSeam] = copy;
+      return buffer + (s & ~SsoBlocks::kSeam);
     };
     // Dynamic: blocks differ in cost (seam copies, element kinds), and no result depends on
     // which thread takes which block.
@@ -214,12 +214,12 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
         // Chunk by chunk, the running sum and minimum in registers.
         for (size_t c0 = first; c0 < last; c0 += kQualitySumChunk) {
           QualityChunk chunk;
-          invalid += pass.deform(c0, std::min(c0 + kQualitySumChunk, last), store, valid,
+          invalid += pass.deform(c0, std::min(c0 + kQualitySumChunk, last), copy_place, valid,
                                  [&chunk](size_t, double q) { chunk.add(q); });
           chunk_sums[c0 / kQualitySumChunk] = chunk;
         }
       } else {
-        invalid += pass.deform(first, last, store, valid, [](size_t, double) {});
+        invalid += pass.deform(first, last, copy_place, valid, [](size_t, double) {});
       }
       // The block's interior nodes, while their copies are in cache.
       uint32_t base = 0;

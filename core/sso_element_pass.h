@@ -2,7 +2,7 @@
 // eq. 3-6, with its eq. 7 weight), and the per-element check of a state (validity and quality),
 // over a range of elements. Shared by the cycle in element order (core/sso.cpp) and the blocked
 // cycle (core/sso_blocks.cpp), which differ only in where the deformed corners are stored: the
-// caller passes that as `store(corner, copy)`. Internal to core.
+// caller passes that as `place(corner)`, the address of a corner's copy. Internal to core.
 #pragma once
 #include <algorithm>
 #include <array>
@@ -78,28 +78,30 @@ class ElementPass {
   }
 
   /// Deforms elements first .. last - 1 (first a multiple of kTriangleLanes): corner c's shrunk
-  /// copy goes to store(c, copy), c an index into elem_nodes, and each element's eq. 7 weight to
+  /// copy goes to *place(c), c an index into elem_nodes, and each element's eq. 7 weight to
   /// element_weight. With `valid` not null, also checks the positions deformed, for free: valid[e]
   /// = polygon_is_valid and add_quality(e, q), q the element's quality under params.metric (the
   /// deform computes it anyway). Blocks of kTriangleLanes triangles or quadrilaterals go through
   /// the lane kernels (the same bits as sso_deform_triangle / sso_deform, polygon_is_valid and the
   /// quality), any other block element by element. Returns the number of invalid elements (0
   /// without `valid`).
-  template <class Store, class AddQuality>
-  size_t deform(size_t first, size_t last, Store&& store, uint8_t* valid,
+  template <class Place, class AddQuality>
+  size_t deform(size_t first, size_t last, Place&& place, uint8_t* valid,
                 AddQuality&& add_quality) const {
     size_t invalid = 0;
     double q_before[kTriangleLanes], q_after[kTriangleLanes];
     uint8_t ok[kTriangleLanes];
     double* q_after_or_null = need_q_after_ ? q_after : nullptr;
     uint8_t* ok_or_null = valid ? ok : nullptr;
-    // A block through a lane kernel: its corners stored, weights, verdicts and qualities (q_before
-    // is the element's quality under every metric the kernels take).
-    auto store_block = [&](size_t block, const auto& out, uint32_t corners_per_element) {
+    Vec2* out[4 * kTriangleLanes];  // where the lane kernel puts each corner (LaneOutput)
+    auto places = [&](size_t block, uint32_t corners) {
       const uint32_t c0 = mesh_.elem_offsets[block];
-      for (uint32_t l = 0; l < uint32_t(kTriangleLanes); ++l)
-        for (uint32_t i = 0; i < corners_per_element; ++i)
-          store(c0 + corners_per_element * l + i, Vec2{out.x[i][l], out.y[i][l]});
+      for (uint32_t c = 0; c < corners; ++c) out[c] = place(c0 + c);
+      return out;
+    };
+    // A block through a lane kernel: weights, verdicts and qualities (q_before is the element's
+    // quality under every metric the kernels take).
+    auto block_done = [&](size_t block) {
       for (int l = 0; l < kTriangleLanes; ++l) {
         if (weight_)
           weight_[block + size_t(l)] = weight_of(q_before[l], need_q_after_ ? q_after[l] : 0.0);
@@ -113,18 +115,18 @@ class ElementPass {
     for (size_t block = first; block < last; block += kTriangleLanes) {
       const Lanes kind = lanes_for(block, last);
       if (kind == Lanes::Triangles) {
-        TriangleLanes out;
-        sso_deform_triangle_lanes(lane_corners(mesh_, positions_, block), params_.sigma, &out,
-                                  q_before, q_after_or_null, ok_or_null);
-        store_block(block, out, 3);
+        sso_deform_triangle_lanes(lane_corners(mesh_, positions_, block), params_.sigma,
+                                  places(block, 3 * kTriangleLanes), q_before, q_after_or_null,
+                                  ok_or_null);
+        block_done(block);
       } else if (kind == Lanes::Quads) {
-        QuadLanes out;
-        sso_deform_quad_lanes(lane_corners(mesh_, positions_, block), params_.sigma, &out,
-                              q_before, q_after_or_null, ok_or_null);
-        store_block(block, out, 4);
+        sso_deform_quad_lanes(lane_corners(mesh_, positions_, block), params_.sigma,
+                              places(block, 4 * kTriangleLanes), q_before, q_after_or_null,
+                              ok_or_null);
+        block_done(block);
       } else {
         for (size_t e = block; e < std::min(block + kTriangleLanes, last); ++e)
-          invalid += deform_one(e, store, valid, add_quality);
+          invalid += deform_one(e, place, valid, add_quality);
       }
     }
     return invalid;
@@ -176,8 +178,8 @@ class ElementPass {
     return Lanes::None;
   }
   // One element through the scalar kernels; returns 1 when it is checked and invalid.
-  template <class Store, class AddQuality>
-  size_t deform_one(size_t e, Store& store, uint8_t* valid, AddQuality& add_quality) const {
+  template <class Place, class AddQuality>
+  size_t deform_one(size_t e, Place& place, uint8_t* valid, AddQuality& add_quality) const {
     const uint32_t* v = mesh_.element(e);
     const int n = mesh_.element_size(e);
     CornerScratch shrunk, p;
@@ -190,7 +192,7 @@ class ElementPass {
       f = sso_deform(p, n, params_.metric, params_.lambda_metric, params_.sigma, shrunk);
     }
     const uint32_t c0 = mesh_.elem_offsets[e];
-    for (int i = 0; i < n; ++i) store(c0 + uint32_t(i), shrunk[i]);
+    for (int i = 0; i < n; ++i) *place(c0 + uint32_t(i)) = shrunk[i];
     if (weight_) weight_[e] = weight_of(f.q_before, f.q_after);
     if (!valid) return 0;
     const bool good = polygon_is_valid(p, n);

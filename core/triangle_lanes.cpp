@@ -10,12 +10,29 @@
 // bits.
 #if defined(__x86_64__) && defined(__linux__) && (defined(__GNUC__) || defined(__clang__))
 #define MS_LANE_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+#define MS_LANE_CLONES_BELOW_AVX512 __attribute__((target_clones("avx2", "default")))
 #else
 #define MS_LANE_CLONES
+#define MS_LANE_CLONES_BELOW_AVX512
 #endif
 
 namespace ms {
 namespace {
+
+// The portable kernels' shrunk corners, structure of arrays (corner i of lane l is
+// (x[i][l], y[i][l])), as the lane loops write them.
+template <int n>
+struct ShrunkLanes {
+  double x[n][kTriangleLanes];
+  double y[n][kTriangleLanes];
+  // Each corner to its place (LaneOutput).
+  void store(LaneOutput out) const {
+    for (int l = 0; l < kTriangleLanes; ++l)
+      for (int i = 0; i < n; ++i) *out[n * l + i] = Vec2{x[i][l], y[i][l]};
+  }
+};
+using TriangleLanes = ShrunkLanes<3>;
+using QuadLanes = ShrunkLanes<4>;
 
 // std::max(a, b) and std::min(a, b) exactly: (a < b) ? b : a and (b < a) ? b : a.
 inline double max_of(double a, double b) { return a < b ? b : a; }
@@ -34,11 +51,29 @@ inline double radius_ratio_lane(double la, double lb, double lc, double area2) {
 
 }  // namespace
 
+namespace detail {
 
-MS_LANE_CLONES
-void sso_deform_triangle_lanes(const LaneCorners& in, double sigma, TriangleLanes* shrunk,
-                               double* q_before, double* q_after, uint8_t* valid) {
+bool cpu_has_avx512_lanes() {
+#if MS_TRIANGLE_LANES_AVX512
+  static const bool has = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+           __builtin_cpu_supports("avx512vl");
+  }();
+  return has;
+#else
+  return false;
+#endif
+}
+
+// Machines with AVX-512 take the AVX-512 kernel (core/triangle_lanes_avx512.cpp), so no clone
+// for them here.
+MS_LANE_CLONES_BELOW_AVX512
+void sso_deform_triangle_lanes_portable(const LaneCorners& in, double sigma, LaneOutput out,
+                                        double* q_before, double* q_after, uint8_t* valid) {
   const double third = 1.0 / 3;
+  TriangleLanes lanes;
+  TriangleLanes* const shrunk = &lanes;
   double ok[kTriangleLanes];  // as in check_triangle_lanes: no byte stores in the lane loop
 #pragma omp simd
   for (int l = 0; l < kTriangleLanes; ++l) {
@@ -93,6 +128,7 @@ void sso_deform_triangle_lanes(const LaneCorners& in, double sigma, TriangleLane
   }
   if (valid)
     for (int l = 0; l < kTriangleLanes; ++l) valid[l] = ok[l] != 0.0 ? 1 : 0;
+  lanes.store(out);
   if (!q_after) return;
 #pragma omp simd
   for (int l = 0; l < kTriangleLanes; ++l) {
@@ -107,6 +143,17 @@ void sso_deform_triangle_lanes(const LaneCorners& in, double sigma, TriangleLane
                                    std::sqrt(e1x * e1x + e1y * e1y),
                                    std::sqrt(e2x * e2x + e2y * e2y), area2);
   }
+}
+
+}  // namespace detail
+
+void sso_deform_triangle_lanes(const LaneCorners& in, double sigma, LaneOutput shrunk,
+                               double* q_before, double* q_after, uint8_t* valid) {
+#if MS_TRIANGLE_LANES_AVX512
+  if (detail::cpu_has_avx512_lanes())
+    return detail::sso_deform_triangle_lanes_avx512(in, sigma, shrunk, q_before, q_after, valid);
+#endif
+  detail::sso_deform_triangle_lanes_portable(in, sigma, shrunk, q_before, q_after, valid);
 }
 
 namespace {
@@ -147,9 +194,11 @@ inline double mean_ratio_quad_lane(const double* px, const double* py, double ca
 }  // namespace
 
 MS_LANE_CLONES
-void sso_deform_quad_lanes(const LaneCorners& in, double sigma, QuadLanes* shrunk,
+void sso_deform_quad_lanes(const LaneCorners& in, double sigma, LaneOutput out,
                            double* q_before, double* q_after, uint8_t* valid) {
   const QuadCorner rc = quad_corner();
+  QuadLanes lanes;
+  QuadLanes* const shrunk = &lanes;
   double ok[kTriangleLanes];
 #pragma omp simd
   for (int l = 0; l < kTriangleLanes; ++l) {
@@ -205,6 +254,7 @@ void sso_deform_quad_lanes(const LaneCorners& in, double sigma, QuadLanes* shrun
   }
   if (valid)
     for (int l = 0; l < kTriangleLanes; ++l) valid[l] = ok[l] != 0.0 ? 1 : 0;
+  lanes.store(out);
   if (!q_after) return;
 #pragma omp simd
   for (int l = 0; l < kTriangleLanes; ++l) {

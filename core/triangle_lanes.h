@@ -2,9 +2,10 @@
 // core/sso_triangle.h and the validity test plus radius ratio of every quality pass. Each lane
 // performs exactly the scalar kernel's IEEE operations in the same order (branches become
 // selects, and sqrt and division are correctly rounded in vector registers too), so the results
-// are bit-identical to sso_deform_triangle, polygon_is_valid and radius_ratio; the compiler turns
-// the lane loops into AVX-512, AVX2 or SSE2 code, picked at run time for the machine
-// (tests/test_triangle_lanes.cpp checks the bits against the scalar kernels).
+// are bit-identical to sso_deform_triangle, polygon_is_valid and radius_ratio. The compiler turns
+// the lane loops into AVX-512, AVX2 or SSE2 code, picked at run time for the machine; the SSO of
+// triangles also has a hand-written AVX-512 kernel, which the compiler's vectoriser does not
+// match (tests/test_triangle_lanes.cpp checks every implementation against the scalar kernels).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -16,13 +17,6 @@
 namespace ms {
 
 constexpr int kTriangleLanes = 8;
-
-/// Eight triangles' shrunk corners, structure of arrays: corner i of lane l is
-/// (x[i][l], y[i][l]).
-struct TriangleLanes {
-  double x[3][kTriangleLanes];
-  double y[3][kTriangleLanes];
-};
 
 /// Where a lane kernel reads its corners: corner i of lane l of an n-gon block is node
 /// nodes[n * l + i], at (coords[stride * node], coords[stride * node + 1]). The kernels read them
@@ -49,27 +43,48 @@ inline LaneCorners lane_corners(const Mesh& mesh, const Vec2* positions, size_t 
   return c;
 }
 
+/// Where a lane kernel writes its shrunk corners: corner i of lane l of an n-gon block goes to
+/// *out[n * l + i] (the same numbering as LaneCorners::nodes). Straight from vector registers to
+/// their places: a structure of arrays first, read back corner by corner to be stored, stalled on
+/// the store buffer as the corner reads once did.
+using LaneOutput = Vec2* const*;
+
 /// sso_deform_triangle on each lane: shrunk corners, the input's radius ratio (which is
 /// radius_ratio of the input, bit for bit), (q_after not null) the shrunk triangle's, and (valid
-/// not null) polygon_is_valid of the input.
-void sso_deform_triangle_lanes(const LaneCorners& in, double sigma, TriangleLanes* shrunk,
+/// not null) polygon_is_valid of the input. Runs the AVX-512 kernel where the CPU has it, else
+/// the portable lane loop; both give the same bits.
+void sso_deform_triangle_lanes(const LaneCorners& in, double sigma, LaneOutput shrunk,
                                double* q_before, double* q_after, uint8_t* valid = nullptr);
+
+// An AVX-512 kernel exists on x86-64 builds by GCC (core/triangle_lanes_avx512.cpp: it selects
+// the instruction set with GCC's target pragma).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define MS_TRIANGLE_LANES_AVX512 1
+#else
+#define MS_TRIANGLE_LANES_AVX512 0
+#endif
+
+namespace detail {
+/// The two implementations behind sso_deform_triangle_lanes, for the tests that compare them.
+void sso_deform_triangle_lanes_portable(const LaneCorners& in, double sigma, LaneOutput shrunk,
+                                        double* q_before, double* q_after, uint8_t* valid);
+/// Whether this CPU runs the AVX-512 kernel (AVX-512 F, DQ and VL).
+bool cpu_has_avx512_lanes();
+#if MS_TRIANGLE_LANES_AVX512
+/// The AVX-512 kernel; only where cpu_has_avx512_lanes().
+void sso_deform_triangle_lanes_avx512(const LaneCorners& in, double sigma, LaneOutput shrunk,
+                                      double* q_before, double* q_after, uint8_t* valid);
+#endif
+}  // namespace detail
 
 /// Per lane: valid[l] = polygon_is_valid of the triangle, quality[l] = its radius_ratio.
 void check_triangle_lanes(const LaneCorners& in, uint8_t* valid, double* quality);
-
-/// Eight quadrilaterals' shrunk corners, structure of arrays: corner i of lane l is
-/// (x[i][l], y[i][l]).
-struct QuadLanes {
-  double x[4][kTriangleLanes];
-  double y[4][kTriangleLanes];
-};
 
 /// sso_deform(p, 4, MeanRatio, MeanRatio, sigma, shrunk) on each lane, bit for bit: shrunk
 /// corners, the input's mean ratio (mean_ratio(p, 4), which is also element_quality of a planar
 /// quadrilateral under every metric the cycle's kernels take), the shrunk one's when q_after is
 /// not null, and polygon_is_valid of the input when valid is not null.
-void sso_deform_quad_lanes(const LaneCorners& in, double sigma, QuadLanes* shrunk,
+void sso_deform_quad_lanes(const LaneCorners& in, double sigma, LaneOutput shrunk,
                            double* q_before, double* q_after, uint8_t* valid = nullptr);
 
 /// True when elements first .. first + kTriangleLanes - 1 exist and are all quadrilaterals.

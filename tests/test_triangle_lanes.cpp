@@ -44,19 +44,50 @@ struct LaneInput {
   LaneCorners from_points() const { return {&points[0].x, 3, nodes}; }
 };
 
-// Runs both lane kernels on eight triangles and compares every output with the scalar kernels.
-void expect_lanes_match(const Vec2 (*tri)[3], double sigma) {
+// Where a lane kernel puts the shrunk corners: corner i of lane l through place[n * l + i] into a
+// shuffled slot of `corner`, as a mesh's corner slots are shuffled.
+template <int n>
+struct LaneSink {
+  static constexpr int kCount = n * kTriangleLanes;
+  Vec2 corner[kCount] = {};
+  Vec2* place[kCount];
+  static int slot(int c) { return (c * 5 + 3) % kCount; }  // 5 is prime to 24 and 32
+  LaneSink() {
+    for (int c = 0; c < kCount; ++c) place[c] = &corner[slot(c)];
+  }
+  Vec2 at(int l, int i) const { return corner[slot(n * l + i)]; }
+};
+
+using TriangleKernel = void (*)(const LaneCorners&, double, LaneOutput, double*, double*,
+                                uint8_t*);
+
+// The implementations behind sso_deform_triangle_lanes that this CPU can run, by name.
+std::vector<std::pair<const char*, TriangleKernel>> triangle_kernels() {
+  std::vector<std::pair<const char*, TriangleKernel>> k = {
+      {"dispatched", [](const LaneCorners& in, double sigma, LaneOutput out, double* qb,
+                        double* qa, uint8_t* valid) {
+         sso_deform_triangle_lanes(in, sigma, out, qb, qa, valid);
+       }},
+      {"portable", detail::sso_deform_triangle_lanes_portable}};
+#if MS_TRIANGLE_LANES_AVX512
+  if (detail::cpu_has_avx512_lanes())
+    k.push_back({"avx512", detail::sso_deform_triangle_lanes_avx512});
+#endif
+  return k;
+}
+
+void expect_lanes_match(const Vec2 (*tri)[3], double sigma, TriangleKernel kernel) {
   const LaneInput<3> input(tri);
-  TriangleLanes out{}, out_points{};
+  LaneSink<3> out, out_points;
   double qb[kTriangleLanes], qa[kTriangleLanes], quality[kTriangleLanes];
   double qb_points[kTriangleLanes], quality_points[kTriangleLanes];
   uint8_t valid[kTriangleLanes], deform_valid[kTriangleLanes], valid_points[kTriangleLanes];
-  sso_deform_triangle_lanes(input.packed(), sigma, &out, qb, qa, deform_valid);
+  kernel(input.packed(), sigma, out.place, qb, qa, deform_valid);
   check_triangle_lanes(input.packed(), valid, quality);
   // The same corners read from mesh points (stride 3) give the same bits.
-  sso_deform_triangle_lanes(input.from_points(), sigma, &out_points, qb_points, nullptr);
+  kernel(input.from_points(), sigma, out_points.place, qb_points, nullptr, nullptr);
   check_triangle_lanes(input.from_points(), valid_points, quality_points);
-  EXPECT_EQ(std::memcmp(&out, &out_points, sizeof out), 0);
+  EXPECT_EQ(std::memcmp(out.corner, out_points.corner, sizeof out.corner), 0);
   EXPECT_EQ(std::memcmp(qb, qb_points, sizeof qb), 0);
   EXPECT_EQ(std::memcmp(quality, quality_points, sizeof quality), 0);
   EXPECT_EQ(std::memcmp(valid, valid_points, sizeof valid), 0);
@@ -67,14 +98,23 @@ void expect_lanes_match(const Vec2 (*tri)[3], double sigma) {
     EXPECT_TRUE(same_bits(qb[l], q_before)) << l << ": " << qb[l] << " vs " << q_before;
     EXPECT_TRUE(same_bits(qa[l], q_after)) << l << ": " << qa[l] << " vs " << q_after;
     for (int i = 0; i < 3; ++i) {
-      EXPECT_TRUE(same_bits(out.x[i][l], shrunk[i].x)) << l << " corner " << i;
-      EXPECT_TRUE(same_bits(out.y[i][l], shrunk[i].y)) << l << " corner " << i;
+      EXPECT_TRUE(same_bits(out.at(l, i).x, shrunk[i].x)) << l << " corner " << i;
+      EXPECT_TRUE(same_bits(out.at(l, i).y, shrunk[i].y)) << l << " corner " << i;
     }
     EXPECT_EQ(valid[l], polygon_is_valid(tri[l], 3) ? 1 : 0) << l;
     EXPECT_EQ(deform_valid[l], valid[l]) << l;
     const double rr = radius_ratio(tri[l][0], tri[l][1], tri[l][2]);
     EXPECT_TRUE(same_bits(quality[l], rr)) << l << ": " << quality[l] << " vs " << rr;
     EXPECT_TRUE(same_bits(qb[l], rr)) << l;  // the deform's q_before serves as the check's
+  }
+}
+
+// Runs the deform kernels (every implementation) and the check kernel on eight triangles and
+// compares every output with the scalar kernels.
+void expect_lanes_match(const Vec2 (*tri)[3], double sigma) {
+  for (const auto& [name, kernel] : triangle_kernels()) {
+    SCOPED_TRACE(name);
+    expect_lanes_match(tri, sigma, kernel);
   }
 }
 
@@ -119,12 +159,12 @@ TEST(TriangleLanes, BitIdenticalOnDegenerateTriangles) {
 // polygon_is_valid: convex, non-convex, inverted, bow-tie and degenerate quadrilaterals.
 void expect_quad_lanes_match(const Vec2 (*quad)[4], double sigma) {
   const LaneInput<4> input(quad);
-  QuadLanes out{}, out_points{};
+  LaneSink<4> out, out_points;
   double qb[kTriangleLanes], qa[kTriangleLanes], qb_points[kTriangleLanes];
   uint8_t valid[kTriangleLanes];
-  sso_deform_quad_lanes(input.packed(), sigma, &out, qb, qa, valid);
-  sso_deform_quad_lanes(input.from_points(), sigma, &out_points, qb_points, nullptr);
-  EXPECT_EQ(std::memcmp(&out, &out_points, sizeof out), 0);
+  sso_deform_quad_lanes(input.packed(), sigma, out.place, qb, qa, valid);
+  sso_deform_quad_lanes(input.from_points(), sigma, out_points.place, qb_points, nullptr);
+  EXPECT_EQ(std::memcmp(out.corner, out_points.corner, sizeof out.corner), 0);
   EXPECT_EQ(std::memcmp(qb, qb_points, sizeof qb), 0);
   for (int l = 0; l < kTriangleLanes; ++l) {
     Vec2 shrunk[4];
@@ -133,8 +173,8 @@ void expect_quad_lanes_match(const Vec2 (*quad)[4], double sigma) {
     EXPECT_TRUE(same_bits(qb[l], mean_ratio(quad[l], 4))) << l;
     EXPECT_TRUE(same_bits(qa[l], f.q_after)) << l << ": " << qa[l] << " vs " << f.q_after;
     for (int i = 0; i < 4; ++i) {
-      EXPECT_TRUE(same_bits(out.x[i][l], shrunk[i].x)) << l << " corner " << i;
-      EXPECT_TRUE(same_bits(out.y[i][l], shrunk[i].y)) << l << " corner " << i;
+      EXPECT_TRUE(same_bits(out.at(l, i).x, shrunk[i].x)) << l << " corner " << i;
+      EXPECT_TRUE(same_bits(out.at(l, i).y, shrunk[i].y)) << l << " corner " << i;
     }
     EXPECT_EQ(valid[l], polygon_is_valid(quad[l], 4) ? 1 : 0) << l;
   }
