@@ -65,9 +65,6 @@ SsoBlocks build_sso_blocks(const Mesh& mesh, uint32_t block_elements) {
   if (block_elements == 0 || block_elements % kTriangleLanes != 0)
     throw std::invalid_argument("build_sso_blocks: block size " + std::to_string(block_elements) +
                                 " is not a positive multiple of " + std::to_string(kTriangleLanes));
-  if (mesh.elem_nodes.size() >= SsoBlocks::kSeam)
-    throw std::invalid_argument("build_sso_blocks: " + std::to_string(mesh.elem_nodes.size()) +
-                                " corners; at most 2^31 - 1 are supported");
   SsoBlocks b;
   b.block_elements = block_elements;
   const size_t nn = mesh.num_nodes(), ne = mesh.num_elements();
@@ -93,45 +90,69 @@ SsoBlocks build_sso_blocks(const Mesh& mesh, uint32_t block_elements) {
     }
   }
   // Interior nodes by block (a counting sort, so each block's stay ascending), and where each
-  // node's first copy goes: its block's running count, or its place in the seam buffer.
+  // node's copies start: in interior_corners (its block's interior copies follow those of the
+  // blocks before, in the block's node order), or in the seam buffer.
   b.block_node_offsets.assign(nblocks + 1, 0);
   for (size_t i = 0; i < nn; ++i)
     if (owner[i] != kNone) b.block_node_offsets[owner[i] + 1]++;
   for (size_t k = 0; k < nblocks; ++k) b.block_node_offsets[k + 1] += b.block_node_offsets[k];
   b.block_nodes.resize(b.block_node_offsets.back());
-  std::vector<uint32_t> first_slot(nn, 0), fill(b.block_node_offsets.begin(),
+  std::vector<uint32_t> first_copy(nn, 0), fill(b.block_node_offsets.begin(),
                                                b.block_node_offsets.end() - 1);
   std::vector<uint32_t> block_copies(nblocks, 0);
   for (size_t i = 0; i < nn; ++i) {
     if (owner[i] == kNone) continue;
     b.block_nodes[fill[owner[i]]++] = uint32_t(i);
-    first_slot[i] = block_copies[owner[i]];
+    first_copy[i] = block_copies[owner[i]];
     block_copies[owner[i]] += mesh.node_elem_offsets[i + 1] - mesh.node_elem_offsets[i];
   }
-  for (uint32_t c : block_copies) b.scratch_corners = std::max(b.scratch_corners, c);
+  b.interior_offsets.assign(nblocks + 1, 0);
+  for (size_t k = 0; k < nblocks; ++k)
+    b.interior_offsets[k + 1] = b.interior_offsets[k] + block_copies[k];
+  for (size_t i = 0; i < nn; ++i)
+    if (owner[i] != kNone) first_copy[i] += b.interior_offsets[owner[i]];
+  for (size_t k = 0; k < nblocks; ++k)
+    b.scratch_corners = std::max(b.scratch_corners, b.block_corner(mesh, k + 1) - b.block_corner(mesh, k));
   b.seam_offsets.assign(b.seam_nodes.size() + 1, 0);
   for (size_t k = 0; k < b.seam_nodes.size(); ++k) {
     const uint32_t i = b.seam_nodes[k];
-    first_slot[i] = b.seam_offsets[k] | SsoBlocks::kSeam;
     b.seam_offsets[k + 1] =
         b.seam_offsets[k] + mesh.node_elem_offsets[i + 1] - mesh.node_elem_offsets[i];
   }
-  // Each incidence j of node i (element e) is corner elem_offsets[e] + (place of i in e); its copy
-  // goes to first_slot[i] + (j - begin). Every corner is one incidence, so each is written once.
-  reserve_on_huge_pages(b.corner_slot, mesh.elem_nodes.size());
-  b.corner_slot.resize(mesh.elem_nodes.size());
+  // Incidence j of node i (element e) is corner elem_offsets[e] + (place of i in e), at that
+  // corner minus its block's first corner in the scratch buffer.
+  auto scratch_corner = [&](uint32_t i, uint32_t j) {
+    const uint32_t e = mesh.node_elems[j];
+    const uint32_t* v = mesh.element(e);
+    uint32_t local = 0;
+    while (v[local] != i) ++local;
+    return mesh.elem_offsets[e] + local - b.block_corner(mesh, e / block_elements);
+  };
+  reserve_on_huge_pages(b.interior_corners, b.interior_offsets.back());
+  b.interior_corners.resize(b.interior_offsets.back());
   const long nodes = long(nn);
 #pragma omp parallel for schedule(static) if (nodes >= kParallelMinItems)
   for (long i = 0; i < nodes; ++i) {
+    if (owner[size_t(i)] == kNone) continue;
     const uint32_t begin = mesh.node_elem_offsets[size_t(i)];
     const uint32_t end = mesh.node_elem_offsets[size_t(i) + 1];
-    for (uint32_t j = begin; j < end; ++j) {
-      const uint32_t e = mesh.node_elems[j];
-      const uint32_t* v = mesh.element(e);
-      uint32_t local = 0;
-      while (v[local] != uint32_t(i)) ++local;
-      b.corner_slot[mesh.elem_offsets[e] + local] = first_slot[size_t(i)] + (j - begin);
-    }
+    for (uint32_t j = begin; j < end; ++j)
+      b.interior_corners[first_copy[size_t(i)] + (j - begin)] = scratch_corner(uint32_t(i), j);
+  }
+  // The seam copies by the block that deforms them (a counting sort over the seam incidences).
+  b.seam_export_offsets.assign(nblocks + 1, 0);
+  for (uint32_t i : b.seam_nodes)
+    for (uint32_t j = mesh.node_elem_offsets[i]; j < mesh.node_elem_offsets[i + 1]; ++j)
+      b.seam_export_offsets[mesh.node_elems[j] / block_elements + 1]++;
+  for (size_t k = 0; k < nblocks; ++k) b.seam_export_offsets[k + 1] += b.seam_export_offsets[k];
+  b.seam_exports.resize(b.seam_export_offsets.back());
+  fill.assign(b.seam_export_offsets.begin(), b.seam_export_offsets.end() - 1);
+  for (size_t k = 0; k < b.seam_nodes.size(); ++k) {
+    const uint32_t i = b.seam_nodes[k];
+    const uint32_t begin = mesh.node_elem_offsets[i];
+    for (uint32_t j = begin; j < mesh.node_elem_offsets[i + 1]; ++j)
+      b.seam_exports[fill[mesh.node_elems[j] / block_elements]++] = {
+          scratch_corner(i, j), b.seam_offsets[k] + (j - begin)};
   }
   return b;
 }
@@ -172,14 +193,21 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
 
   double* weights = unit ? nullptr : buffers.element_weight.data();
   const detail::ElementPass pass(mesh, params, positions.data(), weights);
-  auto weight = [&](uint32_t j) { return weights[mesh.node_elems[j]]; };
+  const uint32_t* node_elems = mesh.node_elems.data();
+  auto weight = [weights, node_elems](uint32_t j) { return weights[node_elems[j]]; };
+  // The node loops work on plain pointers held in locals: through the vectors, every store to a
+  // node made the compiler load their data pointers again.
+  Vec2* const next = out.data();
+  const Vec2* const now = positions.data();
+  const uint8_t* const moves_freely = movable.data();
+  const BoundarySlide* const sliding = slide && slide->num_sliding() > 0 ? slide : nullptr;
   // A movable node's new position: projected in slide mode, stored, its move counted; and the
   // position it starts from mirrored into `points`.
-  Vec3* mirror = points ? points->data() : nullptr;
-  auto place = [&](uint32_t i, Vec2 x, MoveSummary& moves) {
-    if (slide && slide->slides(i)) x = slide->project(i, x);
-    out[i] = x;
-    const Vec2 from = positions[i];
+  Vec3* const mirror = points ? points->data() : nullptr;
+  auto place = [=](uint32_t i, Vec2 x, MoveSummary& moves) {
+    if (sliding && sliding->slides(i)) x = sliding->project(i, x);
+    next[i] = x;
+    const Vec2 from = now[i];
     add_move(moves, from, x);
     if (mirror) {
       mirror[i].x = from.x;
@@ -187,29 +215,20 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
     }
   };
   Vec2* seam = buffers.seam.data();
-  const uint32_t* slot = blocks.corner_slot.data();
+  const uint32_t* interior_corners = blocks.interior_corners.data();
   const uint32_t* offsets = mesh.node_elem_offsets.data();
   size_t invalid = 0;
 #pragma omp parallel if (long(ne) >= kParallelMinItems) reduction(+ : invalid)
   {
     Vec2* scratch = buffers.scratch[size_t(thread_index())].data();
-    // The buffer chosen by a mask, not a branch (which the compiler makes of a ?: here): whether
-    // a corner is a seam node's follows no pattern the branch predictor could learn, and the
-    // mispredictions measured as a fifth of the cycle.
-    const uintptr_t seam_address = reinterpret_cast<uintptr_t>(seam);
-    const uintptr_t scratch_address = reinterpret_cast<uintptr_t>(scratch);
-    auto copy_place = [&](uint32_t c) {
-      const uint32_t s = slot[c];
-      const uintptr_t mask = uintptr_t(0) - uintptr_t(s >> 31);  // all ones for a seam copy
-      Vec2* buffer = reinterpret_cast<Vec2*>((seam_address & mask) | (scratch_address & ~mask));
-      return buffer + (s & ~SsoBlocks::kSeam);
-    };
     // Dynamic: blocks differ in cost (seam copies, element kinds), and no result depends on
     // which thread takes which block.
 #pragma omp for schedule(dynamic, 1)
     for (long k = 0; k < nblocks; ++k) {
       const size_t first = size_t(k) * blocks.block_elements;
       const size_t last = std::min(first + blocks.block_elements, ne);
+      Vec2* const block_scratch = scratch - blocks.block_corner(mesh, size_t(k));
+      auto copy_place = [block_scratch](uint32_t c) { return block_scratch + c; };
       if (summing) {
         // Chunk by chunk, the running sum and minimum in registers.
         for (size_t c0 = first; c0 < last; c0 += kQualitySumChunk) {
@@ -221,18 +240,24 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
       } else {
         invalid += pass.deform(first, last, copy_place, valid, [](size_t, double) {});
       }
-      // The block's interior nodes, while their copies are in cache.
+      // The seam nodes' copies to the shared buffer, and the block's interior nodes, while
+      // their copies are in cache.
+      for (uint32_t x = blocks.seam_export_offsets[size_t(k)];
+           x < blocks.seam_export_offsets[size_t(k) + 1]; ++x)
+        seam[blocks.seam_exports[x].seam] = scratch[blocks.seam_exports[x].scratch];
+      const uint32_t* copies = interior_corners + blocks.interior_offsets[size_t(k)];
+      const uint32_t* const block_nodes = blocks.block_nodes.data();
+      const uint32_t nodes_end = blocks.block_node_offsets[size_t(k) + 1];
       uint32_t base = 0;
       MoveSummary moves;  // a local: a sum in memory would wait on its own stores
-      for (uint32_t n = blocks.block_node_offsets[size_t(k)];
-           n < blocks.block_node_offsets[size_t(k) + 1]; ++n) {
-        const uint32_t i = blocks.block_nodes[n];
+      for (uint32_t n = blocks.block_node_offsets[size_t(k)]; n < nodes_end; ++n) {
+        const uint32_t i = block_nodes[n];
         const uint32_t begin = offsets[i], end = offsets[i + 1];
-        if (movable[i]) {
-          auto copy = [&](uint32_t j) { return scratch[base + (j - begin)]; };
+        if (moves_freely[i]) {
+          auto copy = [&](uint32_t j) { return scratch[copies[base + (j - begin)]]; };
           place(i, detail::node_mean(begin, end, unit, copy, weight), moves);
         } else {
-          out[i] = positions[i];
+          next[i] = now[i];
         }
         base += end - begin;
       }
@@ -246,12 +271,12 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
       for (size_t n = size_t(k) * kSeamChunk; n < last; ++n) {
         const uint32_t i = blocks.seam_nodes[n];
         const uint32_t begin = offsets[i], end = offsets[i + 1];
-        if (movable[i]) {
+        if (moves_freely[i]) {
           const uint32_t base = blocks.seam_offsets[n];
           auto copy = [&](uint32_t j) { return seam[base + (j - begin)]; };
           place(i, detail::node_mean(begin, end, unit, copy, weight), moves);
         } else {
-          out[i] = positions[i];
+          next[i] = now[i];
         }
       }
       buffers.moves[size_t(nblocks + k)] = moves;

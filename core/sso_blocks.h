@@ -9,6 +9,7 @@
 // after all blocks. Every node sums the same copies in the same CSR order as sso_gather_nodes, so
 // the positions are the plain cycle's bit for bit, for any thread count and any block size.
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -28,29 +29,42 @@ namespace ms {
 constexpr uint32_t kSsoBlockElements = uint32_t(kQualitySumChunk);
 
 /// Where every deformed corner goes and which nodes each block gathers. Built once per mesh
-/// (connectivity only); memory 4 bytes per corner plus 4-8 per node.
+/// (connectivity only); memory 4 bytes per corner (8 for a seam node's) plus 4-8 per node.
 struct SsoBlocks {
-  static constexpr uint32_t kSeam = 0x80000000u;  ///< corner_slot flag: a seam copy
   uint32_t block_elements = kSsoBlockElements;
-  /// Per corner c (an index into elem_nodes): the slot of its copy, in its block's scratch buffer
-  /// for an interior node, or kSeam | slot in the seam buffer. A node's copies are consecutive
-  /// slots in its CSR order.
-  std::vector<uint32_t> corner_slot;
+  /// A block's corners are deformed into a per-thread scratch buffer in element order (corner c
+  /// at c - block_corner(block)): stores in sequence. Gathering them by node then reads scattered
+  /// within the block, which costs less than scattered stores (on the Table 4 mesh the scattered
+  /// stores took 14 % of a step; reading scattered instead, a step is about 3 % faster).
+  uint32_t block_corner(const Mesh& mesh, size_t block) const {
+    return mesh.elem_offsets[std::min(block * block_elements, mesh.num_elements())];
+  }
   /// Interior nodes of block b: block_nodes[block_node_offsets[b] .. block_node_offsets[b + 1]),
-  /// ascending; their copies lie in the scratch buffer in that order.
+  /// ascending.
   std::vector<uint32_t> block_node_offsets, block_nodes;
+  /// The interior nodes' copies, block by block in that node order, each node's in CSR order:
+  /// the scratch index of each. Block b's start at interior_offsets[b].
+  std::vector<uint32_t> interior_corners, interior_offsets;
   /// Seam nodes, ascending; seam node k's copies start at seam_offsets[k] in the seam buffer.
   std::vector<uint32_t> seam_nodes, seam_offsets;
+  /// A seam node's copy: from the scratch index of its block to the seam buffer.
+  struct SeamExport {
+    uint32_t scratch, seam;
+  };
+  /// The seam copies block b deforms: seam_exports[seam_export_offsets[b] ..
+  /// seam_export_offsets[b + 1]).
+  std::vector<uint32_t> seam_export_offsets;
+  std::vector<SeamExport> seam_exports;
   std::vector<uint32_t> lone_nodes;  ///< nodes in no element (they keep their position)
-  uint32_t scratch_corners = 0;      ///< the most copies of interior nodes in one block
+  uint32_t scratch_corners = 0;      ///< the most corners of one block
 
   size_t num_blocks() const { return block_node_offsets.empty() ? 0 : block_node_offsets.size() - 1; }
   size_t seam_corners() const { return seam_offsets.empty() ? 0 : seam_offsets.back(); }
 };
 
 /// Cuts the elements of `mesh` (topology built) into blocks of `block_elements` consecutive
-/// elements (a positive multiple of kTriangleLanes). Throws std::invalid_argument otherwise, or
-/// when the mesh has 2^31 corners or more. Cost O(corners), parallel over nodes.
+/// elements (a positive multiple of kTriangleLanes). Throws std::invalid_argument otherwise. Cost
+/// O(corners), parallel over nodes.
 SsoBlocks build_sso_blocks(const Mesh& mesh, uint32_t block_elements = kSsoBlockElements);
 
 /// Sum, maximum and count of the node moves of a cycle, over the movable nodes.

@@ -102,38 +102,52 @@ TEST(SsoBlocks, EveryNodeAndCornerHasOnePlace) {
       for (size_t i = 0; i < nn; ++i) ASSERT_EQ(seen[i], 1) << "node " << i;
       EXPECT_TRUE(std::is_sorted(b.seam_nodes.begin(), b.seam_nodes.end()));
 
-      // Each node's copies take consecutive slots in CSR order: seam slots cover the seam buffer
-      // once, interior slots their block's scratch once.
-      auto slot_of = [&](uint32_t i, uint32_t j) {  // the slot of node i's incidence j
+      // A block's corners fill its scratch buffer in element order; each interior copy is read
+      // from its own corner there, each seam copy is exported from there once, to its slot.
+      auto scratch_corner = [&](uint32_t i, uint32_t j) {  // node i's incidence j
         const uint32_t e = mesh.node_elems[j];
         const uint32_t* v = mesh.element(e);
         const uint32_t local = uint32_t(std::find(v, v + mesh.element_size(e), i) - v);
-        return b.corner_slot[mesh.elem_offsets[e] + local];
+        return mesh.elem_offsets[e] + local - mesh.elem_offsets[(e / block) * block];
       };
-      std::vector<int> seam_used(b.seam_corners(), 0);
+      uint32_t most_corners = 0;
       for (size_t k = 0; k < b.num_blocks(); ++k) {
-        std::vector<int> used(b.scratch_corners, 0);
-        uint32_t base = 0;
+        const size_t first = k * block, last = std::min(first + block, ne);
+        ASSERT_EQ(b.block_corner(mesh, k), mesh.elem_offsets[first]);
+        most_corners = std::max(most_corners, mesh.elem_offsets[last] - mesh.elem_offsets[first]);
+        std::vector<int> used(mesh.elem_offsets[last] - mesh.elem_offsets[first], 0);
+        uint32_t copy = b.interior_offsets[k];
         for (uint32_t n = b.block_node_offsets[k]; n < b.block_node_offsets[k + 1]; ++n) {
           const uint32_t i = b.block_nodes[n];
           for (uint32_t j = mesh.node_elem_offsets[i]; j < mesh.node_elem_offsets[i + 1]; ++j) {
-            const uint32_t slot = slot_of(i, j);
-            ASSERT_EQ(slot, base + (j - mesh.node_elem_offsets[i]));
-            used[slot]++;
+            ASSERT_EQ(b.interior_corners[copy], scratch_corner(i, j)) << "node " << i;
+            used[b.interior_corners[copy++]]++;
           }
-          base += mesh.node_elem_offsets[i + 1] - mesh.node_elem_offsets[i];
         }
-        for (int u : used) ASSERT_LE(u, 1);
+        ASSERT_EQ(copy, b.interior_offsets[k + 1]);
+        for (uint32_t x = b.seam_export_offsets[k]; x < b.seam_export_offsets[k + 1]; ++x)
+          used[b.seam_exports[x].scratch]++;
+        for (int u : used) ASSERT_EQ(u, 1) << "block " << k;  // every corner read exactly once
       }
+      EXPECT_EQ(b.scratch_corners, most_corners);
+      std::vector<int> seam_used(b.seam_corners(), 0);
       for (size_t s = 0; s < b.seam_nodes.size(); ++s) {
         const uint32_t i = b.seam_nodes[s];
         for (uint32_t j = mesh.node_elem_offsets[i]; j < mesh.node_elem_offsets[i + 1]; ++j) {
-          const uint32_t slot = slot_of(i, j);
-          ASSERT_EQ(slot, SsoBlocks::kSeam | (b.seam_offsets[s] + (j - mesh.node_elem_offsets[i])));
-          seam_used[slot & ~SsoBlocks::kSeam]++;
+          const uint32_t slot = b.seam_offsets[s] + (j - mesh.node_elem_offsets[i]);
+          const uint32_t k = mesh.node_elems[j] / block;  // the block that exports this copy
+          size_t found = 0;
+          for (uint32_t x = b.seam_export_offsets[k]; x < b.seam_export_offsets[k + 1]; ++x)
+            if (b.seam_exports[x].seam == slot) {
+              found++;
+              EXPECT_EQ(b.seam_exports[x].scratch, scratch_corner(i, j)) << "seam node " << i;
+            }
+          ASSERT_EQ(found, 1u) << "seam node " << i << " incidence " << j;
+          seam_used[slot]++;
         }
       }
       for (int u : seam_used) ASSERT_EQ(u, 1);
+      ASSERT_EQ(b.seam_exports.size(), b.seam_corners());
     }
   }
 }
