@@ -89,41 +89,48 @@ class ElementPass {
   size_t deform(size_t first, size_t last, Place&& place, uint8_t* valid,
                 AddQuality&& add_quality) const {
     size_t invalid = 0;
-    double q_before[kTriangleLanes], q_after[kTriangleLanes];
-    uint8_t ok[kTriangleLanes];
-    double* q_after_or_null = need_q_after_ ? q_after : nullptr;
-    uint8_t* ok_or_null = valid ? ok : nullptr;
-    Vec2* out[4 * kTriangleLanes];  // where the lane kernel puts each corner (LaneOutput)
-    auto places = [&](size_t block, uint32_t corners) {
+    // Per lane block (two for a pair of triangle blocks): qualities, verdicts and where the lane
+    // kernel puts each corner (LaneOutput).
+    double q_before[2][kTriangleLanes], q_after[2][kTriangleLanes];
+    uint8_t ok[2][kTriangleLanes];
+    Vec2* out[2][4 * kTriangleLanes];
+    auto lane_block = [&](int k, size_t block, uint32_t corners) {
       const uint32_t c0 = mesh_.elem_offsets[block];
-      for (uint32_t c = 0; c < corners; ++c) out[c] = place(c0 + c);
-      return out;
+      for (uint32_t c = 0; c < corners; ++c) out[k][c] = place(c0 + c);
+      return LaneBlock{lane_corners(mesh_, positions_, block), out[k], q_before[k],
+                               need_q_after_ ? q_after[k] : nullptr, valid ? ok[k] : nullptr};
     };
     // A block through a lane kernel: weights, verdicts and qualities (q_before is the element's
     // quality under every metric the kernels take).
-    auto block_done = [&](size_t block) {
+    auto block_done = [&](int k, size_t block) {
       for (int l = 0; l < kTriangleLanes; ++l) {
         if (weight_)
-          weight_[block + size_t(l)] = weight_of(q_before[l], need_q_after_ ? q_after[l] : 0.0);
+          weight_[block + size_t(l)] =
+              weight_of(q_before[k][l], need_q_after_ ? q_after[k][l] : 0.0);
         if (valid) {
-          valid[block + size_t(l)] = ok[l];
-          invalid += ok[l] ? 0 : 1;
-          add_quality(block + size_t(l), q_before[l]);
+          valid[block + size_t(l)] = ok[k][l];
+          invalid += ok[k][l] ? 0 : 1;
+          add_quality(block + size_t(l), q_before[k][l]);
         }
       }
     };
     for (size_t block = first; block < last; block += kTriangleLanes) {
       const Lanes kind = lanes_for(block, last);
-      if (kind == Lanes::Triangles) {
-        sso_deform_triangle_lanes(lane_corners(mesh_, positions_, block), params_.sigma,
-                                  places(block, 3 * kTriangleLanes), q_before, q_after_or_null,
-                                  ok_or_null);
-        block_done(block);
+      if (kind == Lanes::Triangles && lanes_for(block + kTriangleLanes, last) == Lanes::Triangles) {
+        const LaneBlock pair[2] = {lane_block(0, block, 3 * kTriangleLanes),
+                                           lane_block(1, block + kTriangleLanes, 3 * kTriangleLanes)};
+        sso_deform_triangle_lane_pair(pair, params_.sigma);
+        block_done(0, block);
+        block_done(1, block + kTriangleLanes);
+        block += kTriangleLanes;
+      } else if (kind == Lanes::Triangles) {
+        const LaneBlock b = lane_block(0, block, 3 * kTriangleLanes);
+        sso_deform_triangle_lanes(b.in, params_.sigma, b.shrunk, b.q_before, b.q_after, b.valid);
+        block_done(0, block);
       } else if (kind == Lanes::Quads) {
-        sso_deform_quad_lanes(lane_corners(mesh_, positions_, block), params_.sigma,
-                              places(block, 4 * kTriangleLanes), q_before, q_after_or_null,
-                              ok_or_null);
-        block_done(block);
+        const LaneBlock b = lane_block(0, block, 4 * kTriangleLanes);
+        sso_deform_quad_lanes(b.in, params_.sigma, b.shrunk, b.q_before, b.q_after, b.valid);
+        block_done(0, block);
       } else {
         for (size_t e = block; e < std::min(block + kTriangleLanes, last); ++e)
           invalid += deform_one(e, place, valid, add_quality);

@@ -151,9 +151,18 @@ void sso_deform_triangle_lanes(const LaneCorners& in, double sigma, LaneOutput s
                                double* q_before, double* q_after, uint8_t* valid) {
 #if MS_TRIANGLE_LANES_AVX512
   if (detail::cpu_has_avx512_lanes())
-    return detail::sso_deform_triangle_lanes_avx512(in, sigma, shrunk, q_before, q_after, valid);
+    return detail::sso_deform_triangle_lanes_avx512({in, shrunk, q_before, q_after, valid}, sigma);
 #endif
   detail::sso_deform_triangle_lanes_portable(in, sigma, shrunk, q_before, q_after, valid);
+}
+
+void sso_deform_triangle_lane_pair(const LaneBlock* pair, double sigma) {
+#if MS_TRIANGLE_LANES_AVX512
+  if (detail::cpu_has_avx512_lanes()) return detail::sso_deform_triangle_lane_pair_avx512(pair, sigma);
+#endif
+  for (int k = 0; k < 2; ++k)
+    detail::sso_deform_triangle_lanes_portable(pair[k].in, sigma, pair[k].shrunk, pair[k].q_before,
+                                               pair[k].q_after, pair[k].valid);
 }
 
 namespace {

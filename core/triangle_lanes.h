@@ -56,6 +56,22 @@ using LaneOutput = Vec2* const*;
 void sso_deform_triangle_lanes(const LaneCorners& in, double sigma, LaneOutput shrunk,
                                double* q_before, double* q_after, uint8_t* valid = nullptr);
 
+/// One block of eight elements for a lane kernel: its corners and where its results go (the
+/// kernels' arguments).
+struct LaneBlock {
+  LaneCorners in;
+  LaneOutput shrunk = nullptr;
+  double* q_before = nullptr;
+  double* q_after = nullptr;
+  uint8_t* valid = nullptr;
+};
+
+/// sso_deform_triangle_lanes on pair[0] and pair[1], which ask for the same outputs (q_after and
+/// valid null in both or in neither): the same bits as two calls. The AVX-512 kernel interleaves
+/// the two blocks' operations, so that one block's work fills the other's waits on its square
+/// roots and divisions.
+void sso_deform_triangle_lane_pair(const LaneBlock* pair, double sigma);
+
 // An AVX-512 kernel exists on x86-64 builds by GCC (core/triangle_lanes_avx512.cpp: it selects
 // the instruction set with GCC's target pragma).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
@@ -71,9 +87,9 @@ void sso_deform_triangle_lanes_portable(const LaneCorners& in, double sigma, Lan
 /// Whether this CPU runs the AVX-512 kernel (AVX-512 F, DQ and VL).
 bool cpu_has_avx512_lanes();
 #if MS_TRIANGLE_LANES_AVX512
-/// The AVX-512 kernel; only where cpu_has_avx512_lanes().
-void sso_deform_triangle_lanes_avx512(const LaneCorners& in, double sigma, LaneOutput shrunk,
-                                      double* q_before, double* q_after, uint8_t* valid);
+/// The AVX-512 kernel on one block and on a pair; only where cpu_has_avx512_lanes().
+void sso_deform_triangle_lanes_avx512(const LaneBlock& block, double sigma);
+void sso_deform_triangle_lane_pair_avx512(const LaneBlock* pair, double sigma);
 #endif
 }  // namespace detail
 

@@ -68,10 +68,43 @@ std::vector<std::pair<const char*, TriangleKernel>> triangle_kernels() {
                         double* qa, uint8_t* valid) {
          sso_deform_triangle_lanes(in, sigma, out, qb, qa, valid);
        }},
-      {"portable", detail::sso_deform_triangle_lanes_portable}};
+      {"portable", detail::sso_deform_triangle_lanes_portable},
+      // The pair kernel, on the block and on the block with its lanes in reverse order: the
+      // second block's lane l must be the first's lane 7 - l.
+      {"pair", [](const LaneCorners& in, double sigma, LaneOutput out, double* qb, double* qa,
+                  uint8_t* valid) {
+         uint32_t reversed_nodes[3 * kTriangleLanes];
+         for (int l = 0; l < kTriangleLanes; ++l)
+           for (int i = 0; i < 3; ++i)
+             reversed_nodes[3 * l + i] = in.nodes[3 * (kTriangleLanes - 1 - l) + i];
+         LaneCorners reversed = in;
+         reversed.nodes = reversed_nodes;
+         LaneSink<3> twin;
+         double twin_qb[kTriangleLanes], twin_qa[kTriangleLanes];
+         uint8_t twin_valid[kTriangleLanes];
+         const LaneBlock pair[2] = {{in, out, qb, qa, valid},
+                                    {reversed, twin.place, twin_qb, qa ? twin_qa : nullptr,
+                                     valid ? twin_valid : nullptr}};
+         sso_deform_triangle_lane_pair(pair, sigma);
+         for (int l = 0; l < kTriangleLanes; ++l) {
+           const int r = kTriangleLanes - 1 - l;
+           for (int i = 0; i < 3; ++i)
+             EXPECT_EQ(std::memcmp(out[3 * l + i], twin.place[3 * r + i], sizeof(Vec2)), 0) << l;
+           EXPECT_TRUE(same_bits(qb[l], twin_qb[r])) << l;
+           if (qa) {
+             EXPECT_TRUE(same_bits(qa[l], twin_qa[r])) << l;
+           }
+           if (valid) {
+             EXPECT_EQ(valid[l], twin_valid[r]) << l;
+           }
+         }
+       }}};
 #if MS_TRIANGLE_LANES_AVX512
   if (detail::cpu_has_avx512_lanes())
-    k.push_back({"avx512", detail::sso_deform_triangle_lanes_avx512});
+    k.push_back({"avx512", [](const LaneCorners& in, double sigma, LaneOutput out, double* qb,
+                              double* qa, uint8_t* valid) {
+                   detail::sso_deform_triangle_lanes_avx512({in, out, qb, qa, valid}, sigma);
+                 }});
 #endif
   return k;
 }
