@@ -146,13 +146,16 @@ SsoBlocks build_sso_blocks(const Mesh& mesh, uint32_t block_elements) {
       b.seam_export_offsets[mesh.node_elems[j] / block_elements + 1]++;
   for (size_t k = 0; k < nblocks; ++k) b.seam_export_offsets[k + 1] += b.seam_export_offsets[k];
   b.seam_exports.resize(b.seam_export_offsets.back());
+  b.seam_copies.resize(b.seam_export_offsets.back());
   fill.assign(b.seam_export_offsets.begin(), b.seam_export_offsets.end() - 1);
   for (size_t k = 0; k < b.seam_nodes.size(); ++k) {
     const uint32_t i = b.seam_nodes[k];
     const uint32_t begin = mesh.node_elem_offsets[i];
-    for (uint32_t j = begin; j < mesh.node_elem_offsets[i + 1]; ++j)
-      b.seam_exports[fill[mesh.node_elems[j] / block_elements]++] = {
-          scratch_corner(i, j), b.seam_offsets[k] + (j - begin)};
+    for (uint32_t j = begin; j < mesh.node_elem_offsets[i + 1]; ++j) {
+      const uint32_t entry = fill[mesh.node_elems[j] / block_elements]++;
+      b.seam_exports[entry] = scratch_corner(i, j);
+      b.seam_copies[b.seam_offsets[k] + (j - begin)] = entry;
+    }
   }
   return b;
 }
@@ -216,6 +219,7 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
   };
   Vec2* seam = buffers.seam.data();
   const uint32_t* interior_corners = blocks.interior_corners.data();
+  const uint32_t* seam_copies = blocks.seam_copies.data();
   const uint32_t* offsets = mesh.node_elem_offsets.data();
   size_t invalid = 0;
 #pragma omp parallel if (long(ne) >= kParallelMinItems) reduction(+ : invalid)
@@ -244,7 +248,7 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
       // their copies are in cache.
       for (uint32_t x = blocks.seam_export_offsets[size_t(k)];
            x < blocks.seam_export_offsets[size_t(k) + 1]; ++x)
-        seam[blocks.seam_exports[x].seam] = scratch[blocks.seam_exports[x].scratch];
+        seam[x] = scratch[blocks.seam_exports[x]];
       const uint32_t* copies = interior_corners + blocks.interior_offsets[size_t(k)];
       const uint32_t* const block_nodes = blocks.block_nodes.data();
       const uint32_t nodes_end = blocks.block_node_offsets[size_t(k) + 1];
@@ -272,8 +276,8 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
         const uint32_t i = blocks.seam_nodes[n];
         const uint32_t begin = offsets[i], end = offsets[i + 1];
         if (moves_freely[i]) {
-          const uint32_t base = blocks.seam_offsets[n];
-          auto copy = [&](uint32_t j) { return seam[base + (j - begin)]; };
+          const uint32_t* copies = seam_copies + blocks.seam_offsets[n];
+          auto copy = [&](uint32_t j) { return seam[copies[j - begin]]; };
           place(i, detail::node_mean(begin, end, unit, copy, weight), moves);
         } else {
           next[i] = now[i];

@@ -45,16 +45,13 @@ struct SsoBlocks {
   /// The interior nodes' copies, block by block in that node order, each node's in CSR order:
   /// the scratch index of each. Block b's start at interior_offsets[b].
   std::vector<uint32_t> interior_corners, interior_offsets;
-  /// Seam nodes, ascending; seam node k's copies start at seam_offsets[k] in the seam buffer.
-  std::vector<uint32_t> seam_nodes, seam_offsets;
-  /// A seam node's copy: from the scratch index of its block to the seam buffer.
-  struct SeamExport {
-    uint32_t scratch, seam;
-  };
-  /// The seam copies block b deforms: seam_exports[seam_export_offsets[b] ..
-  /// seam_export_offsets[b + 1]).
-  std::vector<uint32_t> seam_export_offsets;
-  std::vector<SeamExport> seam_exports;
+  /// The seam nodes' copies go to a shared buffer in the order the blocks deform them: block b's
+  /// are seam buffer entries seam_export_offsets[b] .. seam_export_offsets[b + 1], copied from
+  /// scratch indices seam_exports[..] (stores in sequence, again).
+  std::vector<uint32_t> seam_export_offsets, seam_exports;
+  /// Seam nodes, ascending; seam node k's copies, in CSR order, are the seam buffer entries
+  /// seam_copies[seam_offsets[k] ..].
+  std::vector<uint32_t> seam_nodes, seam_offsets, seam_copies;
   std::vector<uint32_t> lone_nodes;  ///< nodes in no element (they keep their position)
   uint32_t scratch_corners = 0;      ///< the most corners of one block
 

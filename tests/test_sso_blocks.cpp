@@ -126,24 +126,22 @@ TEST(SsoBlocks, EveryNodeAndCornerHasOnePlace) {
         }
         ASSERT_EQ(copy, b.interior_offsets[k + 1]);
         for (uint32_t x = b.seam_export_offsets[k]; x < b.seam_export_offsets[k + 1]; ++x)
-          used[b.seam_exports[x].scratch]++;
+          used[b.seam_exports[x]]++;
         for (int u : used) ASSERT_EQ(u, 1) << "block " << k;  // every corner read exactly once
       }
       EXPECT_EQ(b.scratch_corners, most_corners);
+      // Each seam copy is the seam buffer entry its element's block exports, from that copy's
+      // corner; every entry serves one copy.
       std::vector<int> seam_used(b.seam_corners(), 0);
       for (size_t s = 0; s < b.seam_nodes.size(); ++s) {
         const uint32_t i = b.seam_nodes[s];
         for (uint32_t j = mesh.node_elem_offsets[i]; j < mesh.node_elem_offsets[i + 1]; ++j) {
-          const uint32_t slot = b.seam_offsets[s] + (j - mesh.node_elem_offsets[i]);
+          const uint32_t entry = b.seam_copies[b.seam_offsets[s] + (j - mesh.node_elem_offsets[i])];
           const uint32_t k = mesh.node_elems[j] / block;  // the block that exports this copy
-          size_t found = 0;
-          for (uint32_t x = b.seam_export_offsets[k]; x < b.seam_export_offsets[k + 1]; ++x)
-            if (b.seam_exports[x].seam == slot) {
-              found++;
-              EXPECT_EQ(b.seam_exports[x].scratch, scratch_corner(i, j)) << "seam node " << i;
-            }
-          ASSERT_EQ(found, 1u) << "seam node " << i << " incidence " << j;
-          seam_used[slot]++;
+          ASSERT_GE(entry, b.seam_export_offsets[k]) << "seam node " << i;
+          ASSERT_LT(entry, b.seam_export_offsets[k + 1]) << "seam node " << i;
+          EXPECT_EQ(b.seam_exports[entry], scratch_corner(i, j)) << "seam node " << i;
+          seam_used[entry]++;
         }
       }
       for (int u : seam_used) ASSERT_EQ(u, 1);
