@@ -97,20 +97,27 @@ SsoBlocks build_sso_blocks(const Mesh& mesh, uint32_t block_elements) {
     if (owner[i] != kNone) b.block_node_offsets[owner[i] + 1]++;
   for (size_t k = 0; k < nblocks; ++k) b.block_node_offsets[k + 1] += b.block_node_offsets[k];
   b.block_nodes.resize(b.block_node_offsets.back());
-  std::vector<uint32_t> first_copy(nn, 0), fill(b.block_node_offsets.begin(),
-                                               b.block_node_offsets.end() - 1);
-  std::vector<uint32_t> block_copies(nblocks, 0);
-  for (size_t i = 0; i < nn; ++i) {
-    if (owner[i] == kNone) continue;
-    b.block_nodes[fill[owner[i]]++] = uint32_t(i);
-    first_copy[i] = block_copies[owner[i]];
-    block_copies[owner[i]] += mesh.node_elem_offsets[i + 1] - mesh.node_elem_offsets[i];
-  }
-  b.interior_offsets.assign(nblocks + 1, 0);
-  for (size_t k = 0; k < nblocks; ++k)
-    b.interior_offsets[k + 1] = b.interior_offsets[k] + block_copies[k];
+  std::vector<uint32_t> fill(b.block_node_offsets.begin(), b.block_node_offsets.end() - 1);
   for (size_t i = 0; i < nn; ++i)
-    if (owner[i] != kNone) first_copy[i] += b.interior_offsets[owner[i]];
+    if (owner[i] != kNone) b.block_nodes[fill[owner[i]]++] = uint32_t(i);
+  auto degree = [&](uint32_t i) { return mesh.node_elem_offsets[i + 1] - mesh.node_elem_offsets[i]; };
+  // Each block's nodes by their number of elements (ascending node order within): the gather's
+  // loop over a node's copies then runs the same count many times over, and its exit branch is
+  // predicted; in node order it varied from node to node, and mispredictions stalled the gather.
+  for (size_t k = 0; k < nblocks; ++k)
+    std::stable_sort(b.block_nodes.begin() + b.block_node_offsets[k],
+                     b.block_nodes.begin() + b.block_node_offsets[k + 1],
+                     [&](uint32_t x, uint32_t y) { return degree(x) < degree(y); });
+  std::vector<uint32_t> first_copy(nn, 0);
+  b.interior_offsets.assign(nblocks + 1, 0);
+  for (size_t k = 0; k < nblocks; ++k) {
+    uint32_t copies = b.interior_offsets[k];
+    for (uint32_t n = b.block_node_offsets[k]; n < b.block_node_offsets[k + 1]; ++n) {
+      first_copy[b.block_nodes[n]] = copies;
+      copies += degree(b.block_nodes[n]);
+    }
+    b.interior_offsets[k + 1] = copies;
+  }
   for (size_t k = 0; k < nblocks; ++k)
     b.scratch_corners = std::max(b.scratch_corners, b.block_corner(mesh, k + 1) - b.block_corner(mesh, k));
   b.seam_offsets.assign(b.seam_nodes.size() + 1, 0);

@@ -40,7 +40,7 @@ struct SsoBlocks {
     return mesh.elem_offsets[std::min(block * block_elements, mesh.num_elements())];
   }
   /// Interior nodes of block b: block_nodes[block_node_offsets[b] .. block_node_offsets[b + 1]),
-  /// ascending.
+  /// by their number of elements, then ascending.
   std::vector<uint32_t> block_node_offsets, block_nodes;
   /// The interior nodes' copies, block by block in that node order, each node's in CSR order:
   /// the scratch index of each. Block b's start at interior_offsets[b].
