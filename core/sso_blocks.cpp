@@ -89,9 +89,9 @@ SsoBlocks build_sso_blocks(const Mesh& mesh, uint32_t block_elements) {
       b.seam_nodes.push_back(uint32_t(i));
     }
   }
-  // Interior nodes by block (a counting sort, so each block's stay ascending), and where each
-  // node's copies start: in interior_corners (its block's interior copies follow those of the
-  // blocks before, in the block's node order), or in the seam buffer.
+  // Interior nodes by block (a counting sort, so each block's come ascending, then by element
+  // count), and where each node's copies start in interior_corners (its block's interior copies
+  // follow those of the blocks before, in the block's node order).
   b.block_node_offsets.assign(nblocks + 1, 0);
   for (size_t i = 0; i < nn; ++i)
     if (owner[i] != kNone) b.block_node_offsets[owner[i] + 1]++;
@@ -238,8 +238,8 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
     for (long k = 0; k < nblocks; ++k) {
       const size_t first = size_t(k) * blocks.block_elements;
       const size_t last = std::min(first + blocks.block_elements, ne);
-      Vec2* const block_scratch = scratch - blocks.block_corner(mesh, size_t(k));
-      auto copy_place = [block_scratch](uint32_t c) { return block_scratch + c; };
+      const uint32_t first_corner = blocks.block_corner(mesh, size_t(k));
+      auto copy_place = [scratch, first_corner](uint32_t c) { return scratch + (c - first_corner); };
       if (summing) {
         // Chunk by chunk, the running sum and minimum in registers.
         for (size_t c0 = first; c0 < last; c0 += kQualitySumChunk) {

@@ -2,7 +2,9 @@
 // eq. 3-6, with its eq. 7 weight), and the per-element check of a state (validity and quality),
 // over a range of elements. Shared by the cycle in element order (core/sso.cpp) and the blocked
 // cycle (core/sso_blocks.cpp), which differ only in where the deformed corners are stored: the
-// caller passes that as `place(corner)`, the address of a corner's copy. Internal to core.
+// caller passes that as `place(corner)`, the address of a corner's copy, consecutive for
+// consecutive corners (the lane kernels write a block's corners from place(first corner) on).
+// Internal to core.
 #pragma once
 #include <algorithm>
 #include <array>
@@ -89,16 +91,12 @@ class ElementPass {
   size_t deform(size_t first, size_t last, Place&& place, uint8_t* valid,
                 AddQuality&& add_quality) const {
     size_t invalid = 0;
-    // Per lane block (two for a pair of triangle blocks): qualities, verdicts and where the lane
-    // kernel puts each corner (LaneOutput).
+    // Per lane block (two for a pair of triangle blocks): qualities and verdicts.
     double q_before[2][kTriangleLanes], q_after[2][kTriangleLanes];
     uint8_t ok[2][kTriangleLanes];
-    Vec2* out[2][4 * kTriangleLanes];
-    auto lane_block = [&](int k, size_t block, uint32_t corners) {
-      const uint32_t c0 = mesh_.elem_offsets[block];
-      for (uint32_t c = 0; c < corners; ++c) out[k][c] = place(c0 + c);
-      return LaneBlock{lane_corners(mesh_, positions_, block), out[k], q_before[k],
-                               need_q_after_ ? q_after[k] : nullptr, valid ? ok[k] : nullptr};
+    auto lane_block = [&](int k, size_t block) {
+      return LaneBlock{lane_corners(mesh_, positions_, block), place(mesh_.elem_offsets[block]),
+                       q_before[k], need_q_after_ ? q_after[k] : nullptr, valid ? ok[k] : nullptr};
     };
     // A block through a lane kernel: weights, verdicts and qualities (q_before is the element's
     // quality under every metric the kernels take).
@@ -117,18 +115,17 @@ class ElementPass {
     for (size_t block = first; block < last; block += kTriangleLanes) {
       const Lanes kind = lanes_for(block, last);
       if (kind == Lanes::Triangles && lanes_for(block + kTriangleLanes, last) == Lanes::Triangles) {
-        const LaneBlock pair[2] = {lane_block(0, block, 3 * kTriangleLanes),
-                                           lane_block(1, block + kTriangleLanes, 3 * kTriangleLanes)};
+        const LaneBlock pair[2] = {lane_block(0, block), lane_block(1, block + kTriangleLanes)};
         sso_deform_triangle_lane_pair(pair, params_.sigma);
         block_done(0, block);
         block_done(1, block + kTriangleLanes);
         block += kTriangleLanes;
       } else if (kind == Lanes::Triangles) {
-        const LaneBlock b = lane_block(0, block, 3 * kTriangleLanes);
+        const LaneBlock b = lane_block(0, block);
         sso_deform_triangle_lanes(b.in, params_.sigma, b.shrunk, b.q_before, b.q_after, b.valid);
         block_done(0, block);
       } else if (kind == Lanes::Quads) {
-        const LaneBlock b = lane_block(0, block, 4 * kTriangleLanes);
+        const LaneBlock b = lane_block(0, block);
         sso_deform_quad_lanes(b.in, params_.sigma, b.shrunk, b.q_before, b.q_after, b.valid);
         block_done(0, block);
       } else {

@@ -28,7 +28,7 @@ struct ShrunkLanes {
   // Each corner to its place (LaneOutput).
   void store(LaneOutput out) const {
     for (int l = 0; l < kTriangleLanes; ++l)
-      for (int i = 0; i < n; ++i) *out[n * l + i] = Vec2{x[i][l], y[i][l]};
+      for (int i = 0; i < n; ++i) out[n * l + i] = Vec2{x[i][l], y[i][l]};
   }
 };
 using TriangleLanes = ShrunkLanes<3>;

@@ -44,10 +44,10 @@ inline LaneCorners lane_corners(const Mesh& mesh, const Vec2* positions, size_t 
 }
 
 /// Where a lane kernel writes its shrunk corners: corner i of lane l of an n-gon block goes to
-/// *out[n * l + i] (the same numbering as LaneCorners::nodes). Straight from vector registers to
-/// their places: a structure of arrays first, read back corner by corner to be stored, stalled on
-/// the store buffer as the corner reads once did.
-using LaneOutput = Vec2* const*;
+/// out[n * l + i] (the same numbering as LaneCorners::nodes), straight from vector registers: a
+/// structure of arrays first, read back corner by corner to be stored, stalled on the store
+/// buffer as the corner reads once did.
+using LaneOutput = Vec2*;
 
 /// sso_deform_triangle on each lane: shrunk corners, the input's radius ratio (which is
 /// radius_ratio of the input, bit for bit), (q_after not null) the shrunk triangle's, and (valid

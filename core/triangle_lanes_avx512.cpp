@@ -159,7 +159,7 @@ MS_ALWAYS_INLINE void load_corner(const LaneCorners& in, int i, V* x, V* y) {
 // load_corner reversed: corner i of every lane from registers to its place.
 MS_ALWAYS_INLINE void store_corner(V x, V y, int i, LaneOutput out) {
   const V even = _mm512_unpacklo_pd(x, y), odd = _mm512_unpackhi_pd(x, y);
-  auto put = [&](int l, __m128d pair) { _mm_storeu_pd(&out[3 * l + i]->x, pair); };
+  auto put = [&](int l, __m128d pair) { _mm_storeu_pd(&out[3 * l + i].x, pair); };
   put(0, _mm512_castpd512_pd128(even));
   put(1, _mm512_castpd512_pd128(odd));
   put(2, _mm512_extractf64x2_pd(even, 1));

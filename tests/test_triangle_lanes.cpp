@@ -44,18 +44,16 @@ struct LaneInput {
   LaneCorners from_points() const { return {&points[0].x, 3, nodes}; }
 };
 
-// Where a lane kernel puts the shrunk corners: corner i of lane l through place[n * l + i] into a
-// shuffled slot of `corner`, as a mesh's corner slots are shuffled.
+// Where a lane kernel puts the shrunk corners: corner i of lane l at corner[n * l + i], and one
+// guard entry after them that no kernel may write.
 template <int n>
 struct LaneSink {
   static constexpr int kCount = n * kTriangleLanes;
-  Vec2 corner[kCount] = {};
-  Vec2* place[kCount];
-  static int slot(int c) { return (c * 5 + 3) % kCount; }  // 5 is prime to 24 and 32
-  LaneSink() {
-    for (int c = 0; c < kCount; ++c) place[c] = &corner[slot(c)];
-  }
-  Vec2 at(int l, int i) const { return corner[slot(n * l + i)]; }
+  Vec2 corner[kCount + 1] = {};
+  LaneSink() { corner[kCount] = {12345.0, 54321.0}; }
+  Vec2* place = corner;
+  Vec2 at(int l, int i) const { return corner[n * l + i]; }
+  bool guard_intact() const { return corner[kCount].x == 12345.0 && corner[kCount].y == 54321.0; }
 };
 
 using TriangleKernel = void (*)(const LaneCorners&, double, LaneOutput, double*, double*,
@@ -89,7 +87,7 @@ std::vector<std::pair<const char*, TriangleKernel>> triangle_kernels() {
          for (int l = 0; l < kTriangleLanes; ++l) {
            const int r = kTriangleLanes - 1 - l;
            for (int i = 0; i < 3; ++i)
-             EXPECT_EQ(std::memcmp(out[3 * l + i], twin.place[3 * r + i], sizeof(Vec2)), 0) << l;
+             EXPECT_EQ(std::memcmp(&out[3 * l + i], &twin.place[3 * r + i], sizeof(Vec2)), 0) << l;
            EXPECT_TRUE(same_bits(qb[l], twin_qb[r])) << l;
            if (qa) {
              EXPECT_TRUE(same_bits(qa[l], twin_qa[r])) << l;
@@ -121,6 +119,7 @@ void expect_lanes_match(const Vec2 (*tri)[3], double sigma, TriangleKernel kerne
   kernel(input.from_points(), sigma, out_points.place, qb_points, nullptr, nullptr);
   check_triangle_lanes(input.from_points(), valid_points, quality_points);
   EXPECT_EQ(std::memcmp(out.corner, out_points.corner, sizeof out.corner), 0);
+  EXPECT_TRUE(out.guard_intact() && out_points.guard_intact());
   EXPECT_EQ(std::memcmp(qb, qb_points, sizeof qb), 0);
   EXPECT_EQ(std::memcmp(quality, quality_points, sizeof quality), 0);
   EXPECT_EQ(std::memcmp(valid, valid_points, sizeof valid), 0);
@@ -198,6 +197,7 @@ void expect_quad_lanes_match(const Vec2 (*quad)[4], double sigma) {
   sso_deform_quad_lanes(input.packed(), sigma, out.place, qb, qa, valid);
   sso_deform_quad_lanes(input.from_points(), sigma, out_points.place, qb_points, nullptr);
   EXPECT_EQ(std::memcmp(out.corner, out_points.corner, sizeof out.corner), 0);
+  EXPECT_TRUE(out.guard_intact() && out_points.guard_intact());
   EXPECT_EQ(std::memcmp(qb, qb_points, sizeof qb), 0);
   for (int l = 0; l < kTriangleLanes; ++l) {
     Vec2 shrunk[4];
