@@ -127,7 +127,7 @@ def main():
             w(f"- the same running the whole default `run()` (50 cycles, the best state kept, the "
               f"finish pass and the polish), as `meshsmooth smooth` does: "
               f"{mem['run_bytes_per_element']:.0f} bytes per element;")
-        w(f"- the blocked SSO cycle's own buffers (corner slots, block and seam lists, seam "
+        w(f"- the blocked SSO cycle's own buffers (interior copy indices, block and seam lists, seam "
           f"copies, per-thread scratch, positions now and next, verdicts): "
           f"{mem['cycle_bytes_per_element']:.0f} bytes per element.")
         w("")
