@@ -1,6 +1,7 @@
 // Timings of one smoothing cycle (issue 6): SSO (the bare cycle and the Smoother's full default
 // step with guard and quality measurement), GETMe's simultaneous cycle and the plain Laplacian
 // cycle, on the Table 4 size triangle mesh and on quad and mixed meshes of a million elements;
+// the surface cycle (SSO-QEM) on a noisy sphere of 1.3 million triangles;
 // a scaling sweep over element and thread counts; peak heap memory; loading a 10^6-element OBJ.
 //
 // Every cycle benchmark reports real time per cycle, elements per second (counter
@@ -43,7 +44,8 @@ const Mesh& mesh_by_id(int id) {
     case 0: return table4_mesh();
     case 1: return quad_mesh_1m();
     case 2: return mixed_mesh_1m();
-    default: return table4_mesh_curve_ordered();
+    case 3: return table4_mesh_curve_ordered();
+    default: return sphere_mesh_1m();
   }
 }
 const char* mesh_label(int id) {
@@ -51,11 +53,32 @@ const char* mesh_label(int id) {
     case 0: return "table4-triangles";
     case 1: return "quad-1M";
     case 2: return "mixed-1M";
-    default: return "table4-curve";
+    case 3: return "table4-curve";
+    default: return "sphere-1.3M";
   }
 }
 
 using Clock = std::chrono::steady_clock;
+
+// A plain Laplacian cycle in space, for a surface's "x_laplace" (laplace_cycle is planar only):
+// every free node to the mean of its neighbours' positions, gathered into a second array as the
+// planar cycle does.
+void surface_laplace_cycle(Mesh& mesh, const NodeNeighbours& nb, std::vector<Vec3>& next) {
+  const long nn = long(mesh.num_nodes());
+  next.resize(size_t(nn));
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < nn; ++i) {
+    const size_t n = size_t(i);
+    if (!is_free_node(mesh, n) || nb.count(n) == 0) {
+      next[n] = mesh.points[n];
+      continue;
+    }
+    Vec3 sum{};
+    for (uint32_t j = nb.offsets[n]; j < nb.offsets[n + 1]; ++j) sum = sum + mesh.points[nb.nodes[j]];
+    next[n] = (1.0 / double(nb.count(n))) * sum;
+  }
+  mesh.points.swap(next);
+}
 
 // Seconds of one plain Laplacian cycle on `mesh` with the current thread count (best of 3, on
 // a copy), cached per mesh and thread count: the denominator of every "x_laplace" counter.
@@ -65,10 +88,15 @@ double laplace_seconds(const Mesh& mesh, int threads) {
   if (it != cache.end()) return it->second;
   Mesh copy = mesh;
   const NodeNeighbours nb = build_node_neighbours(copy);
+  std::vector<Vec3> next;
   double best = 1e30;
   for (int k = 0; k < 3; ++k) {
     const auto t0 = Clock::now();
-    laplace_cycle(copy, nb);
+    if (copy.dim == 3) {
+      surface_laplace_cycle(copy, nb, next);
+    } else {
+      laplace_cycle(copy, nb);
+    }
     best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
   }
   cache[{&mesh, threads}] = best;
@@ -156,6 +184,22 @@ void BM_SmootherStep(benchmark::State& state) {
   // the 50-cycle run below includes and a per-cycle figure should not.
   benchmark::DoNotOptimize(s.step());
   time_cycles(state, source, threads, [&] { benchmark::DoNotOptimize(s.step()); });
+}
+
+// The surface cycle (Algorithm 2, SSO-QEM, core/sso_surface.h) as the Smoother steps it: the
+// default (projected onto the input surface, tangential moves, the validity guard) or the
+// paper's variant (range 2 = 1), on the 1.3M-triangle noisy sphere.
+void BM_SurfaceStep(benchmark::State& state) {
+  const int threads = int(state.range(1));
+  set_threads(threads);
+  const Mesh& source = mesh_by_id(int(state.range(0)));
+  SmoothOptions o;
+  o.keep_history = false;
+  if (state.range(2) == 1) o.variant = SsoVariant::Paper;
+  Smoother s(source, o);
+  benchmark::DoNotOptimize(s.step());  // as BM_SmootherStep: the first step allocates
+  time_cycles(state, source, threads, [&] { benchmark::DoNotOptimize(s.step()); });
+  state.counters["paper_variant"] = double(state.range(2));
 }
 
 void BM_GetmeCycle(benchmark::State& state) {
@@ -346,6 +390,12 @@ void reordered_args(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_SsoCycle)->Apply(cycle_args)->Apply(reordered_args);
 BENCHMARK(BM_SsoBlockedCycle)->Apply(cycle_args)->Apply(reordered_args);
 BENCHMARK(BM_SmootherStep)->Apply(cycle_args)->Apply(reordered_args);
+BENCHMARK(BM_SurfaceStep)
+    ->ArgsProduct({{4}, {1, 2}, {0, 1}})
+    ->ArgNames({"mesh", "threads", "paper"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 BENCHMARK(BM_GetmeCycle)->Apply(cycle_args);
 BENCHMARK(BM_LaplaceCycle)->Apply(cycle_args);
 BENCHMARK(BM_Table4FiftyCycles)->DenseRange(0, 3)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);

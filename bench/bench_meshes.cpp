@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "core/generate.h"
+#include "core/generate_surface.h"
 #include "core/reorder.h"
 
 namespace ms::bench {
@@ -40,6 +41,15 @@ const Mesh& mixed_mesh_1m() {
     m.target_elements = 1000000;
     m.target_mean = 0.6;
     return generate_mixed(m).mesh;
+  }();
+  return mesh;
+}
+
+const Mesh& sphere_mesh_1m() {
+  static const Mesh mesh = [] {
+    NoisySphereOptions o;
+    o.subdivisions = 8;
+    return generate_noisy_sphere(o).mesh;
   }();
   return mesh;
 }

@@ -17,6 +17,9 @@ const Mesh& table4_mesh_curve_ordered();
 const Mesh& quad_mesh_1m();
 /// A clipped-Voronoi mixed mesh (triangles to octagons) of about 10^6 cells, distorted.
 const Mesh& mixed_mesh_1m();
+/// A noisy sphere (core/generate_surface.h) of 20 * 4^8 = 1,310,720 triangles, for the surface
+/// cycle (SSO-QEM, core/sso_surface.h).
+const Mesh& sphere_mesh_1m();
 /// A perturbed quad grid of about `elements` elements, each quad split into two triangles
 /// (alternating diagonals), for the scaling sweep. Cached per size.
 const Mesh& triangle_grid(size_t elements);

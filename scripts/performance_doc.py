@@ -87,11 +87,17 @@ def main():
     names = [("BM_SsoCycle", "SSO cycle (eq. 3-7), two passes"),
              ("BM_SsoBlockedCycle", "SSO cycle in blocks, with the check of its start"),
              ("BM_SmootherStep", "SSO default step (cycle + guard + report)"),
+             ("BM_SurfaceStep", "surface SSO-QEM step, default (projected, guarded)"),
+             ("BM_SurfaceStep/paper", "surface SSO-QEM step, the paper's Algorithm 2"),
              ("BM_GetmeCycle", "GETMe simultaneous cycle"),
              ("BM_LaplaceCycle", "plain Laplacian cycle")]
     cycle_rows = []
     for key, label in names:
-        for b in by.get(key, []):
+        # The surface step's paper variant is its own row: BM_SurfaceStep with paper_variant 1.
+        base, _, variant = key.partition("/")
+        for b in by.get(base, []):
+            if base == "BM_SurfaceStep" and (b.get("paper_variant", 0) == 1) != (variant == "paper"):
+                continue
             cycle_rows.append((b.get("label", ""), label, b))
     cycle_rows.sort(key=lambda r: (r[0], [n[1] for n in names].index(r[1]), r[2]["threads"]))
     for mesh, label, b in cycle_rows:
