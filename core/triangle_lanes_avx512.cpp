@@ -49,26 +49,17 @@ MS_ALWAYS_INLINE P<U> set(double x) {
   MS_EACH(r.v[u] = _mm512_set1_pd(x));
   return r;
 }
-template <int U>
-MS_ALWAYS_INLINE P<U> add(P<U> a, P<U> b) {
-  MS_EACH(a.v[u] = _mm512_add_pd(a.v[u], b.v[u]));
-  return a;
-}
-template <int U>
-MS_ALWAYS_INLINE P<U> sub(P<U> a, P<U> b) {
-  MS_EACH(a.v[u] = _mm512_sub_pd(a.v[u], b.v[u]));
-  return a;
-}
-template <int U>
-MS_ALWAYS_INLINE P<U> mul(P<U> a, P<U> b) {
-  MS_EACH(a.v[u] = _mm512_mul_pd(a.v[u], b.v[u]));
-  return a;
-}
-template <int U>
-MS_ALWAYS_INLINE P<U> div(P<U> a, P<U> b) {
-  MS_EACH(a.v[u] = _mm512_div_pd(a.v[u], b.v[u]));
-  return a;
-}
+#define MS_BINARY(name, intrinsic)               \
+  template <int U>                               \
+  MS_ALWAYS_INLINE P<U> name(P<U> a, P<U> b) {   \
+    MS_EACH(a.v[u] = intrinsic(a.v[u], b.v[u])); \
+    return a;                                    \
+  }
+MS_BINARY(add, _mm512_add_pd)
+MS_BINARY(sub, _mm512_sub_pd)
+MS_BINARY(mul, _mm512_mul_pd)
+MS_BINARY(div, _mm512_div_pd)
+#undef MS_BINARY
 template <int U>
 MS_ALWAYS_INLINE P<U> sqrt(P<U> a) {
   MS_EACH(a.v[u] = _mm512_sqrt_pd(a.v[u]));
@@ -87,15 +78,25 @@ MS_ALWAYS_INLINE PM<U> compare(P<U> a, P<U> b) {
   return r;
 }
 template <int U>
-MS_ALWAYS_INLINE PM<U> less(P<U> a, P<U> b) { return compare<U, _CMP_LT_OQ>(a, b); }
+MS_ALWAYS_INLINE PM<U> less(P<U> a, P<U> b) {
+  return compare<U, _CMP_LT_OQ>(a, b);
+}
 template <int U>
-MS_ALWAYS_INLINE PM<U> greater(P<U> a, P<U> b) { return compare<U, _CMP_GT_OQ>(a, b); }
+MS_ALWAYS_INLINE PM<U> greater(P<U> a, P<U> b) {
+  return compare<U, _CMP_GT_OQ>(a, b);
+}
 template <int U>  // !(a > b)
-MS_ALWAYS_INLINE PM<U> not_greater(P<U> a, P<U> b) { return compare<U, _CMP_NGT_UQ>(a, b); }
+MS_ALWAYS_INLINE PM<U> not_greater(P<U> a, P<U> b) {
+  return compare<U, _CMP_NGT_UQ>(a, b);
+}
 template <int U>
-MS_ALWAYS_INLINE PM<U> equal(P<U> a, P<U> b) { return compare<U, _CMP_EQ_OQ>(a, b); }
+MS_ALWAYS_INLINE PM<U> equal(P<U> a, P<U> b) {
+  return compare<U, _CMP_EQ_OQ>(a, b);
+}
 template <int U>  // a != a
-MS_ALWAYS_INLINE PM<U> is_nan(P<U> a) { return compare<U, _CMP_UNORD_Q>(a, a); }
+MS_ALWAYS_INLINE PM<U> is_nan(P<U> a) {
+  return compare<U, _CMP_UNORD_Q>(a, a);
+}
 template <int U>
 MS_ALWAYS_INLINE PM<U> operator|(PM<U> a, PM<U> b) {
   MS_EACH(a.m[u] = M(a.m[u] | b.m[u]));
@@ -119,11 +120,17 @@ MS_ALWAYS_INLINE P<U> mul_or_zero(PM<U> m, P<U> a, P<U> b) {
 }
 // std::max(a, b) and std::min(a, b) exactly: (a < b) ? b : a and (b < a) ? b : a.
 template <int U>
-MS_ALWAYS_INLINE P<U> max_of(P<U> a, P<U> b) { return select(less(a, b), b, a); }
+MS_ALWAYS_INLINE P<U> max_of(P<U> a, P<U> b) {
+  return select(less(a, b), b, a);
+}
 template <int U>
-MS_ALWAYS_INLINE P<U> min_of(P<U> a, P<U> b) { return select(less(b, a), b, a); }
+MS_ALWAYS_INLINE P<U> min_of(P<U> a, P<U> b) {
+  return select(less(b, a), b, a);
+}
 template <int U>
-MS_ALWAYS_INLINE P<U> length(P<U> x, P<U> y) { return sqrt(add(mul(x, x), mul(y, y))); }
+MS_ALWAYS_INLINE P<U> length(P<U> x, P<U> y) {
+  return sqrt(add(mul(x, x), mul(y, y)));
+}
 
 // radius_ratio_lane (core/triangle_lanes.cpp).
 template <int U>
