@@ -181,8 +181,12 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
   buffers.element_weight.resize(unit ? 0 : ne);
   reserve_on_huge_pages(buffers.seam, blocks.seam_corners());
   buffers.seam.resize(blocks.seam_corners());
-  buffers.scratch.resize(size_t(std::max(1, max_threads())));
+  buffers.seam_weight.resize(unit ? 0 : blocks.seam_corners());
+  const size_t threads = size_t(std::max(1, max_threads()));
+  buffers.scratch.resize(threads);
   for (std::vector<Vec2>& s : buffers.scratch) s.resize(blocks.scratch_corners);
+  buffers.weight_scratch.resize(unit ? 0 : threads);
+  for (std::vector<double>& s : buffers.weight_scratch) s.resize(blocks.scratch_corners);
   buffers.moves.assign(size_t(nblocks + nseam), MoveSummary{});
   uint8_t* valid = nullptr;
   if (check.valid) {
@@ -203,8 +207,6 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
 
   double* weights = unit ? nullptr : buffers.element_weight.data();
   const detail::ElementPass pass(mesh, params, positions.data(), weights);
-  const uint32_t* node_elems = mesh.node_elems.data();
-  auto weight = [weights, node_elems](uint32_t j) { return weights[node_elems[j]]; };
   // The node loops work on plain pointers held in locals: through the vectors, every store to a
   // node made the compiler load their data pointers again.
   Vec2* const next = out.data();
@@ -225,6 +227,7 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
     }
   };
   Vec2* seam = buffers.seam.data();
+  double* seam_weight = buffers.seam_weight.data();
   const uint32_t* interior_corners = blocks.interior_corners.data();
   const uint32_t* seam_copies = blocks.seam_copies.data();
   const uint32_t* offsets = mesh.node_elem_offsets.data();
@@ -232,6 +235,10 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
 #pragma omp parallel if (long(ne) >= kParallelMinItems) reduction(+ : invalid)
   {
     Vec2* scratch = buffers.scratch[size_t(thread_index())].data();
+    // Eq. 7's weights beside the copies, corner for corner: the gathers read a copy's weight at
+    // the copy's own index (through node_elems, the weights of a seam node's elements lay
+    // anywhere in the mesh: without those reads the paper's cycle ran 23 % faster).
+    double* weight_scratch = unit ? nullptr : buffers.weight_scratch[size_t(thread_index())].data();
     // Dynamic: blocks differ in cost (seam copies, element kinds), and no result depends on
     // which thread takes which block.
 #pragma omp for schedule(dynamic, 1)
@@ -251,11 +258,19 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
       } else {
         invalid += pass.deform(first, last, copy_place, valid, [](size_t, double) {});
       }
+      if (!unit)
+        for (size_t e = first; e < last; ++e)
+          for (uint32_t c = mesh.elem_offsets[e]; c < mesh.elem_offsets[e + 1]; ++c)
+            weight_scratch[c - first_corner] = weights[e];
       // The seam nodes' copies to the shared buffer, and the block's interior nodes, while
       // their copies are in cache.
       for (uint32_t x = blocks.seam_export_offsets[size_t(k)];
            x < blocks.seam_export_offsets[size_t(k) + 1]; ++x)
         seam[x] = scratch[blocks.seam_exports[x]];
+      if (!unit)
+        for (uint32_t x = blocks.seam_export_offsets[size_t(k)];
+             x < blocks.seam_export_offsets[size_t(k) + 1]; ++x)
+          seam_weight[x] = weight_scratch[blocks.seam_exports[x]];
       const uint32_t* copies = interior_corners + blocks.interior_offsets[size_t(k)];
       const uint32_t* const block_nodes = blocks.block_nodes.data();
       const uint32_t nodes_end = blocks.block_node_offsets[size_t(k) + 1];
@@ -266,6 +281,7 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
         const uint32_t begin = offsets[i], end = offsets[i + 1];
         if (moves_freely[i]) {
           auto copy = [&](uint32_t j) { return scratch[copies[base + (j - begin)]]; };
+          auto weight = [&](uint32_t j) { return weight_scratch[copies[base + (j - begin)]]; };
           place(i, detail::node_mean(begin, end, unit, copy, weight), moves);
         } else {
           next[i] = now[i];
@@ -285,6 +301,7 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
         if (moves_freely[i]) {
           const uint32_t* copies = seam_copies + blocks.seam_offsets[n];
           auto copy = [&](uint32_t j) { return seam[copies[j - begin]]; };
+          auto weight = [&](uint32_t j) { return seam_weight[copies[j - begin]]; };
           place(i, detail::node_mean(begin, end, unit, copy, weight), moves);
         } else {
           next[i] = now[i];

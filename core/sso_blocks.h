@@ -72,8 +72,11 @@ struct MoveSummary {
 
 /// Buffers reused by sso_cycle_blocked across cycles (no allocation per cycle).
 struct SsoBlockBuffers {
-  std::vector<std::vector<Vec2>> scratch;  ///< one per thread: a block's interior copies
+  std::vector<std::vector<Vec2>> scratch;  ///< one per thread: a block's deformed copies
   std::vector<Vec2> seam;                  ///< the seam nodes' copies
+  /// Without unit weights: each copy's eq. 7 weight, beside scratch and seam.
+  std::vector<std::vector<double>> weight_scratch;
+  std::vector<double> seam_weight;
   std::vector<double> element_weight;      ///< eq. 7 weight of each element (empty: unit weights)
   std::vector<MoveSummary> moves;          ///< per block, then per chunk of seam nodes
   std::vector<QualityChunk> quality_chunks;  ///< the check's sum and minimum per summing chunk
