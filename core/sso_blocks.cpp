@@ -258,10 +258,16 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
       } else {
         invalid += pass.deform(first, last, copy_place, valid, [](size_t, double) {});
       }
-      if (!unit)
-        for (size_t e = first; e < last; ++e)
-          for (uint32_t c = mesh.elem_offsets[e]; c < mesh.elem_offsets[e + 1]; ++c)
-            weight_scratch[c - first_corner] = weights[e];
+      if (!unit) {
+        if (mesh.elem_offsets[last] - first_corner == 3 * (last - first)) {
+          for (size_t e = first; e < last; ++e)  // triangles only: a loop without an inner one
+            for (size_t i = 0; i < 3; ++i) weight_scratch[3 * (e - first) + i] = weights[e];
+        } else {
+          for (size_t e = first; e < last; ++e)
+            for (uint32_t c = mesh.elem_offsets[e]; c < mesh.elem_offsets[e + 1]; ++c)
+              weight_scratch[c - first_corner] = weights[e];
+        }
+      }
       // The seam nodes' copies to the shared buffer, and the block's interior nodes, while
       // their copies are in cache.
       for (uint32_t x = blocks.seam_export_offsets[size_t(k)];
