@@ -34,6 +34,13 @@ struct ShrunkLanes {
 using TriangleLanes = ShrunkLanes<3>;
 using QuadLanes = ShrunkLanes<4>;
 
+// The lane loops' verdicts (1.0 or 0.0: a byte store in a lane loop would ask for 16-lane
+// vectors) as bytes, when asked for.
+void store_verdicts(const double* ok, uint8_t* valid) {
+  if (valid)
+    for (int l = 0; l < kTriangleLanes; ++l) valid[l] = ok[l] != 0.0 ? 1 : 0;
+}
+
 // std::max(a, b) and std::min(a, b) exactly: (a < b) ? b : a and (b < a) ? b : a.
 inline double max_of(double a, double b) { return a < b ? b : a; }
 inline double min_of(double a, double b) { return b < a ? b : a; }
@@ -126,8 +133,7 @@ void sso_deform_triangle_lanes_portable(const LaneCorners& in, double sigma, Lan
     const double c2 = (p0x - p2x) * (p1y - p2y) - (p0y - p2y) * (p1x - p2x);
     ok[l] = (area2 > 0) & (c1 > 0) & (c2 > 0) ? 1.0 : 0.0;
   }
-  if (valid)
-    for (int l = 0; l < kTriangleLanes; ++l) valid[l] = ok[l] != 0.0 ? 1 : 0;
+  store_verdicts(ok, valid);
   lanes.store(out);
   if (!q_after) return;
 #pragma omp simd
@@ -261,8 +267,7 @@ void sso_deform_quad_lanes(const LaneCorners& in, double sigma, LaneOutput out,
     }
     ok[l] = all ? 1.0 : 0.0;
   }
-  if (valid)
-    for (int l = 0; l < kTriangleLanes; ++l) valid[l] = ok[l] != 0.0 ? 1 : 0;
+  store_verdicts(ok, valid);
   lanes.store(out);
   if (!q_after) return;
 #pragma omp simd
@@ -295,7 +300,7 @@ void check_triangle_lanes(const LaneCorners& in, uint8_t* valid, double* quality
     const double lc = std::sqrt((p1x - p0x) * (p1x - p0x) + (p1y - p0y) * (p1y - p0y));
     quality[l] = radius_ratio_lane(la, lb, lc, c0);
   }
-  for (int l = 0; l < kTriangleLanes; ++l) valid[l] = ok[l] != 0.0 ? 1 : 0;
+  store_verdicts(ok, valid);
 }
 
 }  // namespace ms
