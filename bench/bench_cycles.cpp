@@ -74,7 +74,8 @@ void surface_laplace_cycle(Mesh& mesh, const NodeNeighbours& nb, std::vector<Vec
       continue;
     }
     Vec3 sum{};
-    for (uint32_t j = nb.offsets[n]; j < nb.offsets[n + 1]; ++j) sum = sum + mesh.points[nb.nodes[j]];
+    for (uint32_t j = nb.offsets[n]; j < nb.offsets[n + 1]; ++j)
+      sum = sum + mesh.points[nb.nodes[j]];
     next[n] = (1.0 / double(nb.count(n))) * sum;
   }
   mesh.points.swap(next);

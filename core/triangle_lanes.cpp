@@ -164,7 +164,8 @@ void sso_deform_triangle_lanes(const LaneCorners& in, double sigma, LaneOutput s
 
 void sso_deform_triangle_lane_pair(const LaneBlock* pair, double sigma) {
 #if MS_TRIANGLE_LANES_AVX512
-  if (detail::cpu_has_avx512_lanes()) return detail::sso_deform_triangle_lane_pair_avx512(pair, sigma);
+  if (detail::cpu_has_avx512_lanes())
+    return detail::sso_deform_triangle_lane_pair_avx512(pair, sigma);
 #endif
   for (int k = 0; k < 2; ++k)
     detail::sso_deform_triangle_lanes_portable(pair[k].in, sigma, pair[k].shrunk, pair[k].q_before,
