@@ -114,7 +114,7 @@ size_t check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* val
     // Planar: the cycle's own check (core/sso_element_pass.h), triangles eight at a time.
     SsoCycleParams params;
     params.metric = metric;
-    const detail::ElementPass pass(mesh, params, nullptr, nullptr);
+    const detail::ElementPass pass(mesh, params, nullptr);
     double* q = quality ? quality->data() : nullptr;
     auto keep = [q](size_t e, double value) {
       if (q) q[e] = value;

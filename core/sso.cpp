@@ -118,19 +118,19 @@ void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params,
                          SsoCycleBuffers& buffers) {
   const long ne = long(mesh.num_elements());
   buffers.corners.resize(mesh.elem_nodes.size());
-  // Unit weights need no weight array (8 bytes per element less).
-  buffers.element_weight.resize(detail::unit_weights(params) ? 0 : size_t(ne));
-  const detail::ElementPass pass(mesh, params, nullptr,
-                                 buffers.element_weight.empty() ? nullptr
-                                                                : buffers.element_weight.data());
+  // Unit weights need no weight array (8 bytes per corner less).
+  buffers.corner_weight.resize(detail::unit_weights(params) ? 0 : mesh.elem_nodes.size());
+  const detail::ElementPass pass(mesh, params, nullptr);
   Vec2* corners = buffers.corners.data();
+  double* weights = buffers.corner_weight.data();
   auto place = [corners](uint32_t c) { return corners + c; };
+  auto weight_place = [weights](uint32_t c) { return weights + c; };
   constexpr size_t kRun = 1024;
   const long runs = long((size_t(ne) + kRun - 1) / kRun);
 #pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
   for (long r = 0; r < runs; ++r)
-    pass.deform(size_t(r) * kRun, std::min(size_t(r + 1) * kRun, size_t(ne)), place, nullptr,
-                [](size_t, double) {});
+    pass.deform(size_t(r) * kRun, std::min(size_t(r + 1) * kRun, size_t(ne)), place,
+                weight_place, nullptr, [](size_t, double) {});
 }
 
 size_t sso_check_positions(const Mesh& mesh, Metric metric, const std::vector<Vec2>* positions,
@@ -139,7 +139,7 @@ size_t sso_check_positions(const Mesh& mesh, Metric metric, const std::vector<Ve
   valid.resize(size_t(ne));
   SsoCycleParams params;
   params.metric = metric;
-  const detail::ElementPass pass(mesh, params, positions ? positions->data() : nullptr, nullptr);
+  const detail::ElementPass pass(mesh, params, positions ? positions->data() : nullptr);
   // Chunks of kQualitySumChunk elements, each summed in element order, the chunks in order:
   // mean_and_min's bits without a quality array.
   std::vector<QualityChunk> chunks((size_t(ne) + kQualitySumChunk - 1) / kQualitySumChunk);
@@ -163,7 +163,7 @@ void sso_gather_nodes(const Mesh& mesh, const std::vector<uint32_t>& slots,
   out.resize(size_t(nn));
   const bool unit = detail::unit_weights(params);
   auto copy = [&](uint32_t j) { return buffers.corners[slots[j]]; };
-  auto weight = [&](uint32_t j) { return buffers.element_weight[mesh.node_elems[j]]; };
+  auto weight = [&](uint32_t j) { return buffers.corner_weight[slots[j]]; };
   // Stage 2 (step 3, eq. 7): each node gathers its copies in CSR order (deterministic).
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
   for (long i = 0; i < nn; ++i) {

@@ -97,7 +97,7 @@ std::vector<uint32_t> incidence_corner_slots(const Mesh& mesh);
 /// Buffers reused by sso_cycle_positions across cycles (no allocation per cycle).
 struct SsoCycleBuffers {
   std::vector<Vec2> corners;          ///< deformed corners, aligned with elem_nodes
-  std::vector<double> element_weight;  ///< eq. 7 weight of each element (empty: unit weights)
+  std::vector<double> corner_weight;  ///< each corner's element's eq. 7 weight (empty: unit weights)
 };
 
 /// The same parameters (a cycle computed under one is the cycle under the other).

@@ -180,8 +180,6 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
   const long nseam = long(seam_chunks(blocks));
   out.resize(mesh.num_nodes());
   const bool unit = detail::unit_weights(params);
-  if (!unit) reserve_on_huge_pages(buffers.element_weight, ne);
-  buffers.element_weight.resize(unit ? 0 : ne);
   reserve_on_huge_pages(buffers.seam, blocks.seam_corners());
   buffers.seam.resize(blocks.seam_corners());
   buffers.seam_weight.resize(unit ? 0 : blocks.seam_corners());
@@ -208,8 +206,7 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
   QualityChunk* chunk_sums = buffers.quality_chunks.data();
   const bool summing = check.summary != nullptr;
 
-  double* weights = unit ? nullptr : buffers.element_weight.data();
-  const detail::ElementPass pass(mesh, params, positions.data(), weights);
+  const detail::ElementPass pass(mesh, params, positions.data());
   // The node loops work on plain pointers held in locals: through the vectors, every store to a
   // node made the compiler load their data pointers again.
   Vec2* const next = out.data();
@@ -238,10 +235,10 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
 #pragma omp parallel if (long(ne) >= kParallelMinItems) reduction(+ : invalid)
   {
     Vec2* scratch = buffers.scratch[size_t(thread_index())].data();
-    // Eq. 7's weights beside the copies, corner for corner: the gathers read a copy's weight at
-    // the copy's own index. Through node_elems, the weights of a seam node's elements lay
-    // anywhere in the mesh (reading weights as a constant ran the paper's cycle 23 % faster;
-    // this layout gains about 15 %).
+    // Eq. 7's weights beside the copies, corner for corner (the deform writes them there): the
+    // gathers read a copy's weight at the copy's own index. Through node_elems, the weights of a
+    // seam node's elements lay anywhere in the mesh (reading weights as a constant ran the
+    // paper's cycle 23 % faster; this layout gains about 15 %).
     double* weight_scratch =
         unit ? nullptr : buffers.weight_scratch[size_t(thread_index())].data();
     // Dynamic: blocks differ in cost (seam copies, element kinds), and no result depends on
@@ -254,26 +251,20 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
       auto copy_place = [scratch, first_corner](uint32_t c) {
         return scratch + (c - first_corner);
       };
+      auto weight_place = [weight_scratch, first_corner](uint32_t c) {
+        return weight_scratch + (c - first_corner);
+      };
       if (summing) {
         // Chunk by chunk, the running sum and minimum in registers.
         for (size_t c0 = first; c0 < last; c0 += kQualitySumChunk) {
           QualityChunk chunk;
-          invalid += pass.deform(c0, std::min(c0 + kQualitySumChunk, last), copy_place, valid,
-                                 [&chunk](size_t, double q) { chunk.add(q); });
+          invalid += pass.deform(c0, std::min(c0 + kQualitySumChunk, last), copy_place,
+                                 weight_place, valid, [&chunk](size_t, double q) { chunk.add(q); });
           chunk_sums[c0 / kQualitySumChunk] = chunk;
         }
       } else {
-        invalid += pass.deform(first, last, copy_place, valid, [](size_t, double) {});
-      }
-      if (!unit) {
-        if (mesh.elem_offsets[last] - first_corner == 3 * (last - first)) {
-          for (size_t e = first; e < last; ++e)  // triangles only: a loop without an inner one
-            for (size_t i = 0; i < 3; ++i) weight_scratch[3 * (e - first) + i] = weights[e];
-        } else {
-          for (size_t e = first; e < last; ++e)
-            for (uint32_t c = mesh.elem_offsets[e]; c < mesh.elem_offsets[e + 1]; ++c)
-              weight_scratch[c - first_corner] = weights[e];
-        }
+        invalid += pass.deform(first, last, copy_place, weight_place, valid,
+                               [](size_t, double) {});
       }
       // The seam nodes' copies to the shared buffer, and the block's interior nodes, while
       // their copies are in cache.

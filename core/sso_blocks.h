@@ -77,7 +77,6 @@ struct SsoBlockBuffers {
   /// Without unit weights: each copy's eq. 7 weight, beside scratch and seam.
   std::vector<std::vector<double>> weight_scratch;
   std::vector<double> seam_weight;
-  std::vector<double> element_weight;      ///< eq. 7 weight of each element (empty: unit weights)
   std::vector<MoveSummary> moves;          ///< per block, then per chunk of seam nodes
   std::vector<QualityChunk> quality_chunks;  ///< the check's sum and minimum per summing chunk
 };

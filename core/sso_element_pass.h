@@ -61,11 +61,9 @@ Vec2 node_mean(uint32_t begin, uint32_t end, bool unit, Copy&& copy, Weight&& we
 
 class ElementPass {
  public:
-  /// `positions` (one per node) or, when null, mesh.points; `element_weight` receives eq. 7's
-  /// weight of every element deformed (null with unit weights).
-  ElementPass(const Mesh& mesh, const SsoCycleParams& params, const Vec2* positions,
-              double* element_weight)
-      : mesh_(mesh), params_(params), positions_(positions), weight_(element_weight) {
+  /// `positions` (one per node) or, when null, mesh.points.
+  ElementPass(const Mesh& mesh, const SsoCycleParams& params, const Vec2* positions)
+      : mesh_(mesh), params_(params), positions_(positions) {
     // Triangles under the radius ratio take the specialised kernel (bit-identical to
     // sso_deform); with equal weights the shrunk quality is not needed at all.
     triangle_kernel_ =
@@ -77,19 +75,21 @@ class ElementPass {
     };
     quad_kernel_ = mean_ratio_for_quads(params.metric) && mean_ratio_for_quads(params.lambda_metric);
     need_q_after_ = params.weights == WeightMode::QualityGain;
+    weighted_ = !unit_weights(params);
   }
 
   /// Deforms elements first .. last - 1 (first a multiple of kTriangleLanes): corner c's shrunk
-  /// copy goes to *place(c), c an index into elem_nodes, and each element's eq. 7 weight to
-  /// element_weight. With `valid` not null, also checks the positions deformed, for free: valid[e]
+  /// copy goes to *place(c), c an index into elem_nodes, and (without unit weights) its element's
+  /// eq. 7 weight to *weight_place(c), consecutive for consecutive corners as place is; the gathers
+  /// read a copy's weight where they read the copy. With `valid` not null, also checks the positions deformed, for free: valid[e]
   /// = polygon_is_valid and add_quality(e, q), q the element's quality under params.metric (the
   /// deform computes it anyway). Blocks of kTriangleLanes triangles or quadrilaterals go through
   /// the lane kernels (the same bits as sso_deform_triangle / sso_deform, polygon_is_valid and the
   /// quality), any other block element by element. Returns the number of invalid elements (0
   /// without `valid`).
-  template <class Place, class AddQuality>
-  size_t deform(size_t first, size_t last, Place&& place, uint8_t* valid,
-                AddQuality&& add_quality) const {
+  template <class Place, class WeightPlace, class AddQuality>
+  size_t deform(size_t first, size_t last, Place&& place, WeightPlace&& weight_place,
+                uint8_t* valid, AddQuality&& add_quality) const {
     size_t invalid = 0;
     // Per lane block (two for a pair of triangle blocks): qualities and verdicts.
     double q_before[2][kTriangleLanes], q_after[2][kTriangleLanes];
@@ -100,11 +100,13 @@ class ElementPass {
     };
     // A block through a lane kernel: weights, verdicts and qualities (q_before is the element's
     // quality under every metric the kernels take).
-    auto block_done = [&](int k, size_t block) {
+    auto block_done = [&](int k, size_t block, int n) {
+      double* w = weighted_ ? weight_place(mesh_.elem_offsets[block]) : nullptr;
       for (int l = 0; l < kTriangleLanes; ++l) {
-        if (weight_)
-          weight_[block + size_t(l)] =
-              weight_of(q_before[k][l], need_q_after_ ? q_after[k][l] : 0.0);
+        if (w) {
+          const double we = weight_of(q_before[k][l], need_q_after_ ? q_after[k][l] : 0.0);
+          for (int i = 0; i < n; ++i) w[n * l + i] = we;
+        }
         if (valid) {
           valid[block + size_t(l)] = ok[k][l];
           invalid += ok[k][l] ? 0 : 1;
@@ -117,20 +119,20 @@ class ElementPass {
       if (kind == Lanes::Triangles && lanes_for(block + kTriangleLanes, last) == Lanes::Triangles) {
         const LaneBlock pair[2] = {lane_block(0, block), lane_block(1, block + kTriangleLanes)};
         sso_deform_triangle_lane_pair(pair, params_.sigma);
-        block_done(0, block);
-        block_done(1, block + kTriangleLanes);
+        block_done(0, block, 3);
+        block_done(1, block + kTriangleLanes, 3);
         block += kTriangleLanes;
       } else if (kind == Lanes::Triangles) {
         const LaneBlock b = lane_block(0, block);
         sso_deform_triangle_lanes(b.in, params_.sigma, b.shrunk, b.q_before, b.q_after, b.valid);
-        block_done(0, block);
+        block_done(0, block, 3);
       } else if (kind == Lanes::Quads) {
         const LaneBlock b = lane_block(0, block);
         sso_deform_quad_lanes(b.in, params_.sigma, b.shrunk, b.q_before, b.q_after, b.valid);
-        block_done(0, block);
+        block_done(0, block, 4);
       } else {
         for (size_t e = block; e < std::min(block + kTriangleLanes, last); ++e)
-          invalid += deform_one(e, place, valid, add_quality);
+          invalid += deform_one(e, place, weight_place, valid, add_quality);
       }
     }
     return invalid;
@@ -182,8 +184,9 @@ class ElementPass {
     return Lanes::None;
   }
   // One element through the scalar kernels; returns 1 when it is checked and invalid.
-  template <class Place, class AddQuality>
-  size_t deform_one(size_t e, Place& place, uint8_t* valid, AddQuality& add_quality) const {
+  template <class Place, class WeightPlace, class AddQuality>
+  size_t deform_one(size_t e, Place& place, WeightPlace& weight_place, uint8_t* valid,
+                    AddQuality& add_quality) const {
     const uint32_t* v = mesh_.element(e);
     const int n = mesh_.element_size(e);
     CornerScratch shrunk, p;
@@ -197,7 +200,11 @@ class ElementPass {
     }
     const uint32_t c0 = mesh_.elem_offsets[e];
     for (int i = 0; i < n; ++i) *place(c0 + uint32_t(i)) = shrunk[i];
-    if (weight_) weight_[e] = weight_of(f.q_before, f.q_after);
+    if (weighted_) {
+      double* w = weight_place(c0);
+      const double we = weight_of(f.q_before, f.q_after);
+      for (int i = 0; i < n; ++i) w[i] = we;
+    }
     if (!valid) return 0;
     const bool good = polygon_is_valid(p, n);
     valid[e] = good ? 1 : 0;
@@ -221,8 +228,7 @@ class ElementPass {
   const Mesh& mesh_;
   const SsoCycleParams& params_;
   const Vec2* positions_;
-  double* weight_;
-  bool triangle_kernel_ = false, quad_kernel_ = false, need_q_after_ = false;
+  bool triangle_kernel_ = false, quad_kernel_ = false, need_q_after_ = false, weighted_ = false;
 };
 
 }  // namespace ms::detail
