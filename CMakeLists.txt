@@ -48,6 +48,7 @@ endif()
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(generate)
 if(MESHSMOOTH_STUDIO)
   add_subdirectory(render)
 endif()

@@ -12,7 +12,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 list(REMOVE_ITEM cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/cli/json_report.cpp)
 add_executable(meshsmooth ${cli_sources})
-target_link_libraries(meshsmooth PRIVATE meshsmooth_cli_support meshsmooth_core CLI11::CLI11
+target_link_libraries(meshsmooth PRIVATE meshsmooth_cli_support meshsmooth_generate meshsmooth_core CLI11::CLI11
                                          nlohmann_json::nlohmann_json meshsmooth_warnings)
 set_target_properties(meshsmooth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 

@@ -4,7 +4,7 @@ find_package(benchmark REQUIRED)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/bench_studio.cpp)
 add_executable(meshsmooth_bench ${bench_sources})
-target_link_libraries(meshsmooth_bench PRIVATE meshsmooth_core benchmark::benchmark
+target_link_libraries(meshsmooth_bench PRIVATE meshsmooth_core meshsmooth_generate benchmark::benchmark
                                                meshsmooth_warnings)
 if(TARGET meshsmooth_cuda)
   target_compile_definitions(meshsmooth_bench PRIVATE MESHSMOOTH_HAVE_CUDA=1)
@@ -20,7 +20,7 @@ if(TARGET meshsmooth-studio)
                  ${PROJECT_SOURCE_DIR}/app/studio/panels.cpp
                  ${PROJECT_SOURCE_DIR}/app/studio/panels_quality.cpp)
   target_link_libraries(meshsmooth_bench_studio PRIVATE meshsmooth_studio_logic meshsmooth_render
-                                                        meshsmooth_core benchmark::benchmark
+                                                        meshsmooth_generate meshsmooth_core benchmark::benchmark
                                                         meshsmooth_warnings)
   set_target_properties(meshsmooth_bench_studio PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                                                            ${PROJECT_BINARY_DIR}/bin)

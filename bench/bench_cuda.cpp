@@ -6,7 +6,7 @@
 #include <chrono>
 
 #include "bench/bench_meshes.h"
-#include "core/smoother.h"
+#include "core/smoother/smoother.h"
 #ifdef MESHSMOOTH_HAVE_CUDA
 #include "core/cuda/cuda_sso.h"
 #endif

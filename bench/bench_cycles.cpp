@@ -21,12 +21,12 @@
 
 #include "bench/alloc_counter.h"
 #include "bench/bench_meshes.h"
-#include "core/getme.h"
+#include "core/baselines/getme.h"
 #include "core/io/io.h"
-#include "core/laplace.h"
-#include "core/smoother.h"
-#include "core/sso.h"
-#include "core/sso_blocks.h"
+#include "core/baselines/laplace.h"
+#include "core/smoother/smoother.h"
+#include "core/planar/sso.h"
+#include "core/planar/detail/sso_blocks.h"
 
 namespace ms::bench {
 namespace {
@@ -149,7 +149,7 @@ std::vector<uint8_t> free_nodes(const Mesh& mesh) {
   return movable;
 }
 
-// The bare SSO cycle (eq. 3-7, core/sso.h) plus writing the new positions back.
+// The bare SSO cycle (eq. 3-7, core/planar/sso.h) plus writing the new positions back.
 void sso_cycle_on(benchmark::State& state, const Mesh& source, int threads) {
   set_threads(threads);
   Mesh mesh = source;
@@ -187,7 +187,7 @@ void BM_SmootherStep(benchmark::State& state) {
   time_cycles(state, source, threads, [&] { benchmark::DoNotOptimize(s.step()); });
 }
 
-// The surface cycle (Algorithm 2, SSO-QEM, core/sso_surface.h) as the Smoother steps it: the
+// The surface cycle (Algorithm 2, SSO-QEM, core/surface/sso_surface.h) as the Smoother steps it: the
 // default (projected onto the input surface, tangential moves, the validity guard) or the
 // paper's variant (range 2 = 1), on the 1.3M-triangle noisy sphere.
 void BM_SurfaceStep(benchmark::State& state) {
@@ -294,7 +294,7 @@ struct BlockedCycle {
   }
 };
 
-// The blocked cycle the Smoother runs (core/sso_blocks.h): the same positions as the plain
+// The blocked cycle the Smoother runs (core/planar/detail/sso_blocks.h): the same positions as the plain
 // cycle, with the check of the positions it starts from (validity, mean and minimum quality)
 // and those positions written into the mesh points, as a step does.
 void BM_SsoBlockedCycle(benchmark::State& state) {
@@ -382,7 +382,7 @@ void cycle_args(benchmark::internal::Benchmark* b) {
   b->ArgNames({"mesh", "threads"})->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(5);
 }
 
-// The Table 4 mesh renumbered along a Hilbert curve (core/reorder.h), for the locality lever.
+// The Table 4 mesh renumbered along a Hilbert curve (core/mesh/reorder.h), for the locality lever.
 void reordered_args(benchmark::internal::Benchmark* b) {
   for (int threads : {1, 2}) b->Args({3, threads});
   b->ArgNames({"mesh", "threads"})->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(5);

@@ -4,9 +4,9 @@
 #include <map>
 #include <memory>
 
-#include "core/generate.h"
-#include "core/generate_surface.h"
-#include "core/reorder.h"
+#include "generate/generate.h"
+#include "generate/generate_surface.h"
+#include "core/mesh/reorder.h"
 
 namespace ms::bench {
 

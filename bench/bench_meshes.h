@@ -2,7 +2,7 @@
 #pragma once
 #include <cstddef>
 
-#include "core/mesh.h"
+#include "core/mesh/mesh.h"
 
 namespace ms::bench {
 
@@ -11,14 +11,14 @@ namespace ms::bench {
 /// generate_plate_unstructured at that size (initial mean 0.86 / min 0.43: the closest this
 /// project's generators come; the mapped plate reaches a mean of only 0.73 at this size).
 const Mesh& table4_mesh();
-/// table4_mesh() renumbered along the Hilbert curve (core/reorder.h).
+/// table4_mesh() renumbered along the Hilbert curve (core/mesh/reorder.h).
 const Mesh& table4_mesh_curve_ordered();
 /// A perturbed structured quad grid of 1000 x 1000 = 10^6 quads.
 const Mesh& quad_mesh_1m();
 /// A clipped-Voronoi mixed mesh (triangles to octagons) of about 10^6 cells, distorted.
 const Mesh& mixed_mesh_1m();
-/// A noisy sphere (core/generate_surface.h) of 20 * 4^8 = 1,310,720 triangles, for the surface
-/// cycle (SSO-QEM, core/sso_surface.h).
+/// A noisy sphere (generate/generate_surface.h) of 20 * 4^8 = 1,310,720 triangles, for the surface
+/// cycle (SSO-QEM, core/surface/sso_surface.h).
 const Mesh& sphere_mesh_1m();
 /// A perturbed quad grid of about `elements` elements, each quad split into two triangles
 /// (alternating diagonals), for the scaling sweep. Cached per size.

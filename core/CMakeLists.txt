@@ -1,6 +1,11 @@
 # meshsmooth_core: the engine. No GL, window or GUI dependency.
-file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+# One folder per concern (CONTRIBUTING.md); headers under detail/ are internal.
+set(core_folders mesh quality io planar baselines passes surface smoother detail)
+set(core_sources)
+foreach(folder ${core_folders})
+  file(GLOB_RECURSE folder_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  list(APPEND core_sources ${folder_sources})
+endforeach()
 add_library(meshsmooth_core STATIC ${core_sources})
 target_include_directories(meshsmooth_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(meshsmooth_core PRIVATE meshsmooth_warnings)
@@ -12,12 +17,13 @@ endif()
 # CPU bit for bit only if neither side contracts (device code: -fmad=false).
 target_compile_options(meshsmooth_core PUBLIC $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
 # sqrt never sets errno here, so the compiler may use the vector square root in the lane
-# kernels (core/triangle_lanes.cpp); results are the same correctly rounded values.
+# kernels (core/planar/detail/triangle_lanes.cpp); results are the same correctly rounded values.
 target_compile_options(meshsmooth_core PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)
 # The lane kernels compute every branch of a select in every lane; with trapping math GCC may not
 # evaluate an operation the scalar code would skip, so it would keep the branches and not
-# vectorise below AVX-512. The values are the same IEEE results (tests/test_triangle_lanes.cpp).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/triangle_lanes.cpp PROPERTIES
+# vectorise below AVX-512. The values are the same IEEE results (tests/planar/test_triangle_lanes.cpp).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/planar/detail/triangle_lanes.cpp
+                            PROPERTIES
                             COMPILE_OPTIONS -fno-trapping-math)
 if(CMAKE_CUDA_COMPILER)
   add_subdirectory(cuda)

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh.h"
+#include "core/mesh/mesh.h"
 #include "render/colormap.h"
 #include "render/progressive_schedule.h"
 #include "render/view_culling.h"

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/mesh.h"
+#include "core/mesh/geometry.h"
+#include "core/mesh/mesh.h"
 
 namespace ms::render {
 

@@ -69,7 +69,7 @@ def main():
       "(equal weights, sigma 2, the validity guard); both include the quality and move "
       "measurements of every cycle's report; the finish pass and the polish are not part of the "
       "50 cycles. The curve-order rows run on the same mesh renumbered along a Hilbert curve "
-      "(`core/reorder.h`), as `meshsmooth smooth` does by default from 10^5 elements "
+      "(`core/mesh/reorder.h`), as `meshsmooth smooth` does by default from 10^5 elements "
       "(`--reorder auto`, the file's numbering restored on output). "
       "Quality is the radius ratio, as in the paper. The GPU column is the CUDA "
       "backend's device time (CUDA events) for the default cycles, from `scripts/gpu-check` on a "

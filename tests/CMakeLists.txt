@@ -1,12 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-file(GLOB studio_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_studio_*.cpp)
+# The tests mirror the source folders: tests/<folder>/test_*.cpp.
+file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+file(GLOB studio_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studio/test_*.cpp)
 if(studio_test_sources)
   list(REMOVE_ITEM test_sources ${studio_test_sources})
 endif()
 add_executable(meshsmooth_tests ${test_sources})
-target_link_libraries(meshsmooth_tests PRIVATE meshsmooth_core meshsmooth_cli_support GTest::gtest
+target_link_libraries(meshsmooth_tests PRIVATE meshsmooth_core meshsmooth_generate meshsmooth_cli_support GTest::gtest
                                                GTest::gtest_main meshsmooth_warnings)
 target_compile_definitions(meshsmooth_tests PRIVATE
   MESHSMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -17,7 +18,7 @@ gtest_discover_tests(meshsmooth_tests DISCOVERY_TIMEOUT 60)
 # The editor's GL-free logic (document, commands, script parser, colour maps, triangulation).
 if(TARGET meshsmooth_studio_logic AND studio_test_sources)
   add_executable(studio_logic_tests ${studio_test_sources})
-  target_link_libraries(studio_logic_tests PRIVATE meshsmooth_studio_logic GTest::gtest
+  target_link_libraries(studio_logic_tests PRIVATE meshsmooth_studio_logic meshsmooth_generate GTest::gtest
                                                    GTest::gtest_main meshsmooth_warnings)
   target_compile_definitions(studio_logic_tests PRIVATE
     MESHSMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

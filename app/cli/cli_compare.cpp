@@ -1,6 +1,6 @@
 // meshsmooth compare ORIGINAL RESULT [--json] [--spacing F]: how far apart two surfaces are. The
 // two-sided Hausdorff distance, mean and RMS distance, by dense sampling of both surfaces and exact
-// point-to-triangle distances (core/surface_distance.h), each absolute and divided by the
+// point-to-triangle distances (core/surface/surface_distance.h), each absolute and divided by the
 // original's mean edge length (the paper's "geometric error", Table 3). Schema of --json:
 // docs/results-surface.md.
 #include <cstdio>
@@ -10,7 +10,7 @@
 #include <string>
 
 #include "app/cli/commands.h"
-#include "core/surface_distance.h"
+#include "core/surface/surface_distance.h"
 
 namespace ms::cli {
 namespace {

@@ -1,5 +1,5 @@
 // meshsmooth generate KIND -o OUT [--seed S] [--size N] [...]: the seeded generators of
-// core/generate.h, for tests, benchmarks, the bundled assets and the results tables.
+// generate/generate.h, for tests, benchmarks, the bundled assets and the results tables.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,11 +11,11 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/progress.h"
-#include "core/distort.h"
-#include "core/error.h"
-#include "core/generate.h"
-#include "core/generate_surface.h"
-#include "core/stats.h"
+#include "generate/distort.h"
+#include "core/mesh/error.h"
+#include "generate/generate.h"
+#include "generate/generate_surface.h"
+#include "core/quality/stats.h"
 
 namespace ms::cli {
 namespace {

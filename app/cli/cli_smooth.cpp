@@ -12,10 +12,10 @@
 #include "app/cli/commands.h"
 #include "app/cli/json_report.h"
 #include "app/cli/progress.h"
-#include "core/error.h"
-#include "core/reorder.h"
-#include "core/smoother.h"
-#include "core/stats.h"
+#include "core/mesh/error.h"
+#include "core/mesh/reorder.h"
+#include "core/smoother/smoother.h"
+#include "core/quality/stats.h"
 
 namespace ms::cli {
 namespace {
@@ -148,7 +148,7 @@ void run_smooth(const SmoothArgs& a) {
   nlohmann::json both_before = {{"radius-ratio", mean_min_json(mesh, Metric::RadiusRatio)},
                                 {"mean-ratio", mean_min_json(mesh, Metric::MeanRatio)}};
 
-  // Large meshes are smoothed renumbered along a space-filling curve (core/reorder.h), so a
+  // Large meshes are smoothed renumbered along a space-filling curve (core/mesh/reorder.h), so a
   // cycle's reads stay in cache whatever numbering the file has (a shuffled Table 4 size mesh
   // took 2x as long per cycle as its curve order, measured); the output, the per-element
   // qualities and the worst elements come back in the file's numbering.

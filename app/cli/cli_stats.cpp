@@ -9,8 +9,8 @@
 #include "app/cli/commands.h"
 #include "app/cli/json_report.h"
 #include "app/cli/progress.h"
-#include "core/quality.h"
-#include "core/stats.h"
+#include "core/quality/quality.h"
+#include "core/quality/stats.h"
 
 namespace ms::cli {
 namespace {

@@ -4,9 +4,9 @@
 #pragma once
 #include <nlohmann/json.hpp>
 
-#include "core/mesh.h"
-#include "core/quality.h"
-#include "core/stats.h"
+#include "core/mesh/mesh.h"
+#include "core/quality/quality.h"
+#include "core/quality/stats.h"
 
 namespace ms::cli {
 

@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "app/cli/commands.h"
-#include "core/error.h"
+#include "core/mesh/error.h"
 
 namespace ms::cli {
 

@@ -2,7 +2,7 @@
 // spans. Screen coordinates are pixels from the viewport's top-left corner, y down; world y is up.
 // GL-free so that tests can check zoom and fit.
 #pragma once
-#include "core/geometry.h"
+#include "core/mesh/geometry.h"
 
 namespace ms::studio {
 

@@ -6,7 +6,7 @@
 #include <array>
 
 #include "app/studio/camera.h"
-#include "core/geometry.h"
+#include "core/mesh/geometry.h"
 
 namespace ms::studio {
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "app/studio/picking.h"
-#include "core/error.h"
+#include "core/mesh/error.h"
 #include "core/io/atomic_file.h"
 #include "core/io/io.h"
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "core/cycle_backend.h"
-#include "core/stats.h"
+#include "core/smoother/cycle_backend.h"
+#include "core/quality/stats.h"
 
 namespace ms::studio {
 

@@ -18,9 +18,9 @@
 #include "app/studio/camera3d.h"
 #include "app/studio/geometric_error.h"
 #include "core/io/io.h"
-#include "core/mesh.h"
-#include "core/quality.h"
-#include "core/smoother.h"
+#include "core/mesh/mesh.h"
+#include "core/quality/quality.h"
+#include "core/smoother/smoother.h"
 #include "render/colormap.h"
 
 namespace ms::studio {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <future>
 
-#include "core/surface_distance.h"
+#include "core/surface/surface_distance.h"
 
 namespace ms::studio {
 

@@ -9,7 +9,7 @@
 
 #include "app/studio/script.h"
 #include "app/studio/studio_app.h"
-#include "core/error.h"
+#include "core/mesh/error.h"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "app/studio/ui_state.h"
-#include "core/sso.h"
+#include "core/planar/sso.h"
 
 namespace ms::studio {
 
@@ -96,7 +96,7 @@ void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
   ImGui::SameLine();
   if (ImGui::Button("Worst-element pass")) out.push_back(cmd(CommandKind::Finish));
   if (doc.mesh().dim == 3) {
-    // Surface options (SSO-QEM, core/sso_surface.h); the paper variant ignores all three.
+    // Surface options (SSO-QEM, core/surface/sso_surface.h); the paper variant ignores all three.
     bool project = o.project;
     if (ImGui::Checkbox("Project onto loaded surface", &project))
       out.push_back(cmd_n(CommandKind::SetProject, project));

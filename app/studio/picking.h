@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "app/studio/camera3d.h"
-#include "core/mesh.h"
+#include "core/mesh/mesh.h"
 
 namespace ms::studio {
 

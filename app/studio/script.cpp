@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/error.h"
+#include "core/mesh/error.h"
 
 namespace ms::studio {
 

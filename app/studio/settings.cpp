@@ -6,7 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/error.h"
+#include "core/mesh/error.h"
 #include "core/io/atomic_file.h"
 
 namespace ms::studio {

@@ -23,7 +23,7 @@
 #include "app/studio/settings.h"
 #include "app/studio/shortcuts.h"
 #include "app/studio/ui_state.h"
-#include "core/stats.h"
+#include "core/quality/stats.h"
 #include "render/frame_cache.h"
 #include "render/gl.h"
 #include "render/mesh_renderer.h"

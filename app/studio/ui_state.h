@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "app/studio/commands.h"
-#include "core/stats.h"
+#include "core/quality/stats.h"
 
 namespace ms::studio {
 

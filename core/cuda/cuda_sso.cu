@@ -1,5 +1,5 @@
-// CUDA backend of the SSO cycle: see cuda_sso.h. Device functions below transcribe core/sso.cpp
-// (sso_deform, polygon_is_valid), core/quality.cpp (radius_ratio, mean_ratio) and the guard of
+// CUDA backend of the SSO cycle: see cuda_sso.h. Device functions below transcribe core/planar/sso.cpp
+// (sso_deform, polygon_is_valid), core/quality/quality.cpp (radius_ratio, mean_ratio) and the guard of
 // Smoother::sso_step operation for operation: same expressions, same order, std::min/std::max
 // spelled as their defining comparisons, so that with -fmad=false every result is bit-identical
 // to the CPU's (IEEE double +, *, / and sqrt are correctly rounded on both).
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "core/cuda/cuda_sso.h"
-#include "core/error.h"
+#include "core/mesh/error.h"
 
 namespace ms {
 namespace {
@@ -38,7 +38,7 @@ __device__ inline double std_min(double a, double b) { return (b < a) ? b : a; }
 __device__ inline double std_max(double a, double b) { return (a < b) ? b : a; }
 
 // cos and sin of the regular n-gon's interior angle, computed on the host exactly as
-// core/quality.cpp's table (same libm), so mean_ratio sees the same constants.
+// core/quality/quality.cpp's table (same libm), so mean_ratio sees the same constants.
 __constant__ double c_regular_cos[kMaxElementSize + 1];
 __constant__ double c_regular_sin[kMaxElementSize + 1];
 
@@ -488,7 +488,7 @@ void CudaSsoBackend::upload(const Mesh& mesh, const std::vector<uint8_t>& movabl
 
   double cosines[kMaxElementSize + 1] = {}, sines[kMaxElementSize + 1] = {};
   for (int k = kMinElementSize; k <= kMaxElementSize; ++k) {
-    const double a = kPi * double(k - 2) / double(k);  // as core/quality.cpp's table
+    const double a = kPi * double(k - 2) / double(k);  // as core/quality/quality.cpp's table
     cosines[k] = std::cos(a);
     sines[k] = std::sin(a);
   }

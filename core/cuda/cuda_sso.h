@@ -1,4 +1,4 @@
-// The CUDA backend of the SSO cycle (issue 6): the CycleBackend (core/cycle_backend.h) behind
+// The CUDA backend of the SSO cycle (issue 6): the CycleBackend (core/smoother/cycle_backend.h) behind
 // which the Smoother runs its planar cycles with `SmoothOptions::device` cuda or auto. A plain
 // C++ interface: no CUDA type or header leaks out, so core users compile without nvcc.
 //
@@ -9,7 +9,7 @@
 // fully), then the report's figures (mean and minimum quality, invalid count, node moves) by
 // device reductions. Every element and node does the same double-precision operations in the
 // same order as the CPU code (device code built with -fmad=false, the host has no contraction
-// either), so the positions equal the CPU Smoother's cycles bit for bit; tests/test_cuda.cpp
+// either), so the positions equal the CPU Smoother's cycles bit for bit; tests/cuda/test_cuda.cpp
 // asserts 1e-12. The reductions sum in a tree order, so the mean quality and mean move may differ
 // from the CPU's in their last bits.
 //
@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "core/cycle_backend.h"
-#include "core/mesh.h"
+#include "core/smoother/cycle_backend.h"
+#include "core/mesh/mesh.h"
 
 namespace ms {
 

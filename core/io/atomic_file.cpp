@@ -7,7 +7,7 @@
 #include <cstring>
 #include <fstream>
 
-#include "core/error.h"
+#include "core/mesh/error.h"
 
 namespace ms {
 

@@ -9,10 +9,10 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "core/error.h"
-#include "core/huge_pages.h"
+#include "core/mesh/error.h"
+#include "core/detail/huge_pages.h"
 #include "core/io/atomic_file.h"
-#include "core/io/formats.h"
+#include "core/io/detail/formats.h"
 
 namespace ms {
 

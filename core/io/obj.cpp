@@ -24,10 +24,10 @@
 #include <streambuf>
 #include <vector>
 
-#include "core/huge_pages.h"
-#include "core/io/formats.h"
-#include "core/io/text_scanner.h"
-#include "core/io/text_writer.h"
+#include "core/detail/huge_pages.h"
+#include "core/io/detail/formats.h"
+#include "core/io/detail/text_scanner.h"
+#include "core/io/detail/text_writer.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -223,7 +223,7 @@ bool read_chunk(const ObjChunk& chunk, Mesh& mesh, const std::string& name, ObjC
          chunk.first.corners + writer.corners == chunk.counts.corners;
 }
 
-// Sizes the Mesh arrays for `counts`, on huge pages (see core/huge_pages.h).
+// Sizes the Mesh arrays for `counts`, on huge pages (see core/detail/huge_pages.h).
 void allocate_obj_mesh(Mesh& mesh, const ObjCounts& counts) {
   reserve_on_huge_pages(mesh.points, counts.vertices);
   reserve_on_huge_pages(mesh.elem_offsets, counts.faces + 1);

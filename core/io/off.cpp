@@ -1,9 +1,9 @@
 // OFF: "OFF" (optionally followed by the counts on the same line), then "nv nf ne", nv lines
 // "x y z", nf lines "n i0 i1 ..." (0-based; colour values after the indices are ignored).
 // '#' starts a comment. Nodes and faces are line-structured: one per line, as every writer does.
-#include "core/io/formats.h"
-#include "core/io/text_scanner.h"
-#include "core/io/text_writer.h"
+#include "core/io/detail/formats.h"
+#include "core/io/detail/text_scanner.h"
+#include "core/io/detail/text_writer.h"
 
 namespace ms {
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstring>
 
-#include "core/io/formats.h"
-#include "core/io/text_scanner.h"
-#include "core/io/text_writer.h"
+#include "core/io/detail/formats.h"
+#include "core/io/detail/text_scanner.h"
+#include "core/io/detail/text_writer.h"
 
 namespace ms {
 

@@ -5,9 +5,9 @@
 // Written: version 3.0 POLYDATA with POLYGONS (readable by every VTK and ParaView), and the
 // element quality as CELL_DATA SCALARS <name> double with LOOKUP_TABLE default so ParaView can
 // colour by it.
-#include "core/io/formats.h"
-#include "core/io/text_scanner.h"
-#include "core/io/text_writer.h"
+#include "core/io/detail/formats.h"
+#include "core/io/detail/text_scanner.h"
+#include "core/io/detail/text_writer.h"
 
 namespace ms {
 

@@ -1,0 +1,461 @@
+#include "core/baselines/getme.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <cmath>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/detail/corner_scratch.h"
+#include "core/baselines/laplace.h"
+#include "core/quality/quality.h"
+
+namespace ms {
+
+double getme_default_theta(int n) {
+  // The base angles of [34] for the generalised transformation: pi/4 for triangles, pi/6 for
+  // quadrilaterals, pi/n for larger polygons.
+  if (n == 3) return kPi / 4;
+  if (n == 4) return kPi / 6;
+  return kPi / double(n);
+}
+
+void getme_transform_polygon(const Vec2* in, int n, Vec2* out, const GetmeTransformParams& params) {
+  // The generalised GETMe transformation [34] is the composition of two circulant steps, each
+  // erecting similar triangles with base angle theta on the polygon's sides: with the complex
+  // weight w = lambda + i (1 - lambda) tan(theta),
+  //   step 1: a_k = w z_{k-1} + (1 - w) z_k          (a clockwise turn, as the paper's eq. (1)),
+  //   step 2: z'_k = (1 - conj(w)) a_k + conj(w) a_{k+1}   (the counter-clockwise turn of eq. (2)
+  //           that cancels the rotation).
+  // Expanding gives the real form used here, a Hermitian circulant map:
+  //   z'_k = c1 R(z_{k+1} - z_{k-1}) + c2 (z_{k-1} + z_{k+1}) + c3 z_k,  R = multiplication by -i,
+  //   c1 = Im w = (1 - lambda) tan(theta),
+  //   c2 = Re w - |w|^2 = lambda (1 - lambda) - c1^2,
+  //   c3 = 1 - 2 c2 (the coefficients sum to 1, so the centroid is kept).
+  // At lambda = 0 this is exactly the paper's triangle transformation, eqs. (1)-(2) with
+  // w = i tan(theta): z'_k = tan(theta) R(z_{k+1} - z_{k-1}) - tan^2(theta) (z_{k-1} + z_{k+1})
+  // + (1 + 2 tan^2(theta)) z_k. The eigenvalue of the regular counter-clockwise n-gon's Fourier
+  // mode is |(1 - w) + w e^{-2 pi i / n}|^2 > 0, the largest of all modes for these parameters,
+  // so repeated application regularises a counter-clockwise polygon.
+  const double theta = params.theta > 0 ? params.theta : getme_default_theta(n);
+  const double lambda = params.lambda;
+  const double c1 = (1 - lambda) * std::tan(theta);
+  const double c2 = lambda * (1 - lambda) - c1 * c1;
+  const double c3 = 1 - 2 * c2;
+  // Work relative to the centroid so that rounding does not depend on where the polygon lies.
+  Vec2 c{};
+  for (int k = 0; k < n; ++k) c += in[k];
+  c = (1.0 / n) * c;
+  for (int k = 0; k < n; ++k) {
+    const Vec2 prev = in[(k + n - 1) % n] - c, next = in[(k + 1) % n] - c, self = in[k] - c;
+    const Vec2 d = next - prev;
+    const Vec2 r{d.y, -d.x};  // R(x, y) = (y, -x)
+    out[k] = c + (c1 * r + c2 * (prev + next) + c3 * self);
+  }
+}
+
+namespace {
+
+double perimeter(const Vec2* p, int n) {
+  double s = 0;
+  for (int k = 0; k < n; ++k) s += norm(p[(k + 1) % n] - p[k]);
+  return s;
+}
+
+}  // namespace
+
+void getme_transform_element(const Vec2* in, int n, Vec2* out, const GetmeTransformParams& params) {
+  getme_transform_polygon(in, n, out, params);
+  Vec2 c{};
+  for (int k = 0; k < n; ++k) c += in[k];
+  c = (1.0 / n) * c;
+  const double p_in = perimeter(in, n), p_out = perimeter(out, n);
+  if (!(p_out > 0) || !std::isfinite(p_out)) {
+    std::copy(in, in + n, out);
+    return;
+  }
+  // Scale about the original centroid to the original perimeter ([33], and paper section 2).
+  const double s = p_in / p_out;
+  for (int k = 0; k < n; ++k) out[k] = c + s * (out[k] - c);
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void check_planar(const Mesh& mesh, const char* who) {
+  if (mesh.dim != 2)
+    throw std::invalid_argument(std::string(who) + ": planar meshes only (mesh.dim == 2)");
+  const size_t nn = mesh.num_nodes();
+  if (mesh.node_elem_offsets.size() != nn + 1 || mesh.boundary.size() != nn ||
+      mesh.pinned.size() != nn)
+    throw std::invalid_argument(std::string(who) + ": topology not built (call build_topology)");
+}
+
+double mean_ratio_of(const Mesh& mesh, size_t e) {
+  return element_quality(mesh, e, Metric::MeanRatio);
+}
+
+void load_corners(const Mesh& mesh, size_t e, Vec2* p) {
+  const uint32_t* v = mesh.element(e);
+  for (int k = 0; k < mesh.element_size(e); ++k) p[k] = xy(mesh.points[v[k]]);
+}
+
+int corner_of(const Mesh& mesh, size_t e, uint32_t node) {
+  const uint32_t* v = mesh.element(e);
+  for (int k = 0; k < mesh.element_size(e); ++k)
+    if (v[k] == node) return k;
+  return -1;
+}
+
+struct QualityStats {
+  double mean = 0, min = 0;
+  size_t invalid = 0;
+};
+
+QualityStats mean_ratio_stats(const Mesh& mesh, std::vector<double>* per_element = nullptr) {
+  QualityStats s;
+  const size_t ne = mesh.num_elements();
+  if (per_element) per_element->resize(ne);
+  double sum = 0, qmin = 2.0;
+  for (size_t e = 0; e < ne; ++e) {
+    const double q = mean_ratio_of(mesh, e);
+    if (per_element) (*per_element)[e] = q;
+    sum += q;
+    qmin = std::min(qmin, q);
+    if (!(q > 0)) ++s.invalid;
+  }
+  s.mean = ne ? sum / double(ne) : 0.0;
+  s.min = ne ? qmin : 0.0;
+  return s;
+}
+
+void copy_xy(const std::vector<Vec2>& from, Mesh& mesh) {
+  for (size_t i = 0; i < mesh.num_nodes(); ++i) {
+    mesh.points[i].x = from[i].x;
+    mesh.points[i].y = from[i].y;
+  }
+}
+
+std::vector<Vec2> snapshot_xy(const Mesh& mesh) {
+  std::vector<Vec2> s(mesh.num_nodes());
+  for (size_t i = 0; i < mesh.num_nodes(); ++i) s[i] = xy(mesh.points[i]);
+  return s;
+}
+
+}  // namespace
+
+GetmeCycleReport getme_simultaneous_cycle(Mesh& mesh, const GetmeSimultaneousOptions& options) {
+  check_planar(mesh, "getme_simultaneous_cycle");
+  const size_t nn = mesh.num_nodes(), ne = mesh.num_elements();
+
+  // Per element: quality before, weight, transformed corners into a per-corner buffer.
+  std::vector<double> q_before(ne), weight(ne);
+  std::vector<Vec2> transformed(mesh.elem_nodes.size());
+  CornerScratch local;
+  for (size_t e = 0; e < ne; ++e) {
+    const int n = mesh.element_size(e);
+    load_corners(mesh, e, local);
+    q_before[e] = mean_ratio(local, n);
+    weight[e] = std::pow(std::max(0.0, 1.0 - q_before[e]), options.eta);
+    getme_transform_element(local, n, transformed.data() + mesh.elem_offsets[e], options.transform);
+  }
+
+  // Per node: weighted mean of its transformed copies, gathered in CSR order.
+  const std::vector<Vec2> previous = snapshot_xy(mesh);
+  std::vector<uint8_t> moved(nn, 0);
+  for (size_t i = 0; i < nn; ++i) {
+    if (!is_free_node(mesh, i)) continue;
+    Vec2 sum{};
+    double wsum = 0;
+    for (uint32_t k = mesh.node_elem_offsets[i]; k < mesh.node_elem_offsets[i + 1]; ++k) {
+      const uint32_t e = mesh.node_elems[k];
+      const int c = corner_of(mesh, e, uint32_t(i));
+      sum += weight[e] * transformed[mesh.elem_offsets[e] + uint32_t(c)];
+      wsum += weight[e];
+    }
+    if (!(wsum > 0)) continue;  // all incident elements regular under eta > 0: stay put
+    const Vec2 x = (1.0 / wsum) * sum;
+    if (x.x == previous[i].x && x.y == previous[i].y) continue;
+    mesh.points[i].x = x.x;
+    mesh.points[i].y = x.y;
+    moved[i] = 1;
+  }
+
+  // Guard: reset the nodes of elements turned invalid, until none is left. Each pass first marks
+  // from the current state, then resets, so the result is independent of element order.
+  GetmeCycleReport report;
+  std::vector<uint32_t> candidates(ne), flagged, reset_nodes;
+  for (size_t e = 0; e < ne; ++e) candidates[e] = uint32_t(e);
+  std::vector<uint32_t> stamp(ne, 0);
+  uint32_t pass = 0;
+  while (!candidates.empty()) {
+    flagged.clear();
+    for (uint32_t e : candidates)
+      if (q_before[e] > 0 && !(mean_ratio_of(mesh, e) > 0)) flagged.push_back(e);
+    if (flagged.empty()) break;
+    ++pass;
+    reset_nodes.clear();
+    for (uint32_t e : flagged) {
+      const uint32_t* v = mesh.element(e);
+      for (int k = 0; k < mesh.element_size(e); ++k) {
+        if (!moved[v[k]]) continue;
+        moved[v[k]] = 0;
+        mesh.points[v[k]].x = previous[v[k]].x;
+        mesh.points[v[k]].y = previous[v[k]].y;
+        reset_nodes.push_back(v[k]);
+      }
+    }
+    report.nodes_reset += reset_nodes.size();
+    // Only elements around nodes just reset can have changed.
+    candidates.clear();
+    for (uint32_t i : reset_nodes)
+      for (uint32_t k = mesh.node_elem_offsets[i]; k < mesh.node_elem_offsets[i + 1]; ++k) {
+        const uint32_t e = mesh.node_elems[k];
+        if (stamp[e] == pass) continue;
+        stamp[e] = pass;
+        candidates.push_back(e);
+      }
+  }
+  report.guard_passes = int(pass);
+
+  double move_sum = 0;
+  size_t free_nodes = 0;
+  for (size_t i = 0; i < nn; ++i) {
+    if (!is_free_node(mesh, i)) continue;
+    ++free_nodes;
+    if (!moved[i]) continue;
+    const double d = norm(xy(mesh.points[i]) - previous[i]);
+    ++report.nodes_moved;
+    move_sum += d;
+    report.max_move = std::max(report.max_move, d);
+  }
+  report.mean_move = free_nodes ? move_sum / double(free_nodes) : 0.0;
+  const QualityStats after = mean_ratio_stats(mesh);
+  report.mean_quality = after.mean;
+  report.min_quality = after.min;
+  report.invalid_elements = after.invalid;
+  return report;
+}
+
+GetmeResult getme_simultaneous(Mesh& mesh, const GetmeSimultaneousOptions& options) {
+  check_planar(mesh, "getme_simultaneous");
+  const auto t0 = Clock::now();
+  GetmeResult result;
+  const QualityStats before = mean_ratio_stats(mesh);
+  result.mean_before = before.mean;
+  result.min_before = before.min;
+
+  std::vector<Vec2> best = snapshot_xy(mesh);
+  QualityStats best_stats = before;
+  double last_mean = before.mean;
+  for (int cycle = 0; cycle < options.max_cycles; ++cycle) {
+    const GetmeCycleReport r = getme_simultaneous_cycle(mesh, options);
+    ++result.cycles;
+    result.nodes_reset += r.nodes_reset;
+    const bool better =
+        r.invalid_elements < best_stats.invalid ||
+        (r.invalid_elements == best_stats.invalid && r.mean_quality > best_stats.mean);
+    if (better) {
+      best = snapshot_xy(mesh);
+      best_stats = {r.mean_quality, r.min_quality, r.invalid_elements};
+    }
+    const double gain = r.mean_quality - last_mean;
+    last_mean = r.mean_quality;
+    if (!(gain >= options.tol)) break;
+  }
+  copy_xy(best, mesh);
+  result.mean_after = best_stats.mean;
+  result.min_after = best_stats.min;
+  result.invalid_after = best_stats.invalid;
+  result.seconds = seconds_since(t0);
+  return result;
+}
+
+namespace {
+
+// Minimum of a changing array in O(1), updates in O(log n): a complete binary tree of minima over
+// the leaves (padded with +inf to a power of two).
+class MinTree {
+ public:
+  explicit MinTree(const std::vector<double>& values) {
+    while (size_ < values.size()) size_ *= 2;
+    tree_.assign(2 * size_, std::numeric_limits<double>::infinity());
+    std::copy(values.begin(), values.end(), tree_.begin() + std::ptrdiff_t(size_));
+    for (size_t i = size_ - 1; i >= 1; --i) tree_[i] = std::min(tree_[2 * i], tree_[2 * i + 1]);
+  }
+  void set(size_t i, double value) {
+    i += size_;
+    tree_[i] = value;
+    for (i /= 2; i >= 1; i /= 2) tree_[i] = std::min(tree_[2 * i], tree_[2 * i + 1]);
+  }
+  double min() const { return tree_[1]; }
+
+ private:
+  size_t size_ = 1;
+  std::vector<double> tree_;
+};
+
+}  // namespace
+
+GetmeResult getme_sequential(Mesh& mesh, const GetmeSequentialOptions& options) {
+  check_planar(mesh, "getme_sequential");
+  const auto t0 = Clock::now();
+  const size_t ne = mesh.num_elements();
+  GetmeResult result;
+  std::vector<double> q;
+  const QualityStats before = mean_ratio_stats(mesh, &q);
+  result.mean_before = before.mean;
+  result.min_before = before.min;
+
+  // Elements with at least one free node are the only ones a step can change.
+  std::vector<uint8_t> movable(ne, 0);
+  for (size_t e = 0; e < ne; ++e) {
+    const uint32_t* v = mesh.element(e);
+    for (int k = 0; k < mesh.element_size(e); ++k) movable[e] |= is_free_node(mesh, v[k]) ? 1 : 0;
+  }
+
+  // Min-heap on (quality, element) with lazy deletion: an entry is current only if its version
+  // matches the element's; set-aside elements are re-queued when one of their nodes moves.
+  struct Entry {
+    double q;
+    uint32_t e;
+    uint32_t version;
+  };
+  auto worse_last = [](const Entry& a, const Entry& b) {
+    return a.q != b.q ? a.q > b.q : a.e > b.e;
+  };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(worse_last)> heap(worse_last);
+  std::vector<uint32_t> version(ne, 0);
+  std::vector<uint8_t> set_aside(ne, 0);
+  for (size_t e = 0; e < ne; ++e)
+    if (movable[e]) heap.push({q[e], uint32_t(e), 0});
+
+  // The minimum over all elements, kept current as qualities change.
+  MinTree qmin(q);
+  // The best state is kept as an undo log: the position each node had at the last best state,
+  // recorded when the node first moves after it. Cost O(moves), not O(nodes) per round.
+  double best_min = before.min;
+  std::vector<Vec2> saved(mesh.num_nodes());
+  std::vector<uint8_t> dirty(mesh.num_nodes(), 0);
+  std::vector<uint32_t> dirty_nodes;
+  int rounds_no_gain = 0;
+  CornerScratch local, target;
+  std::vector<uint32_t> touched;
+  std::vector<double> touched_q;
+  std::vector<uint32_t> stamp(ne, 0);
+  uint32_t step_id = 0;
+  bool exhausted = false;
+
+  while (rounds_no_gain < options.rounds_without_gain && result.steps < options.max_steps &&
+         !exhausted) {
+    for (int s = 0; s < options.steps_per_round && result.steps < options.max_steps; ++s) {
+      // Pop the current worst element.
+      while (!heap.empty() &&
+             (heap.top().version != version[heap.top().e] || set_aside[heap.top().e]))
+        heap.pop();
+      if (heap.empty()) {
+        exhausted = true;
+        break;
+      }
+      const uint32_t e = heap.top().e;
+      heap.pop();
+      ++result.steps;
+
+      const int n = mesh.element_size(e);
+      const uint32_t* v = mesh.element(e);
+      load_corners(mesh, e, local);
+      getme_transform_element(local, n, target, options.transform);
+      for (int k = 0; k < n; ++k) {
+        if (!is_free_node(mesh, v[k])) continue;
+        if (!dirty[v[k]]) {
+          dirty[v[k]] = 1;
+          saved[v[k]] = local[k];
+          dirty_nodes.push_back(v[k]);
+        }
+        const Vec2 x = (1 - options.rho) * local[k] + options.rho * target[k];
+        mesh.points[v[k]].x = x.x;
+        mesh.points[v[k]].y = x.y;
+      }
+      // Elements around the moved nodes, each once.
+      ++step_id;
+      touched.clear();
+      for (int k = 0; k < n; ++k) {
+        if (!is_free_node(mesh, v[k])) continue;
+        for (uint32_t j = mesh.node_elem_offsets[v[k]]; j < mesh.node_elem_offsets[v[k] + 1]; ++j) {
+          const uint32_t f = mesh.node_elems[j];
+          if (stamp[f] == step_id) continue;
+          stamp[f] = step_id;
+          touched.push_back(f);
+        }
+      }
+      touched_q.resize(touched.size());
+      bool valid = true;
+      for (size_t t = 0; t < touched.size(); ++t) {
+        touched_q[t] = mean_ratio_of(mesh, touched[t]);
+        if (q[touched[t]] > 0 && !(touched_q[t] > 0)) valid = false;
+      }
+      if (!valid) {
+        for (int k = 0; k < n; ++k) {
+          if (!is_free_node(mesh, v[k])) continue;
+          mesh.points[v[k]].x = local[k].x;
+          mesh.points[v[k]].y = local[k].y;
+        }
+        set_aside[e] = 1;
+        continue;
+      }
+      ++result.steps_accepted;
+      for (size_t t = 0; t < touched.size(); ++t) {
+        const uint32_t f = touched[t];
+        q[f] = touched_q[t];
+        qmin.set(f, q[f]);
+        set_aside[f] = 0;
+        heap.push({q[f], f, ++version[f]});
+      }
+    }
+    ++result.rounds;
+    const double current_min = q.empty() ? 0.0 : qmin.min();
+    // The best state is kept on any rise; only a rise of more than min_gain restarts the count.
+    if (current_min > best_min) {
+      rounds_no_gain = current_min > best_min + options.min_gain ? 0 : rounds_no_gain + 1;
+      best_min = current_min;
+      for (uint32_t i : dirty_nodes) dirty[i] = 0;
+      dirty_nodes.clear();
+    } else {
+      ++rounds_no_gain;
+    }
+  }
+  for (uint32_t i : dirty_nodes) {
+    mesh.points[i].x = saved[i].x;
+    mesh.points[i].y = saved[i].y;
+  }
+  const QualityStats after = mean_ratio_stats(mesh);
+  result.mean_after = after.mean;
+  result.min_after = after.min;
+  result.invalid_after = after.invalid;
+  result.seconds = seconds_since(t0);
+  return result;
+}
+
+GetmeSmoothResult getme_smooth(Mesh& mesh, const GetmeOptions& options) {
+  const auto t0 = Clock::now();
+  GetmeSmoothResult r;
+  r.simultaneous = getme_simultaneous(mesh, options.simultaneous);
+  r.sequential = getme_sequential(mesh, options.sequential);
+  r.mean_before = r.simultaneous.mean_before;
+  r.min_before = r.simultaneous.min_before;
+  r.mean_after = r.sequential.mean_after;
+  r.min_after = r.sequential.min_after;
+  r.invalid_after = r.sequential.invalid_after;
+  r.seconds = seconds_since(t0);
+  return r;
+}
+
+}  // namespace ms

@@ -1,0 +1,45 @@
+// A mean-raising polish after the SSO cycles: Gauss-Seidel sweeps over the free nodes in index
+// order; each node tries a few candidate positions (the mean of its SSO-deformed copies, eq. 3-7
+// for that node alone; the mean of its edge neighbours; halfway to each, three times as far) and takes the one that
+// most raises the summed quality of its elements, provided every one of them stays valid and at
+// or above the mesh's minimum quality at the start of the polish, and (optionally) no element
+// within `protect_band` of that minimum gets worse. So the mean rises and the minimum never
+// falls. Sequential by design (deterministic, independent of thread count). A node none of whose
+// element corners moved since it last found nothing better is skipped (same result, less work).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/planar/boundary.h"
+#include "core/mesh/mesh.h"
+#include "core/quality/quality.h"
+
+namespace ms {
+
+struct PolishOptions {
+  Metric metric = Metric::Auto;
+  double sigma = 1.0;      ///< stretch scale of the SSO candidate
+  int max_sweeps = 60;     ///< sweeps over all free nodes at most
+  /// Stop once a sweep raises the mean quality by less than this: 1e-5 (with the over-relaxed
+  /// candidates a sweep gains more; 1e-6 cost 2.5 times the sweeps for 0.0001 of mean on the mixed mesh).
+  double tol = 1e-5;
+  /// Elements whose quality is within this of the starting minimum may not get worse (so the
+  /// polish does not push near-worst elements down onto the minimum). 0 by measurement: the
+  /// minimum is the same either way, and a band of 0.02 cost 0.0012 of mean quality on the hard
+  /// plate (protecting every element below the mean cost 0.004-0.005 there and on the mixed mesh).
+  double protect_band = 0.0;
+};
+
+struct PolishReport {
+  int sweeps = 0;
+  size_t moves = 0;
+  double mean_before = 0, mean_after = 0, min_before = 0, min_after = 0;
+  double seconds = 0;
+};
+
+/// Runs the polish in place on a valid mesh (an invalid one is left untouched, sweeps = 0).
+/// Cost O(sweeps * corners * candidates).
+PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable, const BoundarySlide* slide,
+                         const PolishOptions& options);
+
+}  // namespace ms

@@ -1,0 +1,39 @@
+// Boundary `slide` mode: boundary nodes may move, but only along the boundary polyline of the
+// ORIGINAL mesh, so the domain's shape is kept exactly; corner nodes stay fixed.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh/geometry.h"
+#include "core/mesh/mesh.h"
+
+namespace ms {
+
+/// Which boundary nodes slide, and along which two original segments. Built once from the mesh as
+/// loaded; the projection always uses those original positions, so after any number of cycles a
+/// sliding node lies on one of its two original boundary segments.
+class BoundarySlide {
+ public:
+  BoundarySlide() = default;
+  /// A boundary node slides when it has exactly two boundary neighbours (one incoming and one
+  /// outgoing boundary edge) and the boundary turns there by at most `corner_angle_deg`; every
+  /// other boundary node (a corner, or a node where two boundary loops touch) stays fixed.
+  BoundarySlide(const Mesh& mesh, double corner_angle_deg);
+
+  bool slides(size_t node) const { return node < prev_.size() && prev_[node] != kNone; }
+  /// Closest point to `p` on the original segments [prev, node] and [node, next].
+  Vec2 project(size_t node, Vec2 p) const;
+  size_t num_sliding() const { return sliding_; }
+  size_t num_corners() const { return corners_; }
+
+ private:
+  static constexpr uint32_t kNone = 0xffffffffu;
+  std::vector<uint32_t> prev_, next_;
+  std::vector<Vec2> original_;
+  size_t sliding_ = 0, corners_ = 0;
+};
+
+/// Distance from `p` to the segment [a, b].
+double distance_to_segment(Vec2 p, Vec2 a, Vec2 b);
+
+}  // namespace ms

@@ -1,0 +1,337 @@
+// The Smoother: owns a planar mesh being smoothed, its options and a history of position
+// snapshots. step() runs one cycle of the selected method and reports it; run() loops steps with
+// the stopping rules, keeps the best valid state and runs the finish pass. The CLI, the editor (one
+// step per click or frame, live tuning of options, undo / jump to cycle) and the CUDA backend
+// (SmoothOptions::device; core/smoother/cycle_backend.h, core/smoother/detail/smoother_device.cpp) all sit behind this
+// interface.
+#pragma once
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/planar/boundary.h"
+#include "core/passes/explain.h"
+#include "core/passes/finish.h"
+#include "core/mesh/mesh.h"
+#include "core/passes/polish.h"
+#include "core/quality/quality.h"
+#include "core/planar/sso.h"
+#include "core/planar/detail/sso_blocks.h"
+
+namespace ms {
+
+enum class SmoothMethod { Sso, Getme, SmartLaplace, Laplace };
+enum class SsoVariant {
+  Default,  ///< the measured pipeline: guard, chosen weights, finish pass (docs/engine.md)
+  Paper,    ///< exactly eq. 3-7: quality-gain weights, no guard, no finish pass
+};
+enum class BoundaryMode { Fixed, Slide };
+/// Where the planar SSO cycles run (docs/gpu.md).
+enum class CycleDevice {
+  Cpu,   ///< here, on all cores
+  Cuda,  ///< on the CUDA device; the Smoother throws MeshError when there is none, or when the
+         ///< options are not supported there (slide boundary, a metric the device lacks, ...)
+  Auto,  ///< the CUDA device when one is present and the options are supported, else the CPU
+};
+
+const char* method_name(SmoothMethod m);  ///< "sso", "getme", "smart-laplace", "laplace"
+const char* variant_name(SsoVariant v);   ///< "default", "paper"
+const char* boundary_name(BoundaryMode b);  ///< "fixed", "slide"
+bool parse_method(const std::string& s, SmoothMethod* out);
+bool parse_variant(const std::string& s, SsoVariant* out);
+bool parse_boundary(const std::string& s, BoundaryMode* out);
+const char* cycle_device_name(CycleDevice d);  ///< "cpu", "cuda", "auto"
+bool parse_cycle_device(const std::string& s, CycleDevice* out);
+bool parse_weight_mode(const std::string& s, WeightMode* out);
+
+class SurfaceSso;
+class CycleBackend;
+
+/// The least stopping tolerance (mean quality gain per cycle) on surfaces: each surface cycle
+/// runs the geometric guard, and below 1e-4 the gains only move the fourth decimal of the mean.
+constexpr double kSurfaceTol = 1e-4;
+
+struct SmoothOptions {
+  SmoothMethod method = SmoothMethod::Sso;
+  SsoVariant variant = SsoVariant::Default;
+  /// Quality measured, reported and used in the stopping rule and in the SSO weights. Auto =
+  /// radius ratio for triangles (the paper's q = 2r/R), mean ratio for other elements. GETMe
+  /// always works with the mean ratio (as its authors), whatever this says.
+  Metric metric = Metric::Auto;
+  /// Stretch scale sigma in eq. 4, lambda = sigma (1 - q) l; the editor tunes it live. 0 = auto:
+  /// 1 for the paper variant (as the paper), 2 for the default variant (measured: a higher
+  /// minimum on the triangle plate and a higher mean on the mixed mesh, docs/results.md).
+  double stretch = 0.0;
+  /// The q that drives lambda in eq. 4 for SSO. Auto = `metric` (the paper).
+  Metric lambda_metric = Metric::Auto;
+  /// eq. 7 weights for the default variant; the paper variant always uses QualityGain. Equal is
+  /// the default: it measured better than the paper's gain weights on every mesh in
+  /// docs/results.md (the gain weights let one element's copy dominate a node and crush its
+  /// other elements).
+  WeightMode weights = WeightMode::Equal;
+  double weight_eta = 1.0;     ///< exponent for WeightMode::OneMinusQ
+  double gain_floor = 1e-6;    ///< floor of the eq. 7 weights (see SsoCycleParams)
+  BoundaryMode boundary = BoundaryMode::Fixed;  ///< fixed as in the paper
+  /// Slide mode: a boundary node whose boundary turns by more than this stays fixed. 20 degrees
+  /// keeps every visible corner of a CAD outline and lets a polyline sampling a smooth curve
+  /// (turns of a few degrees) slide.
+  double corner_angle_deg = 20.0;
+  /// Validity guard (SSO, default variant): once the mesh is valid, a cycle may not make any
+  /// element invalid; offending nodes are pulled back, halfway first, then fully. While the mesh
+  /// is tangled, cycles run unguarded (SSO untangles); the guard switches on from the first valid
+  /// state. Off in the paper variant.
+  bool guard = true;
+  /// Guard pulls an offending node halfway back first (up to this many rounds) before resetting
+  /// it fully: a full reset freezes the node at the same place cycle after cycle.
+  int guard_partial_rounds = 2;
+  /// Mean-raising polish (core/passes/polish.h) after the finish pass: raises the mean, never lowers the
+  /// minimum. SSO default variant only.
+  bool polish = true;
+  PolishOptions polish_options;  ///< metric and sigma are taken from this struct's metric, stretch
+  /// Worst-element pass after the cycles (SSO: core/passes/finish.h; GETMe: its sequential pass).
+  bool finish = true;
+  FinishOptions finish_options;
+  /// Rounds of (finish pass, polish), repeated while a round lifts the minimum by more than 1e-4:
+  /// the polish moves nodes off the plateaus where the finish pass stalled.
+  int finish_rounds = 3;
+  /// Most cycles run() does. 50: SSO's mean quality settles in 10-20 cycles (paper 3.4); the
+  /// rest is margin for untangling.
+  int cycles = 50;
+  /// run() stops once a cycle gains less than this in mean quality (never while tangled). 1e-5:
+  /// below that, further cycles only change the fourth decimal of the mean. 0 = run all cycles.
+  /// Surfaces use at least kSurfaceTol (see Smoother::run).
+  double tol = 1e-5;
+  /// Surfaces (dim 3): project each moved node back onto the surface as loaded (closest point,
+  /// core/surface/sso_surface.h). Off in the paper variant, which has only eq. 8-10's quadric control.
+  bool project = true;
+  /// Surfaces: edges whose dihedral angle exceeds this (degrees) are feature lines, their nodes
+  /// slide along them and nodes where they meet stay (core/surface/features.h). 30 as surface tools do.
+  double feature_angle_deg = 30.0;
+  /// Surfaces: geometric tolerance, a fraction of the input's mean edge length (the geometric
+  /// guard of core/surface/sso_surface.h: SurfaceSsoOptions::max_deviation, whose default this is). 0 =
+  /// off; off in the paper variant.
+  double max_deviation = 0.0325;
+  /// Pinned nodes (in addition to mesh.pinned), 0-based ids.
+  std::vector<uint32_t> pins;
+  /// Keep a position snapshot after every step (undo / jump to cycle). Memory: one copy of the
+  /// positions per cycle; with a device, one download per cycle.
+  bool keep_history = true;
+  /// Where the planar SSO cycles run. Cpu: the CLI's default (the results need no device). On a
+  /// device the finish pass and the polish still run on the CPU, and so do the cycles that may
+  /// need the untangling node search: default-variant cycles without the guard (a tangled mesh,
+  /// or guard off).
+  CycleDevice device = CycleDevice::Cpu;
+};
+
+/// The options as they act: the paper variant forces quality-gain weights, lambda by the same
+/// metric, no guard, no polish and no finish pass.
+SmoothOptions effective_options(const SmoothOptions& options);
+/// The eq. 3-7 parameters of a cycle under `effective` (effective_options()): metric, lambda
+/// metric, stretch sigma, eq. 7 weights.
+SsoCycleParams sso_cycle_params(const SmoothOptions& effective);
+
+struct CycleReport {
+  int cycle = 0;              ///< 1-based count of cycles done
+  double mean_quality = 0;    ///< after the cycle, SmoothOptions::metric
+  double min_quality = 0;
+  size_t invalid = 0;         ///< elements that are not strictly convex counter-clockwise
+  size_t nodes_reset = 0;     ///< nodes the guard pulled back (partially or fully)
+  int guard_rounds = 0;       ///< rounds of pulling back
+  bool guarded = false;       ///< the guard was active (mesh valid before the cycle)
+  size_t nodes_untangled = 0; ///< tangled, stalled: nodes moved by the node search (smoother.cpp)
+  double max_move = 0;        ///< largest node displacement in the cycle
+  double mean_move = 0;       ///< mean displacement over movable nodes
+  double seconds = 0;
+};
+
+struct RunReport {
+  std::vector<CycleReport> cycles;
+  size_t initial_invalid = 0;
+  bool was_tangled = false;    ///< the input had invalid elements
+  bool untangled = false;      ///< ... and a valid state was reached
+  int untangled_at_cycle = 0;  ///< first cycle whose result was valid (0: none / not tangled)
+  int best_cycle = 0;          ///< cycle whose state was kept (0 = the input)
+  std::string stop_reason;
+  bool finished = false;       ///< a finish pass ran
+  FinishReport finish;
+  int finish_rounds = 0;       ///< rounds of (finish pass, polish) run
+  bool polished = false;       ///< the polish ran (after the finish pass)
+  PolishReport polish;
+  double mean_before = 0, min_before = 0;
+  double mean_after = 0, min_after = 0;
+  size_t invalid_after = 0;
+  double seconds = 0;
+};
+
+using ProgressCallback = std::function<void(const CycleReport&)>;
+
+/// Where the Smoother's cycles ran and what moving the positions cost (options().device).
+struct DeviceStatus {
+  std::string backend;          ///< the device backend's name; empty when none is in use
+  bool last_on_device = false;  ///< the last cycle ran on the device (before any: it will)
+  /// Why the cycles run on the CPU although options().device asks for a device; empty otherwise.
+  std::string cpu_reason;
+  int cycles_on_device = 0;
+  double device_ms = 0;    ///< the backend's own clock over its cycles (CUDA events)
+  double transfer_ms = 0;  ///< wall clock of uploads and downloads
+  size_t uploads = 0;      ///< position uploads (the first, with the mesh, included)
+  size_t downloads = 0;    ///< position downloads
+};
+
+class Smoother {
+ public:
+  /// Takes a planar mesh, or a surface mesh (dim 3: SSO-QEM, core/surface/sso_surface.h; method sso
+  /// only; the surface finish pass, core/surface/surface_finish.h; no polish, which works in the plane),
+  /// validate_mesh done. Throws
+  /// MeshError for a baseline method on a surface or a pin id out of range.
+  Smoother(Mesh mesh, SmoothOptions options = {});
+  ~Smoother();
+  Smoother(Smoother&&) noexcept;
+  Smoother& operator=(Smoother&&) noexcept;
+
+  /// The current state. After device cycles, the first read downloads the positions (so, like
+  /// every other member, call it from one thread at a time).
+  const Mesh& mesh() const;
+  /// The positions as constructed: reset() goes back to them, slide mode slides along their
+  /// boundary, set_positions() never changes them.
+  const std::vector<Vec3>& original_points() const { return original_points_; }
+  /// Changes apply from the next cycle (live tuning in the editor). Changing `pins` or
+  /// `boundary` takes effect through refresh_constraints().
+  SmoothOptions& options() { return options_; }
+  const SmoothOptions& options() const { return options_; }
+  /// Re-reads pins, boundary mode and corner angle from options() and mesh pins.
+  void refresh_constraints();
+  /// Pins or unpins a node (the editor): kept in mesh().pinned.
+  void set_pinned(uint32_t node, bool pinned);
+  /// Replaces every node's pin flag at once (the editor's undo of a pin edit), one
+  /// refresh_constraints() for all of them. `pinned` has one entry per node.
+  void set_pinned_flags(const std::vector<uint8_t>& pinned);
+  /// Moves the nodes to `points` (the editor's undo, redo, or a state restored from elsewhere)
+  /// and restarts the history there, at the current cycle count. The original stays the positions
+  /// as constructed: surfaces keep projecting onto the loaded surface and slide mode keeps the loaded
+  /// boundary, so undoing and smoothing again never lets the reference drift.
+  void set_positions(std::vector<Vec3> points);
+
+  /// One cycle of the selected method on the current state.
+  CycleReport step();
+  /// Loops step() under the stopping rules (cycles, tol; `cancel` checked before each cycle),
+  /// keeps the best state seen (fewest invalid elements, then highest mean quality; for SSO),
+  /// then the finish pass when enabled. `progress` is called after each cycle.
+  RunReport run(const ProgressCallback& progress = {}, const std::atomic<bool>* cancel = nullptr);
+  /// The worst-element pass on the current state (SSO: finish_worst_elements; GETMe: sequential).
+  FinishReport finish();
+  /// The mean-raising polish on the current state (SSO).
+  PolishReport polish();
+  /// The k worst elements, each with what limits it (explain.h).
+  std::vector<WorstElement> explain_worst(size_t k) const;
+
+  /// Back to the original positions; clears the history.
+  void reset();
+  /// Position snapshots (with keep_history; empty without), oldest first: [0] is the original
+  /// (or the set_positions() state), then one after every step(), after run() restores its best
+  /// state, and after finish().
+  /// history_cycle(i) is the number of cycles done at snapshot i.
+  const std::vector<std::vector<Vec3>>& history() const { return history_; }
+  int history_cycle(size_t index) const { return history_cycles_.at(index); }
+  /// Restores snapshot `index` and drops the later ones (undo / jump to cycle).
+  void jump_to(size_t index);
+  int cycles_done() const { return cycle_; }
+
+  /// Per-element quality of the current state (SmoothOptions::metric).
+  std::vector<double> qualities() const;
+  /// Nodes the method may move (neither pinned nor fixed boundary nor unused).
+  const std::vector<uint8_t>& movable() const { return movable_; }
+  const BoundarySlide& slide() const { return slide_; }
+
+  /// Which device runs the cycles, for a report or a status line.
+  const DeviceStatus& device_status() const;
+  /// One line: "GPU <name>", "CPU", or "CPU (<why not the GPU>)".
+  std::string device_label() const;
+  /// Runs the planar cycles on `backend` whenever options().device is cuda or auto (instead of
+  /// the CUDA backend the Smoother makes itself; tests pass one that runs on the CPU).
+  void use_backend(std::unique_ptr<CycleBackend> backend);
+
+ private:
+  CycleReport sso_step(const SmoothOptions& eff);
+  CycleReport surface_step(const SmoothOptions& eff);  ///< SSO-QEM (core/surface/sso_surface.h)
+  CycleReport baseline_step(const SmoothOptions& eff);
+  // The device (core/smoother/detail/smoother_device.cpp).
+  struct Device;
+  std::unique_ptr<Device> device_;  ///< set once options().device asked for one
+  void ensure_backend();
+  /// Why the options cannot run on the backend (empty: they can).
+  std::string device_refusal(const SmoothOptions& eff) const;
+  bool cycle_on_device(const SmoothOptions& eff);  ///< the next cycle runs on the device
+  CycleReport device_step(const SmoothOptions& eff);
+  /// Brings mesh_.points up to date after device cycles (logically const: a cache refill).
+  void sync_host() const;
+  /// The host is about to move the nodes: the device's positions come back and go stale.
+  void host_takes_positions();
+  /// run()'s best state, kept on the host or as the backend's checkpoint.
+  struct BestState {
+    std::vector<Vec3> points;
+    bool on_device = false;
+  };
+  void remember_best(BestState& best);
+  void restore_best(BestState& best);
+  void measure(CycleReport& r);  ///< quality and invalid count of the current positions
+  void snapshot();
+
+  Mesh mesh_;
+  std::vector<Vec3> original_points_;
+  SmoothOptions options_;
+  std::vector<uint8_t> movable_;
+  BoundarySlide slide_;
+  /// The planar cycle's blocks of elements (core/planar/detail/sso_blocks.h; planar meshes).
+  SsoBlocks blocks_;
+  SsoBlockBuffers block_buffers_;
+  std::vector<Vec2> proposal_;
+  /// The cycle after the current positions, computed by the last step while it checked them
+  /// (prepared_: still valid; under prepared_params_, with its moves ahead_moves_).
+  std::vector<Vec2> ahead_;
+  bool prepared_ = false;
+  SsoCycleParams prepared_params_;
+  MoveSummary ahead_moves_;
+  std::vector<std::vector<Vec3>> history_;
+  std::vector<int> history_cycles_;
+  int cycle_ = 0;
+  size_t last_invalid_ = size_t(-1);  ///< invalid count after the last tangled SSO cycle
+  static constexpr size_t kUnknown = size_t(-1);
+  /// Invalid elements of the current positions, as the last step measured them; kUnknown once
+  /// anything else moved the nodes (finish, polish, reset, jump_to, set_positions).
+  size_t known_invalid_ = kUnknown;
+  /// Anything but the planar step moved the nodes: forget what was measured or computed on them.
+  /// The host's positions are then the state (the device's are stale): callers that read them
+  /// first call sync_host().
+  void positions_changed();
+  /// Frees the per-cycle buffers (the next step allocates them again).
+  void release_cycle_buffers();
+  // The planar step's per-cycle buffers, kept so that a cycle allocates nothing.
+  std::vector<Vec2> xy_;  ///< the planar positions, packed (with xy_synced_: equal to mesh_'s)
+  bool xy_synced_ = false;
+  std::vector<uint8_t> valid_, offending_, pulled_;
+  std::vector<double> quality_;
+  /// The guard's re-check after a pull: recheck_mark_[e] == recheck_stamp_ once e was checked.
+  std::vector<uint32_t> recheck_mark_;
+  uint32_t recheck_stamp_ = 0;
+  struct Baselines;
+  std::unique_ptr<Baselines> baselines_;
+  std::unique_ptr<SurfaceSso> surface_;  ///< set for a surface mesh (dim 3)
+};
+
+/// One pass over the elements: (*valid)[e] = 1 when element e is strictly convex
+/// counter-clockwise (polygon_is_valid; on a surface, in its own plane and facing its loaded
+/// normal), (*quality)[e] = element_quality under `metric`; either may be null. Returns the
+/// number of invalid elements.
+/// Planar triangles go eight at a time through core/planar/detail/triangle_lanes.h (the same bits).
+size_t check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* valid,
+                      std::vector<double>* quality);
+/// Number of elements that are not strictly convex counter-clockwise (polygon_is_valid).
+size_t count_invalid_elements(const Mesh& mesh);
+/// Mean and minimum of element_quality over the mesh.
+void mean_min_quality(const Mesh& mesh, Metric metric, double* mean, double* min);
+
+}  // namespace ms

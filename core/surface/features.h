@@ -1,0 +1,64 @@
+// Feature lines of a surface mesh: edges whose dihedral angle (the angle between the normals of
+// the two elements sharing the edge, 0 on a flat surface, 90 degrees on a cube's edge) exceeds a
+// threshold. Smoothing keeps them: a node on one feature line moves only along it (on the line's
+// original segments), a node where lines meet, end or turn sharply stays fixed. Open boundaries are
+// either fixed or treated as feature lines themselves (sliding, as the planar engine's `slide`).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh/geometry.h"
+#include "core/mesh/mesh.h"
+
+namespace ms {
+
+struct FeatureOptions {
+  /// An interior edge is a feature when its dihedral angle exceeds this. 30 degrees: well above
+  /// the angles between neighbouring elements of a smoothly tessellated surface (a sphere of
+  /// 1,000 triangles has about 7 degrees, the bunny of assets/ a few percent of its edges above
+  /// 30), well below the 90 degrees of a machined edge. 180 or more: no features.
+  double feature_angle_deg = 30.0;
+  /// A node on exactly two feature edges whose line turns by more than this stays fixed (a
+  /// corner of the line); the planar engine's default for boundary corners.
+  double corner_angle_deg = 20.0;
+  /// Open-surface boundary edges: false = their nodes are fixed (as in the paper); true = they
+  /// are feature lines, so boundary nodes slide along the boundary.
+  bool boundary_slides = false;
+};
+
+enum class FeatureNodeKind : uint8_t {
+  Free,   ///< on no feature line: moves on the surface
+  Line,   ///< on exactly one feature line: moves along it
+  Fixed,  ///< a corner (lines meet, end, or turn sharply) or a fixed boundary node
+};
+
+class FeatureLines {
+ public:
+  FeatureLines() = default;
+  /// From the mesh as loaded (topology built). Cost O(corners log corners) for the edge sort.
+  FeatureLines(const Mesh& mesh, const FeatureOptions& options);
+
+  FeatureNodeKind kind(size_t node) const {
+    return node < kind_.size() ? kind_[node] : FeatureNodeKind::Free;
+  }
+  /// Closest point to p on node's two original feature segments [prev, node] and [node, next].
+  /// Precondition: kind(node) == Line.
+  Vec3 project(size_t node, Vec3 p) const;
+  /// The feature edges (pairs of node ids, the smaller first), boundary edges included when they
+  /// slide.
+  const std::vector<uint32_t>& edges() const { return edges_; }
+  size_t num_line_nodes() const { return line_nodes_; }
+  size_t num_corners() const { return corners_; }  ///< fixed by the feature rule, not boundary
+
+ private:
+  std::vector<FeatureNodeKind> kind_;
+  std::vector<uint32_t> prev_, next_;
+  std::vector<Vec3> original_;
+  std::vector<uint32_t> edges_;
+  size_t line_nodes_ = 0, corners_ = 0;
+};
+
+/// Closest point to p on the segment [a, b].
+Vec3 closest_point_on_segment(Vec3 p, Vec3 a, Vec3 b);
+
+}  // namespace ms

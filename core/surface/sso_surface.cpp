@@ -1,0 +1,616 @@
+#include "core/surface/sso_surface.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/detail/corner_scratch.h"
+#include "core/mesh/error.h"
+
+namespace ms {
+
+namespace {
+
+// Below this many items a loop runs on one thread: starting an OpenMP team costs more than the
+// work, and far more when the cores are shared (the engine measured 70x on small meshes).
+constexpr long kParallelMin = 4096;
+
+// The element's own plane: through its vertex centroid, normal the Newell normal turned to the
+// side of the loaded normal, u along the first edge's projection, v = n x u.
+struct PlaneFrame {
+  Vec3 c, u, v;
+  Vec3 lift(Vec2 x) const { return c + x.x * u + x.y * v; }
+  Vec3 lift_direction(Vec2 x) const { return x.x * u + x.y * v; }
+  Vec2 local(Vec3 p) const { return {dot(p - c, u), dot(p - c, v)}; }
+};
+
+bool element_frame(const Vec3* p, int n, Vec3 ref_normal, PlaneFrame* f) {
+  Vec3 c{};
+  for (int i = 0; i < n; ++i) c += p[i];
+  c = (1.0 / n) * c;
+  Vec3 w{};
+  for (int i = 0; i < n; ++i) w += cross(p[i] - c, p[(i + 1) % n] - c);
+  const double len = norm(w);
+  if (!(len > 0)) return false;
+  w = (1.0 / len) * w;
+  // Seen from the loaded normal's side: a flipped element then runs clockwise in the frame and is
+  // stretched as an inverted planar element is.
+  if (dot(w, ref_normal) < 0) w = -w;
+  Vec3 u = p[1] - p[0];
+  u = u - dot(u, w) * w;
+  if (!(norm(u) > 0)) {
+    u = std::fabs(w.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    u = u - dot(u, w) * w;
+  }
+  u = normalized(u);
+  f->c = c;
+  f->u = u;
+  f->v = cross(w, u);
+  return true;
+}
+
+// Newell normal of element e with the given positions (the positions before the cycle: the
+// gather loop writes mesh.points while other nodes read).
+Vec3 newell_normal_of(const Mesh& mesh, size_t e, const std::vector<Vec3>& points) {
+  const uint32_t* v = mesh.element(e);
+  const int n = mesh.element_size(e);
+  Vec3 s{};
+  for (int i = 0; i < n; ++i) s += cross(points[v[i]], points[v[(i + 1) % n]]);
+  return s;
+}
+
+// The guard's test of one element with one projection into its plane: invalid (as
+// surface_element_is_valid) or valid with a quality (as element_quality) below `floor`.
+uint8_t surface_element_rejected(const Mesh& mesh, size_t e, Metric metric, double floor) {
+  const uint32_t* v = mesh.element(e);
+  const int n = mesh.element_size(e);
+  Vec3 p[kMaxElementSize];
+  for (int i = 0; i < n; ++i) p[i] = mesh.points[v[i]];
+  const Vec3 ref = e < mesh.ref_normals.size() ? mesh.ref_normals[e] : Vec3{0, 0, 1};
+  CornerScratch local;
+  double sign = 1;
+  if (!project_to_own_plane(p, n, ref, local, &sign) || sign < 0 || !polygon_is_valid(local, n))
+    return 1;
+  return floor > -1 && polygon_quality(metric, local, n) < floor ? 1 : 0;
+}
+
+}  // namespace
+
+QemShrink qem_shrink_factor(Vec3 c, const Vec3* d, const Quadric* const* quadrics, int n,
+                            double k_planar, double flat_tolerance, double k_range) {
+  QemShrink s;
+  s.k_planar = k_planar;
+  double scale = 0;
+  for (int i = 0; i < n; ++i) {
+    const Quadric& q = *quadrics[i];
+    s.alpha += dot(d[i], q.apply_a(d[i]));
+    s.beta += dot(d[i], q.apply_a(c) + q.linear());
+    s.gamma += q.evaluate(c);
+    scale += dot(d[i], d[i]) * q.trace_a();
+  }
+  s.curvature = scale > 0 ? std::max(0.0, s.alpha) / scale : 0.0;
+  s.flat = !(s.curvature >= flat_tolerance);
+  if (s.flat) {
+    s.k_qem = s.k = k_planar;
+    return s;
+  }
+  // dE/dk = 2 alpha k + 2 beta = 0 (eq. 10 minimised in closed form).
+  s.k_qem = -s.beta / s.alpha;
+  s.k = std::clamp(s.k_qem, k_planar / k_range, k_planar * k_range);
+  return s;
+}
+
+SsoFactors sso_surface_deform(const Vec3* p, int n, Vec3 ref_normal,
+                              const Quadric* const* quadrics, const SsoCycleParams& params,
+                              double flat_tolerance, double k_range, Vec3* shrunk,
+                              QemShrink* shrink) {
+  PlaneFrame frame;
+  if (!element_frame(p, n, ref_normal, &frame)) {
+    for (int i = 0; i < n; ++i) shrunk[i] = p[i];
+    if (shrink) *shrink = QemShrink{};
+    return SsoFactors{};
+  }
+  CornerScratch local, stretched, planar;
+  for (int i = 0; i < n; ++i) local[i] = frame.local(p[i]);
+  // Algorithm 2 step 3: the stretch is the planar one, in the element's plane (eq. 3-4, 6); the
+  // planar engine's shrink (eq. 5) comes with it and is the fallback for a flat neighbourhood.
+  SsoFactors f =
+      sso_deform(local, n, params.metric, params.lambda_metric, params.sigma, planar, stretched);
+  if (f.lambda == 0 && f.k == 1) {  // nothing to do (regular or degenerate): no move
+    for (int i = 0; i < n; ++i) shrunk[i] = frame.lift(planar[i]);
+    if (shrink) *shrink = QemShrink{};
+    return f;
+  }
+  const Vec2 c = vertex_centroid(local, n);
+  const Vec2 c_stretched = vertex_centroid(stretched, n);
+  Vec3 d[kMaxElementSize];
+  for (int i = 0; i < n; ++i) d[i] = frame.lift_direction(stretched[i] - c_stretched);
+  const QemShrink s =
+      qem_shrink_factor(frame.lift(c), d, quadrics, n, f.k, flat_tolerance, k_range);
+  if (s.flat) {
+    for (int i = 0; i < n; ++i) shrunk[i] = frame.lift(planar[i]);
+  } else {
+    for (int i = 0; i < n; ++i) shrunk[i] = frame.lift(c + s.k * (stretched[i] - c_stretched));
+    f.k = s.k;  // a similarity: q_after is unchanged
+  }
+  if (shrink) *shrink = s;
+  return f;
+}
+
+bool surface_element_is_valid(const Mesh& mesh, size_t e) {
+  const uint32_t* v = mesh.element(e);
+  const int n = mesh.element_size(e);
+  Vec3 p[kMaxElementSize];
+  for (int i = 0; i < n; ++i) p[i] = mesh.points[v[i]];
+  const Vec3 ref = e < mesh.ref_normals.size() ? mesh.ref_normals[e] : Vec3{0, 0, 1};
+  CornerScratch local;
+  double sign = 1;
+  if (!project_to_own_plane(p, n, ref, local, &sign) || sign < 0) return false;
+  return polygon_is_valid(local, n);
+}
+
+size_t count_invalid_surface_elements(const Mesh& mesh) {
+  const long ne = long(mesh.num_elements());
+  size_t count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count) if (ne > kParallelMin)
+  for (long e = 0; e < ne; ++e) count += surface_element_is_valid(mesh, size_t(e)) ? 0 : 1;
+  return count;
+}
+
+// ---- the cycle ----------------------------------------------------------------------------------
+
+SurfaceSso::SurfaceSso(const Mesh& original, const SurfaceSsoOptions& options,
+                       const std::vector<uint32_t>& extra_pins)
+    : original_(original), options_(options) {
+  if (original_.node_elem_offsets.size() != original_.num_nodes() + 1) build_topology(original_);
+  if (original_.ref_normals.size() != original_.num_elements()) {
+    original_.ref_normals.resize(original_.num_elements());
+    for (size_t e = 0; e < original_.num_elements(); ++e)
+      original_.ref_normals[e] = normalized(newell_normal(original_, e));
+  }
+  quadrics_ = node_quadrics(original_);
+  mean_edge_ = mean_edge_length(original_);
+  for (size_t e = 0; e < original_.num_elements(); ++e) {
+    const uint32_t* v = original_.element(e);
+    const int n = original_.element_size(e);
+    for (int i = 1; i + 1 < n; ++i) fan_element_.push_back(uint32_t(e));
+    for (int i = 0; i < n; ++i) {
+      const uint32_t a = v[i], b = v[(i + 1) % n];
+      // Interior edges once (from the element where they run from the smaller id), boundary
+      // edges always (they have one element).
+      if (a < b || original_.boundary[a] || original_.boundary[b])
+        original_samples_.push_back({0.5 * (original_.points[a] + original_.points[b]), a, b});
+    }
+    // Inside the face: the centroid and the points halfway from it to each corner, where the
+    // smoothed surface, cutting across, deviates most (without them the measured Hausdorff
+    // distance reached 1.8 times the limit).
+    Vec3 c{};
+    for (int i = 0; i < n; ++i) c += original_.points[v[i]];
+    c = (1.0 / n) * c;
+    original_samples_.push_back({c, v[0], v[1]});
+    for (int i = 0; i < n; ++i)
+      original_samples_.push_back({0.5 * (c + original_.points[v[i]]), v[i], v[i]});
+  }
+  for (uint32_t j = 0; j < original_.num_nodes(); ++j)
+    if (original_.node_elem_offsets[j + 1] > original_.node_elem_offsets[j])
+      original_samples_.push_back({original_.points[j], j, j});
+  sample_hint_.resize(original_samples_.size());
+  for (size_t k = 0; k < original_samples_.size(); ++k)
+    sample_hint_[k] = original_.node_elems[original_.node_elem_offsets[original_samples_[k].a]];
+  sample_failed_.assign(original_samples_.size(), 0);
+  sample_slack_.assign(original_samples_.size(), -1.0);
+  element_slack_.assign(original_.num_elements(), -1.0);
+  element_hint_.resize(original_.num_elements());
+  for (size_t e = 0; e < element_hint_.size(); ++e) element_hint_[e] = uint32_t(e);
+  element_failed_.assign(original_.num_elements(), 0);
+  bvh_ = TriangleBvh::from_mesh(original_);
+  current_ = bvh_;
+  slots_ = incidence_corner_slots(original_);
+  std::vector<uint8_t> pinned = original_.pinned;
+  pinned.resize(original_.num_nodes(), 0);
+  for (uint32_t id : extra_pins) {
+    if (id >= pinned.size())
+      throw MeshError("pin: node " + std::to_string(id) + " out of range (mesh has " +
+                      std::to_string(pinned.size()) + " nodes)");
+    pinned[id] = 1;
+  }
+  refresh_constraints(pinned);
+}
+
+void SurfaceSso::refresh_constraints(const std::vector<uint8_t>& pinned) {
+  features_ = FeatureLines(original_, options_.features);
+  const size_t nn = original_.num_nodes();
+  movable_.assign(nn, 0);
+  for (size_t i = 0; i < nn; ++i) {
+    const bool used = original_.node_elem_offsets[i + 1] > original_.node_elem_offsets[i];
+    const bool is_pinned = i < pinned.size() && pinned[i];
+    movable_[i] = used && !is_pinned && features_.kind(i) != FeatureNodeKind::Fixed ? 1 : 0;
+  }
+}
+
+Vec3 SurfaceSso::constrain(size_t node, Vec3 p) const {
+  if (features_.kind(node) == FeatureNodeKind::Line) return features_.project(node, p);
+  if (options_.project && !bvh_.empty()) return bvh_.closest_point(p).point;
+  return p;
+}
+
+Vec3 SurfaceSso::constrain_from(size_t node, Vec3 p, Vec3 on_surface) const {
+  if (features_.kind(node) == FeatureNodeKind::Line) return features_.project(node, p);
+  // When `on_surface` lies on the original surface (every node after a projected cycle, and the
+  // original's own vertices), some triangle is within |p - on_surface|; if not, the bounded
+  // query falls back to the full one, so the result is exact either way.
+  if (options_.project && !bvh_.empty())
+    return bvh_.closest_point_within(p, norm(p - on_surface)).point;
+  return p;
+}
+
+bool SurfaceSso::near_element(const std::vector<Vec3>& points, uint32_t hint, Vec3 p,
+                              uint32_t* found, double* distance) const {
+  // The hint element first, then every element around its nodes.
+  const double limit2 = deviation_limit_ * deviation_limit_;
+  auto within = [&](uint32_t e) {
+    const uint32_t* v = original_.element(e);
+    for (int i = 1; i + 1 < original_.element_size(e); ++i) {
+      // Most triangles around the hint lie farther than the limit (a few hundredths of an
+      // edge): their bounding boxes say so without the exact test.
+      if (triangle_box_distance2(p, points[v[0]], points[v[i]], points[v[i + 1]]) > limit2)
+        continue;
+      const Vec3 q = closest_point_on_triangle(p, points[v[0]], points[v[i]], points[v[i + 1]]);
+      if (dot(q - p, q - p) <= limit2) return *distance = norm(q - p), true;
+    }
+    return false;
+  };
+  if (within(hint)) return *found = hint, true;
+  const uint32_t* v = original_.element(hint);
+  for (int i = 0; i < original_.element_size(hint); ++i)
+    for (uint32_t j = original_.node_elem_offsets[v[i]]; j < original_.node_elem_offsets[v[i] + 1];
+         ++j)
+      if (original_.node_elems[j] != hint && within(original_.node_elems[j]))
+        return *found = original_.node_elems[j], true;
+  return false;
+}
+
+void SurfaceSso::local_deviation(const Mesh& mesh, const std::vector<uint32_t>& elements,
+                                 std::vector<double>* excess) const {
+  excess->clear();
+  const double limit = options_.max_deviation * mean_edge_;
+  if (!(limit > 0) || bvh_.empty()) return;
+  const double limit2 = limit * limit;
+  // Result side: the elements' centroids, edge midpoints and the points halfway from the
+  // centroid to each corner, against the original surface.
+  auto result_sample = [&](Vec3 p) {
+    ClosestPoint cp;
+    excess->push_back(bvh_.closest_point_below(p, limit, &cp) ? 0.0 : bvh_.closest_point(p).distance);
+  };
+  for (uint32_t e : elements) {
+    const uint32_t* v = mesh.element(e);
+    const int n = mesh.element_size(e);
+    Vec3 c{};
+    for (int i = 0; i < n; ++i) c += mesh.points[v[i]];
+    c = (1.0 / n) * c;
+    result_sample(c);
+    for (int i = 0; i < n; ++i) {
+      result_sample(0.5 * (mesh.points[v[i]] + mesh.points[v[(i + 1) % n]]));
+      result_sample(0.5 * (mesh.points[v[i]] + c));
+    }
+  }
+  // Original side: the original nodes of the elements, the original midpoints of the edges at
+  // them, the original elements' centroids and halfway points, against the current elements
+  // around those nodes (the node's own elements first).
+  std::vector<uint32_t> nodes;
+  for (uint32_t e : elements) {
+    const uint32_t* v = original_.element(e);
+    nodes.insert(nodes.end(), v, v + original_.element_size(e));
+  }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  std::vector<uint32_t> candidates;
+  for (uint32_t j : nodes)
+    candidates.insert(candidates.end(), original_.node_elems.begin() + original_.node_elem_offsets[j],
+                      original_.node_elems.begin() + original_.node_elem_offsets[j + 1]);
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  auto distance2 = [&](uint32_t e, Vec3 p) {
+    const uint32_t* v = mesh.element(e);
+    double best = 1e300;
+    for (int i = 1; i + 1 < mesh.element_size(e); ++i) {
+      if (triangle_box_distance2(p, mesh.points[v[0]], mesh.points[v[i]], mesh.points[v[i + 1]]) >=
+          best)
+        continue;  // cannot be closer than the best so far
+      const Vec3 q = closest_point_on_triangle(p, mesh.points[v[0]], mesh.points[v[i]],
+                                               mesh.points[v[i + 1]]);
+      best = std::min(best, dot(q - p, q - p));
+    }
+    return best;
+  };
+  auto original_sample = [&](uint32_t j, Vec3 p) {
+    double best = 1e300;
+    for (uint32_t k = original_.node_elem_offsets[j]; k < original_.node_elem_offsets[j + 1]; ++k)
+      if ((best = std::min(best, distance2(original_.node_elems[k], p))) <= limit2) break;
+    for (size_t k = 0; k < candidates.size() && best > limit2; ++k)
+      best = std::min(best, distance2(candidates[k], p));
+    excess->push_back(best <= limit2 ? 0.0 : std::sqrt(best));
+  };
+  for (uint32_t e : elements) {
+    const uint32_t* v = original_.element(e);
+    const int n = original_.element_size(e);
+    Vec3 c{};
+    for (int i = 0; i < n; ++i) c += original_.points[v[i]];
+    c = (1.0 / n) * c;
+    original_sample(v[0], c);
+    for (int i = 0; i < n; ++i) original_sample(v[i], 0.5 * (c + original_.points[v[i]]));
+  }
+  for (uint32_t j : nodes) original_sample(j, original_.points[j]);
+  for (uint32_t e : elements) {
+    const uint32_t* v = original_.element(e);
+    const int n = original_.element_size(e);
+    for (int i = 0; i < n; ++i)
+      original_sample(v[i], 0.5 * (original_.points[v[i]] + original_.points[v[(i + 1) % n]]));
+  }
+}
+
+size_t SurfaceSso::mark_deviations(const Mesh& mesh, std::vector<uint8_t>& bad,
+                                   std::vector<uint8_t>& deviant) {
+  // Original samples (nodes, edge midpoints) too far from the smoothed surface: the nearest
+  // smoothed element and the sample's own nodes offend. Smoothed samples (element centroids, edge
+  // midpoints) too far from the original surface: their element offends. Each sample remembers
+  // the element it was last found near (nodes move a fraction of an edge per cycle), so the BVHs
+  // answer only the samples that moved out of that element's neighbourhood. Samples with slack
+  // left (below) are not checked at all.
+  // Serial, so the marks are the same for any thread count.
+  bool refitted = false;
+  std::fill(deviant.begin(), deviant.end(), 0);
+  size_t deviating = 0;
+  // Slack: how far inside the limit a sample was found from its hint element. A point's distance
+  // to a triangle changes by at most the largest move of the triangle's corners (and a moving
+  // sample's by its own move), so a sample whose slack exceeds the moves around it since it was
+  // last checked is still within the limit and need not be searched. The moves are counted from
+  // the positions of the last check, whatever moved the nodes since: this cycle, the last round's
+  // pulls (so samples near a pulled node with room left are not searched again), or positions set
+  // between cycles (the finish pass, the editor's undo). Before the first check every slack is -1,
+  // so the base does not matter.
+  move_.resize(mesh.num_nodes());
+  const std::vector<Vec3>& checked_at =
+      checked_points_.size() == mesh.num_nodes() ? checked_points_ : previous_;
+  for (size_t i = 0; i < mesh.num_nodes(); ++i) move_[i] = norm(mesh.points[i] - checked_at[i]);
+  checked_points_ = mesh.points;
+  auto element_move = [&](uint32_t e) {
+    const uint32_t* v = original_.element(e);
+    double m = 0;
+    for (int i = 0; i < original_.element_size(e); ++i) m = std::max(m, move_[v[i]]);
+    return m;
+  };
+  for (size_t k = 0; k < original_samples_.size(); ++k) {
+    const DeviationSample& s = original_samples_[k];
+    if (!sample_failed_[k]) {
+      sample_slack_[k] -= element_move(sample_hint_[k]);
+      if (sample_slack_[k] >= 0) continue;
+    }
+    sample_failed_[k] = 0;
+    sample_slack_[k] = -1;
+    double d = 0;
+    if (near_element(mesh.points, sample_hint_[k], s.point, &sample_hint_[k], &d)) {
+      sample_slack_[k] = deviation_limit_ - d;
+      continue;
+    }
+    if (!refitted) current_.refit(mesh.points);
+    refitted = true;
+    ClosestPoint cp;
+    if (current_.closest_point_below(s.point, deviation_limit_, &cp)) {
+      sample_hint_[k] = fan_element_[cp.triangle];
+      sample_slack_[k] = deviation_limit_ - cp.distance;
+    } else {
+      // Too far from every smoothed element: the one it was last found near offends.
+      bad[sample_hint_[k]] = 1;
+      deviant[s.a] = deviant[s.b] = 1;
+      sample_failed_[k] = 1;
+      deviating++;
+    }
+  }
+  for (size_t e = 0; e < mesh.num_elements(); ++e) {
+    if (!element_failed_[e]) {
+      // The element's samples move by at most its nodes' largest move.
+      element_slack_[e] -= element_move(uint32_t(e));
+      if (element_slack_[e] >= 0) continue;
+    }
+    const uint32_t* v = mesh.element(e);
+    const int n = mesh.element_size(e);
+    double slack = deviation_limit_;
+    auto far = [&](Vec3 p) {
+      double d = 0;
+      if (near_element(original_.points, element_hint_[e], p, &element_hint_[e], &d)) {
+        slack = std::min(slack, deviation_limit_ - d);
+        return false;
+      }
+      ClosestPoint cp;
+      if (!bvh_.closest_point_below(p, deviation_limit_, &cp)) return true;
+      element_hint_[e] = fan_element_[cp.triangle];
+      // The hint element is at most this far; the slack is measured from it.
+      slack = std::min(slack, deviation_limit_ - cp.distance);
+      return false;
+    };
+    Vec3 c{};
+    for (int i = 0; i < n; ++i) c += mesh.points[v[i]];
+    c = (1.0 / n) * c;
+    bool is_far = far(c);
+    for (int i = 0; i < n && !is_far; ++i) is_far = far(0.5 * (c + mesh.points[v[i]]));
+    for (int i = 0; i < n && !is_far; ++i) {
+      // Each interior edge is checked from the element where it runs from the smaller node id.
+      const uint32_t a = v[i], b = v[(i + 1) % n];
+      if (a > b && !mesh.boundary[a]) continue;
+      is_far = far(0.5 * (mesh.points[a] + mesh.points[b]));
+    }
+    element_failed_[e] = is_far ? 1 : 0;
+    element_slack_[e] = is_far ? -1 : slack;
+    if (is_far) {
+      bad[e] = 1;
+      deviating++;
+    }
+  }
+  return deviating;
+}
+
+SurfaceCycleReport SurfaceSso::cycle(Mesh& mesh) {
+  SurfaceCycleReport r;
+  const long ne = long(mesh.num_elements());
+  const long nn = long(mesh.num_nodes());
+  r.guarded = options_.guard && count_invalid_surface_elements(mesh) == 0;
+  corners_.resize(mesh.elem_nodes.size());
+  weights_.resize(size_t(ne));
+  flat_.resize(size_t(ne));
+  proposal_.resize(size_t(nn));
+  const SsoCycleParams& params = options_.cycle;
+  const bool use_qem = options_.shrink == SurfaceSsoOptions::Shrink::Qem;
+  deviation_limit_ = options_.max_deviation * mean_edge_;
+
+  // Algorithm 2 step 3: every element deformed on its own into its own corner slots.
+#pragma omp parallel for schedule(static) if (ne > kParallelMin)
+  for (long e = 0; e < ne; ++e) {
+    const uint32_t* v = mesh.element(size_t(e));
+    const int n = mesh.element_size(size_t(e));
+    Vec3 p[kMaxElementSize];
+    const Quadric* q[kMaxElementSize];
+    for (int i = 0; i < n; ++i) {
+      p[i] = mesh.points[v[i]];
+      q[i] = &quadrics_[v[i]];
+    }
+    QemShrink s;
+    // A flat tolerance above any curvature (> 1) makes every element take eq. 5's k.
+    const SsoFactors f =
+        sso_surface_deform(p, n, original_.ref_normals[size_t(e)], q, params,
+                           use_qem ? options_.flat_tolerance : 2.0, options_.k_range,
+                           corners_.data() + mesh.elem_offsets[size_t(e)], &s);
+    flat_[size_t(e)] = s.flat ? 1 : 0;
+    double w = 1.0;
+    switch (params.weights) {
+      case WeightMode::QualityGain: w = f.q_after - f.q_before; break;
+      case WeightMode::Equal: w = 1.0; break;
+      case WeightMode::OneMinusQ: w = std::pow(std::max(0.0, 1.0 - f.q_before), params.eta); break;
+    }
+    weights_[size_t(e)] = std::max(w, params.gain_floor);
+  }
+  for (uint8_t f : flat_) r.flat_elements += f;
+
+  // Step 4 (eq. 7): each node gathers its copies in CSR order (deterministic for any thread
+  // count), then is put back on its feature line or on the original surface.
+  previous_ = mesh.points;
+#pragma omp parallel for schedule(static) if (nn > kParallelMin)
+  for (long i = 0; i < nn; ++i) {
+    const uint32_t begin = mesh.node_elem_offsets[size_t(i)];
+    const uint32_t end = mesh.node_elem_offsets[size_t(i) + 1];
+    if (!movable_[size_t(i)] || begin == end) continue;
+    Vec3 sum{};
+    double wsum = 0;
+    for (uint32_t j = begin; j < end; ++j) {
+      const double w = weights_[mesh.node_elems[j]];
+      sum += w * corners_[slots_[j]];
+      wsum += w;
+    }
+    Vec3 x = (1.0 / wsum) * sum;
+    if (options_.tangential) {
+      // Only the move within the node's tangent plane (normal: sum of its elements' Newell
+      // normals, area-weighted): see SurfaceSsoOptions::tangential.
+      Vec3 normal{};
+      for (uint32_t j = begin; j < end; ++j) normal += newell_normal_of(mesh, mesh.node_elems[j], previous_);
+      normal = normalized(normal);
+      const Vec3 move = x - previous_[size_t(i)];
+      x = previous_[size_t(i)] + move - dot(move, normal) * normal;
+    }
+    mesh.points[size_t(i)] = constrain_from(size_t(i), x, previous_[size_t(i)]);
+  }
+
+  const bool check_deviation = deviation_limit_ > 0;
+  if (r.guarded || check_deviation) {
+    std::vector<uint8_t> bad(static_cast<size_t>(ne)), pulled(static_cast<size_t>(nn), 0),
+        offending(static_cast<size_t>(nn)), deviant(static_cast<size_t>(nn), 0),
+        pulled_last(static_cast<size_t>(nn), 0);
+    const bool floor = r.guarded && options_.keep_min_quality;
+    if (floor && (!floor_known_ || floor_metric_ != params.metric)) {
+      quality_floor_ = 2;
+      for (size_t e = 0; e < original_.num_elements(); ++e)
+        quality_floor_ = std::min(quality_floor_, element_quality(original_, e, params.metric));
+      floor_metric_ = params.metric;
+      floor_known_ = true;
+    }
+    std::vector<uint8_t> rejected(static_cast<size_t>(ne), 0);  // by validity or the floor
+    for (int round = 0;; ++round) {
+      if (r.guarded) {
+        // After the first round only elements at a node pulled back in the last round can
+        // have changed.
+#pragma omp parallel for schedule(static) if (ne > kParallelMin)
+        for (long e = 0; e < ne; ++e) {
+          if (round > 0) {
+            const uint32_t* v = mesh.element(size_t(e));
+            bool moved = false;
+            for (int i = 0; i < mesh.element_size(size_t(e)) && !moved; ++i) moved = pulled_last[v[i]];
+            if (!moved) continue;
+          }
+          rejected[size_t(e)] =
+              surface_element_rejected(mesh, size_t(e), params.metric, floor ? quality_floor_ : -2.0);
+        }
+      }
+      bad = rejected;
+      if (check_deviation) {
+        const size_t deviating = mark_deviations(mesh, bad, deviant);
+        if (round == 0) r.deviating = deviating;
+      }
+      bool any = false;
+      for (long i = 0; i < nn; ++i) {
+        uint8_t off = deviant[size_t(i)];
+        if (movable_[size_t(i)])
+          for (uint32_t j = mesh.node_elem_offsets[size_t(i)];
+               j < mesh.node_elem_offsets[size_t(i) + 1]; ++j)
+            off |= bad[mesh.node_elems[j]];
+        off = movable_[size_t(i)] ? off : 0;
+        offending[size_t(i)] = off;
+        any = any || off;
+      }
+      if (!any) break;
+      r.guard_rounds = round + 1;
+      // As the planar guard: halfway back first (then re-constrained), then fully back; a full
+      // round restores a previous valid state for every node it touches, so the loop ends.
+      // The geometric guard's offender may already be back while the original node is still too
+      // far (its nearest element changed): a full round that moves nothing restores the whole
+      // previous state, which passed both guards.
+      const bool partial = round < options_.guard_partial_rounds;
+      bool changed = false;
+      pulled_last = offending;
+      for (long i = 0; i < nn; ++i) {
+        if (!offending[size_t(i)]) continue;
+        pulled[size_t(i)] = 1;
+        const Vec3 back = previous_[size_t(i)];
+        const Vec3 x =
+            partial ? constrain_from(size_t(i), 0.5 * (mesh.points[size_t(i)] + back), back) : back;
+        changed = changed || x.x != mesh.points[size_t(i)].x || x.y != mesh.points[size_t(i)].y ||
+                  x.z != mesh.points[size_t(i)].z;
+        mesh.points[size_t(i)] = x;
+      }
+      if (!partial && !changed) {
+        for (long i = 0; i < nn; ++i)
+          if (movable_[size_t(i)] && (mesh.points[size_t(i)].x != previous_[size_t(i)].x ||
+                                      mesh.points[size_t(i)].y != previous_[size_t(i)].y ||
+                                      mesh.points[size_t(i)].z != previous_[size_t(i)].z))
+            pulled[size_t(i)] = 1;
+        mesh.points = previous_;
+        // The slacks were measured at positions now undone.
+        std::fill(sample_slack_.begin(), sample_slack_.end(), -1.0);
+        std::fill(element_slack_.begin(), element_slack_.end(), -1.0);
+        break;
+      }
+    }
+    for (uint8_t p : pulled) r.nodes_reset += p;
+  }
+
+  double move_sum = 0;
+  size_t moved = 0;
+  for (long i = 0; i < nn; ++i) {
+    if (!movable_[size_t(i)]) continue;
+    const double d = norm(mesh.points[size_t(i)] - previous_[size_t(i)]);
+    move_sum += d;
+    r.max_move = std::max(r.max_move, d);
+    moved++;
+  }
+  r.mean_move = moved ? move_sum / double(moved) : 0.0;
+  return r;
+}
+
+}  // namespace ms
