@@ -142,6 +142,187 @@ MeshError element_error(const std::string& name, BodyReader& r, const char* elem
   return r.text ? r.text->error(msg) : file_error(name, 0, msg);
 }
 
+struct PlyHeader {
+  bool binary = false;
+  std::vector<PlyElement> elements;
+};
+
+// One `property` line: a scalar of a type, or a list (count type, item type).
+PlyProperty parse_property_line(TextScanner& sc) {
+  PlyProperty p;
+  std::string_view t = sc.line_token();
+  if (t == "list") {
+    p.is_list = true;
+    std::string_view ct = sc.line_token();
+    if (!ply_type(ct, p.count_type) || is_float(p.count_type))
+      throw sc.error("bad list count type " + quote_token(ct));
+    t = sc.line_token();
+  }
+  if (!ply_type(t, p.type)) throw sc.error("unknown property type " + quote_token(t));
+  p.name = std::string(sc.line_token());
+  if (p.name.empty()) throw sc.error("property without a name");
+  return p;
+}
+
+// The header after the magic word, up to and including the `end_header` line.
+PlyHeader parse_header(TextScanner& sc) {
+  PlyHeader header;
+  for (;;) {
+    sc.skip_line();
+    std::string_view kw = sc.next_token();
+    if (kw.empty()) throw sc.error("file ends inside the header");
+    if (kw == "end_header") break;
+    if (kw == "comment" || kw == "obj_info") continue;
+    if (kw == "format") {
+      std::string_view f = sc.line_token();
+      if (f == "ascii")
+        header.binary = false;
+      else if (f == "binary_little_endian")
+        header.binary = true;
+      else if (f == "binary_big_endian")
+        throw sc.error("binary big-endian PLY is not supported");
+      else
+        throw sc.error("unknown PLY format " + quote_token(f));
+    } else if (kw == "element") {
+      PlyElement el;
+      el.name = std::string(sc.line_token());
+      el.line = sc.line();
+      int64_t count = sc.line_integer("element count");
+      if (count < 0) throw sc.error("negative element count " + std::to_string(count));
+      el.count = size_t(count);
+      header.elements.push_back(el);
+    } else if (kw == "property") {
+      if (header.elements.empty()) throw sc.error("property before any element");
+      header.elements.back().props.push_back(parse_property_line(sc));
+    } else {
+      throw sc.error("unknown header keyword " + quote_token(kw));
+    }
+  }
+  sc.skip_line();
+  return header;
+}
+
+// Refuses counts no file of this size could hold (before anything is allocated for them) and
+// returns the vertex element.
+const PlyElement& check_element_sizes(const PlyHeader& header, size_t body_bytes,
+                                      const std::string& name) {
+  const PlyElement* vertex_el = nullptr;
+  size_t bytes_needed = 0;
+  for (const PlyElement& el : header.elements) {
+    size_t min_bytes = 0;  // per instance: fixed sizes (binary) or 2 bytes per value (ASCII)
+    for (const PlyProperty& p : el.props)
+      min_bytes += header.binary ? type_size(p.is_list ? p.count_type : p.type) : 2;
+    if (min_bytes && el.count > body_bytes / min_bytes)
+      throw file_error(name, el.line,
+                       "element '" + el.name + "' claims " + std::to_string(el.count) +
+                           " entries, more than the " + std::to_string(body_bytes) +
+                           " bytes of data can hold");
+    if (el.count > 0xfffffffe)
+      throw file_error(name, el.line, "element '" + el.name + "' has more than 2^32 entries");
+    bytes_needed += el.count * min_bytes;
+    if (el.name == "vertex") vertex_el = &el;
+  }
+  if (bytes_needed > body_bytes)
+    throw file_error(name, 0, "header declares more data than the file holds (truncated?)");
+  if (!vertex_el) throw file_error(name, 0, "no 'vertex' element in the header");
+  return *vertex_el;
+}
+
+// Reads the body of one element into `mesh`: the vertex element's x, y, z, the first face
+// element's index list, and every other property skipped by its type.
+class ElementReader {
+ public:
+  ElementReader(BodyReader& r, const std::string& name, size_t nv, Mesh& mesh)
+      : r_(r), name_(name), nv_(nv), mesh_(mesh) {}
+
+  void read(const PlyElement& el, bool is_vertex, bool is_face) {
+    find_columns(el, is_vertex, is_face);
+    if (is_vertex) mesh_.points.resize(el.count);
+    if (is_face) {
+      mesh_.elem_offsets.reserve(el.count + 1);
+      mesh_.elem_nodes.reserve(3 * el.count);  // a lower bound: every face has at least 3 nodes
+    }
+    what_ = is_vertex ? "vertex" : is_face ? "face" : "skipped";
+    // An element without properties has no data: no loop over a count nothing bounds.
+    for (size_t i = 0; i < el.count && !el.props.empty(); ++i) {
+      n_face_ = 0;
+      for (size_t k = 0; k < el.props.size(); ++k) {
+        if (el.props[k].is_list)
+          read_list(el.props[k], int(k), i);
+        else
+          read_scalar(el.props[k], int(k), i, is_vertex);
+      }
+      if (is_face)
+        add_checked_face(mesh_, face_, n_face_, nv_, name_, r_.text ? r_.text->line() : 0);
+    }
+  }
+
+ private:
+  void find_columns(const PlyElement& el, bool is_vertex, bool is_face) {
+    x_ = y_ = z_ = list_ = -1;
+    for (size_t k = 0; k < el.props.size(); ++k) {
+      const PlyProperty& p = el.props[k];
+      if (is_vertex && !p.is_list) {
+        if (p.name == "x") x_ = int(k);
+        if (p.name == "y") y_ = int(k);
+        if (p.name == "z") z_ = int(k);
+      }
+      if (is_face && p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index")) {
+        if (is_float(p.type)) throw file_error(name_, el.line, "face indices must be integers");
+        list_ = int(k);
+      }
+    }
+    if (is_vertex && (x_ < 0 || y_ < 0))
+      throw file_error(name_, el.line, "vertex element has no x and y properties");
+    if (is_face && list_ < 0)
+      throw file_error(name_, el.line, "face element has no vertex_indices list");
+  }
+
+  void read_scalar(const PlyProperty& p, int k, size_t i, bool is_vertex) {
+    double v = r_.value(p.type, what_, i);
+    if (!is_vertex || (k != x_ && k != y_ && k != z_)) return;
+    if (!std::isfinite(v))
+      throw element_error(name_, r_, what_, i, "non-finite coordinate " + p.name);
+    if (k == x_) mesh_.points[i].x = v;
+    if (k == y_) mesh_.points[i].y = v;
+    if (k == z_) mesh_.points[i].z = v;
+  }
+
+  void read_list(const PlyProperty& p, int k, size_t i) {
+    double count = r_.value(p.count_type, what_, i);
+    if (count < 0) throw element_error(name_, r_, what_, i, "negative list length");
+    if (k != list_) {
+      // Skipped list: a huge length runs into the end of the data and fails there.
+      if (r_.binary && count * double(type_size(p.type)) > double(r_.binary->bytes_left()))
+        throw element_error(name_, r_, what_, i, "list longer than the rest of the file");
+      for (double c = 0; c < count; ++c) r_.value(p.type, what_, i);
+      return;
+    }
+    if (count < kMinElementSize || count > kMaxElementSize)
+      throw element_error(
+          name_, r_, what_, i,
+          "has " + std::to_string(int64_t(count)) + " nodes (a face needs 3 to 64)");
+    n_face_ = int64_t(count);
+    for (int64_t c = 0; c < n_face_; ++c) {
+      double idx = r_.value(p.type, what_, i);
+      if (idx < 0 || idx >= double(nv_))
+        throw element_error(name_, r_, what_, i,
+                            "node index " + std::to_string(int64_t(idx)) + " out of range (" +
+                                std::to_string(nv_) + " nodes)");
+      face_[c] = uint32_t(idx);
+    }
+  }
+
+  BodyReader& r_;
+  const std::string& name_;
+  size_t nv_;
+  Mesh& mesh_;
+  const char* what_ = "";
+  int x_ = -1, y_ = -1, z_ = -1, list_ = -1;
+  int64_t n_face_ = 0;
+  uint32_t face_[kMaxElementSize];
+};
+
 }  // namespace
 
 Mesh parse_ply(std::string_view data, const std::string& name, ReadReport& report) {
@@ -154,157 +335,28 @@ Mesh parse_ply(std::string_view data, const std::string& name, ReadReport& repor
     throw file_error(name, 0, "no 'end_header' line (truncated or not a PLY file)");
   check_text_bytes(data.substr(0, header_end), name);
 
-  bool binary = false;
-  std::vector<PlyElement> elements;
-  for (;;) {
-    sc.skip_line();
-    std::string_view kw = sc.next_token();
-    if (kw.empty()) throw sc.error("file ends inside the header");
-    if (kw == "end_header") break;
-    if (kw == "comment" || kw == "obj_info") continue;
-    if (kw == "format") {
-      std::string_view f = sc.line_token();
-      if (f == "ascii")
-        binary = false;
-      else if (f == "binary_little_endian")
-        binary = true;
-      else if (f == "binary_big_endian")
-        throw sc.error("binary big-endian PLY is not supported");
-      else
-        throw sc.error("unknown PLY format " + quote_token(f));
-    } else if (kw == "element") {
-      PlyElement el;
-      el.name = std::string(sc.line_token());
-      el.line = sc.line();
-      int64_t count = sc.line_integer("element count");
-      if (count < 0) throw sc.error("negative element count " + std::to_string(count));
-      el.count = size_t(count);
-      elements.push_back(el);
-    } else if (kw == "property") {
-      if (elements.empty()) throw sc.error("property before any element");
-      PlyProperty p;
-      std::string_view t = sc.line_token();
-      if (t == "list") {
-        p.is_list = true;
-        std::string_view ct = sc.line_token();
-        if (!ply_type(ct, p.count_type) || is_float(p.count_type))
-          throw sc.error("bad list count type " + quote_token(ct));
-        t = sc.line_token();
-      }
-      if (!ply_type(t, p.type)) throw sc.error("unknown property type " + quote_token(t));
-      p.name = std::string(sc.line_token());
-      if (p.name.empty()) throw sc.error("property without a name");
-      elements.back().props.push_back(p);
-    } else {
-      throw sc.error("unknown header keyword " + quote_token(kw));
-    }
-  }
-  sc.skip_line();
+  const PlyHeader header = parse_header(sc);
   const size_t body = sc.position();
-  if (!binary) check_text_bytes(data, name);  // whole file, so line numbers count from its start
-
-  // Where the wanted properties are; a count no file of this size could hold fails here.
-  const PlyElement* vertex_el = nullptr;
-  size_t bytes_needed = 0;
-  for (const PlyElement& el : elements) {
-    size_t min_bytes = 0;  // per instance: fixed sizes (binary) or 2 bytes per value (ASCII)
-    for (const PlyProperty& p : el.props)
-      min_bytes += binary ? type_size(p.is_list ? p.count_type : p.type) : 2;
-    if (min_bytes && el.count > (data.size() - body) / min_bytes)
-      throw file_error(name, el.line,
-                       "element '" + el.name + "' claims " + std::to_string(el.count) +
-                           " entries, more than the " + std::to_string(data.size() - body) +
-                           " bytes of data can hold");
-    if (el.count > 0xfffffffe)
-      throw file_error(name, el.line, "element '" + el.name + "' has more than 2^32 entries");
-    bytes_needed += el.count * min_bytes;
-    if (el.name == "vertex") vertex_el = &el;
-  }
-  if (bytes_needed > data.size() - body)
-    throw file_error(name, 0, "header declares more data than the file holds (truncated?)");
-  if (!vertex_el) throw file_error(name, 0, "no 'vertex' element in the header");
-  const size_t nv = vertex_el->count;
+  if (!header.binary) check_text_bytes(data, name);  // whole file: line numbers from its start
+  const PlyElement& vertex_el = check_element_sizes(header, data.size() - body, name);
 
   TextScanner text(sc);  // ASCII: continues after the header, with its line numbers
   BinaryReader bin(data, body, name);
   BodyReader r;
-  if (binary) {
+  if (header.binary) {
     r.binary = &bin;
   } else {
     r.text = &text;
   }
 
   Mesh mesh;
+  ElementReader reader(r, name, vertex_el.count, mesh);
   bool have_faces = false;
-  uint32_t face[kMaxElementSize];
-  for (const PlyElement& el : elements) {
-    const bool is_vertex = &el == vertex_el;
+  for (const PlyElement& el : header.elements) {
+    const bool is_vertex = &el == &vertex_el;
     const bool is_face = el.name == "face" && !have_faces;
-    int x = -1, y = -1, z = -1, list = -1;
-    for (size_t k = 0; k < el.props.size(); ++k) {
-      const PlyProperty& p = el.props[k];
-      if (is_vertex && !p.is_list) {
-        if (p.name == "x") x = int(k);
-        if (p.name == "y") y = int(k);
-        if (p.name == "z") z = int(k);
-      }
-      if (is_face && p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index")) {
-        if (is_float(p.type)) throw file_error(name, el.line, "face indices must be integers");
-        list = int(k);
-      }
-    }
-    if (is_vertex && (x < 0 || y < 0))
-      throw file_error(name, el.line, "vertex element has no x and y properties");
-    if (is_face && list < 0)
-      throw file_error(name, el.line, "face element has no vertex_indices list");
-    if (is_vertex) mesh.points.resize(el.count);
-    if (is_face) {
-      have_faces = true;
-      mesh.elem_offsets.reserve(el.count + 1);
-      mesh.elem_nodes.reserve(3 * el.count);  // a lower bound: every face has at least 3 nodes
-    }
-    const char* what = is_vertex ? "vertex" : is_face ? "face" : "skipped";
-    // An element without properties has no data: no loop over a count nothing bounds.
-    for (size_t i = 0; i < el.count && !el.props.empty(); ++i) {
-      int64_t n_face = 0;
-      for (size_t k = 0; k < el.props.size(); ++k) {
-        const PlyProperty& p = el.props[k];
-        if (!p.is_list) {
-          double v = r.value(p.type, what, i);
-          if (is_vertex && (int(k) == x || int(k) == y || int(k) == z)) {
-            if (!std::isfinite(v))
-              throw element_error(name, r, what, i, "non-finite coordinate " + p.name);
-            if (int(k) == x) mesh.points[i].x = v;
-            if (int(k) == y) mesh.points[i].y = v;
-            if (int(k) == z) mesh.points[i].z = v;
-          }
-          continue;
-        }
-        double count = r.value(p.count_type, what, i);
-        if (count < 0) throw element_error(name, r, what, i, "negative list length");
-        if (int(k) == list) {
-          if (count < kMinElementSize || count > kMaxElementSize)
-            throw element_error(
-                name, r, what, i,
-                "has " + std::to_string(int64_t(count)) + " nodes (a face needs 3 to 64)");
-          n_face = int64_t(count);
-          for (int64_t c = 0; c < n_face; ++c) {
-            double idx = r.value(p.type, what, i);
-            if (idx < 0 || idx >= double(nv))
-              throw element_error(name, r, what, i,
-                                  "node index " + std::to_string(int64_t(idx)) + " out of range (" +
-                                      std::to_string(nv) + " nodes)");
-            face[c] = uint32_t(idx);
-          }
-        } else {
-          // Skipped list: a huge length runs into the end of the data and fails there.
-          if (binary && count * double(type_size(p.type)) > double(bin.bytes_left()))
-            throw element_error(name, r, what, i, "list longer than the rest of the file");
-          for (double c = 0; c < count; ++c) r.value(p.type, what, i);
-        }
-      }
-      if (is_face) add_checked_face(mesh, face, n_face, nv, name, r.text ? text.line() : 0);
-    }
+    have_faces = have_faces || is_face;
+    reader.read(el, is_vertex, is_face);
     if (!is_vertex && !is_face && el.count) {
       if (el.name == "face" || el.name == "edge") report.skipped_elements += el.count;
       report.messages.push_back(name + ": skipped PLY element '" + el.name + "' (" +
