@@ -2,15 +2,15 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "core/detail/corner_scratch.h"
 #include "core/baselines/laplace.h"
+#include "core/detail/corner_scratch.h"
 #include "core/quality/quality.h"
 
 namespace ms {
@@ -303,25 +303,53 @@ class MinTree {
   std::vector<double> tree_;
 };
 
-}  // namespace
-
-GetmeResult getme_sequential(Mesh& mesh, const GetmeSequentialOptions& options) {
-  check_planar(mesh, "getme_sequential");
-  const auto t0 = Clock::now();
-  const size_t ne = mesh.num_elements();
-  GetmeResult result;
-  std::vector<double> q;
-  const QualityStats before = mean_ratio_stats(mesh, &q);
-  result.mean_before = before.mean;
-  result.min_before = before.min;
-
-  // Elements with at least one free node are the only ones a step can change.
-  std::vector<uint8_t> movable(ne, 0);
-  for (size_t e = 0; e < ne; ++e) {
-    const uint32_t* v = mesh.element(e);
-    for (int k = 0; k < mesh.element_size(e); ++k) movable[e] |= is_free_node(mesh, v[k]) ? 1 : 0;
+// The sequential GETMe relaxation: the worst element of a min-heap is transformed, its free nodes
+// move by rho towards the transformed element, and the move is undone (the element set aside
+// until a neighbour moves) if it makes a valid element invalid. The state with the best minimum at
+// a round's end is kept as an undo log: the position each node had at the last best state,
+// recorded when the node first moves after it, so a round costs O(moves), not O(nodes).
+class GetmeSequential {
+ public:
+  GetmeSequential(Mesh& mesh, const GetmeSequentialOptions& options, std::vector<double> q,
+                  double min_before)
+      : mesh_(mesh),
+        options_(options),
+        q_(std::move(q)),
+        qmin_(q_),
+        version_(mesh.num_elements(), 0),
+        set_aside_(mesh.num_elements(), 0),
+        stamp_(mesh.num_elements(), 0),
+        best_min_(min_before),
+        saved_(mesh.num_nodes()),
+        dirty_(mesh.num_nodes(), 0) {
+    // Elements with at least one free node are the only ones a step can change.
+    for (size_t e = 0; e < mesh.num_elements(); ++e) {
+      const uint32_t* v = mesh.element(e);
+      bool movable = false;
+      for (int k = 0; k < mesh.element_size(e); ++k) movable |= is_free_node(mesh, v[k]);
+      if (movable) heap_.push({q_[e], uint32_t(e), 0});
+    }
   }
 
+  void run(GetmeResult& result) {
+    while (rounds_no_gain_ < options_.rounds_without_gain && result.steps < options_.max_steps &&
+           !exhausted_) {
+      for (int s = 0; s < options_.steps_per_round && result.steps < options_.max_steps; ++s) {
+        uint32_t e;
+        if (!pop_worst(&e)) {
+          exhausted_ = true;
+          break;
+        }
+        ++result.steps;
+        if (step(e)) ++result.steps_accepted;
+      }
+      ++result.rounds;
+      end_round();
+    }
+    restore_best();
+  }
+
+ private:
   // Min-heap on (quality, element) with lazy deletion: an entry is current only if its version
   // matches the element's; set-aside elements are re-queued when one of their nodes moves.
   struct Entry {
@@ -329,113 +357,136 @@ GetmeResult getme_sequential(Mesh& mesh, const GetmeSequentialOptions& options) 
     uint32_t e;
     uint32_t version;
   };
-  auto worse_last = [](const Entry& a, const Entry& b) {
-    return a.q != b.q ? a.q > b.q : a.e > b.e;
+  struct WorseLast {
+    bool operator()(const Entry& a, const Entry& b) const {
+      return a.q != b.q ? a.q > b.q : a.e > b.e;
+    }
   };
-  std::priority_queue<Entry, std::vector<Entry>, decltype(worse_last)> heap(worse_last);
-  std::vector<uint32_t> version(ne, 0);
-  std::vector<uint8_t> set_aside(ne, 0);
-  for (size_t e = 0; e < ne; ++e)
-    if (movable[e]) heap.push({q[e], uint32_t(e), 0});
 
-  // The minimum over all elements, kept current as qualities change.
-  MinTree qmin(q);
-  // The best state is kept as an undo log: the position each node had at the last best state,
-  // recorded when the node first moves after it. Cost O(moves), not O(nodes) per round.
-  double best_min = before.min;
-  std::vector<Vec2> saved(mesh.num_nodes());
-  std::vector<uint8_t> dirty(mesh.num_nodes(), 0);
-  std::vector<uint32_t> dirty_nodes;
-  int rounds_no_gain = 0;
-  CornerScratch local, target;
-  std::vector<uint32_t> touched;
-  std::vector<double> touched_q;
-  std::vector<uint32_t> stamp(ne, 0);
-  uint32_t step_id = 0;
-  bool exhausted = false;
+  bool pop_worst(uint32_t* e) {
+    while (!heap_.empty() &&
+           (heap_.top().version != version_[heap_.top().e] || set_aside_[heap_.top().e]))
+      heap_.pop();
+    if (heap_.empty()) return false;
+    *e = heap_.top().e;
+    heap_.pop();
+    return true;
+  }
 
-  while (rounds_no_gain < options.rounds_without_gain && result.steps < options.max_steps &&
-         !exhausted) {
-    for (int s = 0; s < options.steps_per_round && result.steps < options.max_steps; ++s) {
-      // Pop the current worst element.
-      while (!heap.empty() &&
-             (heap.top().version != version[heap.top().e] || set_aside[heap.top().e]))
-        heap.pop();
-      if (heap.empty()) {
-        exhausted = true;
-        break;
+  // One transformation of element e; false when it was undone.
+  bool step(uint32_t e) {
+    const int n = mesh_.element_size(e);
+    const uint32_t* v = mesh_.element(e);
+    load_corners(mesh_, e, local_);
+    getme_transform_element(local_, n, target_, options_.transform);
+    for (int k = 0; k < n; ++k) {
+      if (!is_free_node(mesh_, v[k])) continue;
+      if (!dirty_[v[k]]) {
+        dirty_[v[k]] = 1;
+        saved_[v[k]] = local_[k];
+        dirty_nodes_.push_back(v[k]);
       }
-      const uint32_t e = heap.top().e;
-      heap.pop();
-      ++result.steps;
-
-      const int n = mesh.element_size(e);
-      const uint32_t* v = mesh.element(e);
-      load_corners(mesh, e, local);
-      getme_transform_element(local, n, target, options.transform);
+      const Vec2 x = (1 - options_.rho) * local_[k] + options_.rho * target_[k];
+      mesh_.points[v[k]].x = x.x;
+      mesh_.points[v[k]].y = x.y;
+    }
+    collect_touched(v, n);
+    if (!touched_stay_valid()) {
       for (int k = 0; k < n; ++k) {
-        if (!is_free_node(mesh, v[k])) continue;
-        if (!dirty[v[k]]) {
-          dirty[v[k]] = 1;
-          saved[v[k]] = local[k];
-          dirty_nodes.push_back(v[k]);
-        }
-        const Vec2 x = (1 - options.rho) * local[k] + options.rho * target[k];
-        mesh.points[v[k]].x = x.x;
-        mesh.points[v[k]].y = x.y;
+        if (!is_free_node(mesh_, v[k])) continue;
+        mesh_.points[v[k]].x = local_[k].x;
+        mesh_.points[v[k]].y = local_[k].y;
       }
-      // Elements around the moved nodes, each once.
-      ++step_id;
-      touched.clear();
-      for (int k = 0; k < n; ++k) {
-        if (!is_free_node(mesh, v[k])) continue;
-        for (uint32_t j = mesh.node_elem_offsets[v[k]]; j < mesh.node_elem_offsets[v[k] + 1]; ++j) {
-          const uint32_t f = mesh.node_elems[j];
-          if (stamp[f] == step_id) continue;
-          stamp[f] = step_id;
-          touched.push_back(f);
-        }
-      }
-      touched_q.resize(touched.size());
-      bool valid = true;
-      for (size_t t = 0; t < touched.size(); ++t) {
-        touched_q[t] = mean_ratio_of(mesh, touched[t]);
-        if (q[touched[t]] > 0 && !(touched_q[t] > 0)) valid = false;
-      }
-      if (!valid) {
-        for (int k = 0; k < n; ++k) {
-          if (!is_free_node(mesh, v[k])) continue;
-          mesh.points[v[k]].x = local[k].x;
-          mesh.points[v[k]].y = local[k].y;
-        }
-        set_aside[e] = 1;
-        continue;
-      }
-      ++result.steps_accepted;
-      for (size_t t = 0; t < touched.size(); ++t) {
-        const uint32_t f = touched[t];
-        q[f] = touched_q[t];
-        qmin.set(f, q[f]);
-        set_aside[f] = 0;
-        heap.push({q[f], f, ++version[f]});
+      set_aside_[e] = 1;
+      return false;
+    }
+    for (size_t t = 0; t < touched_.size(); ++t) {
+      const uint32_t f = touched_[t];
+      q_[f] = touched_q_[t];
+      qmin_.set(f, q_[f]);
+      set_aside_[f] = 0;
+      heap_.push({q_[f], f, ++version_[f]});
+    }
+    return true;
+  }
+
+  // The elements around the free nodes of v[0..n), each once.
+  void collect_touched(const uint32_t* v, int n) {
+    ++step_id_;
+    touched_.clear();
+    for (int k = 0; k < n; ++k) {
+      if (!is_free_node(mesh_, v[k])) continue;
+      for (uint32_t j = mesh_.node_elem_offsets[v[k]]; j < mesh_.node_elem_offsets[v[k] + 1]; ++j) {
+        const uint32_t f = mesh_.node_elems[j];
+        if (stamp_[f] == step_id_) continue;
+        stamp_[f] = step_id_;
+        touched_.push_back(f);
       }
     }
-    ++result.rounds;
-    const double current_min = q.empty() ? 0.0 : qmin.min();
-    // The best state is kept on any rise; only a rise of more than min_gain restarts the count.
-    if (current_min > best_min) {
-      rounds_no_gain = current_min > best_min + options.min_gain ? 0 : rounds_no_gain + 1;
-      best_min = current_min;
-      for (uint32_t i : dirty_nodes) dirty[i] = 0;
-      dirty_nodes.clear();
+  }
+
+  // Measures the touched elements; false when one that was valid is not any more.
+  bool touched_stay_valid() {
+    touched_q_.resize(touched_.size());
+    bool valid = true;
+    for (size_t t = 0; t < touched_.size(); ++t) {
+      touched_q_[t] = mean_ratio_of(mesh_, touched_[t]);
+      if (q_[touched_[t]] > 0 && !(touched_q_[t] > 0)) valid = false;
+    }
+    return valid;
+  }
+
+  // The best state is kept on any rise; only a rise of more than min_gain restarts the count.
+  void end_round() {
+    const double current_min = q_.empty() ? 0.0 : qmin_.min();
+    if (current_min > best_min_) {
+      rounds_no_gain_ = current_min > best_min_ + options_.min_gain ? 0 : rounds_no_gain_ + 1;
+      best_min_ = current_min;
+      for (uint32_t i : dirty_nodes_) dirty_[i] = 0;
+      dirty_nodes_.clear();
     } else {
-      ++rounds_no_gain;
+      ++rounds_no_gain_;
     }
   }
-  for (uint32_t i : dirty_nodes) {
-    mesh.points[i].x = saved[i].x;
-    mesh.points[i].y = saved[i].y;
+
+  void restore_best() {
+    for (uint32_t i : dirty_nodes_) {
+      mesh_.points[i].x = saved_[i].x;
+      mesh_.points[i].y = saved_[i].y;
+    }
   }
+
+  Mesh& mesh_;
+  const GetmeSequentialOptions& options_;
+  std::vector<double> q_;
+  MinTree qmin_;  ///< the minimum over all elements, kept current as qualities change
+  std::priority_queue<Entry, std::vector<Entry>, WorseLast> heap_;
+  std::vector<uint32_t> version_;
+  std::vector<uint8_t> set_aside_;
+  std::vector<uint32_t> stamp_;
+  uint32_t step_id_ = 0;
+  double best_min_;
+  std::vector<Vec2> saved_;
+  std::vector<uint8_t> dirty_;
+  std::vector<uint32_t> dirty_nodes_;
+  int rounds_no_gain_ = 0;
+  bool exhausted_ = false;
+  CornerScratch local_, target_;
+  std::vector<uint32_t> touched_;
+  std::vector<double> touched_q_;
+};
+
+}  // namespace
+
+GetmeResult getme_sequential(Mesh& mesh, const GetmeSequentialOptions& options) {
+  check_planar(mesh, "getme_sequential");
+  const auto t0 = Clock::now();
+  GetmeResult result;
+  std::vector<double> q;
+  const QualityStats before = mean_ratio_stats(mesh, &q);
+  result.mean_before = before.mean;
+  result.min_before = before.min;
+  GetmeSequential(mesh, options, std::move(q), before.min).run(result);
   const QualityStats after = mean_ratio_stats(mesh);
   result.mean_after = after.mean;
   result.min_after = after.min;
