@@ -196,7 +196,7 @@ void BM_SurfaceStep(benchmark::State& state) {
   const Mesh& source = mesh_by_id(int(state.range(0)));
   SmoothOptions o;
   o.keep_history = false;
-  if (state.range(2) == 1) o.variant = SsoVariant::Paper;
+  if (state.range(2) == 1) o.sso.variant = SsoVariant::Paper;
   Smoother s(source, o);
   benchmark::DoNotOptimize(s.step());  // as BM_SmootherStep: the first step allocates
   time_cycles(state, source, threads, [&] { benchmark::DoNotOptimize(s.step()); });
@@ -238,7 +238,7 @@ void BM_Table4FiftyCycles(benchmark::State& state) {
   for (auto _ : state) {
     SmoothOptions o;
     o.keep_history = false;
-    if (paper) o.variant = SsoVariant::Paper;
+    if (paper) o.sso.variant = SsoVariant::Paper;
     Smoother s(mesh, o);
     const auto t0 = Clock::now();
     const std::clock_t c0 = std::clock();

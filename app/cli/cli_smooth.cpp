@@ -30,7 +30,7 @@ struct SmoothArgs {
   bool no_relax = false;
   bool project = true;        // surfaces
   double feature_angle = 30;  // surfaces
-  double max_deviation = SmoothOptions{}.max_deviation;  // surfaces
+  double max_deviation = SmoothOptions{}.surface.max_deviation;  // surfaces
   double relax_rho = -1;
 };
 
@@ -69,27 +69,27 @@ nlohmann::json mean_min_json(const Mesh& mesh, Metric metric) {
 
 nlohmann::json options_json(const SmoothOptions& o, const SmoothOptions& eff) {
   return {{"method", method_name(o.method)},
-          {"variant", variant_name(o.variant)},
+          {"variant", variant_name(o.sso.variant)},
           {"metric", metric_name(o.metric)},
-          {"stretch", eff.stretch},
-          {"lambda_metric", metric_name(eff.lambda_metric)},
-          {"weights", weight_mode_name(eff.weights)},
-          {"weight_eta", o.weight_eta},
-          {"gain_floor", o.gain_floor},
-          {"boundary", boundary_name(o.boundary)},
-          {"corner_angle_deg", o.corner_angle_deg},
-          {"guard", eff.guard},
-          {"guard_partial_rounds", o.guard_partial_rounds},
-          {"finish", eff.finish},
-          {"polish", eff.polish},
-          {"finish_node_search", o.finish_options.node_search},
-          {"finish_relax_rhos", o.finish_options.relax_rhos},
-          {"cycles", o.cycles},
-          {"tol", eff.tol},
-          {"pins", o.pins.size()},
-          {"project", o.project},
-          {"feature_angle_deg", o.feature_angle_deg},
-          {"max_deviation", o.max_deviation}};
+          {"stretch", eff.sso.stretch},
+          {"lambda_metric", metric_name(eff.sso.lambda_metric)},
+          {"weights", weight_mode_name(eff.sso.weights)},
+          {"weight_eta", o.sso.weight_eta},
+          {"gain_floor", o.sso.gain_floor},
+          {"boundary", boundary_name(o.boundary.mode)},
+          {"corner_angle_deg", o.boundary.corner_angle_deg},
+          {"guard", eff.guard.enabled},
+          {"guard_partial_rounds", o.guard.partial_rounds},
+          {"finish", eff.passes.finish},
+          {"polish", eff.passes.polish},
+          {"finish_node_search", o.passes.finish_pass.node_search},
+          {"finish_relax_rhos", o.passes.finish_pass.relax_rhos},
+          {"cycles", o.stop.cycles},
+          {"tol", eff.stop.tol},
+          {"pins", o.boundary.pins.size()},
+          {"project", o.surface.project},
+          {"feature_angle_deg", o.surface.feature_angle_deg},
+          {"max_deviation", o.surface.max_deviation}};
 }
 
 nlohmann::json cycle_json(const CycleReport& c) {
@@ -103,9 +103,9 @@ void run_smooth(const SmoothArgs& a) {
   SmoothOptions o;
   if (!parse_method(a.method, &o.method))
     throw MeshError("--method: unknown '" + a.method + "' (sso, getme, smart-laplace, laplace)");
-  if (!parse_variant(a.variant, &o.variant))
+  if (!parse_variant(a.variant, &o.sso.variant))
     throw MeshError("--variant: unknown '" + a.variant + "' (default, paper)");
-  if (!parse_boundary(a.boundary, &o.boundary))
+  if (!parse_boundary(a.boundary, &o.boundary.mode))
     throw MeshError("--boundary: unknown '" + a.boundary + "' (fixed, slide)");
   auto m = parse_metric(a.metric);
   if (!m) throw MeshError("--metric: unknown '" + a.metric + "'");
@@ -113,27 +113,27 @@ void run_smooth(const SmoothArgs& a) {
   if (!a.lambda_metric.empty()) {
     auto lm = parse_metric(a.lambda_metric);
     if (!lm) throw MeshError("--lambda-metric: unknown '" + a.lambda_metric + "'");
-    o.lambda_metric = *lm;
+    o.sso.lambda_metric = *lm;
   }
-  if (!a.weights.empty() && !parse_weight_mode(a.weights, &o.weights))
+  if (!a.weights.empty() && !parse_weight_mode(a.weights, &o.sso.weights))
     throw MeshError("--weights: unknown '" + a.weights + "' (quality-gain, equal, one-minus-q)");
-  if (a.cycles >= 0) o.cycles = a.cycles;
-  if (a.tol >= 0) o.tol = a.tol;
+  if (a.cycles >= 0) o.stop.cycles = a.cycles;
+  if (a.tol >= 0) o.stop.tol = a.tol;
   if (a.stretch < 0) throw MeshError("--stretch must be positive (0 = auto)");
-  o.stretch = a.stretch;
-  o.weight_eta = a.eta;
-  o.corner_angle_deg = a.corner_angle;
-  o.guard = !a.no_guard;
-  o.finish = !a.no_finish;
-  o.polish = !a.no_polish;
-  o.finish_options.node_search = !a.no_node_search;
-  if (a.relax_rho >= 0) o.finish_options.relax_rhos = {a.relax_rho};
-  if (a.no_relax) o.finish_options.relax_rhos.clear();
-  if (a.guard_partial_rounds >= 0) o.guard_partial_rounds = a.guard_partial_rounds;
+  o.sso.stretch = a.stretch;
+  o.sso.weight_eta = a.eta;
+  o.boundary.corner_angle_deg = a.corner_angle;
+  o.guard.enabled = !a.no_guard;
+  o.passes.finish = !a.no_finish;
+  o.passes.polish = !a.no_polish;
+  o.passes.finish_pass.node_search = !a.no_node_search;
+  if (a.relax_rho >= 0) o.passes.finish_pass.relax_rhos = {a.relax_rho};
+  if (a.no_relax) o.passes.finish_pass.relax_rhos.clear();
+  if (a.guard_partial_rounds >= 0) o.guard.partial_rounds = a.guard_partial_rounds;
   o.keep_history = false;
-  o.project = a.project;
-  o.feature_angle_deg = a.feature_angle;
-  o.max_deviation = a.max_deviation;
+  o.surface.project = a.project;
+  o.surface.feature_angle_deg = a.feature_angle;
+  o.surface.max_deviation = a.max_deviation;
   if (!parse_cycle_device(a.device, &o.device))
     throw MeshError("--device: unknown '" + a.device + "' (cpu, cuda, auto)");
 #ifdef _OPENMP
@@ -141,7 +141,7 @@ void run_smooth(const SmoothArgs& a) {
 #endif
 
   Mesh mesh = load_mesh_verbose(a.in);
-  if (!a.pin_file.empty()) o.pins = read_pin_file(a.pin_file, mesh.num_nodes());
+  if (!a.pin_file.empty()) o.boundary.pins = read_pin_file(a.pin_file, mesh.num_nodes());
   const Metric metric = o.metric;
   const QualityStats before = compute_quality_stats(mesh, metric);
   nlohmann::json before_json = stats_to_json(before, mesh, metric);
@@ -162,7 +162,7 @@ void run_smooth(const SmoothArgs& a) {
     order = spatial_order(mesh);
     Mesh engine = apply_order(mesh, order);
     const std::vector<uint32_t> node_engine = renumbered_nodes(order);
-    for (uint32_t& id : o.pins) id = node_engine[id];
+    for (uint32_t& id : o.boundary.pins) id = node_engine[id];
     user_mesh = std::move(mesh);
     mesh = std::move(engine);
   }
@@ -170,7 +170,7 @@ void run_smooth(const SmoothArgs& a) {
   // Device cuda: throws "no CUDA device: ..." here (one line, exit 2) when there is none.
   Smoother smoother(std::move(mesh), o);
   const SmoothOptions eff = effective_options(o);
-  Progress progress("smooth", uint64_t(eff.cycles));
+  Progress progress("smooth", uint64_t(eff.stop.cycles));
   char detail[96];
   const ProgressCallback on_cycle = [&](const CycleReport& c) {
     std::snprintf(detail, sizeof detail, "mean %.4f min %.4f invalid %zu", c.mean_quality,
@@ -277,15 +277,15 @@ void run_smooth(const SmoothArgs& a) {
   if (o.device != CycleDevice::Cpu)
     where = ", " + std::to_string(smoother.device_status().cycles_on_device) +
             " on the device, the last on " + smoother.device_label();
-  std::fprintf(stderr,
-               "meshsmooth: smooth (%s%s): mean %.4f -> %.4f, min %.4f -> %.4f, invalid %zu -> "
-               "%zu, %zu cycles%s, %.2f s%s\n",
-               method_name(o.method),
-               o.method == SmoothMethod::Sso ? (std::string(", ") + variant_name(o.variant)).c_str()
-                                             : "",
-               before.total.mean, after.total.mean, before.total.min, after.total.min,
-               rep.initial_invalid, rep.invalid_after, rep.cycles.size(), where.c_str(),
-               rep.seconds, tangle.c_str());
+  std::fprintf(
+      stderr,
+      "meshsmooth: smooth (%s%s): mean %.4f -> %.4f, min %.4f -> %.4f, invalid %zu -> "
+      "%zu, %zu cycles%s, %.2f s%s\n",
+      method_name(o.method),
+      o.method == SmoothMethod::Sso ? (std::string(", ") + variant_name(o.sso.variant)).c_str()
+                                    : "",
+      before.total.mean, after.total.mean, before.total.min, after.total.min, rep.initial_invalid,
+      rep.invalid_after, rep.cycles.size(), where.c_str(), rep.seconds, tangle.c_str());
 }
 
 void setup(CLI::App& app) {

@@ -337,35 +337,35 @@ CommandResult apply(Document& doc, const Command& cmd) {
     }
     case CommandKind::SetStretch:
       if (!(cmd.a > 0 && cmd.a < 100)) return fail(doc, "stretch scale must be in (0, 100)");
-      doc.smooth_options().stretch = cmd.a;
+      doc.smooth_options().sso.stretch = cmd.a;
       return {true, ""};
     case CommandKind::SetVariant: {
       SsoVariant v;
       if (!parse_variant(cmd.text, &v))
         return fail(doc, "unknown SSO variant '" + cmd.text + "' (default, paper)");
-      doc.smooth_options().variant = v;
+      doc.smooth_options().sso.variant = v;
       return done(doc, std::string("SSO variant ") + variant_name(v));
     }
     case CommandKind::SetBoundary: {
       BoundaryMode b;
       if (!parse_boundary(cmd.text, &b))
         return fail(doc, "unknown boundary mode '" + cmd.text + "' (fixed, slide)");
-      doc.smooth_options().boundary = b;
+      doc.smooth_options().boundary.mode = b;
       return done(doc, std::string("boundary ") + boundary_name(b));
     }
     case CommandKind::SetGuard:
-      doc.smooth_options().guard = cmd.n != 0;
+      doc.smooth_options().guard.enabled = cmd.n != 0;
       return {true, ""};
     case CommandKind::SetFinishPass:
-      doc.smooth_options().finish = cmd.n != 0;
+      doc.smooth_options().passes.finish = cmd.n != 0;
       return {true, ""};
     case CommandKind::SetProject:
-      doc.smooth_options().project = cmd.n != 0;
+      doc.smooth_options().surface.project = cmd.n != 0;
       return done(doc, std::string("projection onto the loaded surface ") + (cmd.n ? "on" : "off"));
     case CommandKind::SetFeatureAngle: {
       if (!(cmd.a >= 0 && cmd.a <= 180))
         return fail(doc, "feature angle must be in [0, 180] degrees");
-      doc.smooth_options().feature_angle_deg = cmd.a;
+      doc.smooth_options().surface.feature_angle_deg = cmd.a;
       char line[64];
       std::snprintf(line, sizeof line, "feature angle %.1f degrees", cmd.a);
       return done(doc, line);
@@ -373,7 +373,7 @@ CommandResult apply(Document& doc, const Command& cmd) {
     case CommandKind::SetMaxDeviation: {
       if (!(cmd.a >= 0 && cmd.a < 100))
         return fail(doc, "max deviation must be in [0, 100) mean edge lengths (0: off)");
-      doc.smooth_options().max_deviation = cmd.a;
+      doc.smooth_options().surface.max_deviation = cmd.a;
       char line[64];
       std::snprintf(line, sizeof line, "max deviation %.4g mean edge lengths", cmd.a);
       return done(doc, line);

@@ -230,9 +230,9 @@ Smoother& Document::smoother() {
     smoother_stale_ = false;
   }
   SmoothOptions& live = smoother_->options();
-  const bool constraints =
-      live.boundary != smooth_.boundary || live.corner_angle_deg != smooth_.corner_angle_deg ||
-      live.feature_angle_deg != smooth_.feature_angle_deg;
+  const bool constraints = live.boundary.mode != smooth_.boundary.mode ||
+                           live.boundary.corner_angle_deg != smooth_.boundary.corner_angle_deg ||
+                           live.surface.feature_angle_deg != smooth_.surface.feature_angle_deg;
   live = smooth_;
   live.keep_history = false;
   if (constraints) smoother_->refresh_constraints();

@@ -71,12 +71,12 @@ void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
     ImGui::EndCombo();
   }
   if (o.method == SmoothMethod::Sso) {
-    int variant = o.variant == SsoVariant::Paper;
+    int variant = o.sso.variant == SsoVariant::Paper;
     const char* variants[] = {"default (guard, finish)", "paper (eq. 3-7 only)"};
     if (ImGui::Combo("Variant", &variant, variants, 2))
       out.push_back(cmd(CommandKind::SetVariant, variant ? "paper" : "default"));
     // 0 means "the variant's default" in the engine; the slider shows the value in effect.
-    float sigma = float(effective_options(o).stretch);
+    float sigma = float(effective_options(o).sso.stretch);
     if (ImGui::SliderFloat("Stretch sigma", &sigma, 0.05f, 3.0f, "%.2f")) {
       Command c = cmd(CommandKind::SetStretch);
       c.a = sigma;
@@ -87,20 +87,20 @@ void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
           "eq. 4: lambda = sigma (1 - q) mean edge length; applies from the next "
           "cycle");
   }
-  int boundary = o.boundary == BoundaryMode::Slide;
+  int boundary = o.boundary.mode == BoundaryMode::Slide;
   const char* boundaries[] = {"fixed", "slide"};
   if (ImGui::Combo("Boundary", &boundary, boundaries, 2))
     out.push_back(cmd(CommandKind::SetBoundary, boundaries[boundary]));
-  bool guard = o.guard;
+  bool guard = o.guard.enabled;
   if (ImGui::Checkbox("Validity guard", &guard)) out.push_back(cmd_n(CommandKind::SetGuard, guard));
   ImGui::SameLine();
   if (ImGui::Button("Worst-element pass")) out.push_back(cmd(CommandKind::Finish));
   if (doc.mesh().dim == 3) {
     // Surface options (SSO-QEM, core/surface/sso_surface.h); the paper variant ignores all three.
-    bool project = o.project;
+    bool project = o.surface.project;
     if (ImGui::Checkbox("Project onto loaded surface", &project))
       out.push_back(cmd_n(CommandKind::SetProject, project));
-    float angle = float(o.feature_angle_deg);
+    float angle = float(o.surface.feature_angle_deg);
     if (ImGui::SliderFloat("Feature angle", &angle, 0.0f, 180.0f, "%.0f deg")) {
       Command c = cmd(CommandKind::SetFeatureAngle);
       c.a = angle;
@@ -109,7 +109,7 @@ void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("edges whose dihedral angle exceeds this are feature lines: their nodes "
                         "slide along them; 180 = none");
-    float deviation = float(o.max_deviation);
+    float deviation = float(o.surface.max_deviation);
     if (ImGui::SliderFloat("Max deviation", &deviation, 0.0f, 0.2f, "%.3f")) {
       Command c = cmd(CommandKind::SetMaxDeviation);
       c.a = deviation;
@@ -335,8 +335,9 @@ void inspector_panel(const Document& doc, UiState&) {
   for (int k = 0; k < mesh.element_size(e); ++k)
     corners.push_back(xy(mesh.points[mesh.element(e)[k]]));
   const SmoothOptions& o = doc.smooth_options();
-  const Metric lambda_metric = o.lambda_metric == Metric::Auto ? doc.metric() : o.lambda_metric;
-  const double sigma = effective_options(o).stretch;
+  const Metric lambda_metric =
+      o.sso.lambda_metric == Metric::Auto ? doc.metric() : o.sso.lambda_metric;
+  const double sigma = effective_options(o).sso.stretch;
   ElementDeformation d = deform_element(corners, doc.metric(), sigma, lambda_metric);
   ImGui::Text("element %zu (%zu nodes), sigma %.2f", e, corners.size(), sigma);
   ImGui::Text("lambda %.4g   k %.4f", d.factors.lambda, d.factors.k);

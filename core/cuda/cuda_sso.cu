@@ -115,7 +115,7 @@ __device__ D2 stretch_direction(const D2* p, int n, int i) {
 struct DeviceParams {
   bool mean_ratio_only;  // metric == MeanRatio (the lambda metric is the same, checked on host)
   bool quality_gain;     // weights QualityGain, else Equal
-  double sigma, gain_floor;
+  double stretch, gain_floor;
 };
 
 // Kernels over elements are instantiated for MaxN = 8 (the usual meshes: local arrays stay small
@@ -138,7 +138,7 @@ __global__ void deform_kernel(const D2* pos, const uint32_t* offsets, const uint
     for (int i = 0; i < n; ++i) shrunk[i] = p[i];
     q_after = q_before;
   } else {
-    const double lambda = prm.sigma * (1.0 - q_before) * l_mean;
+    const double lambda = prm.stretch * (1.0 - q_before) * l_mean;
     for (int i = 0; i < n; ++i) sp[i] = add(p[i], mul(lambda, stretch_direction(p, n, i)));
     const D2 c = vertex_centroid(p, n);
     const D2 c_stretched = vertex_centroid(sp, n);
@@ -540,11 +540,11 @@ void CudaSsoBackend::set_params(const BackendCycleParams& params) {
   state();
   Impl& d = *impl_;
   const SsoCycleParams& p = params.cycle;
-  d.prm = {p.metric == Metric::MeanRatio, p.weights == WeightMode::QualityGain, p.sigma,
+  d.prm = {p.metric == Metric::MeanRatio, p.weights == WeightMode::QualityGain, p.stretch,
            p.gain_floor};
   d.mean_ratio_report = p.metric == Metric::MeanRatio;
-  d.guard = params.guard;
-  d.partial_rounds = params.guard_partial_rounds;
+  d.guard = params.guard.enabled;
+  d.partial_rounds = params.guard.partial_rounds;
 }
 
 CycleReport CudaSsoBackend::cycle() {

@@ -55,14 +55,15 @@ class MinTree {
 }  // namespace
 
 FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movable,
-                                   const BoundarySlide* slide, const FinishOptions& options) {
+                                   const BoundarySlide* slide, Metric metric, double stretch,
+                                   const FinishOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   FinishReport report;
   const size_t ne = mesh.num_elements();
   std::vector<double> q(ne);
   bool valid = true;
   for (size_t e = 0; e < ne; ++e) {
-    q[e] = element_quality(mesh, e, options.metric);
+    q[e] = element_quality(mesh, e, metric);
     valid = valid && element_valid(mesh, e);
   }
   auto summarize = [&](double* mean, double* mn) { mean_and_min(q, mean, mn); };
@@ -163,8 +164,8 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
     // Better than the best candidate so far (initially: the current state).
     best_sorted = old_sorted;
     auto beats_best = [&]() {
-      return options.leximin ? leximin_better(trial_sorted, best_sorted, options.min_gain)
-                             : trial_sorted.front() > best_sorted.front() + options.min_gain;
+      return options.search.leximin ? leximin_better(trial_sorted, best_sorted, options.min_gain)
+                                    : trial_sorted.front() > best_sorted.front() + options.min_gain;
     };
     // Whether the current trial positions beat the best so far, scored into `trial_sorted`
     // (false as well when a touched element is invalid). An element below the best minimum
@@ -174,7 +175,7 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
       trial_sorted.clear();
       const double reject_below = best_sorted.front() - options.min_gain;
       for (uint32_t t : touched) {
-        const double qt = element_quality(mesh, t, options.metric);
+        const double qt = element_quality(mesh, t, metric);
         if (!(qt >= reject_below)) return false;
         trial_sorted.push_back(qt);
       }
@@ -191,7 +192,7 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
 
     // Candidate 1: SSO on this element alone (eq. 3-5), blended.
     for (int i = 0; i < n; ++i) corners[i] = xy(mesh.points[v[i]]);
-    sso_deform(corners, n, options.metric, options.metric, options.sigma, shrunk);
+    sso_deform(corners, n, metric, metric, stretch, shrunk);
     target.assign(moving.size(), Vec2{});
     for (size_t m = 0, i = 0; i < size_t(n); ++i)
       if (movable[v[i]]) target[m++] = shrunk[i];
@@ -219,9 +220,7 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
       for (size_t m = 0; m < moving.size(); ++m) {
         const uint32_t node = moving[m];
         if (slide && slide->slides(node)) continue;
-        NodeSearchOptions so = options.search;
-        so.leximin = options.leximin;
-        NodeSearchResult r = best_position_for_node(mesh, node, options.metric, so);
+        NodeSearchResult r = best_position_for_node(mesh, node, metric, options.search);
         if (r.min_quality < best_min) continue;
         mesh.points[node].x = r.position.x;
         mesh.points[node].y = r.position.y;
@@ -255,7 +254,7 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
     }
     report.accepted++;
     for (uint32_t t : touched) {
-      q[t] = element_quality(mesh, t, options.metric);
+      q[t] = element_quality(mesh, t, metric);
       lowest.set(t, q[t]);
     }
     // Only a rise of the mesh's minimum counts as progress for the stopping rule: local gains
@@ -317,7 +316,7 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
         if (movable[v[i]]) moving.push_back(v[i]);
       if (!moving.empty()) {
         for (int i = 0; i < n; ++i) corners[i] = xy(mesh.points[v[i]]);
-        sso_deform(corners, n, options.metric, options.metric, options.sigma, shrunk);
+        sso_deform(corners, n, metric, metric, stretch, shrunk);
         saved.clear();
         for (uint32_t node : moving) saved.push_back(mesh.points[node]);
         for (int i = 0, m = 0; i < n; ++i) {
@@ -342,7 +341,7 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
         if (ok) {
           report.relax_accepted++;
           for (uint32_t t : touched) {
-            q[t] = element_quality(mesh, t, options.metric);
+            q[t] = element_quality(mesh, t, metric);
             lowest.set(t, q[t]);
             set_aside[t] = 0;
             heap.push({q[t], t, ++version[t]});
@@ -370,7 +369,7 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
     }
     if (lowest.min() > best_global) best_points = mesh.points;
     mesh.points = best_points;
-    for (size_t e = 0; e < ne; ++e) q[e] = element_quality(mesh, e, options.metric);
+    for (size_t e = 0; e < ne; ++e) q[e] = element_quality(mesh, e, metric);
     lowest = MinTree(q);
   }
   // The relaxation lets elements above the minimum get worse; a second climb takes them back up.

@@ -16,10 +16,6 @@
 namespace ms {
 
 struct FinishOptions {
-  /// The quality the pass maximises the minimum of. Auto resolves as everywhere (radius ratio for
-  /// triangles, mean ratio otherwise); the smoother passes its own metric.
-  Metric metric = Metric::Auto;
-  double sigma = 1.0;  ///< stretch scale of the single-element SSO (eq. 4)
   /// Blend factors rho in x <- (1 - rho) x + rho x'' tried for each SSO move, largest first: a
   /// full SSO step often overshoots against the fixed neighbours, a quarter step rarely does.
   std::vector<double> blends{1.0, 0.5, 0.25, 0.125};
@@ -27,10 +23,10 @@ struct FinishOptions {
   /// the minimum quality of its own elements (core/passes/node_search.h). On by default: it is what
   /// reaches the ceiling of a node whose neighbours cannot move.
   bool node_search = true;
-  /// The single-node search's own options (its `leximin` is taken from `leximin` below). Final
-  /// step 1e-4 of the local edge length instead of the search's 1e-6: on the curved quad mesh it
-  /// cut the pass's time by 40% at the same minimum (0.5733 vs 0.5731, seed 1); the pass comes
-  /// back to the same element when a finer step would pay.
+  /// The single-node search's own options; its `leximin` (on) is also the climb's acceptance
+  /// rule (see below). Final step 1e-4 of the local edge length instead of the search's 1e-6: on
+  /// the curved quad mesh it cut the pass's time by 40% at the same minimum (0.5733 vs 0.5731, seed
+  /// 1); the pass comes back to the same element when a finer step would pay.
   NodeSearchOptions search{0.25, 1e-4, 600, true, 1e-12};
   /// Stop after this many attempts in a row that did not raise the mesh's minimum quality (a
   /// refused move also sets its element aside until a neighbour moves). 1000 measured a higher
@@ -39,13 +35,12 @@ struct FinishOptions {
   /// Hard cap on attempts, as a multiple of the number of elements (keeps the pass O(E)).
   double max_attempts_per_element = 6.0;
   /// A move counts as a gain only when the touched minimum rises by more than this (or, with
-  /// leximin, the sorted touched qualities rise by more than this at their first difference).
+  /// search.leximin, the sorted touched qualities rise by more than this at their first
+  /// difference). With leximin, a move is accepted when the sorted qualities of the touched
+  /// elements rise in leximin order (the minimum first, then the next lowest, ...), and the node
+  /// search uses the same order: the minimum alone stalls on plateaus of equally bad neighbours;
+  /// leximin keeps the minimum from ever falling and still makes progress there.
   double min_gain = 1e-9;
-  /// Accept a move when the sorted qualities of the touched elements rise in leximin order
-  /// (the minimum first, then the next lowest, ...), and let the node search use the same order.
-  /// The minimum alone stalls on plateaus of equally bad neighbours; leximin keeps the minimum from
-  /// ever falling and still makes progress there.
-  bool leximin = true;
   /// Relaxation after the climb, one phase per step size (empty = off): the worst element's free
   /// nodes step by this fraction towards its SSO shape whenever every touched element stays
   /// valid, and the state with the best minimum at a round's end is kept (GETMe's sequential
@@ -82,11 +77,14 @@ struct FinishReport {
   std::string stop_reason;
 };
 
-/// Runs the pass on `mesh` in place. Nodes with movable[i] == 0 never move; nodes for which
-/// `slide` (may be null) says slides() move only along the original boundary (projected). Never
-/// lowers the minimum quality over any set of elements a move touches, never makes a valid element
-/// invalid. Cost O(attempts * elements in a two-ring); memory O(E).
+/// Runs the pass on `mesh` in place, raising the minimum of `metric` (Auto: radius ratio for
+/// triangles, mean ratio otherwise); `stretch` is the single-element SSO's sigma (eq. 4). Nodes
+/// with movable[i] == 0 never move; nodes for which `slide` (may be null) says slides() move only
+/// along the original boundary (projected). Never lowers the minimum quality over any set of
+/// elements a move touches, never makes a valid element invalid. Cost O(attempts * elements in a
+/// two-ring); memory O(E).
 FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movable,
-                                   const BoundarySlide* slide, const FinishOptions& options);
+                                   const BoundarySlide* slide, Metric metric, double stretch,
+                                   const FinishOptions& options = {});
 
 }  // namespace ms

@@ -37,12 +37,13 @@ void mean_min(const Mesh& mesh, Metric metric, double* mean, double* mn, bool* v
 
 }  // namespace
 
-PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable, const BoundarySlide* slide,
+PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable,
+                         const BoundarySlide* slide, Metric metric, double stretch,
                          const PolishOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   PolishReport r;
   bool valid = true;
-  mean_min(mesh, options.metric, &r.mean_before, &r.min_before, &valid);
+  mean_min(mesh, metric, &r.mean_before, &r.min_before, &valid);
   r.mean_after = r.mean_before;
   r.min_after = r.min_before;
   if (!valid) return r;
@@ -52,7 +53,7 @@ PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable, const 
   // Current quality of every element, updated when a node moves: a candidate is compared against
   // these instead of re-evaluating the node's elements at the old position.
   std::vector<double> q(ne);
-  for (size_t e = 0; e < ne; ++e) q[e] = element_quality(mesh, e, options.metric);
+  for (size_t e = 0; e < ne; ++e) q[e] = element_quality(mesh, e, metric);
   // A node's candidates and their scores depend only on the corners of its elements. A node that
   // found no better candidate, and none of whose element corners moved since, finds none again:
   // skip it. changed[i] = stamp of the last move in i's elements, tried[i] = stamp when i was last
@@ -62,8 +63,7 @@ PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable, const 
   CornerScratch corners, shrunk;
   std::vector<double> trial, best_q;
   double previous_mean = r.mean_before;
-  const bool triangle_kernel =
-      options.metric == Metric::Auto || options.metric == Metric::RadiusRatio;
+  const bool triangle_kernel = metric == Metric::Auto || metric == Metric::RadiusRatio;
   for (int sweep = 0; sweep < options.max_sweeps; ++sweep) {
     r.sweeps++;
     for (uint32_t i = 0; i < nn; ++i) {
@@ -86,9 +86,9 @@ PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable, const 
         }
         if (n == 3 && triangle_kernel) {  // bit-identical to sso_deform, a third of its cost
           double q_before = 0;
-          sso_deform_triangle(corners, options.sigma, shrunk, &q_before, nullptr);
+          sso_deform_triangle(corners, stretch, shrunk, &q_before, nullptr);
         } else {
-          sso_deform(corners, n, options.metric, options.metric, options.sigma, shrunk);
+          sso_deform(corners, n, metric, metric, stretch, shrunk);
         }
         sso += shrunk[local];
         ring += corners[(local + 1) % n];
@@ -115,7 +115,7 @@ PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable, const 
         trial.clear();
         for (uint32_t j = begin; j < end && ok; ++j) {
           const uint32_t e = mesh.node_elems[j];
-          const double qe = element_quality_with(mesh, e, i, c, options.metric);
+          const double qe = element_quality_with(mesh, e, i, c, metric);
           // Elements near the minimum may only improve; the others may give way down to the band.
           // A floor at the mesh minimum alone let the sum trade elements just above it away.
           ok = qe >= floor && qe >= std::min(q[e], protect);
@@ -146,7 +146,7 @@ PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable, const 
       }
     }
     // Every move kept every element valid: only the mean and minimum need measuring.
-    mean_and_min(element_qualities(mesh, options.metric), &r.mean_after, &r.min_after);
+    mean_and_min(element_qualities(mesh, metric), &r.mean_after, &r.min_after);
     if (r.mean_after - previous_mean < options.tol) break;
     previous_mean = r.mean_after;
   }

@@ -17,8 +17,6 @@
 namespace ms {
 
 struct PolishOptions {
-  Metric metric = Metric::Auto;
-  double sigma = 1.0;      ///< stretch scale of the SSO candidate
   int max_sweeps = 60;     ///< sweeps over all free nodes at most
   /// Stop once a sweep raises the mean quality by less than this: 1e-5 (with the over-relaxed
   /// candidates a sweep gains more; 1e-6 cost 2.5 times the sweeps for 0.0001 of mean on the mixed mesh).
@@ -37,9 +35,11 @@ struct PolishReport {
   double seconds = 0;
 };
 
-/// Runs the polish in place on a valid mesh (an invalid one is left untouched, sweeps = 0).
+/// Runs the polish in place on a valid mesh (an invalid one is left untouched, sweeps = 0), raising
+/// the mean of `metric`; `stretch` is the SSO candidate's sigma (eq. 4).
 /// Cost O(sweeps * corners * candidates).
-PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable, const BoundarySlide* slide,
-                         const PolishOptions& options);
+PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable,
+                         const BoundarySlide* slide, Metric metric, double stretch,
+                         const PolishOptions& options = {});
 
 }  // namespace ms

@@ -24,8 +24,7 @@ namespace ms {
 /// report's quality figures) and the guard.
 struct BackendCycleParams {
   SsoCycleParams cycle;
-  bool guard = true;
-  int guard_partial_rounds = 2;
+  GuardOptions guard;
 };
 /// Every field equal (a change of any of them must reach the backend before the next cycle).
 bool operator==(const BackendCycleParams& a, const BackendCycleParams& b);

@@ -19,74 +19,6 @@
 
 namespace ms {
 
-// ---- names ------------------------------------------------------------------------------------
-
-const char* method_name(SmoothMethod m) {
-  switch (m) {
-    case SmoothMethod::Sso: return "sso";
-    case SmoothMethod::Getme: return "getme";
-    case SmoothMethod::SmartLaplace: return "smart-laplace";
-    case SmoothMethod::Laplace: return "laplace";
-  }
-  return "?";
-}
-const char* variant_name(SsoVariant v) { return v == SsoVariant::Paper ? "paper" : "default"; }
-const char* boundary_name(BoundaryMode b) { return b == BoundaryMode::Slide ? "slide" : "fixed"; }
-
-bool parse_method(const std::string& s, SmoothMethod* out) {
-  for (SmoothMethod m : {SmoothMethod::Sso, SmoothMethod::Getme, SmoothMethod::SmartLaplace,
-                         SmoothMethod::Laplace})
-    if (s == method_name(m)) return *out = m, true;
-  return false;
-}
-bool parse_variant(const std::string& s, SsoVariant* out) {
-  for (SsoVariant v : {SsoVariant::Default, SsoVariant::Paper})
-    if (s == variant_name(v)) return *out = v, true;
-  return false;
-}
-bool parse_boundary(const std::string& s, BoundaryMode* out) {
-  for (BoundaryMode b : {BoundaryMode::Fixed, BoundaryMode::Slide})
-    if (s == boundary_name(b)) return *out = b, true;
-  return false;
-}
-bool parse_weight_mode(const std::string& s, WeightMode* out) {
-  for (WeightMode w : {WeightMode::QualityGain, WeightMode::Equal, WeightMode::OneMinusQ})
-    if (s == weight_mode_name(w)) return *out = w, true;
-  return false;
-}
-
-SmoothOptions effective_options(const SmoothOptions& options) {
-  SmoothOptions eff = options;
-  if (eff.lambda_metric == Metric::Auto) eff.lambda_metric = eff.metric;
-  if (!(eff.stretch > 0)) eff.stretch = eff.variant == SsoVariant::Paper ? 1.0 : 2.0;
-  if (eff.method == SmoothMethod::Sso && eff.variant == SsoVariant::Paper) {
-    eff.weights = WeightMode::QualityGain;
-    eff.lambda_metric = eff.metric;
-    eff.guard = false;
-    eff.finish = false;
-    eff.polish = false;
-  }
-  if (eff.method != SmoothMethod::Sso) eff.polish = false;
-  if (eff.method == SmoothMethod::Laplace || eff.method == SmoothMethod::SmartLaplace)
-    eff.finish = false;
-  // GETMe's authors stop the simultaneous stage once the mean gains less than 1e-4 per cycle.
-  if (eff.method == SmoothMethod::Getme && eff.tol > 0) eff.tol = std::max(eff.tol, 1e-4);
-  eff.finish_options.metric = eff.metric;
-  eff.finish_options.sigma = eff.stretch;
-  return eff;
-}
-
-SsoCycleParams sso_cycle_params(const SmoothOptions& effective) {
-  SsoCycleParams p;
-  p.metric = effective.metric;
-  p.lambda_metric = effective.lambda_metric;
-  p.sigma = effective.stretch;
-  p.weights = effective.weights;
-  p.eta = effective.weight_eta;
-  p.gain_floor = effective.gain_floor;
-  return p;
-}
-
 // ---- mesh-wide measures -------------------------------------------------------------------------
 
 namespace {
@@ -178,17 +110,17 @@ Smoother& Smoother::operator=(Smoother&&) noexcept = default;
 void Smoother::refresh_constraints() {
   prepared_ = false;  // the cycle computed ahead moved nodes under the old constraints
   const size_t nn = mesh_.num_nodes();
-  for (uint32_t id : options_.pins) {
+  for (uint32_t id : options_.boundary.pins) {
     if (id >= nn)
       throw MeshError("pin: node " + std::to_string(id) + " out of range (mesh has " +
                       std::to_string(nn) + " nodes)");
     mesh_.pinned[id] = 1;
   }
-  if (options_.boundary == BoundaryMode::Slide) {
+  if (options_.boundary.mode == BoundaryMode::Slide) {
     // The boundary as loaded: the original positions on the same connectivity (swapped in
     // rather than copied, so the Smoother keeps no second mesh).
     std::swap(mesh_.points, original_points_);
-    slide_ = BoundarySlide(mesh_, options_.corner_angle_deg);
+    slide_ = BoundarySlide(mesh_, options_.boundary.corner_angle_deg);
     std::swap(mesh_.points, original_points_);
   } else {
     slide_ = BoundarySlide();
@@ -202,9 +134,10 @@ void Smoother::refresh_constraints() {
   if (surface_) {
     // Surfaces: feature lines (none in the paper variant) and open boundaries as features.
     FeatureOptions& f = surface_->options().features;
-    f.feature_angle_deg = options_.variant == SsoVariant::Paper ? 180.0 : options_.feature_angle_deg;
-    f.corner_angle_deg = options_.corner_angle_deg;
-    f.boundary_slides = options_.boundary == BoundaryMode::Slide;
+    f.feature_angle_deg =
+        options_.sso.variant == SsoVariant::Paper ? 180.0 : options_.surface.feature_angle_deg;
+    f.corner_angle_deg = options_.boundary.corner_angle_deg;
+    f.boundary_slides = options_.boundary.mode == BoundaryMode::Slide;
     surface_->refresh_constraints(mesh_.pinned);
     movable_ = surface_->movable();
   }
@@ -216,8 +149,9 @@ void Smoother::set_pinned(uint32_t node, bool pinned) {
     throw MeshError("pin: node " + std::to_string(node) + " out of range");
   mesh_.pinned[node] = pinned ? 1 : 0;
   if (!pinned)
-    options_.pins.erase(std::remove(options_.pins.begin(), options_.pins.end(), node),
-                        options_.pins.end());
+    options_.boundary.pins.erase(
+        std::remove(options_.boundary.pins.begin(), options_.boundary.pins.end(), node),
+        options_.boundary.pins.end());
   refresh_constraints();
 }
 
@@ -226,8 +160,9 @@ void Smoother::set_pinned_flags(const std::vector<uint8_t>& pinned) {
     throw MeshError("pin flags: " + std::to_string(pinned.size()) + " entries for " +
                     std::to_string(mesh_.num_nodes()) + " nodes");
   mesh_.pinned = pinned;
-  // options_.pins would pin its nodes again in refresh_constraints: these flags replace them.
-  options_.pins.clear();
+  // options_.boundary.pins would pin its nodes again in refresh_constraints: these flags replace
+  // them.
+  options_.boundary.pins.clear();
   refresh_constraints();
 }
 
@@ -335,15 +270,15 @@ CycleReport Smoother::surface_step(const SmoothOptions& eff) {
   const auto t0 = std::chrono::steady_clock::now();
   SurfaceSsoOptions& so = surface_->options();
   so.cycle = sso_cycle_params(eff);
-  so.guard = eff.guard;
-  so.guard_partial_rounds = eff.guard_partial_rounds;
+  so.guard = eff.guard.enabled;
+  so.guard_partial_rounds = eff.guard.partial_rounds;
   // The paper's Algorithm 2: eq. 8-10 as the only shape control (no projection, raw moves, no
   // geometric guard); the default adds what SurfaceSsoOptions documents.
-  const bool paper = eff.variant == SsoVariant::Paper;
+  const bool paper = eff.sso.variant == SsoVariant::Paper;
   const SurfaceSsoOptions defaults;
-  so.project = !paper && eff.project;
+  so.project = !paper && eff.surface.project;
   so.tangential = !paper && defaults.tangential;
-  so.max_deviation = paper ? 0.0 : eff.max_deviation;
+  so.max_deviation = paper ? 0.0 : eff.surface.max_deviation;
   so.shrink = paper ? SurfaceSsoOptions::Shrink::Qem : defaults.shrink;
   const SurfaceCycleReport s = surface_->cycle(mesh_);
   CycleReport r;
@@ -393,7 +328,7 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   prepared_ = false;
   // The guard protects validity; while the mesh is tangled it would freeze the very moves that
   // untangle it, so it only acts from the first valid state on.
-  r.guarded = eff.guard && known_invalid_ == 0;
+  r.guarded = eff.guard.enabled && known_invalid_ == 0;
   known_invalid_ = kUnknown;
   // The proposal checked (validity: valid_, and the report's quality), written into mesh_.points,
   // and the next cycle computed from it, in one pass; the next cycle is kept if the proposal
@@ -435,7 +370,7 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
       // same place every cycle), then fully back: once every node of an element is at its
       // previous, valid position the element is valid again, and each full round puts at least
       // one more node back, so the loop ends.
-      const bool partial = round < eff.guard_partial_rounds;
+      const bool partial = round < eff.guard.partial_rounds;
       moves_measured = false;
 #pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
       for (long i = 0; i < nn; ++i) {
@@ -480,7 +415,7 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   // move each free node of an invalid element, one at a time in index order, to the place that
   // maximises the minimum quality of its elements. Quality is signed, so this pushes inverted and
   // non-convex elements towards valid; a move is taken only if that minimum rises.
-  if (!r.guarded && eff.variant == SsoVariant::Default) {
+  if (!r.guarded && eff.sso.variant == SsoVariant::Default) {
     if (invalid > 0 && invalid >= last_invalid_) {
       std::vector<uint8_t> touch(static_cast<size_t>(nn), 0);
       for (long e = 0; e < ne; ++e)
@@ -525,10 +460,7 @@ FinishReport Smoother::finish() {
   positions_changed();  // the pass moves nodes
   const SmoothOptions eff = effective_options(options_);
   if (surface_) {  // the surface worst-element pass: in each element's plane, projected, guarded
-    SurfaceFinishOptions so;
-    so.metric = eff.metric;
-    so.sigma = eff.stretch;
-    FinishReport f = surface_finish_worst_elements(mesh_, *surface_, so);
+    FinishReport f = surface_finish_worst_elements(mesh_, *surface_, eff.metric, eff.sso.stretch);
     snapshot();
     return f;
   }
@@ -554,9 +486,9 @@ FinishReport Smoother::finish() {
     f.stop_reason = "no finish pass for this method";
     return f;
   }
-  FinishReport f = finish_worst_elements(mesh_, movable_,
-                                         options_.boundary == BoundaryMode::Slide ? &slide_ : nullptr,
-                                         eff.finish_options);
+  FinishReport f = finish_worst_elements(
+      mesh_, movable_, options_.boundary.mode == BoundaryMode::Slide ? &slide_ : nullptr,
+      eff.metric, eff.sso.stretch, eff.passes.finish_pass);
   snapshot();
   return f;
 }
@@ -565,12 +497,12 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
   const auto t0 = std::chrono::steady_clock::now();
   SmoothOptions eff = effective_options(options_);
   RunReport rep;
-  if (surface_) eff.polish = false;  // the polish works in the plane
+  if (surface_) eff.passes.polish = false;  // the polish works in the plane
   // Surfaces stop once the mean gains less than kSurfaceTol per cycle: measured on the four
   // surface meshes of docs/results-surface.md, the cycles past that point (each one full guard
   // pass) gained at most 0.0006 in mean together on the bunny, 0.0003 on the jittered bunny, and
   // cost about half of the bunnies' run time.
-  if (surface_ && eff.tol > 0) eff.tol = std::max(eff.tol, kSurfaceTol);
+  if (surface_ && eff.stop.tol > 0) eff.stop.tol = std::max(eff.stop.tol, kSurfaceTol);
   sync_host();
   mean_min_quality(mesh_, options_.metric, &rep.mean_before, &rep.min_before);
   rep.initial_invalid = count_invalid_elements(mesh_);
@@ -584,7 +516,7 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
   double previous_mean = rep.mean_before;
   size_t previous_invalid = rep.initial_invalid;
   rep.stop_reason = "cycle limit";
-  for (int c = 0; c < eff.cycles; ++c) {
+  for (int c = 0; c < eff.stop.cycles; ++c) {
     if (cancel && cancel->load()) {
       rep.stop_reason = "cancelled";
       break;
@@ -603,7 +535,7 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
       rep.best_cycle = int(rep.cycles.size());
     }
     const bool was_valid = previous_invalid == 0 && r.invalid == 0;
-    if (eff.tol > 0 && was_valid && r.mean_quality - previous_mean < eff.tol) {
+    if (eff.stop.tol > 0 && was_valid && r.mean_quality - previous_mean < eff.stop.tol) {
       rep.stop_reason = "mean quality gain below tol";
       break;
     }
@@ -613,8 +545,9 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
   // The Laplacian baselines are reported as they end (plain Laplacian must be able to show its
   // inversions); SSO returns its best state, and GETMe too, as its authors do.
   // The paper variant, too, ends as eq. 3-7 leave it: keeping only valid states would be a guard.
-  const bool keep_best = (eff.method == SmoothMethod::Sso && eff.variant == SsoVariant::Default) ||
-                         eff.method == SmoothMethod::Getme;
+  const bool keep_best =
+      (eff.method == SmoothMethod::Sso && eff.sso.variant == SsoVariant::Default) ||
+      eff.method == SmoothMethod::Getme;
   if (keep_best && rep.best_cycle != int(rep.cycles.size())) {
     restore_best(best);
     known_invalid_ = best_invalid;
@@ -627,10 +560,10 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
   release_cycle_buffers();
   // Finish first (it lifts the minimum), then the polish, whose floor is that lifted minimum:
   // polishing first measured a lower final minimum (the finish pass then had less room).
-  for (int round = 0; round < std::max(1, eff.finish_rounds); ++round) {
+  for (int round = 0; round < std::max(1, eff.passes.rounds); ++round) {
     double min_start = 0, mean_start = 0;
     mean_min_quality(mesh_, options_.metric, &mean_start, &min_start);
-    if (eff.finish) {
+    if (eff.passes.finish) {
       FinishReport f = finish();
       if (round == 0) {
         rep.finish = f;
@@ -648,7 +581,7 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
       }
       rep.finished = true;
     }
-    if (eff.polish) {
+    if (eff.passes.polish) {
       PolishReport p = polish();
       if (round == 0) {
         rep.polish = p;
@@ -661,7 +594,7 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
       }
       rep.polished = true;
     }
-    if (!eff.finish || !eff.polish) break;
+    if (!eff.passes.finish || !eff.passes.polish) break;
     double min_end = 0, mean_end = 0;
     mean_min_quality(mesh_, options_.metric, &mean_end, &min_end);
     rep.finish_rounds = round + 1;
@@ -679,11 +612,9 @@ PolishReport Smoother::polish() {
   positions_changed();
   if (surface_) return PolishReport{};  // the polish moves nodes in the plane
   const SmoothOptions eff = effective_options(options_);
-  PolishOptions po = eff.polish_options;
-  po.metric = eff.metric;
-  po.sigma = eff.stretch;
   PolishReport p = polish_mean(mesh_, movable_,
-                               options_.boundary == BoundaryMode::Slide ? &slide_ : nullptr, po);
+                               options_.boundary.mode == BoundaryMode::Slide ? &slide_ : nullptr,
+                               eff.metric, eff.sso.stretch, eff.passes.polish_pass);
   snapshot();
   return p;
 }

@@ -12,40 +12,17 @@
 #include <string>
 #include <vector>
 
-#include "core/planar/boundary.h"
+#include "core/mesh/mesh.h"
 #include "core/passes/explain.h"
 #include "core/passes/finish.h"
-#include "core/mesh/mesh.h"
 #include "core/passes/polish.h"
-#include "core/quality/quality.h"
-#include "core/planar/sso.h"
+#include "core/planar/boundary.h"
 #include "core/planar/detail/sso_blocks.h"
+#include "core/planar/sso.h"
+#include "core/quality/quality.h"
+#include "core/smoother/options.h"
 
 namespace ms {
-
-enum class SmoothMethod { Sso, Getme, SmartLaplace, Laplace };
-enum class SsoVariant {
-  Default,  ///< the measured pipeline: guard, chosen weights, finish pass (docs/engine.md)
-  Paper,    ///< exactly eq. 3-7: quality-gain weights, no guard, no finish pass
-};
-enum class BoundaryMode { Fixed, Slide };
-/// Where the planar SSO cycles run (docs/gpu.md).
-enum class CycleDevice {
-  Cpu,   ///< here, on all cores
-  Cuda,  ///< on the CUDA device; the Smoother throws MeshError when there is none, or when the
-         ///< options are not supported there (slide boundary, a metric the device lacks, ...)
-  Auto,  ///< the CUDA device when one is present and the options are supported, else the CPU
-};
-
-const char* method_name(SmoothMethod m);  ///< "sso", "getme", "smart-laplace", "laplace"
-const char* variant_name(SsoVariant v);   ///< "default", "paper"
-const char* boundary_name(BoundaryMode b);  ///< "fixed", "slide"
-bool parse_method(const std::string& s, SmoothMethod* out);
-bool parse_variant(const std::string& s, SsoVariant* out);
-bool parse_boundary(const std::string& s, BoundaryMode* out);
-const char* cycle_device_name(CycleDevice d);  ///< "cpu", "cuda", "auto"
-bool parse_cycle_device(const std::string& s, CycleDevice* out);
-bool parse_weight_mode(const std::string& s, WeightMode* out);
 
 class SurfaceSso;
 class CycleBackend;
@@ -53,85 +30,6 @@ class CycleBackend;
 /// The least stopping tolerance (mean quality gain per cycle) on surfaces: each surface cycle
 /// runs the geometric guard, and below 1e-4 the gains only move the fourth decimal of the mean.
 constexpr double kSurfaceTol = 1e-4;
-
-struct SmoothOptions {
-  SmoothMethod method = SmoothMethod::Sso;
-  SsoVariant variant = SsoVariant::Default;
-  /// Quality measured, reported and used in the stopping rule and in the SSO weights. Auto =
-  /// radius ratio for triangles (the paper's q = 2r/R), mean ratio for other elements. GETMe
-  /// always works with the mean ratio (as its authors), whatever this says.
-  Metric metric = Metric::Auto;
-  /// Stretch scale sigma in eq. 4, lambda = sigma (1 - q) l; the editor tunes it live. 0 = auto:
-  /// 1 for the paper variant (as the paper), 2 for the default variant (measured: a higher
-  /// minimum on the triangle plate and a higher mean on the mixed mesh, docs/results.md).
-  double stretch = 0.0;
-  /// The q that drives lambda in eq. 4 for SSO. Auto = `metric` (the paper).
-  Metric lambda_metric = Metric::Auto;
-  /// eq. 7 weights for the default variant; the paper variant always uses QualityGain. Equal is
-  /// the default: it measured better than the paper's gain weights on every mesh in
-  /// docs/results.md (the gain weights let one element's copy dominate a node and crush its
-  /// other elements).
-  WeightMode weights = WeightMode::Equal;
-  double weight_eta = 1.0;     ///< exponent for WeightMode::OneMinusQ
-  double gain_floor = 1e-6;    ///< floor of the eq. 7 weights (see SsoCycleParams)
-  BoundaryMode boundary = BoundaryMode::Fixed;  ///< fixed as in the paper
-  /// Slide mode: a boundary node whose boundary turns by more than this stays fixed. 20 degrees
-  /// keeps every visible corner of a CAD outline and lets a polyline sampling a smooth curve
-  /// (turns of a few degrees) slide.
-  double corner_angle_deg = 20.0;
-  /// Validity guard (SSO, default variant): once the mesh is valid, a cycle may not make any
-  /// element invalid; offending nodes are pulled back, halfway first, then fully. While the mesh
-  /// is tangled, cycles run unguarded (SSO untangles); the guard switches on from the first valid
-  /// state. Off in the paper variant.
-  bool guard = true;
-  /// Guard pulls an offending node halfway back first (up to this many rounds) before resetting
-  /// it fully: a full reset freezes the node at the same place cycle after cycle.
-  int guard_partial_rounds = 2;
-  /// Mean-raising polish (core/passes/polish.h) after the finish pass: raises the mean, never lowers the
-  /// minimum. SSO default variant only.
-  bool polish = true;
-  PolishOptions polish_options;  ///< metric and sigma are taken from this struct's metric, stretch
-  /// Worst-element pass after the cycles (SSO: core/passes/finish.h; GETMe: its sequential pass).
-  bool finish = true;
-  FinishOptions finish_options;
-  /// Rounds of (finish pass, polish), repeated while a round lifts the minimum by more than 1e-4:
-  /// the polish moves nodes off the plateaus where the finish pass stalled.
-  int finish_rounds = 3;
-  /// Most cycles run() does. 50: SSO's mean quality settles in 10-20 cycles (paper 3.4); the
-  /// rest is margin for untangling.
-  int cycles = 50;
-  /// run() stops once a cycle gains less than this in mean quality (never while tangled). 1e-5:
-  /// below that, further cycles only change the fourth decimal of the mean. 0 = run all cycles.
-  /// Surfaces use at least kSurfaceTol (see Smoother::run).
-  double tol = 1e-5;
-  /// Surfaces (dim 3): project each moved node back onto the surface as loaded (closest point,
-  /// core/surface/sso_surface.h). Off in the paper variant, which has only eq. 8-10's quadric control.
-  bool project = true;
-  /// Surfaces: edges whose dihedral angle exceeds this (degrees) are feature lines, their nodes
-  /// slide along them and nodes where they meet stay (core/surface/features.h). 30 as surface tools do.
-  double feature_angle_deg = 30.0;
-  /// Surfaces: geometric tolerance, a fraction of the input's mean edge length (the geometric
-  /// guard of core/surface/sso_surface.h: SurfaceSsoOptions::max_deviation, whose default this is). 0 =
-  /// off; off in the paper variant.
-  double max_deviation = 0.0325;
-  /// Pinned nodes (in addition to mesh.pinned), 0-based ids.
-  std::vector<uint32_t> pins;
-  /// Keep a position snapshot after every step (undo / jump to cycle). Memory: one copy of the
-  /// positions per cycle; with a device, one download per cycle.
-  bool keep_history = true;
-  /// Where the planar SSO cycles run. Cpu: the CLI's default (the results need no device). On a
-  /// device the finish pass and the polish still run on the CPU, and so do the cycles that may
-  /// need the untangling node search: default-variant cycles without the guard (a tangled mesh,
-  /// or guard off).
-  CycleDevice device = CycleDevice::Cpu;
-};
-
-/// The options as they act: the paper variant forces quality-gain weights, lambda by the same
-/// metric, no guard, no polish and no finish pass.
-SmoothOptions effective_options(const SmoothOptions& options);
-/// The eq. 3-7 parameters of a cycle under `effective` (effective_options()): metric, lambda
-/// metric, stretch sigma, eq. 7 weights.
-SsoCycleParams sso_cycle_params(const SmoothOptions& effective);
 
 struct CycleReport {
   int cycle = 0;              ///< 1-based count of cycles done

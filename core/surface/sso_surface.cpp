@@ -114,7 +114,7 @@ SsoFactors sso_surface_deform(const Vec3* p, int n, Vec3 ref_normal,
   // Algorithm 2 step 3: the stretch is the planar one, in the element's plane (eq. 3-4, 6); the
   // planar engine's shrink (eq. 5) comes with it and is the fallback for a flat neighbourhood.
   SsoFactors f =
-      sso_deform(local, n, params.metric, params.lambda_metric, params.sigma, planar, stretched);
+      sso_deform(local, n, params.metric, params.lambda_metric, params.stretch, planar, stretched);
   if (f.lambda == 0 && f.k == 1) {  // nothing to do (regular or degenerate): no move
     for (int i = 0; i < n; ++i) shrunk[i] = frame.lift(planar[i]);
     if (shrink) *shrink = QemShrink{};
@@ -484,7 +484,9 @@ SurfaceCycleReport SurfaceSso::cycle(Mesh& mesh) {
     switch (params.weights) {
       case WeightMode::QualityGain: w = f.q_after - f.q_before; break;
       case WeightMode::Equal: w = 1.0; break;
-      case WeightMode::OneMinusQ: w = std::pow(std::max(0.0, 1.0 - f.q_before), params.eta); break;
+      case WeightMode::OneMinusQ:
+        w = std::pow(std::max(0.0, 1.0 - f.q_before), params.weight_eta);
+        break;
     }
     weights_[size_t(e)] = std::max(w, params.gain_floor);
   }

@@ -23,15 +23,15 @@ struct HeapEntry {
 
 }  // namespace
 
-FinishReport surface_finish_worst_elements(Mesh& mesh, const SurfaceSso& sso,
-                                           const SurfaceFinishOptions& options) {
+FinishReport surface_finish_worst_elements(Mesh& mesh, const SurfaceSso& sso, Metric metric,
+                                           double stretch, const SurfaceFinishOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   FinishReport report;
   const size_t ne = mesh.num_elements();
   std::vector<double> q(ne);
   bool valid = true;
   for (size_t e = 0; e < ne; ++e) {
-    q[e] = element_quality(mesh, e, options.metric);
+    q[e] = element_quality(mesh, e, metric);
     valid = valid && surface_element_is_valid(mesh, e);
   }
   auto summarize = [&](double* mean, double* mn) { mean_and_min(q, mean, mn); };
@@ -49,9 +49,9 @@ FinishReport surface_finish_worst_elements(Mesh& mesh, const SurfaceSso& sso,
   }
 
   SsoCycleParams params;
-  params.metric = options.metric;
-  params.lambda_metric = options.metric;
-  params.sigma = options.sigma;
+  params.metric = metric;
+  params.lambda_metric = metric;
+  params.stretch = stretch;
   const std::vector<uint8_t>& movable = sso.movable();
   const std::vector<Quadric>& quadrics = sso.quadrics();
   const Mesh& original = sso.original();
@@ -136,7 +136,7 @@ FinishReport surface_finish_worst_elements(Mesh& mesh, const SurfaceSso& sso,
           ok = false;
           break;
         }
-        new_min = std::min(new_min, element_quality(mesh, t, options.metric));
+        new_min = std::min(new_min, element_quality(mesh, t, metric));
       }
       if (ok && new_min > old_min + options.min_gain) {
         // No sample may leave the limit, none already outside may move farther out.
@@ -161,7 +161,7 @@ FinishReport surface_finish_worst_elements(Mesh& mesh, const SurfaceSso& sso,
     report.accepted++;
     report.sso_moves++;
     for (uint32_t t : touched) {
-      q[t] = element_quality(mesh, t, options.metric);
+      q[t] = element_quality(mesh, t, metric);
       heap.push({q[t], t, ++version[t]});
     }
   }

@@ -17,9 +17,6 @@
 namespace ms {
 
 struct SurfaceFinishOptions {
-  /// The quality whose minimum is raised (Auto: radius ratio for triangles, mean ratio otherwise).
-  Metric metric = Metric::Auto;
-  double sigma = 2.0;  ///< stretch scale of the single-element SSO (eq. 4), as the cycles
   /// Blend factors rho in x <- (1 - rho) x + rho x'' tried per attempt, largest first (a full
   /// step often overshoots against the element's fixed neighbours; core/passes/finish.h measured the
   /// same list).
@@ -33,11 +30,14 @@ struct SurfaceFinishOptions {
   double min_gain = 1e-9;
 };
 
-/// Runs the pass on `mesh` (the connectivity `sso` was built from) in place. Nodes sso does not
+/// Runs the pass on `mesh` (the connectivity `sso` was built from) in place, raising the minimum of
+/// `metric` (Auto: radius ratio for triangles, mean ratio otherwise); `stretch` is the
+/// single-element SSO's sigma (eq. 4), as the cycles'. Nodes sso does not
 /// let move never move. Never lowers the minimum quality of the elements a move touches, so never
 /// the mesh's; never makes a valid element invalid; skipped (report.skipped) when the mesh has
 /// an invalid element. Cost O(attempts * elements of a two-ring); memory O(E).
-FinishReport surface_finish_worst_elements(Mesh& mesh, const SurfaceSso& sso,
-                                           const SurfaceFinishOptions& options);
+FinishReport surface_finish_worst_elements(Mesh& mesh, const SurfaceSso& sso, Metric metric,
+                                           double stretch,
+                                           const SurfaceFinishOptions& options = {});
 
 }  // namespace ms

@@ -28,9 +28,9 @@ namespace {
 
 SmoothOptions cycles_only(WeightMode weights) {
   SmoothOptions o;
-  o.weights = weights;
-  o.tol = 0;
-  o.finish = o.polish = false;
+  o.sso.weights = weights;
+  o.stop.tol = 0;
+  o.passes.finish = o.passes.polish = false;
   o.keep_history = false;
   return o;
 }
@@ -94,7 +94,7 @@ void expect_smoother_matches_cpu(const Mesh& mesh, WeightMode weights) {
 
   SmoothOptions d;
   d.keep_history = false;
-  d.weights = weights;
+  d.sso.weights = weights;
   Smoother cpu_run(mesh, d);
   d.device = CycleDevice::Cuda;
   Smoother gpu_run(mesh, d);

@@ -88,9 +88,9 @@ TEST(Reorder, RoundTripAndSmoothingCommute) {
     // 20 default cycles in either numbering: the same positions up to the order in which a
     // node's copies are summed (the CSR order follows the element numbers).
     SmoothOptions o;
-    o.cycles = 20;
-    o.tol = 0;
-    o.finish = o.polish = false;
+    o.stop.cycles = 20;
+    o.stop.tol = 0;
+    o.passes.finish = o.passes.polish = false;
     o.keep_history = false;
     Smoother a(mesh, o), b(renumbered, o);
     a.run();

@@ -55,9 +55,9 @@ TEST(FinishPass, FinishAndPolishNeverLowerMinimumNorInvalidate) {
     co.n_radial = co.n_angular = 12;
     for (const Mesh& start : {generate_mixed(mo).mesh, generate_curved_quad(co).mesh}) {
       SmoothOptions so;
-      so.finish = false;
-      so.polish = false;
-      so.cycles = 5;
+      so.passes.finish = false;
+      so.passes.polish = false;
+      so.stop.cycles = 5;
       Smoother s(start, so);
       s.run();
       Mesh m = s.mesh();
@@ -65,17 +65,13 @@ TEST(FinishPass, FinishAndPolishNeverLowerMinimumNorInvalidate) {
       const std::vector<uint8_t> movable = interior_nodes(m);
       double mean0, min0;
       mean_min_quality(m, Metric::Auto, &mean0, &min0);
-      FinishOptions fo;
-      fo.sigma = 2.0;
-      const FinishReport f = finish_worst_elements(m, movable, nullptr, fo);
+      const FinishReport f = finish_worst_elements(m, movable, nullptr, Metric::Auto, 2.0);
       double mean1, min1;
       mean_min_quality(m, Metric::Auto, &mean1, &min1);
       EXPECT_EQ(count_invalid_elements(m), 0u) << "seed " << seed;
       EXPECT_GE(min1, min0) << "seed " << seed;
       EXPECT_NEAR(f.min_after, min1, 1e-12);
-      PolishOptions po;
-      po.sigma = 2.0;
-      const PolishReport p = polish_mean(m, movable, nullptr, po);
+      const PolishReport p = polish_mean(m, movable, nullptr, Metric::Auto, 2.0);
       double mean2, min2;
       mean_min_quality(m, Metric::Auto, &mean2, &min2);
       EXPECT_EQ(count_invalid_elements(m), 0u) << "seed " << seed;

@@ -181,7 +181,7 @@ TEST(SsoBlocks, CycleBitIdenticalToPlainCycle) {
         for (Metric metric : {Metric::Auto, Metric::MeanRatio}) {
           SsoCycleParams params;
           params.metric = params.lambda_metric = metric;
-          params.sigma = 2.0;
+          params.stretch = 2.0;
           params.weights = weights;
           SsoCycleBuffers plain_buffers;
           std::vector<Vec2> expected;
@@ -257,7 +257,7 @@ TEST(SsoBlocks, CheckOfATangledStateMatchesTheSeparateCheck) {
     if (!mesh.boundary[i]) start[i].x += 0.05;  // far enough to tangle the mesh
   std::vector<uint8_t> movable = free_nodes(mesh, 1000000);
   SsoCycleParams params;
-  params.sigma = 1.0;
+  params.stretch = 1.0;
   const SsoBlocks blocks = build_sso_blocks(mesh, 64);
   SsoBlockBuffers buffers;
   std::vector<Vec2> out;
@@ -288,7 +288,7 @@ TEST(SsoBlocks, SlidingNodesAreProjectedOntoTheBoundary) {
   for (size_t i = 0; i < start.size(); ++i)
     if (slide.slides(i)) start[i] = start[i] + Vec2{0.004, -0.003};
   SsoCycleParams params;
-  params.sigma = 2.0;
+  params.stretch = 2.0;
   std::vector<Vec2> expected;
   {
     Mesh state = mesh;

@@ -256,7 +256,7 @@ TEST(TriangleLanes, CycleMatchesElementByElementDeform) {
     ASSERT_NE(mesh->num_elements() % kTriangleLanes, 0u);  // a tail block
     for (WeightMode w : {WeightMode::Equal, WeightMode::QualityGain}) {
       SsoCycleParams params;
-      params.sigma = 2.0;
+      params.stretch = 2.0;
       params.weights = w;
       std::vector<uint8_t> movable(mesh->num_nodes(), 1);
       const std::vector<uint32_t> slots = incidence_corner_slots(*mesh);

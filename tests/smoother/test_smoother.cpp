@@ -46,13 +46,13 @@ std::vector<Mesh> property_meshes() {
 
 SmoothOptions quick(SsoVariant v = SsoVariant::Default) {
   SmoothOptions o;
-  o.variant = v;
-  o.cycles = 8;
-  o.tol = 0;
+  o.sso.variant = v;
+  o.stop.cycles = 8;
+  o.stop.tol = 0;
   // Short sequential passes keep the property tests fast; the properties hold for any length.
-  o.finish_options.max_failures_in_row = 40;
-  o.finish_rounds = 1;
-  o.polish_options.max_sweeps = 3;
+  o.passes.finish_pass.max_failures_in_row = 40;
+  o.passes.rounds = 1;
+  o.passes.polish_pass.max_sweeps = 3;
   return o;
 }
 
@@ -63,7 +63,7 @@ TEST(SmootherSso, FixedBoundaryAndPinnedNodesAreBitIdentical) {
   for (const Mesh& m : property_meshes())
     for (SsoVariant v : {SsoVariant::Default, SsoVariant::Paper}) {
       SmoothOptions o = quick(v);
-      for (int k = 0; k < 4; ++k) o.pins.push_back(uint32_t(rng() % m.num_nodes()));
+      for (int k = 0; k < 4; ++k) o.boundary.pins.push_back(uint32_t(rng() % m.num_nodes()));
       Smoother s(m, o);
       s.run();
       for (size_t i = 0; i < m.num_nodes(); ++i) {
@@ -84,8 +84,8 @@ TEST(SmootherSso, GuardNeverMakesAValidMeshInvalid) {
       meshes++;
       for (double sigma : {1.0, 4.0}) {
         SmoothOptions o = quick();
-        o.stretch = sigma;
-        o.finish = o.polish = false;
+        o.sso.stretch = sigma;
+        o.passes.finish = o.passes.polish = false;
         Smoother s(m, o);
         for (int c = 0; c < 10; ++c) {
           CycleReport r = s.step();
@@ -102,7 +102,7 @@ TEST(SmootherSso, GuardNeverMakesAValidMeshInvalid) {
 TEST(SmootherSso, SlideKeepsBoundaryOnOriginalPolylineAndCornersFixed) {
   for (const Mesh& m : property_meshes()) {
     SmoothOptions o = quick();
-    o.boundary = BoundaryMode::Slide;
+    o.boundary.mode = BoundaryMode::Slide;
     Smoother s(m, o);
     s.run();
     const BoundarySlide& slide = s.slide();
@@ -198,7 +198,8 @@ TEST(SmootherSso, InvariantUnderTranslationRotationScaling) {
     Mesh t = m;
     for (Vec3& p : t.points) p = map(p);
     SmoothOptions o = quick();
-    o.finish = o.polish = false;  // sequential passes compare floats at thresholds; cycles only
+    o.passes.finish = o.passes.polish =
+        false;  // sequential passes compare floats at thresholds; cycles only
     Smoother s1(m, o), s2(t, o);
     for (int c = 0; c < 5; ++c) {
       s1.step();
@@ -225,8 +226,9 @@ TEST(SmootherSso, ThreadCountDoesNotChangeBits) {
     for (int threads : {1, 2, 3}) {
       omp_set_num_threads(threads);
       SmoothOptions o = quick();
-      o.cycles = 4;
-      o.finish = o.polish = false;  // sequential by design; the parallel part is the cycles
+      o.stop.cycles = 4;
+      o.passes.finish = o.passes.polish =
+          false;  // sequential by design; the parallel part is the cycles
       Smoother s(m, o);
       s.run();
       results.push_back(s.mesh().points);
@@ -245,13 +247,13 @@ TEST(SmootherSso, ReentrantCornerFoldsLaplaceNotSso) {
   ASSERT_EQ(count_invalid_elements(m), 0u);
   SmoothOptions lap;
   lap.method = SmoothMethod::Laplace;
-  lap.cycles = 1;
+  lap.stop.cycles = 1;
   Smoother l(m, lap);
   l.run();
   EXPECT_GT(count_invalid_elements(l.mesh()), 0u);
   for (SsoVariant v : {SsoVariant::Default, SsoVariant::Paper}) {
     SmoothOptions o = quick(v);
-    o.cycles = 20;
+    o.stop.cycles = 20;
     Smoother s(m, o);
     for (int c = 0; c < 20; ++c) EXPECT_EQ(s.step().invalid, 0u) << variant_name(v) << " cycle " << c;
   }
@@ -323,7 +325,7 @@ TEST(SmootherSso, ExplainsFixedAndSingleFreeNodeElements) {
   }
   // Pin the interior node: now nothing can move.
   SmoothOptions o;
-  o.pins = {4};
+  o.boundary.pins = {4};
   Smoother p(m, o);
   for (const WorstElement& x : p.explain_worst(2)) EXPECT_EQ(x.verdict, WorstVerdict::AllNodesFixed);
 }
@@ -356,7 +358,7 @@ TEST(SmootherSso, GuardedStepReportsAFullCheckOfItsResult) {
       if (count_invalid_elements(m) != 0) continue;  // the guard acts on valid meshes only
       SmoothOptions o;
       o.keep_history = false;
-      o.stretch = stretch;
+      o.sso.stretch = stretch;
       Smoother s(m, o);
       for (int c = 0; c < 8; ++c) {
         const CycleReport r = s.step();
@@ -397,19 +399,19 @@ TEST(SmootherSso, PreparedCycleNeverOutlivesItsPositionsOrOptions) {
     };
     Smoother s(m, o);
     s.step();
-    s.options().stretch = 1.3;  // live tuning, as the editor's slider
+    s.options().sso.stretch = 1.3;  // live tuning, as the editor's slider
     expect_fresh(s, "stretch changed");
-    s.options().weights = WeightMode::QualityGain;
+    s.options().sso.weights = WeightMode::QualityGain;
     expect_fresh(s, "weights changed");
     uint32_t interior = 0;
     while (m.boundary[interior]) ++interior;
     s.set_pinned(interior, true);  // the editor's pin: that node must not move any more
     expect_fresh(s, "after a pin");
-    s.options().boundary = BoundaryMode::Slide;
+    s.options().boundary.mode = BoundaryMode::Slide;
     s.refresh_constraints();
     expect_fresh(s, "boundary mode changed");
     // Back to fixed: a fresh engine would slide along the moved boundary, not the loaded one.
-    s.options().boundary = BoundaryMode::Fixed;
+    s.options().boundary.mode = BoundaryMode::Fixed;
     s.refresh_constraints();
     expect_fresh(s, "boundary mode changed back");
     s.finish();

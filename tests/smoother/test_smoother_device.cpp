@@ -41,8 +41,8 @@ std::vector<Mesh> device_meshes() {
 }
 
 SmoothOptions cycles_only(SmoothOptions o = {}) {
-  o.tol = 0;
-  o.finish = o.polish = false;
+  o.stop.tol = 0;
+  o.passes.finish = o.passes.polish = false;
   o.keep_history = false;
   return o;
 }
@@ -102,8 +102,8 @@ TEST(SmootherDevice, StepsMatchTheCpuSmootherOnEveryMesh) {
     for (SsoVariant v : {SsoVariant::Default, SsoVariant::Paper})
       for (WeightMode w : {WeightMode::Equal, WeightMode::QualityGain}) {
         SmoothOptions o = cycles_only();
-        o.variant = v;
-        o.weights = w;
+        o.sso.variant = v;
+        o.sso.weights = w;
         BackendCalls calls;
         Smoother cpu(meshes[k], o);
         Smoother dev = on_test_backend(meshes[k], o, &calls);
@@ -123,7 +123,7 @@ TEST(SmootherDevice, RunDownloadsOnceAndMatchesTheCpuRun) {
   ASSERT_EQ(count_invalid_elements(mesh), 0u);
   {
     SmoothOptions o = cycles_only();
-    o.cycles = 50;
+    o.stop.cycles = 50;
     BackendCalls calls;
     Smoother cpu(mesh, o);
     Smoother dev = on_test_backend(mesh, o, &calls);
@@ -158,7 +158,7 @@ TEST(SmootherDevice, BestStateIsKeptOnTheDevice) {
   // few cycles on this mesh (checked on the CPU below), so run() goes back to its best state.
   const Mesh mesh = testing::perturbed_grid(8, 7, 0.3, 1, true);
   SmoothOptions o = cycles_only();
-  o.cycles = 30;
+  o.stop.cycles = 30;
   o.metric = Metric::MinAngle;
   Smoother cpu(mesh, o);
   const RunReport a = cpu.run();
@@ -240,12 +240,12 @@ TEST(SmootherDevice, HostEditsAreSentBeforeTheNextCycle) {
   EXPECT_EQ(calls.movable_uploads, 2);
 
   // Live option changes: the parameters go up again.
-  cpu.options().stretch = dev.options().stretch = 1.3;
+  cpu.options().sso.stretch = dev.options().sso.stretch = 1.3;
   step_both(cpu, dev, 2, "stretch");
   EXPECT_EQ(calls.param_uploads, 1);
-  cpu.options().weights = dev.options().weights = WeightMode::QualityGain;
+  cpu.options().sso.weights = dev.options().sso.weights = WeightMode::QualityGain;
   step_both(cpu, dev, 2, "weights");
-  cpu.options().guard_partial_rounds = dev.options().guard_partial_rounds = 0;
+  cpu.options().guard.partial_rounds = dev.options().guard.partial_rounds = 0;
   step_both(cpu, dev, 2, "guard rounds");
   cpu.options().metric = dev.options().metric = Metric::MeanRatio;
   step_both(cpu, dev, 2, "metric");
@@ -326,10 +326,10 @@ TEST(SmootherDevice, UnsupportedOptionsRunOnTheCpuOrRefuse) {
   const Mesh mesh = testing::perturbed_grid(7, 7, 0.3, 4, false);
   SmoothOptions slide = cycles_only(), jacobian = cycles_only(), getme = cycles_only(),
                 unguarded = cycles_only();
-  slide.boundary = BoundaryMode::Slide;
+  slide.boundary.mode = BoundaryMode::Slide;
   jacobian.metric = Metric::ScaledJacobian;  // a metric the backend lacks
   getme.method = SmoothMethod::Getme;
-  unguarded.guard = false;  // the default variant's node search may be needed: the CPU
+  unguarded.guard.enabled = false;  // the default variant's node search may be needed: the CPU
   CpuAndDevice s(mesh, slide), j(mesh, jacobian), g(mesh, getme), u(mesh, unguarded);
   expect_runs_on_cpu(s, 3, "slide");
   expect_cuda_refuses(s.dev, "slide");

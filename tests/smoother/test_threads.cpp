@@ -23,9 +23,9 @@ namespace {
 std::vector<Vec3> smooth_with_threads(const Mesh& mesh, int threads) {
   omp_set_num_threads(threads);
   SmoothOptions o;
-  o.cycles = 50;
-  o.tol = 0;  // all 50 cycles, so every one of them is compared
-  o.finish = o.polish = false;
+  o.stop.cycles = 50;
+  o.stop.tol = 0;  // all 50 cycles, so every one of them is compared
+  o.passes.finish = o.passes.polish = false;
   o.keep_history = false;
   Smoother s(mesh, o);
   s.run();

@@ -277,15 +277,16 @@ TEST(StudioCommands, SurfaceOptionsAreCommandsAndScriptLines) {
   doc.load(generate_noisy_sphere(o).mesh, "sphere");
   auto run = [&](const std::string& line) { return apply(doc, *parse_script_line(line)); };
   ASSERT_TRUE(run("project off").ok);
-  EXPECT_FALSE(doc.smooth_options().project);
+  EXPECT_FALSE(doc.smooth_options().surface.project);
   ASSERT_TRUE(run("project on").ok);
-  EXPECT_TRUE(doc.smooth_options().project);
+  EXPECT_TRUE(doc.smooth_options().surface.project);
   ASSERT_TRUE(run("feature-angle 45").ok);
-  EXPECT_EQ(doc.smooth_options().feature_angle_deg, 45.0);
+  EXPECT_EQ(doc.smooth_options().surface.feature_angle_deg, 45.0);
   ASSERT_TRUE(run("max-deviation 0.01").ok);
-  EXPECT_EQ(doc.smooth_options().max_deviation, 0.01);
+  EXPECT_EQ(doc.smooth_options().surface.max_deviation, 0.01);
   EXPECT_FALSE(run("feature-angle 200").ok);
-  EXPECT_EQ(doc.smooth_options().feature_angle_deg, 45.0);  // a refused value changes nothing
+  EXPECT_EQ(doc.smooth_options().surface.feature_angle_deg,
+            45.0);  // a refused value changes nothing
   EXPECT_FALSE(run("max-deviation -1").ok);
   EXPECT_THROW(parse_script_line("project maybe"), std::invalid_argument);
   EXPECT_THROW(parse_script_line("feature-angle"), std::invalid_argument);

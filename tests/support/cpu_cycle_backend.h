@@ -31,7 +31,7 @@ class CpuCycleBackend final : public CycleBackend {
   std::string unsupported(const BackendCycleParams& p) const override {
     // The inner Smoother runs unguarded cycles as the paper variant (no node search, as the
     // device), which forces quality-gain weights and lambda by the same metric.
-    if (!p.guard &&
+    if (!p.guard.enabled &&
         (p.cycle.weights != WeightMode::QualityGain || p.cycle.lambda_metric != p.cycle.metric))
       return "unguarded cycles need quality-gain weights here";
     if (p.cycle.metric == Metric::ScaledJacobian)
@@ -89,17 +89,16 @@ class CpuCycleBackend final : public CycleBackend {
   }
   static SmoothOptions inner_options(const BackendCycleParams& p) {
     SmoothOptions o;
-    o.variant = p.guard ? SsoVariant::Default : SsoVariant::Paper;
+    o.sso.variant = p.guard.enabled ? SsoVariant::Default : SsoVariant::Paper;
     o.metric = p.cycle.metric;
-    o.lambda_metric = p.cycle.lambda_metric;
-    o.stretch = p.cycle.sigma;
-    o.weights = p.cycle.weights;
-    o.weight_eta = p.cycle.eta;
-    o.gain_floor = p.cycle.gain_floor;
+    o.sso.lambda_metric = p.cycle.lambda_metric;
+    o.sso.stretch = p.cycle.stretch;
+    o.sso.weights = p.cycle.weights;
+    o.sso.weight_eta = p.cycle.weight_eta;
+    o.sso.gain_floor = p.cycle.gain_floor;
     o.guard = p.guard;
-    o.guard_partial_rounds = p.guard_partial_rounds;
     o.keep_history = false;
-    o.finish = o.polish = false;
+    o.passes.finish = o.passes.polish = false;
     return o;
   }
 

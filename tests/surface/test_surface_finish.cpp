@@ -43,7 +43,7 @@ TEST(SurfaceFinish, RaisesTheMinimumWithoutFlipsOrLeavingTheSurface) {
     std::vector<uint32_t> pins{0, 5, 17};
     SurfaceSso sso(m, SurfaceSsoOptions{}, pins);
     const double min_before = min_quality(m);
-    const FinishReport f = surface_finish_worst_elements(m, sso, SurfaceFinishOptions{});
+    const FinishReport f = surface_finish_worst_elements(m, sso, Metric::Auto, 2.0);
     EXPECT_FALSE(f.skipped);
     EXPECT_GT(f.accepted, 0u);
     EXPECT_DOUBLE_EQ(f.min_before, min_before);
@@ -73,7 +73,7 @@ TEST(SurfaceFinish, KeepsTheGeometricGuardsSamplesWithinTheLimit) {
     SurfaceSsoOptions o;
     o.max_deviation = 0.01;  // tight, so that the guard has to refuse moves
     SurfaceSso sso(m, o);
-    surface_finish_worst_elements(m, sso, SurfaceFinishOptions{});
+    surface_finish_worst_elements(m, sso, Metric::Auto, 2.0);
     const double limit = o.max_deviation * mean_edge_length(original) * (1 + 1e-12);
     for (size_t e = 0; e < m.num_elements(); ++e) {
       const uint32_t* v = m.element(e);
@@ -96,7 +96,7 @@ TEST(SurfaceFinish, NeverLowersTheMinimumOfASmoothedMesh) {
     SurfaceSso sso(m, SurfaceSsoOptions{});
     for (int c = 0; c < 10; ++c) sso.cycle(m);
     const double before = min_quality(m);
-    const FinishReport f = surface_finish_worst_elements(m, sso, SurfaceFinishOptions{});
+    const FinishReport f = surface_finish_worst_elements(m, sso, Metric::Auto, 2.0);
     EXPECT_GE(f.min_after, before);
     EXPECT_GE(min_quality(m), before);
     EXPECT_EQ(count_invalid_surface_elements(m), 0u);

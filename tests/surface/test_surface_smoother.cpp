@@ -38,10 +38,10 @@ TEST(SurfaceSmoother, PlanarMeshInSpaceMatchesPlanarSmoother) {
     validate_mesh(surface, "placed");
     ASSERT_EQ(surface.dim, 3);
     SmoothOptions o;
-    o.finish = o.polish = false;  // planar-only passes
-    o.guard = guard;
-    o.tol = 0;
-    o.cycles = 15;
+    o.passes.finish = o.passes.polish = false;  // planar-only passes
+    o.guard.enabled = guard;
+    o.stop.tol = 0;
+    o.stop.cycles = 15;
     Smoother a(planar, o), b(surface, o);
     const RunReport ra = a.run(), rb = b.run();
     EXPECT_EQ(ra.cycles.size(), rb.cycles.size());
@@ -60,7 +60,7 @@ TEST(SurfaceSmoother, RunImprovesSurfacesWithoutFlips) {
   bo.around = 32, bo.radial = bo.vertical = 4;
   for (const Mesh& m : {generate_noisy_sphere(so).mesh, generate_holed_block(bo).mesh}) {
     SmoothOptions o;
-    o.cycles = 20;
+    o.stop.cycles = 20;
     Smoother s(m, o);
     const RunReport r = s.run();
     EXPECT_GT(r.mean_after, r.mean_before + 0.1);
@@ -81,12 +81,12 @@ TEST(SurfaceSmoother, PaperVariantUsesQuadricsOnly) {
   so.subdivisions = 3;
   const Mesh m = generate_noisy_sphere(so).mesh;
   SmoothOptions paper;
-  paper.variant = SsoVariant::Paper;
-  paper.cycles = 20;
+  paper.sso.variant = SsoVariant::Paper;
+  paper.stop.cycles = 20;
   Smoother sp(m, paper);
   sp.run();
   SmoothOptions def;
-  def.cycles = 20;
+  def.stop.cycles = 20;
   Smoother sd(m, def);
   sd.run();
   double off_paper = 0, outside_default = 0;
@@ -130,7 +130,7 @@ TEST(SurfaceSmoother, SetPositionsKeepsTheLoadedReference) {
 TEST(SurfaceSmoother, SetPinnedFlagsReplacesEveryPin) {
   const Mesh mesh = testing::perturbed_grid(8, 8, 0.3, 3, true);
   SmoothOptions o;
-  o.pins = {10, 11};
+  o.boundary.pins = {10, 11};
   Smoother s(mesh, o);
   std::vector<uint8_t> pinned(mesh.num_nodes(), 0);
   pinned[20] = 1;
@@ -157,7 +157,7 @@ TEST(SurfaceSmoother, FeatureAngleOptionControlsFixedNodes) {
   const Mesh m = generate_holed_block(bo).mesh;
   SmoothOptions o;
   Smoother with_features(m, o);
-  o.feature_angle_deg = 180;  // no feature lines: nothing is fixed on a closed surface
+  o.surface.feature_angle_deg = 180;  // no feature lines: nothing is fixed on a closed surface
   Smoother without(m, o);
   size_t fixed_with = 0, fixed_without = 0;
   for (size_t i = 0; i < m.num_nodes(); ++i) {

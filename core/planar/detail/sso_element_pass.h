@@ -118,17 +118,17 @@ class ElementPass {
       const Lanes kind = lanes_for(block, last);
       if (kind == Lanes::Triangles && lanes_for(block + kTriangleLanes, last) == Lanes::Triangles) {
         const LaneBlock pair[2] = {lane_block(0, block), lane_block(1, block + kTriangleLanes)};
-        sso_deform_triangle_lane_pair(pair, params_.sigma);
+        sso_deform_triangle_lane_pair(pair, params_.stretch);
         block_done(0, block, 3);
         block_done(1, block + kTriangleLanes, 3);
         block += kTriangleLanes;
       } else if (kind == Lanes::Triangles) {
         const LaneBlock b = lane_block(0, block);
-        sso_deform_triangle_lanes(b.in, params_.sigma, b.shrunk, b.q_before, b.q_after, b.valid);
+        sso_deform_triangle_lanes(b.in, params_.stretch, b.shrunk, b.q_before, b.q_after, b.valid);
         block_done(0, block, 3);
       } else if (kind == Lanes::Quads) {
         const LaneBlock b = lane_block(0, block);
-        sso_deform_quad_lanes(b.in, params_.sigma, b.shrunk, b.q_before, b.q_after, b.valid);
+        sso_deform_quad_lanes(b.in, params_.stretch, b.shrunk, b.q_before, b.q_after, b.valid);
         block_done(0, block, 4);
       } else {
         for (size_t e = block; e < std::min(block + kTriangleLanes, last); ++e)
@@ -193,10 +193,10 @@ class ElementPass {
     SsoFactors f;
     for (int i = 0; i < n; ++i) p[i] = corner(v[i]);
     if (n == 3 && triangle_kernel_) {
-      sso_deform_triangle(p, params_.sigma, shrunk, &f.q_before,
+      sso_deform_triangle(p, params_.stretch, shrunk, &f.q_before,
                           need_q_after_ ? &f.q_after : nullptr);
     } else {
-      f = sso_deform(p, n, params_.metric, params_.lambda_metric, params_.sigma, shrunk);
+      f = sso_deform(p, n, params_.metric, params_.lambda_metric, params_.stretch, shrunk);
     }
     const uint32_t c0 = mesh_.elem_offsets[e];
     for (int i = 0; i < n; ++i) *place(c0 + uint32_t(i)) = shrunk[i];
@@ -220,7 +220,9 @@ class ElementPass {
     switch (params_.weights) {
       case WeightMode::QualityGain: w = q_after - q_before; break;
       case WeightMode::Equal: w = 1.0; break;
-      case WeightMode::OneMinusQ: w = std::pow(std::max(0.0, 1.0 - q_before), params_.eta); break;
+      case WeightMode::OneMinusQ:
+        w = std::pow(std::max(0.0, 1.0 - q_before), params_.weight_eta);
+        break;
     }
     return std::max(w, params_.gain_floor);
   }

@@ -32,34 +32,15 @@ double ms_since(Clock::time_point t0) {
 
 }  // namespace
 
-const char* cycle_device_name(CycleDevice d) {
-  switch (d) {
-    case CycleDevice::Cpu:
-      return "cpu";
-    case CycleDevice::Cuda:
-      return "cuda";
-    case CycleDevice::Auto:
-      return "auto";
-  }
-  return "?";
-}
-
-bool parse_cycle_device(const std::string& s, CycleDevice* out) {
-  for (CycleDevice d : {CycleDevice::Cpu, CycleDevice::Cuda, CycleDevice::Auto})
-    if (s == cycle_device_name(d)) return *out = d, true;
-  return false;
-}
-
 bool operator==(const BackendCycleParams& a, const BackendCycleParams& b) {
-  return a.cycle == b.cycle && a.guard == b.guard &&
-         a.guard_partial_rounds == b.guard_partial_rounds;
+  return a.cycle == b.cycle && a.guard.enabled == b.guard.enabled &&
+         a.guard.partial_rounds == b.guard.partial_rounds;
 }
 
 BackendCycleParams backend_cycle_params(const SmoothOptions& effective) {
   BackendCycleParams p;
   p.cycle = sso_cycle_params(effective);
   p.guard = effective.guard;
-  p.guard_partial_rounds = effective.guard_partial_rounds;
   return p;
 }
 
@@ -135,7 +116,7 @@ void Smoother::ensure_backend() {
 std::string Smoother::device_refusal(const SmoothOptions& eff) const {
   if (eff.method != SmoothMethod::Sso) return "only the sso method runs on the device";
   if (surface_) return "surface meshes (SSO-QEM) run on the CPU";
-  if (options_.boundary == BoundaryMode::Slide) return "boundary slide runs on the CPU";
+  if (options_.boundary.mode == BoundaryMode::Slide) return "boundary slide runs on the CPU";
   return device_->backend->unsupported(backend_cycle_params(eff));
 }
 
@@ -154,8 +135,8 @@ bool Smoother::cycle_on_device(const SmoothOptions& eff) {
   // A default-variant cycle without the guard may need the untangling node search, which is
   // sequential (Smoother::sso_step): such cycles run on the CPU, which keeps the results the CPU
   // Smoother's. The guard acts from the first valid state on.
-  if (why.empty() && eff.variant == SsoVariant::Default) {
-    if (!eff.guard) {
+  if (why.empty() && eff.sso.variant == SsoVariant::Default) {
+    if (!eff.guard.enabled) {
       why = "guard off: cycles that may need the node search run on the CPU";
     } else {
       if (known_invalid_ == kUnknown) {

@@ -1,0 +1,135 @@
+// The Smoother's options, nested by concern: the SSO cycle, the validity guard, which nodes may
+// move (boundary, pins), surfaces, the stopping rule and the passes after the cycles. Each value
+// has one name (the field, and its key in core/smoother/option_table.h). Measured figures behind
+// the defaults: docs/tuning.md, section Options.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/passes/finish.h"
+#include "core/passes/polish.h"
+#include "core/planar/sso.h"
+#include "core/quality/quality.h"
+
+namespace ms {
+
+enum class SmoothMethod { Sso, Getme, SmartLaplace, Laplace };
+enum class SsoVariant {
+  Default,  ///< the measured pipeline: guard, chosen weights, finish pass (docs/engine.md)
+  Paper,    ///< exactly eq. 3-7: quality-gain weights, no guard, no finish pass
+};
+enum class BoundaryMode { Fixed, Slide };
+/// Where the planar SSO cycles run (docs/gpu.md).
+enum class CycleDevice {
+  Cpu,   ///< here, on all cores
+  Cuda,  ///< on the CUDA device; the Smoother throws MeshError when there is none, or when the
+         ///< options are not supported there (slide boundary, a metric the device lacks, ...)
+  Auto,  ///< the CUDA device when one is present and the options are supported, else the CPU
+};
+
+const char* method_name(SmoothMethod m);    ///< "sso", "getme", "smart-laplace", "laplace"
+const char* variant_name(SsoVariant v);     ///< "default", "paper"
+const char* boundary_name(BoundaryMode b);  ///< "fixed", "slide"
+bool parse_method(const std::string& s, SmoothMethod* out);
+bool parse_variant(const std::string& s, SsoVariant* out);
+bool parse_boundary(const std::string& s, BoundaryMode* out);
+const char* cycle_device_name(CycleDevice d);  ///< "cpu", "cuda", "auto"
+bool parse_cycle_device(const std::string& s, CycleDevice* out);
+bool parse_weight_mode(const std::string& s, WeightMode* out);
+
+/// The SSO cycle (eq. 3-7).
+struct SsoOptions {
+  SsoVariant variant = SsoVariant::Default;
+  /// Stretch scale sigma of eq. 4, lambda = stretch (1 - q) l. 0 = auto: 1 for the paper variant
+  /// (the paper), 2 for the default (higher minimum and mean, measured).
+  double stretch = 0.0;
+  /// The q that drives lambda in eq. 4. Auto = SmoothOptions::metric (the paper).
+  Metric lambda_metric = Metric::Auto;
+  /// eq. 7 weights of the default variant (the paper variant: QualityGain). Equal: it measured
+  /// better than the paper's gain weights on every mesh of docs/results.md.
+  WeightMode weights = WeightMode::Equal;
+  double weight_eta = 1.0;   ///< exponent of the OneMinusQ weights (1)
+  double gain_floor = 1e-6;  ///< least eq. 7 weight (1e-6; see SsoCycleParams::gain_floor)
+};
+
+/// The validity guard (SSO, default variant): from the first valid state on, no cycle may make an
+/// element invalid; the nodes of one that would are pulled back, halfway first, then fully.
+struct GuardOptions {
+  bool enabled = true;  ///< on; off in the paper variant (while tangled, cycles run unguarded)
+  /// Halfway pull-backs before a full reset (2): a full reset freezes a node cycle after cycle.
+  int partial_rounds = 2;
+};
+
+/// Which nodes may move, besides the mesh's own pins.
+struct BoundaryOptions {
+  BoundaryMode mode = BoundaryMode::Fixed;  ///< fixed, as in the paper; slide: along the boundary
+  /// Slide: a boundary node where the boundary turns by more than this (degrees, 20) stays fixed,
+  /// so CAD corners stay and a polyline sampling a curve (turns of a few degrees) slides.
+  double corner_angle_deg = 20.0;
+  std::vector<uint32_t> pins;  ///< pinned nodes (0-based ids) in addition to mesh.pinned
+};
+
+/// Surface meshes (dim 3; core/surface/sso_surface.h).
+struct SurfaceOptions {
+  /// Project each moved node back onto the surface as loaded (on; off in the paper variant,
+  /// which has only eq. 8-10's quadric control).
+  bool project = true;
+  /// Edges with a dihedral angle above this (degrees, 30, as surface tools) are feature lines:
+  /// their nodes slide along them (core/surface/features.h).
+  double feature_angle_deg = 30.0;
+  /// Geometric guard: tolerance as a fraction of the input's mean edge length (0.0325, measured;
+  /// 0 = off; off in the paper variant). SurfaceSsoOptions::max_deviation.
+  double max_deviation = 0.0325;
+};
+
+/// When run() stops.
+struct StopOptions {
+  /// Most cycles (50): SSO's mean quality settles in 10-20 cycles (paper 3.4); the rest is
+  /// margin for untangling.
+  int cycles = 50;
+  /// Stop once a valid cycle gains less mean quality than this (1e-5; 0 = run every cycle).
+  /// Surfaces use at least kSurfaceTol, GETMe at least 1e-4.
+  double tol = 1e-5;
+};
+
+/// The passes after the cycles (SSO default variant; GETMe has its own finish).
+struct PassOptions {
+  /// Worst-element pass (SSO: core/passes/finish.h; GETMe: its sequential pass): lifts the minimum.
+  bool finish = true;
+  /// Mean-raising polish after the finish pass (core/passes/polish.h; planar SSO only).
+  bool polish = true;
+  /// Rounds of (finish, polish) at most (3), repeated while a round lifts the minimum by more
+  /// than 1e-4: the polish moves nodes off the plateaus where the finish pass stalled.
+  int rounds = 3;
+  FinishOptions finish_pass;  ///< the finish pass's own options (metric, stretch: the parent's)
+  PolishOptions polish_pass;  ///< the polish's own options (metric, stretch: the parent's)
+};
+
+struct SmoothOptions {
+  SmoothMethod method = SmoothMethod::Sso;
+  /// Quality measured, reported, and used by the stopping rule, the SSO weights and the passes.
+  /// Auto: radius ratio for triangles, mean ratio otherwise (GETMe always uses the mean ratio).
+  Metric metric = Metric::Auto;
+  SsoOptions sso;
+  GuardOptions guard;
+  BoundaryOptions boundary;
+  SurfaceOptions surface;
+  StopOptions stop;
+  PassOptions passes;
+  /// A position snapshot after every step, for undo and jump to cycle (on). Memory: one copy of
+  /// the positions per cycle; with a device, one download per cycle.
+  bool keep_history = true;
+  /// Where the planar SSO cycles run (cpu). On a device the passes, and the cycles that may need
+  /// the untangling node search (unguarded default-variant cycles), still run on the CPU.
+  CycleDevice device = CycleDevice::Cpu;
+};
+
+/// The options as they act: lambda metric and stretch resolved; the paper variant forces
+/// quality-gain weights, lambda by the same metric, no guard, no polish and no finish pass.
+SmoothOptions effective_options(const SmoothOptions& options);
+/// The eq. 3-7 parameters of a cycle under `effective` (effective_options()): metric, lambda
+/// metric, stretch, eq. 7 weights.
+SsoCycleParams sso_cycle_params(const SmoothOptions& effective);
+
+}  // namespace ms
