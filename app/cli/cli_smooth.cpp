@@ -74,7 +74,7 @@ nlohmann::json options_json(const SmoothOptions& o, const SmoothOptions& eff) {
           {"stretch", eff.sso.stretch},
           {"lambda_metric", metric_name(eff.sso.lambda_metric)},
           {"weights", weight_mode_name(eff.sso.weights)},
-          {"weight_eta", o.sso.weight_eta},
+          {"eta", o.sso.eta},
           {"gain_floor", o.sso.gain_floor},
           {"boundary", boundary_name(o.boundary.mode)},
           {"corner_angle_deg", o.boundary.corner_angle_deg},
@@ -121,7 +121,7 @@ void run_smooth(const SmoothArgs& a) {
   if (a.tol >= 0) o.stop.tol = a.tol;
   if (a.stretch < 0) throw MeshError("--stretch must be positive (0 = auto)");
   o.sso.stretch = a.stretch;
-  o.sso.weight_eta = a.eta;
+  o.sso.eta = a.eta;
   o.boundary.corner_angle_deg = a.corner_angle;
   o.guard.enabled = !a.no_guard;
   o.passes.finish = !a.no_finish;

@@ -292,7 +292,8 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
   // touched element stays valid, even if a neighbour gets a little worse; the state of the best
   // minimum seen at the end of a round is returned. Where the climb above stalls on a plateau of
   // equally bad elements, these small steps move the whole plateau up together.
-  for (const double rho : options.relax_rhos) {
+  const std::vector<double> no_phases;
+  for (const double rho : options.relax ? options.relax_rhos : no_phases) {
     if (!(rho > 0)) continue;
     std::vector<Vec3> best_points = mesh.points;
     double best_global = lowest.min();
@@ -373,7 +374,7 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
     lowest = MinTree(q);
   }
   // The relaxation lets elements above the minimum get worse; a second climb takes them back up.
-  if (!options.relax_rhos.empty()) climb();
+  if (options.relax && !options.relax_rhos.empty()) climb();
   summarize(&report.mean_after, &report.min_after);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;

@@ -41,7 +41,9 @@ struct FinishOptions {
   /// search uses the same order: the minimum alone stalls on plateaus of equally bad neighbours;
   /// leximin keeps the minimum from ever falling and still makes progress there.
   double min_gain = 1e-9;
-  /// Relaxation after the climb, one phase per step size (empty = off): the worst element's free
+  /// Relaxation after the climb (on), one phase per step size of relax_rhos.
+  bool relax = true;
+  /// The relaxation's step sizes, one phase each (empty = no relaxation): the worst element's free
   /// nodes step by this fraction towards its SSO shape whenever every touched element stays
   /// valid, and the state with the best minimum at a round's end is kept (GETMe's sequential
   /// relaxation [33] uses one step, 0.01). Measured on the curved quad mesh (seed 1), single

@@ -184,7 +184,7 @@ void sso_cycle_positions(const Mesh& mesh, const std::vector<uint32_t>& slots,
 
 bool operator==(const SsoCycleParams& a, const SsoCycleParams& b) {
   return a.metric == b.metric && a.lambda_metric == b.lambda_metric && a.stretch == b.stretch &&
-         a.weights == b.weights && a.weight_eta == b.weight_eta && a.gain_floor == b.gain_floor;
+         a.weights == b.weights && a.eta == b.eta && a.gain_floor == b.gain_floor;
 }
 
 }  // namespace ms

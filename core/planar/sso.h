@@ -77,7 +77,7 @@ struct SsoCycleParams {
   Metric lambda_metric = Metric::Auto;  ///< q that drives the stretch length (eq. 4)
   double stretch = 1.0;                 ///< stretch scale sigma (eq. 4); the paper: 1
   WeightMode weights = WeightMode::QualityGain;
-  double weight_eta = 1.0;  ///< exponent of OneMinusQ
+  double eta = 1.0;  ///< exponent of OneMinusQ
   /// Smallest weight. The gain q(p'') - q(p) is zero for a regular element and can be negative;
   /// flooring it keeps eq. 7 defined everywhere, and a node whose elements are all regular stays
   /// put (every deformed copy is the node itself). 1e-6 is far below any gain that matters, so

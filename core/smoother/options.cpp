@@ -90,7 +90,7 @@ SsoCycleParams sso_cycle_params(const SmoothOptions& effective) {
   p.lambda_metric = effective.sso.lambda_metric;
   p.stretch = effective.sso.stretch;
   p.weights = effective.sso.weights;
-  p.weight_eta = effective.sso.weight_eta;
+  p.eta = effective.sso.eta;
   p.gain_floor = effective.sso.gain_floor;
   return p;
 }

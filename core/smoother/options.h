@@ -49,7 +49,7 @@ struct SsoOptions {
   /// eq. 7 weights of the default variant (the paper variant: QualityGain). Equal: it measured
   /// better than the paper's gain weights on every mesh of docs/results.md.
   WeightMode weights = WeightMode::Equal;
-  double weight_eta = 1.0;   ///< exponent of the OneMinusQ weights (1)
+  double eta = 1.0;          ///< exponent of the OneMinusQ weights (1)
   double gain_floor = 1e-6;  ///< least eq. 7 weight (1e-6; see SsoCycleParams::gain_floor)
 };
 
@@ -78,8 +78,8 @@ struct SurfaceOptions {
   /// Edges with a dihedral angle above this (degrees, 30, as surface tools) are feature lines:
   /// their nodes slide along them (core/surface/features.h).
   double feature_angle_deg = 30.0;
-  /// Geometric guard: tolerance as a fraction of the input's mean edge length (0.0325, measured;
-  /// 0 = off; off in the paper variant). SurfaceSsoOptions::max_deviation.
+  /// Geometric guard (SurfaceSsoOptions::max_deviation): tolerance as a fraction of the input's
+  /// mean edge length (0.0325, measured; 0 = off; off in the paper variant).
   double max_deviation = 0.0325;
 };
 

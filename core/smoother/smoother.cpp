@@ -87,6 +87,7 @@ struct Smoother::Baselines {
 
 Smoother::Smoother(Mesh mesh, SmoothOptions options)
     : mesh_(std::move(mesh)), options_(std::move(options)) {
+  if (const std::string error = validate(options_); !error.empty()) throw MeshError(error);
   if (mesh_.dim != 2 && options_.method != SmoothMethod::Sso)
     throw MeshError(std::string("method ") + method_name(options_.method) +
                     " smooths planar meshes only; this mesh is a surface in space (use sso)");
@@ -142,6 +143,13 @@ void Smoother::refresh_constraints() {
     movable_ = surface_->movable();
   }
   if (device_) device_->movable_current = false;
+}
+
+void Smoother::set_options(SmoothOptions options) {
+  if (const std::string error = validate(options); !error.empty()) throw MeshError(error);
+  const bool rebuild = constraints_change(options_, options);
+  options_ = std::move(options);
+  if (rebuild) refresh_constraints();
 }
 
 void Smoother::set_pinned(uint32_t node, bool pinned) {

@@ -20,6 +20,7 @@
 #include "core/planar/detail/sso_blocks.h"
 #include "core/planar/sso.h"
 #include "core/quality/quality.h"
+#include "core/smoother/option_table.h"
 #include "core/smoother/options.h"
 
 namespace ms {
@@ -82,9 +83,9 @@ struct DeviceStatus {
 class Smoother {
  public:
   /// Takes a planar mesh, or a surface mesh (dim 3: SSO-QEM, core/surface/sso_surface.h; method sso
-  /// only; the surface finish pass, core/surface/surface_finish.h; no polish, which works in the plane),
-  /// validate_mesh done. Throws
-  /// MeshError for a baseline method on a surface or a pin id out of range.
+  /// only; the surface finish pass, core/surface/surface_finish.h; no polish, which works in the
+  /// plane), validate_mesh done. Throws MeshError for options validate() refuses, a baseline method
+  /// on a surface or a pin id out of range.
   Smoother(Mesh mesh, SmoothOptions options = {});
   ~Smoother();
   Smoother(Smoother&&) noexcept;
@@ -96,10 +97,14 @@ class Smoother {
   /// The positions as constructed: reset() goes back to them, slide mode slides along their
   /// boundary, set_positions() never changes them.
   const std::vector<Vec3>& original_points() const { return original_points_; }
-  /// Changes apply from the next cycle (live tuning in the editor). Changing `pins` or
-  /// `boundary` takes effect through refresh_constraints().
+  /// Changes apply from the next cycle (live tuning in the editor). Unchecked: set_options()
+  /// validates, and rebuilds the constraints when a change needs it.
   SmoothOptions& options() { return options_; }
   const SmoothOptions& options() const { return options_; }
+  /// Replaces the options, from the next cycle. Throws MeshError with validate()'s message (the
+  /// options stay as they were); calls refresh_constraints() only when a changed option needs it
+  /// (OptionInfo::rebuilds_constraints: pins, boundary, corner angle, variant, feature angle).
+  void set_options(SmoothOptions options);
   /// Re-reads pins, boundary mode and corner angle from options() and mesh pins.
   void refresh_constraints();
   /// Pins or unpins a node (the editor): kept in mesh().pinned.

@@ -485,7 +485,7 @@ SurfaceCycleReport SurfaceSso::cycle(Mesh& mesh) {
       case WeightMode::QualityGain: w = f.q_after - f.q_before; break;
       case WeightMode::Equal: w = 1.0; break;
       case WeightMode::OneMinusQ:
-        w = std::pow(std::max(0.0, 1.0 - f.q_before), params.weight_eta);
+        w = std::pow(std::max(0.0, 1.0 - f.q_before), params.eta);
         break;
     }
     weights_[size_t(e)] = std::max(w, params.gain_floor);

@@ -94,7 +94,7 @@ class CpuCycleBackend final : public CycleBackend {
     o.sso.lambda_metric = p.cycle.lambda_metric;
     o.sso.stretch = p.cycle.stretch;
     o.sso.weights = p.cycle.weights;
-    o.sso.weight_eta = p.cycle.weight_eta;
+    o.sso.eta = p.cycle.eta;
     o.sso.gain_floor = p.cycle.gain_floor;
     o.guard = p.guard;
     o.keep_history = false;

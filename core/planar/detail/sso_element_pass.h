@@ -221,7 +221,7 @@ class ElementPass {
       case WeightMode::QualityGain: w = q_after - q_before; break;
       case WeightMode::Equal: w = 1.0; break;
       case WeightMode::OneMinusQ:
-        w = std::pow(std::max(0.0, 1.0 - q_before), params_.weight_eta);
+        w = std::pow(std::max(0.0, 1.0 - q_before), params_.eta);
         break;
     }
     return std::max(w, params_.gain_floor);
