@@ -101,8 +101,8 @@ OptionInfo int_row(std::string key, std::string help, Access access, int min, in
   row.min = min;
   row.max = max;
   row.get = [access](const SmoothOptions& o) { return std::to_string(access(o)); };
-  row.set = [access, key = row.key, min, max](SmoothOptions& o, std::string_view text) {
-    const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  row.set = [access, key = row.key, min, max, range = bounds_text(row)](SmoothOptions& o,
+                                                                        std::string_view text) {
     long long v = 0;
     if (!parse_whole(text, &v))
       return key + ": '" + std::string(text) + "' is not an integer in " + range;
@@ -304,6 +304,12 @@ std::string set_option(SmoothOptions& o, std::string_view key, std::string_view 
   const OptionInfo* row = find_option(key);
   if (!row) return "unknown option '" + std::string(key) + "'";
   return row->set(o, value);
+}
+
+std::string bounds_text(const OptionInfo& row) {
+  if (row.type == OptionType::Int)
+    return "[" + std::to_string(int(row.min)) + ", " + std::to_string(int(row.max)) + "]";
+  return RealBounds{row.key, row.min, row.max, row.min_exclusive}.text();
 }
 
 std::string option_value(const SmoothOptions& o, std::string_view key) {

@@ -57,6 +57,8 @@ const OptionInfo* find_option(std::string_view key);
 std::string set_option(SmoothOptions& o, std::string_view key, std::string_view value);
 /// The text form of option `key` in `o` (empty for an unknown key).
 std::string option_value(const SmoothOptions& o, std::string_view key);
+/// The bounds of a numeric row as the messages write them: "[0, 100000]", "(0, 1]".
+std::string bounds_text(const OptionInfo& row);
 /// "" when every row's value in `o` is within its bounds, else the first error, as set_option's.
 std::string validate(const SmoothOptions& o);
 /// Whether going from `from` to `to` changes a row that rebuilds the constraints.

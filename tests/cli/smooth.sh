@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # meshsmooth smooth: exit codes, output and report written, pin file errors name file and line,
+# option values out of bounds name the flag and the bounds,
 # pinned nodes unchanged, thread counts give identical bytes. Args: BIN_DIR SOURCE_DIR.
 set -euo pipefail
 BIN=$1/meshsmooth
@@ -44,6 +45,15 @@ set +e
 "$BIN" smooth "$T/in.off" -o "$T/x.off" --method nope 2>/dev/null; rc=$?
 set -e
 [ $rc -eq 2 ] || fail "bad method: exit $rc"
+# A value outside an option's bounds: exit 2, one line naming the flag and the bounds.
+for bad in "--cycles -3" "--stretch nan" "--max-deviation 11" "--relax-rho 0.03,2"; do
+  set +e
+  "$BIN" smooth "$T/in.off" -o "$T/x.off" $bad 2>"$T/err"; rc=$?
+  set -e
+  flag=${bad%% *}
+  [ $rc -eq 2 ] && [ "$(wc -l < "$T/err")" -eq 1 ] && grep -q "^meshsmooth: $flag: .*[[(].*, .*]" "$T/err" \
+    || fail "$bad: exit $rc: $(cat "$T/err")"
+done
 
 "$BIN" smooth "$T/in.off" -o "$T/t1.off" --threads 1 2>/dev/null
 "$BIN" smooth "$T/in.off" -o "$T/t2.off" --threads 2 2>/dev/null

@@ -20,7 +20,7 @@ import json, sys
 r = json.load(open(sys.argv[1])); c = json.load(open(sys.argv[2]))
 assert r["after"]["quality"]["mean"] > r["before"]["quality"]["mean"] + 0.1, r["after"]["quality"]
 assert r["after"]["quality"]["invalid"] == 0, r["after"]["quality"]
-assert r["options"]["project"] is True and r["options"]["feature_angle_deg"] == 30, r["options"]
+assert r["options"]["project"] is True and r["options"]["feature-angle"] == 30, r["options"]
 assert c["hausdorff"]["relative"] < 0.05, c["hausdorff"]
 ' "$tmp/r.json" "$tmp/c.json" || fail "default surface run out of bounds"
 else
@@ -32,7 +32,7 @@ fi
 python3 -c '
 import json, sys
 o = json.load(open(sys.argv[1]))["options"]
-assert o["project"] is False and o["feature_angle_deg"] == 45, o
+assert o["project"] is False and o["feature-angle"] == 45, o
 ' "$tmp/np.json" || fail "options not recorded"
 
 "$cli" smooth "$tmp/block.obj" -o "$tmp/x.obj" --method laplace > /dev/null 2>&1
