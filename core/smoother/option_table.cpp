@@ -257,6 +257,10 @@ std::vector<OptionInfo> build_table() {
       rebuilding(real_row(
           "feature-angle", "surfaces: dihedral angle (degrees) above which an edge is a feature",
           [](auto& o) -> auto& { return o.surface.feature_angle_deg; }, 0.0, 180.0)),
+      rebuilding(real_row(
+          "feature-min-quality",
+          "surfaces: feature edges only between elements of at least this radius ratio",
+          [](auto& o) -> auto& { return o.surface.feature_min_quality; }, 0.0, 1.0)),
       real_row(
           "max-deviation", "surfaces: geometric tolerance, mean edge lengths (0 = off)",
           [](auto& o) -> auto& { return o.surface.max_deviation; }, 0.0, 10.0),

@@ -78,6 +78,9 @@ struct SurfaceOptions {
   /// Edges with a dihedral angle above this (degrees, 30, as surface tools) are feature lines:
   /// their nodes slide along them (core/surface/features.h).
   double feature_angle_deg = 30.0;
+  /// Edges are judged only between elements of at least this radius ratio (0 = every edge): a
+  /// sliver's normal is noise, and its dihedral angles make spurious feature lines.
+  double feature_min_quality = 0.0;
   /// Geometric guard (SurfaceSsoOptions::max_deviation): tolerance as a fraction of the input's
   /// mean edge length (0.0325, measured; 0 = off; off in the paper variant).
   double max_deviation = 0.0325;

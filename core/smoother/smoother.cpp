@@ -138,6 +138,7 @@ void Smoother::refresh_constraints() {
     f.feature_angle_deg =
         options_.sso.variant == SsoVariant::Paper ? 180.0 : options_.surface.feature_angle_deg;
     f.corner_angle_deg = options_.boundary.corner_angle_deg;
+    f.min_quality = options_.surface.feature_min_quality;
     f.boundary_slides = options_.boundary.mode == BoundaryMode::Slide;
     surface_->refresh_constraints(mesh_.pinned);
     movable_ = surface_->movable();

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/quality/quality.h"
+
 namespace ms {
 
 Vec3 closest_point_on_segment(Vec3 p, Vec3 a, Vec3 b) {
@@ -40,6 +42,13 @@ FeatureLines::FeatureLines(const Mesh& mesh, const FeatureOptions& options)
   std::vector<Vec3> normals(mesh.num_elements());
   for (size_t e = 0; e < normals.size(); ++e) normals[e] = normalized(newell_normal(mesh, e));
   const double cos_feature = std::cos(options.feature_angle_deg * kPi / 180.0);
+  std::vector<double> quality;  // with a quality floor only: 0 judges every edge
+  if (options.min_quality > 0) {
+    quality.resize(mesh.num_elements());
+    for (size_t e = 0; e < quality.size(); ++e)
+      quality[e] = element_quality(mesh, e, Metric::RadiusRatio);
+  }
+  auto judged = [&](uint32_t e) { return quality.empty() || quality[e] >= options.min_quality; };
 
   std::vector<std::vector<uint32_t>> line_neighbours(nn);
   std::vector<uint8_t> fixed_boundary(nn, 0);
@@ -57,7 +66,8 @@ FeatureLines::FeatureLines(const Mesh& mesh, const FeatureOptions& options)
       // Dihedral angle above the threshold <=> the normals' cosine below cos(threshold). A
       // degenerate element (zero normal) has cosine 0 with anything: its edges count as
       // features whenever the threshold is below 90 degrees, which keeps such nodes still.
-      feature = options.feature_angle_deg < 180.0 &&
+      feature = options.feature_angle_deg < 180.0 && judged(uses[i].element) &&
+                judged(uses[i + 1].element) &&
                 dot(normals[uses[i].element], normals[uses[i + 1].element]) < cos_feature;
     }
     if (feature) {

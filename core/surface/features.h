@@ -18,6 +18,9 @@ struct FeatureOptions {
   /// 1,000 triangles has about 7 degrees, the bunny of assets/ a few percent of its edges above
   /// 30), well below the 90 degrees of a machined edge. 180 or more: no features.
   double feature_angle_deg = 30.0;
+  /// An interior edge is judged only when both its elements have at least this radius ratio
+  /// (0: every edge): a sliver's normal is noise, so its dihedral angles are too.
+  double min_quality = 0.0;
   /// A node on exactly two feature edges whose line turns by more than this stays fixed (a
   /// corner of the line); the planar engine's default for boundary corners.
   double corner_angle_deg = 20.0;

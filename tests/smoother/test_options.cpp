@@ -4,6 +4,7 @@
 // exactly when a row that needs it changed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,8 @@
 #include "core/mesh/error.h"
 #include "core/smoother/option_table.h"
 #include "core/smoother/smoother.h"
+#include "core/surface/features.h"
+#include "generate/generate_surface.h"
 #include "tests/support/cpu_cycle_backend.h"
 #include "tests/support/sso_test_meshes.h"
 
@@ -193,6 +196,7 @@ TEST(OptionTable, ValidateCatchesEveryNumericField) {
       {"guard-partial-rounds", [](SmoothOptions& o) { o.guard.partial_rounds = -1; }},
       {"corner-angle", [](SmoothOptions& o) { o.boundary.corner_angle_deg = 181; }},
       {"feature-angle", [&](SmoothOptions& o) { o.surface.feature_angle_deg = nan; }},
+      {"feature-min-quality", [](SmoothOptions& o) { o.surface.feature_min_quality = 1.5; }},
       {"max-deviation", [](SmoothOptions& o) { o.surface.max_deviation = 11; }},
       {"finish-rounds", [](SmoothOptions& o) { o.passes.rounds = 0; }},
       {"relax-rho",
@@ -291,6 +295,37 @@ TEST(SmootherOptions, SetOptionsRebuildsConstraintsExactlyWhenNeeded) {
     rebuilding_rows += row.rebuilds_constraints;
   }
   EXPECT_GE(rebuilding_rows, 5);  // variant, boundary, corner-angle, pins, feature-angle
+}
+
+// feature-min-quality (surfaces): on a coarse jittered sphere the slivers' normals make spurious
+// feature edges at the default 30 degrees (a sphere has none); judging edges only between
+// elements of radius ratio 0.3 or more removes them, and the nodes they fixed move again.
+TEST(FeatureMinQuality, RemovesTheSpuriousFeatureEdgesOfSlivers) {
+  NoisySphereOptions so;
+  so.subdivisions = 2;
+  so.jitter = 0.6;
+  Mesh sphere = generate_noisy_sphere(so).mesh;
+  build_topology(sphere);
+  double mean = 0, min = 0;
+  mean_min_quality(sphere, Metric::RadiusRatio, &mean, &min);
+  ASSERT_LT(min, 0.3);  // slivers
+
+  FeatureOptions every_edge;
+  FeatureOptions floored = every_edge;
+  floored.min_quality = 0.3;
+  EXPECT_GE(FeatureLines(sphere, every_edge).edges().size() / 2, 10u);
+  EXPECT_EQ(FeatureLines(sphere, floored).edges().size(), 0u);
+
+  // Through the option table and the Smoother: every node of the closed sphere moves.
+  SmoothOptions o;
+  Smoother s(sphere, o);
+  const auto moving = [](const Smoother& t) {
+    return size_t(std::count(t.movable().begin(), t.movable().end(), 1));
+  };
+  EXPECT_LT(moving(s), sphere.num_nodes());
+  ASSERT_EQ(set_option(o, "feature-min-quality", "0.3"), "");
+  s.set_options(o);
+  EXPECT_EQ(moving(s), sphere.num_nodes());
 }
 
 }  // namespace
