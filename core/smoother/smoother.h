@@ -103,7 +103,7 @@ class Smoother {
   const SmoothOptions& options() const { return options_; }
   /// Replaces the options, from the next cycle. Throws MeshError with validate()'s message (the
   /// options stay as they were); calls refresh_constraints() only when a changed option needs it
-  /// (OptionInfo::rebuilds_constraints: pins, boundary, corner angle, variant, feature angle).
+  /// (OptionInfo::rebuilds_constraints).
   void set_options(SmoothOptions options);
   /// Re-reads pins, boundary mode and corner angle from options() and mesh pins.
   void refresh_constraints();
