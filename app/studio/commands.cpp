@@ -1,14 +1,15 @@
 #include "app/studio/commands.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "app/studio/picking.h"
-#include "core/mesh/error.h"
 #include "core/io/atomic_file.h"
 #include "core/io/io.h"
+#include "core/mesh/error.h"
 
 namespace ms::studio {
 
@@ -28,7 +29,8 @@ bool valid_node(const Document& doc, long n) {
   return n >= 0 && size_t(n) < doc.mesh().num_nodes();
 }
 
-CommandResult open(Document& doc, const std::string& path) {
+// Reads and loads on this thread (scripts, tests); the window reads on a worker instead.
+CommandResult read_and_load(Document& doc, const std::string& path) {
   ReadReport report;
   Mesh mesh;
   const auto start = std::chrono::steady_clock::now();
@@ -49,7 +51,8 @@ CommandResult open(Document& doc, const std::string& path) {
                        " elements" + took);
 }
 
-CommandResult export_mesh(Document& doc, const std::string& path) {
+CommandResult export_mesh(Document& doc, const Command& cmd) {
+  const std::string& path = cmd.text;
   WriteOptions options;
   options.element_quality = doc.quality();
   const std::string pins = pins_path_for(path);
@@ -63,56 +66,443 @@ CommandResult export_mesh(Document& doc, const std::string& path) {
   return done(doc, "exported " + path + " (pins in " + pins + ")");
 }
 
-// Pin edits are undoable steps.
-CommandResult pin_edit(Document& doc, const Command& cmd) {
-  const Mesh& mesh = doc.mesh();
-  switch (cmd.kind) {
-    case CommandKind::Pin:
-    case CommandKind::Unpin:
-    case CommandKind::TogglePin: {
-      if (!valid_node(doc, cmd.n))
-        return fail(doc, "no node " + std::to_string(cmd.n) + " (the mesh has " +
-                             std::to_string(mesh.num_nodes()) + " nodes, numbered from 0)");
-      bool on = cmd.kind == CommandKind::Pin ||
-                (cmd.kind == CommandKind::TogglePin && !mesh.pinned[size_t(cmd.n)]);
-      doc.push_undo((on ? "pin " : "unpin ") + std::to_string(cmd.n));
-      doc.set_pinned(size_t(cmd.n), on);
-      return done(doc, (on ? "pinned node " : "unpinned node ") + std::to_string(cmd.n));
-    }
-    case CommandKind::PinBoundary:
-      doc.push_undo("pin boundary");
-      doc.pin_boundary();
-      return done(doc, "pinned all boundary nodes");
-    case CommandKind::UnpinAll:
-      doc.push_undo("unpin all");
-      doc.unpin_all();
-      return done(doc, "unpinned all nodes");
-    case CommandKind::PinSelection:
-    case CommandKind::UnpinSelection: {
-      bool on = cmd.kind == CommandKind::PinSelection;
-      doc.push_undo(on ? "pin selection" : "unpin selection");
-      for (size_t i = 0; i < mesh.num_nodes(); ++i)
-        if (doc.selected()[i]) doc.set_pinned(i, on);
-      return done(doc, std::string(on ? "pinned " : "unpinned ") +
-                           std::to_string(doc.num_selected()) + " selected nodes");
-    }
-    case CommandKind::LoadPins: {
-      std::vector<size_t> ids;
-      try {
-        ids = read_pins(cmd.text, mesh.num_nodes());
-      } catch (const MeshError& e) {
-        return fail(doc, std::string("cannot load pins: ") + e.what());
-      }
-      doc.push_undo("load pins");
-      doc.unpin_all();
-      for (size_t i : ids) doc.set_pinned(i, true);
-      return done(doc, "loaded " + std::to_string(ids.size()) + " pins from " + cmd.text);
-    }
-    default:
-      break;
-  }
-  return fail(doc, "internal: not a pin command");
+CommandResult no_message() {
+  return {true, ""};
 }
+
+CommandResult open_mesh(Document& doc, const Command& cmd) {
+  if (doc.background_jobs) {
+    doc.start_open_job(cmd.text);
+    return no_message();
+  }
+  return read_and_load(doc, cmd.text);
+}
+
+CommandResult screenshot(Document& doc, const Command& cmd) {
+  doc.pending_screenshot = cmd.text;
+  return no_message();
+}
+
+CommandResult quit(Document& doc, const Command&) {
+  doc.quit_requested = true;
+  return {true, "quit"};
+}
+
+// --- view ---
+
+CommandResult set_metric(Document& doc, const Command& cmd) {
+  auto m = parse_metric(cmd.text);
+  if (!m)
+    return fail(doc, "unknown metric '" + cmd.text +
+                         "' (auto, radius-ratio, mean-ratio, scaled-jacobian, min-angle)");
+  doc.set_metric(*m);
+  return done(doc, std::string("metric ") + metric_name(*m));
+}
+
+CommandResult set_colormap(Document& doc, const Command& cmd) {
+  auto id = render::parse_colormap(cmd.text);
+  if (!id)
+    return fail(doc, "unknown colour map '" + cmd.text + "' (viridis, turbo, coolwarm, grayscale)");
+  doc.view.colormap = *id;
+  return no_message();
+}
+
+CommandResult set_reversed(Document& doc, const Command& cmd) {
+  doc.view.reversed = cmd.n != 0;
+  return no_message();
+}
+
+CommandResult set_range(Document& doc, const Command& cmd) {
+  if (cmd.text == "auto") {
+    doc.view.range.mode = render::ColorRange::Mode::Auto;
+    if (doc.has_mesh()) doc.refresh_auto_range();
+  } else if (cmd.text == "unit") {
+    doc.view.range.mode = render::ColorRange::Mode::Unit;
+  } else if (cmd.text == "fixed") {
+    if (!(cmd.a < cmd.b)) return fail(doc, "colour range needs lo < hi");
+    doc.view.range = {render::ColorRange::Mode::Fixed, cmd.a, cmd.b};
+  } else {
+    return fail(doc, "colour range is auto, unit or two numbers");
+  }
+  return no_message();
+}
+
+CommandResult show_panels(Document& doc, const Command& cmd) {
+  doc.view.show_panels = cmd.n != 0;
+  return no_message();
+}
+
+// n < 0 toggles (the keys), else on/off.
+CommandResult show_edges(Document& doc, const Command& cmd) {
+  doc.view.show_edges = cmd.n < 0 ? !doc.view.show_edges : cmd.n != 0;
+  return no_message();
+}
+
+CommandResult show_ghost(Document& doc, const Command& cmd) {
+  doc.view.ghost = cmd.n < 0 ? !doc.view.ghost : cmd.n != 0;
+  return no_message();
+}
+
+CommandResult split_view(Document& doc, const Command& cmd) {
+  doc.view.split = cmd.n != 0;
+  doc.fit_requested = true;
+  return no_message();
+}
+
+CommandResult show_nodes(Document& doc, const Command& cmd) {
+  if (cmd.text == "none")
+    doc.view.nodes = NodeDisplay::None;
+  else if (cmd.text == "marked")
+    doc.view.nodes = NodeDisplay::Marked;
+  else if (cmd.text == "all")
+    doc.view.nodes = NodeDisplay::All;
+  else
+    return fail(doc, "nodes: none, marked or all");
+  return no_message();
+}
+
+CommandResult set_progressive(Document& doc, const Command& cmd) {
+  if (cmd.n < -1) return fail(doc, "progressive is on, off or a number of chunks >= 1");
+  doc.view.progressive_chunks = cmd.n;
+  return no_message();
+}
+
+CommandResult fit(Document& doc, const Command&) {
+  doc.fit_requested = true;
+  return no_message();
+}
+
+// --- pins and selection (pin edits are undoable steps) ---
+
+// on: pin; off: unpin; toggle: the opposite of the node's state.
+enum class PinChange { On, Off, Toggle };
+
+CommandResult pin_node(Document& doc, long n, PinChange change) {
+  const Mesh& mesh = doc.mesh();
+  if (!valid_node(doc, n))
+    return fail(doc, "no node " + std::to_string(n) + " (the mesh has " +
+                         std::to_string(mesh.num_nodes()) + " nodes, numbered from 0)");
+  const bool on =
+      change == PinChange::On || (change == PinChange::Toggle && !mesh.pinned[size_t(n)]);
+  doc.push_undo((on ? "pin " : "unpin ") + std::to_string(n));
+  doc.set_pinned(size_t(n), on);
+  return done(doc, (on ? "pinned node " : "unpinned node ") + std::to_string(n));
+}
+
+CommandResult pin(Document& doc, const Command& cmd) {
+  return pin_node(doc, cmd.n, PinChange::On);
+}
+
+CommandResult unpin(Document& doc, const Command& cmd) {
+  return pin_node(doc, cmd.n, PinChange::Off);
+}
+
+CommandResult toggle_pin(Document& doc, const Command& cmd) {
+  return pin_node(doc, cmd.n, PinChange::Toggle);
+}
+
+CommandResult pin_boundary(Document& doc, const Command&) {
+  doc.push_undo("pin boundary");
+  doc.pin_boundary();
+  return done(doc, "pinned all boundary nodes");
+}
+
+CommandResult unpin_all(Document& doc, const Command&) {
+  doc.push_undo("unpin all");
+  doc.unpin_all();
+  return done(doc, "unpinned all nodes");
+}
+
+CommandResult pin_selected(Document& doc, bool on) {
+  doc.push_undo(on ? "pin selection" : "unpin selection");
+  for (size_t i = 0; i < doc.mesh().num_nodes(); ++i)
+    if (doc.selected()[i]) doc.set_pinned(i, on);
+  return done(doc, std::string(on ? "pinned " : "unpinned ") + std::to_string(doc.num_selected()) +
+                       " selected nodes");
+}
+
+CommandResult pin_selection(Document& doc, const Command&) {
+  return pin_selected(doc, true);
+}
+
+CommandResult unpin_selection(Document& doc, const Command&) {
+  return pin_selected(doc, false);
+}
+
+CommandResult load_pins(Document& doc, const Command& cmd) {
+  std::vector<size_t> ids;
+  try {
+    ids = read_pins(cmd.text, doc.mesh().num_nodes());
+  } catch (const MeshError& e) {
+    return fail(doc, std::string("cannot load pins: ") + e.what());
+  }
+  doc.push_undo("load pins");
+  doc.unpin_all();
+  for (size_t i : ids) doc.set_pinned(i, true);
+  return done(doc, "loaded " + std::to_string(ids.size()) + " pins from " + cmd.text);
+}
+
+// n: 0 replaces the selection, 1 adds to it, 2 removes from it.
+CommandResult select_box(Document& doc, const Command& cmd) {
+  const Mesh& mesh = doc.mesh();
+  const double x0 = std::min(cmd.a, cmd.c), x1 = std::max(cmd.a, cmd.c);
+  const double y0 = std::min(cmd.b, cmd.d), y1 = std::max(cmd.b, cmd.d);
+  if (cmd.n == 0) doc.clear_selection();
+  if (mesh.dim == 3) {
+    // Half a mean edge of depth slack: a node on the surface it sits on is never hidden by
+    // its own faces, one on the far side of a body (many edges behind) always is.
+    for (size_t i : visible_nodes_in_box(mesh, doc.camera3d, doc.viewport3d, {x0, y0}, {x1, y1},
+                                         0.5 * doc.mean_edge()))
+      doc.set_selected(i, cmd.n != 2);
+  } else {
+    for (size_t i = 0; i < mesh.num_nodes(); ++i) {
+      const Vec3& p = mesh.points[i];
+      if (p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1) doc.set_selected(i, cmd.n != 2);
+    }
+  }
+  return {true, std::to_string(doc.num_selected()) + " nodes selected"};
+}
+
+CommandResult select_range(Document& doc, const Command& cmd) {
+  if (!(cmd.a <= cmd.b)) return fail(doc, "select-range needs A <= B");
+  const Mesh& mesh = doc.mesh();
+  doc.highlight = std::array<double, 2>{cmd.a, cmd.b};
+  doc.clear_selection();
+  size_t count = 0;
+  for (size_t e = 0; e < mesh.num_elements(); ++e) {
+    const double q = doc.quality()[e];
+    if (q < cmd.a || q > cmd.b) continue;
+    ++count;
+    const uint32_t* v = mesh.element(e);
+    for (int k = 0; k < mesh.element_size(e); ++k) doc.set_selected(v[k], true);
+  }
+  return done(doc, std::to_string(count) + " elements with quality in [" + std::to_string(cmd.a) +
+                       ", " + std::to_string(cmd.b) + "], " + std::to_string(doc.num_selected()) +
+                       " nodes selected");
+}
+
+CommandResult clear_selection(Document& doc, const Command&) {
+  doc.clear_selection();
+  doc.highlight.reset();
+  return no_message();
+}
+
+// n < 0 closes the inspector.
+CommandResult inspect(Document& doc, const Command& cmd) {
+  if (cmd.n < 0) {
+    doc.inspected.reset();
+    return no_message();
+  }
+  if (size_t(cmd.n) >= doc.mesh().num_elements())
+    return fail(doc, "no element " + std::to_string(cmd.n) + " (the mesh has " +
+                         std::to_string(doc.mesh().num_elements()) + ", numbered from 0)");
+  doc.inspected = size_t(cmd.n);
+  return no_message();
+}
+
+// --- history ---
+
+CommandResult undo(Document& doc, const Command&) {
+  if (!doc.undo()) return fail(doc, "nothing to undo");
+  return done(doc, "undo (cycle " + std::to_string(doc.cycle()) + ")");
+}
+
+CommandResult redo(Document& doc, const Command&) {
+  if (!doc.redo()) return fail(doc, "nothing to redo");
+  return done(doc, "redo (cycle " + std::to_string(doc.cycle()) + ")");
+}
+
+CommandResult jump_to_cycle(Document& doc, const Command& cmd) {
+  if (!doc.jump_to_cycle(cmd.n))
+    return fail(doc, "cycle " + std::to_string(cmd.n) + " is not in the history");
+  return done(doc, "at cycle " + std::to_string(doc.cycle()));
+}
+
+// --- smoothing options (live: they apply from the next cycle) ---
+
+CommandResult set_method(Document& doc, const Command& cmd) {
+  SmoothMethod m;
+  if (!parse_method(cmd.text, &m))
+    return fail(doc, "unknown method '" + cmd.text + "' (sso, getme, smart-laplace, laplace)");
+  doc.smooth_options().method = m;
+  return done(doc, std::string("method ") + method_name(m));
+}
+
+CommandResult set_stretch(Document& doc, const Command& cmd) {
+  if (!(cmd.a > 0 && cmd.a < 100)) return fail(doc, "stretch scale must be in (0, 100)");
+  doc.smooth_options().stretch = cmd.a;
+  return no_message();
+}
+
+CommandResult set_variant(Document& doc, const Command& cmd) {
+  SsoVariant v;
+  if (!parse_variant(cmd.text, &v))
+    return fail(doc, "unknown SSO variant '" + cmd.text + "' (default, paper)");
+  doc.smooth_options().variant = v;
+  return done(doc, std::string("SSO variant ") + variant_name(v));
+}
+
+CommandResult set_boundary(Document& doc, const Command& cmd) {
+  BoundaryMode b;
+  if (!parse_boundary(cmd.text, &b))
+    return fail(doc, "unknown boundary mode '" + cmd.text + "' (fixed, slide)");
+  doc.smooth_options().boundary = b;
+  return done(doc, std::string("boundary ") + boundary_name(b));
+}
+
+CommandResult set_guard(Document& doc, const Command& cmd) {
+  doc.smooth_options().guard = cmd.n != 0;
+  return no_message();
+}
+
+CommandResult set_finish_pass(Document& doc, const Command& cmd) {
+  doc.smooth_options().finish = cmd.n != 0;
+  return no_message();
+}
+
+CommandResult set_project(Document& doc, const Command& cmd) {
+  doc.smooth_options().project = cmd.n != 0;
+  return done(doc, std::string("projection onto the loaded surface ") + (cmd.n ? "on" : "off"));
+}
+
+CommandResult set_feature_angle(Document& doc, const Command& cmd) {
+  if (!(cmd.a >= 0 && cmd.a <= 180)) return fail(doc, "feature angle must be in [0, 180] degrees");
+  doc.smooth_options().feature_angle_deg = cmd.a;
+  char line[64];
+  std::snprintf(line, sizeof line, "feature angle %.1f degrees", cmd.a);
+  return done(doc, line);
+}
+
+CommandResult set_max_deviation(Document& doc, const Command& cmd) {
+  if (!(cmd.a >= 0 && cmd.a < 100))
+    return fail(doc, "max deviation must be in [0, 100) mean edge lengths (0: off)");
+  doc.smooth_options().max_deviation = cmd.a;
+  char line[64];
+  std::snprintf(line, sizeof line, "max deviation %.4g mean edge lengths", cmd.a);
+  return done(doc, line);
+}
+
+// --- cycles ---
+
+CommandResult step(Document& doc, const Command& cmd) {
+  if (cmd.n < 1 || cmd.n > 100000) return fail(doc, "step wants a number of cycles >= 1");
+  std::vector<CycleReport> reports;
+  try {
+    if (doc.background_jobs) {
+      doc.start_step_job(int(cmd.n));
+      return no_message();
+    }
+    reports = doc.step(int(cmd.n));
+  } catch (const MeshError& e) {
+    doc.playing = false;
+    return fail(doc, std::string("cannot smooth: ") + e.what());
+  }
+  const CycleReport& r = reports.back();
+  double seconds = 0;
+  for (const CycleReport& c : reports) seconds += c.seconds;
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "cycle %ld: mean %.4f, min %.4f, %zu invalid, %zu reset (%.1f ms per cycle)",
+                doc.cycle(), r.mean_quality, r.min_quality, r.invalid, r.nodes_reset,
+                1000 * seconds / double(reports.size()));
+  return done(doc, line);
+}
+
+CommandResult finish(Document& doc, const Command&) {
+  FinishReport r;
+  try {
+    r = doc.finish();
+  } catch (const MeshError& e) {
+    return fail(doc, std::string("cannot smooth: ") + e.what());
+  }
+  char line[200];
+  std::snprintf(line, sizeof line, "worst-element pass: %zu moves accepted, min %.4f -> %.4f%s",
+                r.accepted, r.min_before, r.min_after, r.skipped ? " (skipped: tangled)" : "");
+  return done(doc, line);
+}
+
+CommandResult play(Document& doc, const Command&) {
+  doc.playing = true;
+  return no_message();
+}
+
+CommandResult pause(Document& doc, const Command&) {
+  doc.playing = false;
+  return no_message();
+}
+
+CommandResult toggle_play(Document& doc, const Command&) {
+  doc.playing = !doc.playing;
+  return no_message();
+}
+
+CommandResult reset(Document& doc, const Command&) {
+  doc.playing = false;
+  doc.reset_to_original();
+  return done(doc, "reset to the original positions");
+}
+
+CommandResult cancel(Document& doc, const Command&) {
+  doc.cancel_job();
+  return no_message();
+}
+
+using K = CommandKind;
+using A = ScriptArgs;
+constexpr bool kMesh = true, kNoMesh = false;   // needs_mesh
+constexpr bool kIdle = true, kAnyTime = false;  // refused_while_busy
+
+const std::vector<CommandInfo> kCommands = {
+    // {kind, script word, arguments, script args, needs_mesh, refused_while_busy, handler}
+    {K::Open, "open", "PATH", A::Path, kNoMesh, kIdle, open_mesh},
+    {K::Export, "export", "PATH", A::Path, kMesh, kAnyTime, export_mesh},
+    {K::Screenshot, "screenshot", "PATH.png", A::Path, kMesh, kAnyTime, screenshot},
+    {K::Quit, "quit", "", A::None, kNoMesh, kAnyTime, quit},
+    {K::SetMetric, "metric", "M", A::Word, kMesh, kIdle, set_metric},
+    {K::SetColormap, "colormap", "NAME", A::Word, kNoMesh, kAnyTime, set_colormap},
+    {K::SetReversed, "reverse", "on|off", A::OnOff, kNoMesh, kAnyTime, set_reversed},
+    {K::SetRange, "range", "auto|unit|LO HI", A::ColourRange, kNoMesh, kAnyTime, set_range},
+    {K::ShowPanels, "panels", "on|off", A::OnOff, kNoMesh, kAnyTime, show_panels},
+    {K::ShowEdges, "edges", "on|off", A::OnOff, kNoMesh, kAnyTime, show_edges},
+    {K::ShowGhost, "ghost", "on|off", A::OnOff, kNoMesh, kAnyTime, show_ghost},
+    {K::SplitView, "split", "on|off", A::OnOff, kNoMesh, kAnyTime, split_view},
+    {K::ShowNodes, "nodes", "none|marked|all", A::Word, kNoMesh, kAnyTime, show_nodes},
+    {K::Fit, "fit", "", A::None, kNoMesh, kAnyTime, fit},
+    {K::SetProgressive, "progressive", "on|off|CHUNKS", A::Chunks, kNoMesh, kAnyTime,
+     set_progressive},
+    {K::Pin, "pin", "ID", A::Integer, kMesh, kIdle, pin},
+    {K::Unpin, "unpin", "ID", A::Integer, kMesh, kIdle, unpin},
+    {K::TogglePin, nullptr, "", A::Integer, kMesh, kIdle, toggle_pin},
+    {K::PinBoundary, "pin-boundary", "", A::None, kMesh, kIdle, pin_boundary},
+    {K::UnpinAll, "unpin-all", "", A::None, kMesh, kIdle, unpin_all},
+    {K::PinSelection, "pin-selection", "", A::None, kMesh, kIdle, pin_selection},
+    {K::UnpinSelection, "unpin-selection", "", A::None, kMesh, kIdle, unpin_selection},
+    {K::LoadPins, "load-pins", "PATH", A::Path, kMesh, kIdle, load_pins},
+    {K::SelectBox, "select-box", "X0 Y0 X1 Y1", A::Box, kMesh, kAnyTime, select_box},
+    {K::SelectRange, "select-range", "A B", A::Interval, kMesh, kAnyTime, select_range},
+    {K::ClearSelection, "clear-selection", "", A::None, kMesh, kAnyTime, clear_selection},
+    {K::Inspect, "inspect", "ELEMENT", A::Integer, kMesh, kAnyTime, inspect},
+    {K::SetMethod, "method", "sso|getme|smart-laplace|laplace", A::Word, kMesh, kAnyTime,
+     set_method},
+    {K::SetVariant, "variant", "default|paper", A::Word, kMesh, kAnyTime, set_variant},
+    {K::SetStretch, "stretch", "SIGMA", A::Number, kMesh, kAnyTime, set_stretch},
+    {K::SetBoundary, "boundary", "fixed|slide", A::Word, kMesh, kAnyTime, set_boundary},
+    {K::SetGuard, "guard", "on|off", A::OnOff, kMesh, kAnyTime, set_guard},
+    {K::SetFinishPass, "finish-pass", "on|off", A::OnOff, kMesh, kAnyTime, set_finish_pass},
+    {K::SetProject, "project", "on|off", A::OnOff, kMesh, kAnyTime, set_project},
+    {K::SetFeatureAngle, "feature-angle", "DEG", A::Number, kMesh, kAnyTime, set_feature_angle},
+    {K::SetMaxDeviation, "max-deviation", "D", A::Number, kMesh, kAnyTime, set_max_deviation},
+    {K::Step, "step", "[N]", A::Cycles, kMesh, kIdle, step},
+    {K::Finish, "finish", "", A::None, kMesh, kIdle, finish},
+    {K::Reset, "reset", "", A::None, kMesh, kIdle, reset},
+    {K::JumpToCycle, "jump", "CYCLE", A::Integer, kMesh, kIdle, jump_to_cycle},
+    {K::Undo, "undo", "", A::None, kMesh, kIdle, undo},
+    {K::Redo, "redo", "", A::None, kMesh, kIdle, redo},
+    {K::Play, nullptr, "", A::None, kMesh, kAnyTime, play},
+    {K::Pause, nullptr, "", A::None, kMesh, kAnyTime, pause},
+    {K::TogglePlay, nullptr, "", A::None, kMesh, kAnyTime, toggle_play},
+    {K::Cancel, nullptr, "", A::None, kMesh, kAnyTime, cancel},
+};
 
 }  // namespace
 
@@ -161,288 +551,24 @@ std::vector<size_t> read_pins(const std::string& path, size_t num_nodes) {
   return ids;
 }
 
-CommandResult apply(Document& doc, const Command& cmd) {
-  switch (cmd.kind) {
-    case CommandKind::Open:
-      if (doc.busy()) return fail(doc, "busy: " + doc.job_label() + " (Cancel first)");
-      if (doc.background_jobs) {
-        doc.start_open_job(cmd.text);
-        return {true, ""};
-      }
-      return open(doc, cmd.text);
-    case CommandKind::Quit:
-      doc.quit_requested = true;
-      return {true, "quit"};
-    case CommandKind::SetColormap: {
-      auto id = render::parse_colormap(cmd.text);
-      if (!id)
-        return fail(doc,
-                    "unknown colour map '" + cmd.text + "' (viridis, turbo, coolwarm, grayscale)");
-      doc.view.colormap = *id;
-      return {true, ""};
-    }
-    case CommandKind::SetReversed:
-      doc.view.reversed = cmd.n != 0;
-      return {true, ""};
-    case CommandKind::SetRange:
-      if (cmd.text == "auto") {
-        doc.view.range.mode = render::ColorRange::Mode::Auto;
-        if (doc.has_mesh()) doc.refresh_auto_range();
-      } else if (cmd.text == "unit") {
-        doc.view.range.mode = render::ColorRange::Mode::Unit;
-      } else if (cmd.text == "fixed") {
-        if (!(cmd.a < cmd.b)) return fail(doc, "colour range needs lo < hi");
-        doc.view.range = {render::ColorRange::Mode::Fixed, cmd.a, cmd.b};
-      } else {
-        return fail(doc, "colour range is auto, unit or two numbers");
-      }
-      return {true, ""};
-    case CommandKind::ShowPanels:
-      doc.view.show_panels = cmd.n != 0;
-      return {true, ""};
-    case CommandKind::SetProgressive:
-      if (cmd.n < -1) return fail(doc, "progressive is on, off or a number of chunks >= 1");
-      doc.view.progressive_chunks = cmd.n;
-      return {true, ""};
-    case CommandKind::ShowEdges:
-      doc.view.show_edges = cmd.n < 0 ? !doc.view.show_edges : cmd.n != 0;
-      return {true, ""};
-    case CommandKind::ShowGhost:
-      doc.view.ghost = cmd.n < 0 ? !doc.view.ghost : cmd.n != 0;
-      return {true, ""};
-    case CommandKind::SplitView:
-      doc.view.split = cmd.n != 0;
-      doc.fit_requested = true;
-      return {true, ""};
-    case CommandKind::ShowNodes:
-      if (cmd.text == "none")
-        doc.view.nodes = NodeDisplay::None;
-      else if (cmd.text == "marked")
-        doc.view.nodes = NodeDisplay::Marked;
-      else if (cmd.text == "all")
-        doc.view.nodes = NodeDisplay::All;
-      else
-        return fail(doc, "nodes: none, marked or all");
-      return {true, ""};
-    case CommandKind::Fit:
-      doc.fit_requested = true;
-      return {true, ""};
-    default:
-      break;
-  }
+const std::vector<CommandInfo>& command_table() {
+  return kCommands;
+}
 
-  if (!doc.has_mesh()) return fail(doc, "no mesh is open");
-  if (doc.busy()) {
-    switch (cmd.kind) {
-      case CommandKind::Open:
-      case CommandKind::SetMetric:
-      case CommandKind::Pin:
-      case CommandKind::Unpin:
-      case CommandKind::TogglePin:
-      case CommandKind::PinBoundary:
-      case CommandKind::UnpinAll:
-      case CommandKind::PinSelection:
-      case CommandKind::UnpinSelection:
-      case CommandKind::LoadPins:
-      case CommandKind::Undo:
-      case CommandKind::Redo:
-      case CommandKind::JumpToCycle:
-      case CommandKind::Step:
-      case CommandKind::Finish:
-      case CommandKind::Reset:
-        return fail(doc, "busy: " + doc.job_label() + " (Cancel first)");
-      default:
-        break;
-    }
-  }
-  switch (cmd.kind) {
-    case CommandKind::Export:
-      return export_mesh(doc, cmd.text);
-    case CommandKind::Screenshot:
-      doc.pending_screenshot = cmd.text;
-      return {true, ""};
-    case CommandKind::SetMetric: {
-      auto m = parse_metric(cmd.text);
-      if (!m)
-        return fail(doc, "unknown metric '" + cmd.text +
-                             "' (auto, radius-ratio, mean-ratio, scaled-jacobian, min-angle)");
-      doc.set_metric(*m);
-      return done(doc, std::string("metric ") + metric_name(*m));
-    }
-    case CommandKind::Pin:
-    case CommandKind::Unpin:
-    case CommandKind::TogglePin:
-    case CommandKind::PinBoundary:
-    case CommandKind::UnpinAll:
-    case CommandKind::PinSelection:
-    case CommandKind::UnpinSelection:
-    case CommandKind::LoadPins:
-      return pin_edit(doc, cmd);
-    case CommandKind::SelectBox: {
-      const Mesh& mesh = doc.mesh();
-      double x0 = std::min(cmd.a, cmd.c), x1 = std::max(cmd.a, cmd.c);
-      double y0 = std::min(cmd.b, cmd.d), y1 = std::max(cmd.b, cmd.d);
-      if (cmd.n == 0) doc.clear_selection();
-      if (mesh.dim == 3) {
-        // Half a mean edge of depth slack: a node on the surface it sits on is never hidden by
-        // its own faces, one on the far side of a body (many edges behind) always is.
-        for (size_t i : visible_nodes_in_box(mesh, doc.camera3d, doc.viewport3d, {x0, y0}, {x1, y1},
-                                             0.5 * doc.mean_edge()))
-          doc.set_selected(i, cmd.n != 2);
-        return {true, std::to_string(doc.num_selected()) + " nodes selected"};
-      }
-      for (size_t i = 0; i < mesh.num_nodes(); ++i) {
-        const Vec3& p = mesh.points[i];
-        if (p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1) doc.set_selected(i, cmd.n != 2);
-      }
-      return {true, std::to_string(doc.num_selected()) + " nodes selected"};
-    }
-    case CommandKind::SelectRange: {
-      if (!(cmd.a <= cmd.b)) return fail(doc, "select-range needs A <= B");
-      const Mesh& mesh = doc.mesh();
-      doc.highlight = std::array<double, 2>{cmd.a, cmd.b};
-      doc.clear_selection();
-      size_t count = 0;
-      for (size_t e = 0; e < mesh.num_elements(); ++e) {
-        double q = doc.quality()[e];
-        if (q < cmd.a || q > cmd.b) continue;
-        ++count;
-        const uint32_t* v = mesh.element(e);
-        for (int k = 0; k < mesh.element_size(e); ++k) doc.set_selected(v[k], true);
-      }
-      return done(doc, std::to_string(count) + " elements with quality in [" +
-                           std::to_string(cmd.a) + ", " + std::to_string(cmd.b) + "], " +
-                           std::to_string(doc.num_selected()) + " nodes selected");
-    }
-    case CommandKind::Inspect:
-      if (cmd.n < 0) {
-        doc.inspected.reset();
-        return {true, ""};
-      }
-      if (size_t(cmd.n) >= doc.mesh().num_elements())
-        return fail(doc, "no element " + std::to_string(cmd.n) + " (the mesh has " +
-                             std::to_string(doc.mesh().num_elements()) + ", numbered from 0)");
-      doc.inspected = size_t(cmd.n);
-      return {true, ""};
-    case CommandKind::ClearSelection:
-      doc.clear_selection();
-      doc.highlight.reset();
-      return {true, ""};
-    case CommandKind::SetMethod: {
-      SmoothMethod m;
-      if (!parse_method(cmd.text, &m))
-        return fail(doc, "unknown method '" + cmd.text + "' (sso, getme, smart-laplace, laplace)");
-      doc.smooth_options().method = m;
-      return done(doc, std::string("method ") + method_name(m));
-    }
-    case CommandKind::SetStretch:
-      if (!(cmd.a > 0 && cmd.a < 100)) return fail(doc, "stretch scale must be in (0, 100)");
-      doc.smooth_options().stretch = cmd.a;
-      return {true, ""};
-    case CommandKind::SetVariant: {
-      SsoVariant v;
-      if (!parse_variant(cmd.text, &v))
-        return fail(doc, "unknown SSO variant '" + cmd.text + "' (default, paper)");
-      doc.smooth_options().variant = v;
-      return done(doc, std::string("SSO variant ") + variant_name(v));
-    }
-    case CommandKind::SetBoundary: {
-      BoundaryMode b;
-      if (!parse_boundary(cmd.text, &b))
-        return fail(doc, "unknown boundary mode '" + cmd.text + "' (fixed, slide)");
-      doc.smooth_options().boundary = b;
-      return done(doc, std::string("boundary ") + boundary_name(b));
-    }
-    case CommandKind::SetGuard:
-      doc.smooth_options().guard = cmd.n != 0;
-      return {true, ""};
-    case CommandKind::SetFinishPass:
-      doc.smooth_options().finish = cmd.n != 0;
-      return {true, ""};
-    case CommandKind::SetProject:
-      doc.smooth_options().project = cmd.n != 0;
-      return done(doc, std::string("projection onto the loaded surface ") + (cmd.n ? "on" : "off"));
-    case CommandKind::SetFeatureAngle: {
-      if (!(cmd.a >= 0 && cmd.a <= 180))
-        return fail(doc, "feature angle must be in [0, 180] degrees");
-      doc.smooth_options().feature_angle_deg = cmd.a;
-      char line[64];
-      std::snprintf(line, sizeof line, "feature angle %.1f degrees", cmd.a);
-      return done(doc, line);
-    }
-    case CommandKind::SetMaxDeviation: {
-      if (!(cmd.a >= 0 && cmd.a < 100))
-        return fail(doc, "max deviation must be in [0, 100) mean edge lengths (0: off)");
-      doc.smooth_options().max_deviation = cmd.a;
-      char line[64];
-      std::snprintf(line, sizeof line, "max deviation %.4g mean edge lengths", cmd.a);
-      return done(doc, line);
-    }
-    case CommandKind::Step: {
-      if (cmd.n < 1 || cmd.n > 100000) return fail(doc, "step wants a number of cycles >= 1");
-      std::vector<CycleReport> reports;
-      try {
-        if (doc.background_jobs) {
-          doc.start_step_job(int(cmd.n));
-          return {true, ""};
-        }
-        reports = doc.step(int(cmd.n));
-      } catch (const MeshError& e) {
-        doc.playing = false;
-        return fail(doc, std::string("cannot smooth: ") + e.what());
-      }
-      const CycleReport& r = reports.back();
-      double seconds = 0;
-      for (const CycleReport& c : reports) seconds += c.seconds;
-      char line[200];
-      std::snprintf(line, sizeof line,
-                    "cycle %ld: mean %.4f, min %.4f, %zu invalid, %zu reset (%.1f ms per cycle)",
-                    doc.cycle(), r.mean_quality, r.min_quality, r.invalid, r.nodes_reset,
-                    1000 * seconds / double(reports.size()));
-      return done(doc, line);
-    }
-    case CommandKind::Finish: {
-      FinishReport r;
-      try {
-        r = doc.finish();
-      } catch (const MeshError& e) {
-        return fail(doc, std::string("cannot smooth: ") + e.what());
-      }
-      char line[200];
-      std::snprintf(line, sizeof line, "worst-element pass: %zu moves accepted, min %.4f -> %.4f%s",
-                    r.accepted, r.min_before, r.min_after, r.skipped ? " (skipped: tangled)" : "");
-      return done(doc, line);
-    }
-    case CommandKind::Play:
-      doc.playing = true;
-      return {true, ""};
-    case CommandKind::Pause:
-      doc.playing = false;
-      return {true, ""};
-    case CommandKind::TogglePlay:
-      doc.playing = !doc.playing;
-      return {true, ""};
-    case CommandKind::Cancel:
-      doc.cancel_job();
-      return {true, ""};
-    case CommandKind::Reset:
-      doc.playing = false;
-      doc.reset_to_original();
-      return done(doc, "reset to the original positions");
-    case CommandKind::JumpToCycle:
-      if (!doc.jump_to_cycle(cmd.n))
-        return fail(doc, "cycle " + std::to_string(cmd.n) + " is not in the history");
-      return done(doc, "at cycle " + std::to_string(doc.cycle()));
-    case CommandKind::Undo:
-      if (!doc.undo()) return fail(doc, "nothing to undo");
-      return done(doc, "undo (cycle " + std::to_string(doc.cycle()) + ")");
-    case CommandKind::Redo:
-      if (!doc.redo()) return fail(doc, "nothing to redo");
-      return done(doc, "redo (cycle " + std::to_string(doc.cycle()) + ")");
-    default:
-      break;
-  }
-  return fail(doc, "internal: unhandled command");
+const CommandInfo* find_command(std::string_view word) {
+  for (const CommandInfo& c : kCommands)
+    if (c.word && word == c.word) return &c;
+  return nullptr;
+}
+
+CommandResult apply(Document& doc, const Command& cmd) {
+  const auto row = std::find_if(kCommands.begin(), kCommands.end(),
+                                [&](const CommandInfo& c) { return c.kind == cmd.kind; });
+  if (row == kCommands.end()) return fail(doc, "internal: a command without a row in the table");
+  if (row->needs_mesh && !doc.has_mesh()) return fail(doc, "no mesh is open");
+  if (row->refused_while_busy && doc.busy())
+    return fail(doc, "busy: " + doc.job_label() + " (Cancel first)");
+  return row->handler(doc, cmd);
 }
 
 }  // namespace ms::studio

@@ -2,6 +2,8 @@
 // and the script mode all build a Command and hand it to apply(). GL-free.
 #pragma once
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "app/studio/document.h"
 
@@ -12,15 +14,15 @@ enum class CommandKind {
   Export,      ///< text: output path (format by extension); also writes the pins file
   Screenshot,  ///< text: PNG path; taken after the next frame is drawn
   Quit,
-  SetMetric,    ///< text: metric name
-  SetColormap,  ///< text: colour map name
-  SetReversed,  ///< n: 0/1
-  SetRange,     ///< text "auto" | "unit" | "fixed" with a, b
-  ShowPanels,   ///< n: 0/1
-  ShowEdges,    ///< n: 0/1, -1 toggles
-  ShowGhost,    ///< n: 0/1 original edges over the current mesh, -1 toggles
-  SplitView,    ///< n: 0/1 original | now side by side
-  ShowNodes,    ///< text: "none" | "marked" | "all"
+  SetMetric,       ///< text: metric name
+  SetColormap,     ///< text: colour map name
+  SetReversed,     ///< n: 0/1
+  SetRange,        ///< text "auto" | "unit" | "fixed" with a, b
+  ShowPanels,      ///< n: 0/1
+  ShowEdges,       ///< n: 0/1, -1 toggles
+  ShowGhost,       ///< n: 0/1 original edges over the current mesh, -1 toggles
+  SplitView,       ///< n: 0/1 original | now side by side
+  ShowNodes,       ///< text: "none" | "marked" | "all"
   SetProgressive,  ///< n: chunks per frame of the full redraw (0 budget, -1 one frame)
   Fit,
   Pin,        ///< n: node index
@@ -38,19 +40,20 @@ enum class CommandKind {
   Inspect,  ///< n: element shown in the SSO inspector (-1: none)
   Undo,
   Redo,
-  JumpToCycle,    ///< n: cycle number (back or forward through the history)
-  SetMethod,      ///< text: sso | getme | smart-laplace | laplace
-  SetStretch,     ///< a: stretch scale sigma (eq. 4), > 0
-  SetVariant,     ///< text: default | paper (SSO)
-  SetBoundary,    ///< text: fixed | slide
-  SetGuard,       ///< n: 0/1 validity guard
-  SetFinishPass,  ///< n: 0/1 worst-element pass in runs
+  JumpToCycle,      ///< n: cycle number (back or forward through the history)
+  SetMethod,        ///< text: sso | getme | smart-laplace | laplace
+  SetStretch,       ///< a: stretch scale sigma (eq. 4), > 0
+  SetVariant,       ///< text: default | paper (SSO)
+  SetBoundary,      ///< text: fixed | slide
+  SetGuard,         ///< n: 0/1 validity guard
+  SetFinishPass,    ///< n: 0/1 worst-element pass in runs
   SetProject,       ///< n: 0/1 surfaces: project moved nodes back onto the loaded surface
-  SetFeatureAngle,  ///< a: surfaces: dihedral angle (degrees, [0, 180]) above which edges are features
+  SetFeatureAngle,  ///< a: surfaces: dihedral angle (degrees, [0, 180]) above which edges are
+                    ///< features
   SetMaxDeviation,  ///< a: surfaces: geometric guard, mean edge lengths (>= 0; 0 = off)
-  Step,           ///< n: cycles (one undoable step)
-  Finish,         ///< the worst-element pass now
-  Play,           ///< cycles run continuously, one per frame
+  Step,             ///< n: cycles (one undoable step)
+  Finish,           ///< the worst-element pass now
+  Play,             ///< cycles run continuously, one per frame
   Pause,
   TogglePlay,
   Reset,   ///< back to the positions as loaded (undoable)
@@ -69,8 +72,42 @@ struct CommandResult {
   std::string message;  ///< what happened, or what went wrong (one line)
 };
 
-/// Runs one command on the document. Never throws for bad input: a failure is reported in the
-/// result (and the log), and the document stays as it was.
+/// How the script parser (script.cpp) reads a command's arguments into the Command.
+enum class ScriptArgs {
+  None,         ///< no argument
+  Path,         ///< the rest of the line, spaces kept: text
+  Word,         ///< one word: text
+  OnOff,        ///< on|off (1|0, true|false): n
+  Integer,      ///< n
+  Number,       ///< a
+  Interval,     ///< two numbers: a, b
+  Box,          ///< four numbers: a, b, c, d
+  ColourRange,  ///< auto|unit: text; or LO HI: text "fixed", a, b
+  Chunks,       ///< on|off|N (N >= 1): n = 0 | -1 | N
+  Cycles,       ///< [N] (N >= 1, default 1): n
+};
+
+/// One row of the command table: what a command needs before it runs, and what runs it.
+struct CommandInfo {
+  CommandKind kind;
+  const char* word;  ///< its script word; nullptr for a command only the UI issues
+  const char* args;  ///< the arguments as the usage shows them ("" for none)
+  ScriptArgs script_args;
+  bool needs_mesh;          ///< refused ("no mesh is open") without a mesh
+  bool refused_while_busy;  ///< refused while a background job runs (it would race the job)
+  CommandResult (*handler)(Document&, const Command&);  ///< runs once the checks passed
+};
+
+/// Every command, in the order the script usage lists them. Adding a command is one row here
+/// (commands.cpp) and its handler.
+const std::vector<CommandInfo>& command_table();
+
+/// The row whose script word is `word`; nullptr if none.
+const CommandInfo* find_command(std::string_view word);
+
+/// Runs one command on the document: its row's checks (mesh, busy), then its handler. Never
+/// throws for bad input: a failure is reported in the result (and the log), and the document
+/// stays as it was.
 CommandResult apply(Document& doc, const Command& cmd);
 
 /// The pins file written next to an exported mesh: "out.off" -> "out.pins".

@@ -20,7 +20,7 @@ void usage(FILE* out) {
                "  --script FILE  run FILE's commands (one a line) in a window, then exit;\n"
                "                 exit 0 on success, 2 with FILE:LINE: message on the first error\n"
                "script commands:\n%s\n",
-               ms::studio::script_usage());
+               ms::studio::script_usage().c_str());
 }
 
 }  // namespace

@@ -35,7 +35,8 @@ struct ScriptLine {
 /// Parses a whole script file. Throws MeshError "FILE:LINE: what" on the first bad line.
 std::vector<ScriptLine> read_script(const std::string& path);
 
-/// The script commands with their arguments, for --help and the docs.
-const char* script_usage();
+/// The script commands with their arguments (from the command table) and the window's own
+/// lines, for --help and the docs.
+const std::string& script_usage();
 
 }  // namespace ms::studio

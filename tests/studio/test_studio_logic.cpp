@@ -6,17 +6,18 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 #include <random>
+#include <set>
 
 #include "app/studio/commands.h"
 #include "app/studio/document.h"
 #include "app/studio/picking.h"
 #include "app/studio/script.h"
 #include "app/studio/settings.h"
-#include "core/mesh/error.h"
 #include "core/io/io.h"
+#include "core/mesh/error.h"
 #include "render/colormap.h"
 #include "render/triangulate.h"
 
@@ -272,6 +273,55 @@ TEST(StudioScript, ParsesCommandsAndRejectsBadLines) {
     EXPECT_THROW(parse_script_line(bad), std::invalid_argument) << bad;
 }
 
+// An argument each form accepts, so that every word of the command table can be tried.
+std::string sample_args(ScriptArgs form) {
+  switch (form) {
+    case ScriptArgs::None:
+    case ScriptArgs::Cycles:
+      return "";
+    case ScriptArgs::Path:
+      return "my meshes/a.off";
+    case ScriptArgs::Word:
+      return "x";
+    case ScriptArgs::OnOff:
+    case ScriptArgs::Chunks:
+      return "on";
+    case ScriptArgs::Integer:
+      return "3";
+    case ScriptArgs::Number:
+      return "0.5";
+    case ScriptArgs::Interval:
+      return "0 1";
+    case ScriptArgs::Box:
+      return "0 0 1 1";
+    case ScriptArgs::ColourRange:
+      return "auto";
+  }
+  return "";
+}
+
+TEST(StudioScript, EveryWordOfTheCommandTableParsesAndIsInTheUsage) {
+  std::set<std::string> words;
+  std::set<CommandKind> kinds;
+  for (const CommandInfo& row : command_table()) {
+    EXPECT_TRUE(kinds.insert(row.kind).second) << "two rows for one kind";
+    if (!row.word) continue;
+    EXPECT_TRUE(words.insert(row.word).second) << row.word << " twice";
+    EXPECT_EQ(find_command(row.word), &row);
+    EXPECT_NE(script_usage().find(row.word), std::string::npos) << row.word;
+    const std::string line = std::string(row.word) + " " + sample_args(row.script_args);
+    const std::optional<Command> c = parse_script_line(line);
+    ASSERT_TRUE(c) << line;
+    EXPECT_EQ(c->kind, row.kind) << line;
+    if (row.script_args != ScriptArgs::Path) {  // a path takes the rest of the line
+      EXPECT_THROW(parse_script_line(line + " 1 2 3 4 5"), std::invalid_argument) << line;
+    }
+  }
+  EXPECT_FALSE(find_command("frobnicate"));
+  for (const char* directive : {"frames N", "interactive on|off", "wait-answer", "drop PATH"})
+    EXPECT_NE(script_usage().find(directive), std::string::npos) << directive;
+}
+
 TEST(StudioScript, FileErrorsNameTheLine) {
   const std::string path = ::testing::TempDir() + "studio_bad_script.txt";
   std::ofstream(path) << "# header\nfit\n\nstep two\n";
@@ -497,6 +547,32 @@ TEST(StudioDocument, CancelStopsBackgroundCyclesAndKeepsThoseDone) {
   EXPECT_FALSE(doc.busy());
   EXPECT_LT(doc.cycle(), 100000);
   EXPECT_EQ(doc.convergence().size(), size_t(doc.cycle()) + 1);
+}
+
+TEST(StudioCommands, TheTableRefusesWithoutAMeshAndWhileBusyBeforeTheHandlerRuns) {
+  Document empty;
+  for (const CommandInfo& row : command_table()) {
+    if (!row.needs_mesh) continue;
+    CommandResult r = apply(empty, command(row.kind, 1));
+    EXPECT_FALSE(r.ok) << (row.word ? row.word : "");
+    EXPECT_EQ(r.message, "no mesh is open");
+  }
+  Document doc;
+  doc.load(perturbed_grid(20), "grid");
+  doc.background_jobs = true;
+  ASSERT_TRUE(apply(doc, command(CommandKind::Step, 100000)).ok);
+  ASSERT_TRUE(doc.busy());
+  for (const CommandInfo& row : command_table()) {
+    if (!row.refused_while_busy) continue;
+    CommandResult r = apply(doc, command(row.kind, 1));
+    EXPECT_FALSE(r.ok) << (row.word ? row.word : "");
+    EXPECT_EQ(r.message, "busy: cycles (Cancel first)");
+  }
+  EXPECT_EQ(doc.undo_depth(), 0u);  // no refused pin edit, undo or reset left a trace
+  EXPECT_EQ(doc.cycle(), 0);
+  ASSERT_TRUE(apply(doc, command(CommandKind::Cancel)).ok);
+  doc.finish_job();
+  EXPECT_FALSE(doc.busy());
 }
 
 // --- settings ----------------------------------------------------------------------------------
