@@ -20,6 +20,7 @@ if(MESHSMOOTH_STUDIO AND TARGET meshsmooth_render)
   # The editor's state and command path: no GL, so tests drive it without a window.
   set(studio_logic_sources
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/commands.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/document.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/studio/history.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/job_runner.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/picking.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/script.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/settings.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/camera3d.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/geometric_error.cpp)

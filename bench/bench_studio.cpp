@@ -128,7 +128,7 @@ Scene& scene(int which) {
     s->renderer->update_quality(s->doc.quality());
     s->renderer->update_node_flags(s->doc.node_flags());
     auto b = studio::mesh_bounds(s->doc.mesh());
-    s->doc.camera.fit(b[0], b[1], studio::Viewport{kWidth - kSidebar, double(kHeight)});
+    s->doc.view.camera.fit(b[0], b[1], studio::Viewport{kWidth - kSidebar, double(kHeight)});
   }
   return *s;
 }
@@ -138,9 +138,9 @@ render::ViewTransform view_of(const Document& doc) {
   v.x = int(kSidebar);
   v.width = kWidth - int(kSidebar);
   v.height = kHeight;
-  v.center_x = doc.camera.center.x;
-  v.center_y = doc.camera.center.y;
-  v.scale = doc.camera.scale;
+  v.center_x = doc.view.camera.center.x;
+  v.center_y = doc.view.camera.center.y;
+  v.scale = doc.view.camera.scale;
   return v;
 }
 
@@ -148,7 +148,7 @@ render::DrawStyle style_of(const Document& doc) {
   render::DrawStyle style;
   style.colormap = doc.view.colormap;
   style.range = doc.color_range();
-  style.edges = doc.view.show_edges && doc.mean_edge() * doc.camera.scale >= 3.0;
+  style.edges = doc.view.show_edges && doc.mean_edge() * doc.view.camera.scale >= 3.0;
   style.nodes = int(doc.view.nodes);
   return style;
 }
@@ -250,7 +250,7 @@ void BM_CameraFrame(benchmark::State& state) {
   frame(s, Frame::Camera);  // builds the coarse triangles once (not timed)
   int i = 0;
   for (auto _ : state) {
-    s.doc.camera.pan((i++ & 1) ? 3 : -3, 0);
+    s.doc.view.camera.pan((i++ & 1) ? 3 : -3, 0);
     frame(s, Frame::Camera);
   }
   state.counters["coarse_triangles"] = double(s.renderer->num_coarse_triangles());

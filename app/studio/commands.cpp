@@ -145,7 +145,7 @@ CommandResult show_ghost(Document& doc, const Command& cmd) {
 
 CommandResult split_view(Document& doc, const Command& cmd) {
   doc.view.split = cmd.n != 0;
-  doc.fit_requested = true;
+  doc.view.fit_requested = true;
   return no_message();
 }
 
@@ -168,7 +168,7 @@ CommandResult set_progressive(Document& doc, const Command& cmd) {
 }
 
 CommandResult fit(Document& doc, const Command&) {
-  doc.fit_requested = true;
+  doc.view.fit_requested = true;
   return no_message();
 }
 
@@ -251,7 +251,7 @@ CommandResult select_box(Document& doc, const Command& cmd) {
   if (mesh.dim == 3) {
     // Half a mean edge of depth slack: a node on the surface it sits on is never hidden by
     // its own faces, one on the far side of a body (many edges behind) always is.
-    for (size_t i : visible_nodes_in_box(mesh, doc.camera3d, doc.viewport3d, {x0, y0}, {x1, y1},
+    for (size_t i : visible_nodes_in_box(mesh, doc.view.camera3d, doc.view.viewport3d, {x0, y0}, {x1, y1},
                                          0.5 * doc.mean_edge()))
       doc.set_selected(i, cmd.n != 2);
   } else {
@@ -266,7 +266,7 @@ CommandResult select_box(Document& doc, const Command& cmd) {
 CommandResult select_range(Document& doc, const Command& cmd) {
   if (!(cmd.a <= cmd.b)) return fail(doc, "select-range needs A <= B");
   const Mesh& mesh = doc.mesh();
-  doc.highlight = std::array<double, 2>{cmd.a, cmd.b};
+  doc.view.highlight = std::array<double, 2>{cmd.a, cmd.b};
   doc.clear_selection();
   size_t count = 0;
   for (size_t e = 0; e < mesh.num_elements(); ++e) {
@@ -283,20 +283,20 @@ CommandResult select_range(Document& doc, const Command& cmd) {
 
 CommandResult clear_selection(Document& doc, const Command&) {
   doc.clear_selection();
-  doc.highlight.reset();
+  doc.view.highlight.reset();
   return no_message();
 }
 
 // n < 0 closes the inspector.
 CommandResult inspect(Document& doc, const Command& cmd) {
   if (cmd.n < 0) {
-    doc.inspected.reset();
+    doc.view.inspected.reset();
     return no_message();
   }
   if (size_t(cmd.n) >= doc.mesh().num_elements())
     return fail(doc, "no element " + std::to_string(cmd.n) + " (the mesh has " +
                          std::to_string(doc.mesh().num_elements()) + ", numbered from 0)");
-  doc.inspected = size_t(cmd.n);
+  doc.view.inspected = size_t(cmd.n);
   return no_message();
 }
 

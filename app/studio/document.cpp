@@ -3,14 +3,12 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "core/smoother/cycle_backend.h"
 #include "core/quality/stats.h"
+#include "core/smoother/cycle_backend.h"
 
 namespace ms::studio {
 
 namespace {
-// The undo history keeps at most this many bytes of snapshots; the oldest go first.
-constexpr size_t kHistoryBytes = size_t(1) << 30;
 constexpr size_t kLogLines = 2000;
 
 bool same_points(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
@@ -50,11 +48,10 @@ void Document::load(Mesh mesh, std::string path) {
   mean_edge_ = mean_edge_length(*mesh_);
   selected_.assign(mesh_->num_nodes(), 0);
   num_selected_ = 0;
-  highlight.reset();
-  inspected.reset();
+  view.highlight.reset();
+  view.inspected.reset();
   cycle_ = 0;
-  undo_.clear();
-  redo_.clear();
+  history_.clear();
   dirty_ = false;
   pin_boundary();
   smoother_.reset();
@@ -65,7 +62,8 @@ void Document::load(Mesh mesh, std::string path) {
     cycle_device_ = smooth_.device == CycleDevice::Cpu ? "CPU" : "";
   } else {
     static const CudaProbe probe = probe_cuda();  // one probe per process: it may take a while
-    cycle_device_ = probe.available ? "GPU " + probe.message : "CPU (no CUDA device: " + probe.message + ")";
+    cycle_device_ =
+        probe.available ? "GPU " + probe.message : "CPU (no CUDA device: " + probe.message + ")";
   }
   quality_change_.assign(mesh_->num_elements(), 0.0);
   recompute_quality(false);
@@ -79,7 +77,7 @@ void Document::load(Mesh mesh, std::string path) {
   ++rev_.topology;
   ++rev_.points;
   ++rev_.flags;
-  fit_requested = true;
+  view.fit_requested = true;
 }
 
 void Document::set_metric(Metric m) {
@@ -168,14 +166,7 @@ Snapshot Document::snapshot(std::string label) const {
 }
 
 void Document::push_undo(std::string label) {
-  undo_.push_back(snapshot(std::move(label)));
-  redo_.clear();
-  trim_history();
-}
-
-void Document::trim_history() {
-  const size_t per = mesh_->num_nodes() * (sizeof(Vec3) + 1) + 64;
-  while (undo_.size() > 1 && undo_.size() * per > kHistoryBytes) undo_.pop_front();
+  history_.push(snapshot(std::move(label)));
 }
 
 void Document::restore(const Snapshot& s) {
@@ -194,20 +185,14 @@ void Document::restore(const Snapshot& s) {
 }
 
 bool Document::undo() {
-  if (undo_.empty()) return false;
-  Snapshot back = std::move(undo_.back());
-  undo_.pop_back();
-  redo_.push_back(snapshot(back.label));
-  restore(back);
+  if (!history_.can_undo()) return false;
+  restore(history_.undo(snapshot("")));
   return true;
 }
 
 bool Document::redo() {
-  if (redo_.empty()) return false;
-  Snapshot fwd = std::move(redo_.back());
-  redo_.pop_back();
-  undo_.push_back(snapshot(fwd.label));
-  restore(fwd);
+  if (!history_.can_redo()) return false;
+  restore(history_.redo(snapshot("")));
   return true;
 }
 
@@ -226,13 +211,14 @@ Smoother& Document::smoother() {
   if (smoother_stale_) {
     // Pins or positions changed other than by the engine's own cycles (undo, pin edits, reset).
     if (smoother_->mesh().pinned != mesh_->pinned) smoother_->set_pinned_flags(mesh_->pinned);
-    if (!same_points(smoother_->mesh().points, mesh_->points)) smoother_->set_positions(mesh_->points);
+    if (!same_points(smoother_->mesh().points, mesh_->points))
+      smoother_->set_positions(mesh_->points);
     smoother_stale_ = false;
   }
   SmoothOptions& live = smoother_->options();
-  const bool constraints =
-      live.boundary != smooth_.boundary || live.corner_angle_deg != smooth_.corner_angle_deg ||
-      live.feature_angle_deg != smooth_.feature_angle_deg;
+  const bool constraints = live.boundary != smooth_.boundary ||
+                           live.corner_angle_deg != smooth_.corner_angle_deg ||
+                           live.feature_angle_deg != smooth_.feature_angle_deg;
   live = smooth_;
   live.keep_history = false;
   if (constraints) smoother_->refresh_constraints();
@@ -262,41 +248,22 @@ void Document::record_convergence() {
   convergence_.push_back(p);
 }
 
-void Document::CycleSnapshots::keep(const std::vector<Vec3>& p, int c) {
-  if (max_keep == 0) return;
-  if (points.size() == max_keep) {
-    points.pop_front();
-    cycle.pop_front();
-  }
-  points.push_back(p);
-  cycle.push_back(c);
-}
-
-Document::CycleSnapshots Document::make_cycle_snapshots() const {
-  CycleSnapshots s;
-  s.max_keep = kHistoryBytes / 2 / std::max<size_t>(1, mesh_->num_nodes() * sizeof(Vec3));
-  return s;
-}
-
 void Document::adopt_cycles(const std::vector<CycleReport>& reports, std::vector<double> quality,
                             CycleSnapshots snapshots, const std::vector<double>& errors) {
   const int n = int(reports.size());
   const long c0 = cycle_;
   // Every cycle is its own undo step: the state before, then each kept intermediate state.
   push_undo("cycle " + std::to_string(c0 + 1));
-  for (size_t i = 0; i < snapshots.points.size(); ++i) {
-    const long at = c0 + snapshots.cycle[i];
-    undo_.push_back(Snapshot{std::move(snapshots.points[i]), mesh_->pinned, at,
-                             "cycle " + std::to_string(at + 1)});
-  }
-  trim_history();
+  history_.push_cycles(std::move(snapshots), mesh_->pinned, c0);
   // The one read of the engine's positions after the last cycle (with a GPU, its download; the
   // intermediate cycles were read once each for their undo steps).
   mesh_->points = smoother_->mesh().points;
   note_cycle_device();
   // The convergence plot gets every cycle, from the engine's own measurements.
   if (convergence_.size() > size_t(cycle_) + 1) convergence_.resize(size_t(cycle_) + 1);
-  const auto error_after = [&](int i) { return size_t(i) < errors.size() ? errors[size_t(i)] : -1.0; };
+  const auto error_after = [&](int i) {
+    return size_t(i) < errors.size() ? errors[size_t(i)] : -1.0;
+  };
   for (int i = 0; i + 1 < n; ++i)
     convergence_.push_back({cycle_ + i + 1, reports[size_t(i)].mean_quality,
                             reports[size_t(i)].min_quality, reports[size_t(i)].invalid,
@@ -319,7 +286,7 @@ void Document::adopt_cycles(const std::vector<CycleReport>& reports, std::vector
 std::vector<CycleReport> Document::step(int n) {
   Smoother& s = smoother();  // may throw (surface mesh): nothing has changed yet
   std::vector<CycleReport> reports;
-  CycleSnapshots snapshots = make_cycle_snapshots();
+  CycleSnapshots snapshots = CycleSnapshots::for_mesh(mesh_->num_nodes());
   std::vector<double> errors;
   for (int i = 0; i < n; ++i) {
     reports.push_back(s.step());
@@ -333,122 +300,73 @@ std::vector<CycleReport> Document::step(int n) {
 }
 
 void Document::start_step_job(int n) {
-  if (job_) return;
+  if (busy()) return;
   smoother();  // builds or syncs the engine; may throw before anything starts
-  job_ = std::make_unique<Job>();
-  job_->smoother = std::move(smoother_);
-  job_->total = n;
-  job_->snapshots = make_cycle_snapshots();
-  job_->meter = meter_;
-  Job* job = job_.get();
-  job_->worker = std::thread([job, metric = metric_] {
-    try {
-      for (int i = 0; i < job->total && !job->cancel.load(); ++i) {
-        job->reports.push_back(job->smoother->step());
-        if (job->meter) job->errors.push_back(job->meter->measure(job->smoother->mesh()));
-        if (i + 1 < job->total && job->snapshots.max_keep > 0)
-          job->snapshots.keep(job->smoother->mesh().points, i + 1);
-        job->done.store(i + 1);
-      }
-      if (!job->reports.empty()) job->quality = element_qualities(job->smoother->mesh(), metric);
-    } catch (const std::exception& e) {
-      job->error = e.what();
-    }
-    job->finished.store(true);
-  });
+  // The engine moves to the job; the document keeps showing the state before.
+  jobs_.start_cycles(std::move(smoother_), n, meter_, metric_,
+                     CycleSnapshots::for_mesh(mesh_->num_nodes()));
 }
 
 void Document::start_open_job(const std::string& path) {
-  if (job_) return;
-  job_ = std::make_unique<Job>();
-  job_->open_path = path;
-  job_->total = 1;
-  Job* job = job_.get();
-  job_->worker = std::thread([job] {
-    try {
-      job->opened = read_mesh(job->open_path, &job->read_report);
-    } catch (const std::exception& e) {
-      job->error = e.what();
-    }
-    job->done.store(1);
-    job->finished.store(true);
-  });
-}
-
-std::string Document::job_label() const {
-  if (!job_) return "";
-  return job_->open_path.empty() ? "cycles" : "reading " + job_->open_path;
+  if (!busy()) jobs_.start_open(path);
 }
 
 bool Document::poll_job() {
-  if (!job_ || !job_->finished.load()) return false;
-  if (job_->worker.joinable()) job_->worker.join();
-  if (!job_->open_path.empty()) {
-    std::unique_ptr<Job> job = std::move(job_);
-    if (job->cancel.load()) {
-      log(LogLine::Level::Info, "open of " + job->open_path + " cancelled");
-      return true;
-    }
-    if (!job->error.empty()) {
-      log(LogLine::Level::Error,
-          "cannot open: " + job->error + (has_mesh() ? " (the previous mesh stays)" : ""));
-      return true;
-    }
-    for (const std::string& m : job->read_report.messages) log(LogLine::Level::Warning, m);
-    const size_t nn = job->opened.num_nodes(), ne = job->opened.num_elements();
-    load(std::move(job->opened), job->open_path);
-    log(LogLine::Level::Info, "opened " + job->open_path + ": " + std::to_string(nn) + " nodes, " +
-                                  std::to_string(ne) + " elements");
-    return true;
-  }
-  std::unique_ptr<Job> job = std::move(job_);
-  smoother_ = std::move(job->smoother);
-  smoother_stale_ = false;
-  if (!job->error.empty()) {
-    playing = false;
-    smoother_.reset();  // its state is unknown: the next cycle builds it again from the loaded mesh
-    log(LogLine::Level::Error, "smoothing failed: " + job->error);
-    return true;
-  }
-  if (!job->reports.empty()) {
-    // A cancelled run may end with a kept snapshot equal to its final state: drop it.
-    while (!job->snapshots.cycle.empty() &&
-           job->snapshots.cycle.back() >= int(job->reports.size())) {
-      job->snapshots.cycle.pop_back();
-      job->snapshots.points.pop_back();
-    }
-    adopt_cycles(job->reports, std::move(job->quality), std::move(job->snapshots), job->errors);
-    const CycleReport& r = job->reports.back();
-    char line[160];
-    std::snprintf(line, sizeof line, "cycle %ld: mean %.4f, min %.4f, %zu invalid%s", cycle_,
-                  r.mean_quality, r.min_quality, r.invalid, job->cancel ? " (cancelled)" : "");
-    if (!playing) log(LogLine::Level::Info, line);
-  }
+  std::optional<JobResult> job = jobs_.take_finished();
+  if (!job) return false;
+  if (job->open_path.empty())
+    adopt_job_cycles(*job);
+  else
+    adopt_opened(*job);
   return true;
 }
 
-std::array<int, 2> Document::job_progress() const {
-  if (!job_) return {0, 0};
-  return {job_->done.load(), job_->total};
+void Document::adopt_opened(JobResult& job) {
+  if (job.cancelled) {
+    log(LogLine::Level::Info, "open of " + job.open_path + " cancelled");
+    return;
+  }
+  if (!job.error.empty()) {
+    log(LogLine::Level::Error,
+        "cannot open: " + job.error + (has_mesh() ? " (the previous mesh stays)" : ""));
+    return;
+  }
+  for (const std::string& m : job.read_report.messages) log(LogLine::Level::Warning, m);
+  const size_t nn = job.opened.num_nodes(), ne = job.opened.num_elements();
+  load(std::move(job.opened), job.open_path);
+  log(LogLine::Level::Info, "opened " + job.open_path + ": " + std::to_string(nn) + " nodes, " +
+                                std::to_string(ne) + " elements");
+}
+
+void Document::adopt_job_cycles(JobResult& job) {
+  smoother_ = std::move(job.smoother);
+  smoother_stale_ = false;
+  if (!job.error.empty()) {
+    playing = false;
+    smoother_.reset();  // its state is unknown: the next cycle builds it again from the loaded mesh
+    log(LogLine::Level::Error, "smoothing failed: " + job.error);
+    return;
+  }
+  if (job.reports.empty()) return;
+  // A cancelled run may end with a kept snapshot equal to its final state: drop it.
+  job.snapshots.drop_from(int(job.reports.size()));
+  adopt_cycles(job.reports, std::move(job.quality), std::move(job.snapshots), job.errors);
+  const CycleReport& r = job.reports.back();
+  char line[160];
+  std::snprintf(line, sizeof line, "cycle %ld: mean %.4f, min %.4f, %zu invalid%s", cycle_,
+                r.mean_quality, r.min_quality, r.invalid, job.cancelled ? " (cancelled)" : "");
+  if (!playing) log(LogLine::Level::Info, line);
 }
 
 void Document::cancel_job() {
-  if (job_) job_->cancel.store(true);
+  jobs_.cancel();
   playing = false;
 }
 
 void Document::finish_job() {
-  if (!job_) return;
-  job_->worker.join();
-  job_->finished.store(true);
+  if (!busy()) return;
+  jobs_.wait();
   poll_job();
-}
-
-Document::~Document() {
-  if (job_) {
-    job_->cancel.store(true);
-    job_->worker.join();
-  }
 }
 
 FinishReport Document::finish() {
@@ -470,8 +388,8 @@ void Document::reset_to_original() {
 }
 
 bool Document::jump_to_cycle(long target) {
-  while (cycle_ > target && !undo_.empty()) undo();
-  while (cycle_ < target && !redo_.empty()) redo();
+  while (cycle_ > target && history_.can_undo()) undo();
+  while (cycle_ < target && history_.can_redo()) redo();
   return cycle_ == target;
 }
 

@@ -1,55 +1,28 @@
-// The editor's state: everything the user works on (the mesh, its pins and selection, the undo
-// history, the view settings, the log). The UI reads it and changes it only through commands
-// (commands.h). GL-free: tests drive it without a window.
+// The editor's document: what the user works on (the mesh, its pins and selection, the smoothing
+// options and the engine, the convergence series, the log), with its undo history (history.h),
+// its background jobs (job_runner.h) and how it is shown (view_state.h). The UI reads it and
+// changes it only through commands (commands.h). GL-free: tests drive it without a window.
 #pragma once
 #include <array>
-#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
-#include "app/studio/camera.h"
-#include "app/studio/camera3d.h"
 #include "app/studio/geometric_error.h"
+#include "app/studio/history.h"
+#include "app/studio/job_runner.h"
+#include "app/studio/view_state.h"
 #include "core/io/io.h"
 #include "core/mesh/mesh.h"
 #include "core/quality/quality.h"
 #include "core/smoother/smoother.h"
-#include "render/colormap.h"
 
 namespace ms::studio {
-
-/// Which nodes the viewport draws as points.
-enum class NodeDisplay { None, Marked, All };  ///< Marked: pinned and selected nodes only
-
-struct ViewSettings {
-  render::ColorMapId colormap = render::ColorMapId::Viridis;
-  bool reversed = false;
-  render::ColorRange range;  ///< Auto (robust min-max) by default
-  bool show_edges = true;
-  NodeDisplay nodes = NodeDisplay::Marked;
-  bool show_panels = true;
-  bool ghost = false;  ///< the original mesh's edges over the current one
-  bool split = false;  ///< side by side: original | now, with one camera for both
-  /// The full redraw of the mesh layers, in 4,096-primitive chunks per frame: 0 as many as fit
-  /// the frame budget (measured, render/progressive_schedule.h), N > 0 exactly N, -1 all in
-  /// one frame (not progressive).
-  long progressive_chunks = 0;
-};
-
-/// One entry of the undo history: the positions and pins at a moment, and what led there.
-struct Snapshot {
-  std::vector<Vec3> points;
-  std::vector<uint8_t> pinned;
-  long cycle = 0;
-  std::string label;  ///< what the step that left this state did ("step 3", "pin 17")
-};
 
 struct LogLine {
   enum class Level { Info, Warning, Error } level = Level::Info;
@@ -102,10 +75,6 @@ class Document {
   void set_selected(size_t node, bool on);
   void clear_selection();
   size_t num_selected() const { return num_selected_; }
-  /// Quality range picked in the histogram; its elements light up in the viewport.
-  std::optional<std::array<double, 2>> highlight;
-  /// The element shown in the SSO inspector.
-  std::optional<size_t> inspected;
   /// Per-node flags for drawing (kNodeBoundary | kNodePinned | kNodeSelected).
   std::vector<uint8_t> node_flags() const;
 
@@ -139,9 +108,9 @@ class Document {
   void start_step_job(int n);
   /// Adopts a finished job; returns true when one was adopted this call.
   bool poll_job();
-  bool busy() const { return job_ != nullptr; }
+  bool busy() const { return jobs_.busy(); }
   /// Cycles done and asked for by the running job (0, 0 when none).
-  std::array<int, 2> job_progress() const;
+  std::array<int, 2> job_progress() const { return jobs_.progress(); }
   /// Asks the running job to stop after its current cycle; the cycles done so far are kept.
   void cancel_job();
   /// Waits for a running job and adopts it (quit, destruction).
@@ -150,11 +119,10 @@ class Document {
   /// current mesh). Returns at once.
   void start_open_job(const std::string& path);
   /// What the running job does, for the progress line ("reading x.off", "cycles").
-  std::string job_label() const;
+  std::string job_label() const { return jobs_.label(); }
   /// True in the interactive window: Step and Open run as background jobs. Script runs and
   /// tests leave it off and work synchronously.
   bool background_jobs = false;
-  ~Document();
 
   /// The worst-element pass, as one undoable step.
   FinishReport finish();
@@ -173,15 +141,15 @@ class Document {
     return GeometricErrorMeter::kLiveSpacingFraction;
   }
 
-  // --- history ---
+  // --- history (history.h) ---
   Snapshot snapshot(std::string label) const;
   /// Records the current state as the one to go back to, before an undoable change.
   void push_undo(std::string label);
   bool undo();
   bool redo();
-  size_t undo_depth() const { return undo_.size(); }
-  size_t redo_depth() const { return redo_.size(); }
-  const std::deque<Snapshot>& undo_stack() const { return undo_; }
+  size_t undo_depth() const { return history_.undo_depth(); }
+  size_t redo_depth() const { return history_.redo_depth(); }
+  const std::deque<Snapshot>& undo_stack() const { return history_.undo_stack(); }
 
   // --- unsaved work ---
   bool dirty() const { return dirty_; }
@@ -197,36 +165,23 @@ class Document {
   };
   const Revisions& revisions() const { return rev_; }
 
-  ViewSettings view;
-  Camera2D camera;    ///< planar meshes
-  Camera3D camera3d;  ///< surfaces (mesh().dim == 3)
-  /// The 3D view's size in pixels (the window sets it every frame): box select on a surface
-  /// takes its box in the view's pixels.
-  Viewport viewport3d{1280, 800};
+  ViewState view;  ///< how the document is shown: display settings, cameras, highlight
   /// Set by commands, fulfilled by the window after the next frame is drawn.
   std::optional<std::string> pending_screenshot;
-  bool fit_requested = false;
   bool quit_requested = false;
 
  private:
   void restore(const Snapshot& s);
   Smoother& smoother();
   void record_convergence();
-  /// Positions after intermediate cycles of one run of n cycles (cycles 1..n-1 of it, the latest
-  /// ones that fit in half the history budget), so that every cycle is its own undo step.
-  struct CycleSnapshots {
-    std::deque<std::vector<Vec3>> points;
-    std::deque<int> cycle;  ///< cycles done in the run when points was taken
-    size_t max_keep = 0;
-    void keep(const std::vector<Vec3>& p, int c);
-  };
-  CycleSnapshots make_cycle_snapshots() const;
   /// Takes over the positions and quality after `reports` cycles were run by the engine.
   /// `errors`: the geometric error after each cycle (surfaces; empty otherwise).
   void adopt_cycles(const std::vector<CycleReport>& reports, std::vector<double> quality,
                     CycleSnapshots snapshots, const std::vector<double>& errors);
+  /// A finished job's result: the mesh it read, or the cycles it ran.
+  void adopt_opened(JobResult& job);
+  void adopt_job_cycles(JobResult& job);
   void recompute_quality(bool as_cycle);
-  void trim_history();
   /// Takes cycle_device_ from the engine, logging a change.
   void note_cycle_device();
 
@@ -240,7 +195,7 @@ class Document {
   std::vector<uint8_t> selected_;
   size_t num_selected_ = 0;
   long cycle_ = 0;
-  std::deque<Snapshot> undo_, redo_;
+  History history_;
   SmoothOptions smooth_ = [] {
     SmoothOptions o;
     o.device = CycleDevice::Auto;
@@ -254,26 +209,10 @@ class Document {
   bool smoother_stale_ = true;
   std::vector<ConvergencePoint> convergence_;
   std::shared_ptr<const GeometricErrorMeter> meter_;  ///< surfaces only
-  struct Job {
-    std::unique_ptr<Smoother> smoother;
-    int total = 0;
-    std::atomic<int> done{0};
-    std::atomic<bool> cancel{false}, finished{false};
-    std::vector<CycleReport> reports;
-    std::shared_ptr<const GeometricErrorMeter> meter;
-    std::vector<double> errors;  ///< geometric error after each cycle (surfaces)
-    std::vector<double> quality;
-    CycleSnapshots snapshots;
-    std::string error;
-    std::string open_path;  ///< set for an open job
-    Mesh opened;
-    ReadReport read_report;
-    std::thread worker;
-  };
-  std::unique_ptr<Job> job_;
   bool dirty_ = false;
   std::vector<LogLine> log_;
   Revisions rev_;
+  JobRunner jobs_;
 };
 
 /// Bounding box of the mesh's xy: {lo, hi}.

@@ -85,7 +85,7 @@ void file_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
 
 void view_panel(const Document& doc, std::vector<Command>& out) {
   if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  const ViewSettings& v = doc.view;
+  const ViewState& v = doc.view;
   if (ImGui::BeginCombo("Colour map", render::colormap_name(v.colormap))) {
     for (render::ColorMapId id : render::all_colormaps())
       if (ImGui::Selectable(render::colormap_name(id), id == v.colormap))

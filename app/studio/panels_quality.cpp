@@ -164,7 +164,7 @@ void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out
     return float(f * (h - 4));
   };
   const auto range = doc.color_range();
-  const auto& hl = doc.highlight;
+  const auto& hl = doc.view.highlight;
   for (int b = 0; b < kHistogramBins; ++b) {
     const double lo = double(b) / kHistogramBins, hi = double(b + 1) / kHistogramBins;
     const bool lit = !hl || (hi > (*hl)[0] && lo < (*hl)[1]);
@@ -327,10 +327,10 @@ void statistics_panel(const Document& doc, UiState& ui, std::vector<Command>& ou
 }
 
 void inspector_panel(const Document& doc, UiState&) {
-  if (!doc.inspected || *doc.inspected >= doc.mesh().num_elements()) return;
+  if (!doc.view.inspected || *doc.view.inspected >= doc.mesh().num_elements()) return;
   if (!ImGui::CollapsingHeader("SSO inspector", ImGuiTreeNodeFlags_DefaultOpen)) return;
   const Mesh& mesh = doc.mesh();
-  const size_t e = *doc.inspected;
+  const size_t e = *doc.view.inspected;
   std::vector<Vec2> corners;
   for (int k = 0; k < mesh.element_size(e); ++k)
     corners.push_back(xy(mesh.points[mesh.element(e)[k]]));

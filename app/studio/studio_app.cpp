@@ -347,13 +347,13 @@ void Studio::handle_viewport_input(std::vector<Command>& out) {
   }
 
   if (over && io.MouseWheel != 0)
-    doc_.camera.zoom_at(r.local(mouse), std::pow(1.15, double(io.MouseWheel)), vp);
+    doc_.view.camera.zoom_at(r.local(mouse), std::pow(1.15, double(io.MouseWheel)), vp);
   if (over && (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0) ||
                ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0)))
-    doc_.camera.pan(io.MouseDelta.x, io.MouseDelta.y);
+    doc_.view.camera.pan(io.MouseDelta.x, io.MouseDelta.y);
 
-  const Vec2 world = doc_.camera.to_world(r.local(mouse), vp);
-  const double pick_radius = 6.0 / doc_.camera.scale;
+  const Vec2 world = doc_.view.camera.to_world(r.local(mouse), vp);
+  const double pick_radius = 6.0 / doc_.view.camera.scale;
   // The pick is a scan of the mesh (a few ms per million elements): redone only when the cursor,
   // the view or the positions changed.
   const HoverKey key{world.x, world.y, pick_radius, doc_.revisions().points,
@@ -387,7 +387,7 @@ void Studio::handle_viewport_input(std::vector<Command>& out) {
         out.push_back(c);
       }
     } else {
-      Vec2 a = doc_.camera.to_world(r.local(left_start_), vp);
+      Vec2 a = doc_.view.camera.to_world(r.local(left_start_), vp);
       Command c = make(CommandKind::SelectBox);
       c.a = a.x;
       c.b = a.y;
@@ -404,7 +404,7 @@ void Studio::handle_viewport_input_3d(std::vector<Command>& out, const Region& r
   ImGuiIO& io = ImGui::GetIO();
   const ImVec2 mouse = io.MousePos;
   const Viewport vp = r.viewport();
-  Camera3D& cam = doc_.camera3d;
+  Camera3D& cam = doc_.view.camera3d;
   if (over && io.MouseWheel != 0)
     cam.zoom_at(r.local(mouse), std::pow(1.15, double(io.MouseWheel)), vp);
   if (over && (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0) ||
@@ -484,10 +484,10 @@ void Studio::draw_overlays() {
   const bool three_d = is3d();
   auto screen = [&](Vec3 p) {
     if (three_d) {
-      ScreenPoint s = doc_.camera3d.to_screen(p, vp);
+      ScreenPoint s = doc_.view.camera3d.to_screen(p, vp);
       return ImVec2(float(s.x + r.x), float(s.y + r.y));
     }
-    Vec2 s = doc_.camera.to_screen(xy(p), vp);
+    Vec2 s = doc_.view.camera.to_screen(xy(p), vp);
     return ImVec2(float(s.x + r.x), float(s.y + r.y));
   };
   if (left_down_ && (!three_d || box_3d_)) {
@@ -503,8 +503,8 @@ void Studio::draw_overlays() {
     for (int k = 0; k < n; ++k)
       dl->AddLine(screen(mesh.points[v[k]]), screen(mesh.points[v[(k + 1) % n]]), colour, width);
   };
-  if (doc_.inspected && *doc_.inspected < mesh.num_elements())
-    outline(*doc_.inspected, IM_COL32(255, 255, 255, 255), 2.5f);
+  if (doc_.view.inspected && *doc_.view.inspected < mesh.num_elements())
+    outline(*doc_.view.inspected, IM_COL32(255, 255, 255, 255), 2.5f);
   if (hover_element_) {
     outline(*hover_element_, IM_COL32(255, 255, 255, 200), 1.5f);
     const size_t e = *hover_element_;
@@ -607,15 +607,15 @@ void Studio::draw_frame() {
       v.width = std::max(1, int(std::lround(r.w * sx)));
       v.height = std::max(1, int(std::lround(r.h * sy)));
       v.y = fb_h - v.height - int(std::lround(r.y * sy));
-      v.center_x = doc_.camera.center.x;
-      v.center_y = doc_.camera.center.y;
-      v.scale = doc_.camera.scale * sx;
-      double pixels_per_unit = doc_.camera.scale;
+      v.center_x = doc_.view.camera.center.x;
+      v.center_y = doc_.view.camera.center.y;
+      v.scale = doc_.view.camera.scale * sx;
+      double pixels_per_unit = doc_.view.camera.scale;
       if (is3d()) {
         v.perspective = true;
-        v.view_matrix = doc_.camera3d.view_matrix();
-        v.projection_matrix = doc_.camera3d.projection_matrix(r.viewport());
-        pixels_per_unit = doc_.camera3d.pixels_per_unit(r.viewport());
+        v.view_matrix = doc_.view.camera3d.view_matrix();
+        v.projection_matrix = doc_.view.camera3d.projection_matrix(r.viewport());
+        pixels_per_unit = doc_.view.camera3d.pixels_per_unit(r.viewport());
       }
       render::DrawStyle style;
       style.colormap = doc_.view.colormap;
@@ -625,9 +625,9 @@ void Studio::draw_frame() {
       style.edges = doc_.view.show_edges && doc_.mean_edge() * pixels_per_unit >= 3.0;
       style.nodes = int(doc_.view.nodes);
       style.ghost = doc_.view.ghost;
-      if (doc_.highlight) {
+      if (doc_.view.highlight) {
         style.highlight = true;
-        style.highlight_range = *doc_.highlight;
+        style.highlight_range = *doc_.view.highlight;
       }
       const bool before = vs.size() == 2 && i == 0;
       if (before) style.ghost = false;
@@ -835,7 +835,7 @@ int Studio::run() {
     }
     if (doc_.view.show_panels) draw_panels(doc_, ui_, commands);
     handle_keys(commands);
-    doc_.viewport3d = views().back().viewport();
+    doc_.view.viewport3d = views().back().viewport();
     handle_viewport_input(commands);
     const uint64_t topology = doc_.revisions().topology;
     doc_.poll_job();
@@ -853,14 +853,14 @@ int Studio::run() {
       script_done = !run_script_step();
       if (script_done && exit_code_ != 0) break;
     }
-    if (doc_.fit_requested && doc_.has_mesh()) {
+    if (doc_.view.fit_requested && doc_.has_mesh()) {
       if (is3d()) {
         auto [c, radius] = bounding_sphere(doc_.mesh());
-        doc_.camera3d.fit(c, radius, views().back().viewport());
+        doc_.view.camera3d.fit(c, radius, views().back().viewport());
       }
       auto b = mesh_bounds(doc_.mesh());
-      doc_.camera.fit(b[0], b[1], views().back().viewport());
-      doc_.fit_requested = false;
+      doc_.view.camera.fit(b[0], b[1], views().back().viewport());
+      doc_.view.fit_requested = false;
     }
     const auto upload_start = std::chrono::steady_clock::now();
     sync_renderer();

@@ -364,6 +364,36 @@ TEST(StudioScript, WindowDirectivesParseAndBadOnesNameTheLine) {
 
 // --- document through commands ------------------------------------------------------------------
 
+TEST(StudioHistory, UndoHandsBackTheStateBeforeAndKeepsTheCurrentOneToRedo) {
+  auto state = [](double x, long cycle, std::string label) {
+    return Snapshot{{Vec3{x, 0, 0}}, {0}, cycle, std::move(label)};
+  };
+  History h;
+  EXPECT_FALSE(h.can_undo());
+  h.push(state(1, 0, "cycle 1"));
+  h.push(state(2, 1, "pin 3"));
+  Snapshot back = h.undo(state(3, 1, ""));
+  EXPECT_EQ(back.points[0].x, 2);
+  EXPECT_EQ(back.label, "pin 3");
+  ASSERT_EQ(h.redo_depth(), 1u);
+  Snapshot forward = h.redo(state(2, 1, ""));
+  EXPECT_EQ(forward.points[0].x, 3);  // the state undone, under the label of the step undone
+  EXPECT_EQ(forward.label, "pin 3");
+  EXPECT_EQ(h.undo_depth(), 2u);
+  h.undo(state(3, 1, ""));
+  h.push(state(4, 1, "pin 5"));  // a new step: what was undone can no longer be redone
+  EXPECT_FALSE(h.can_redo());
+  // A run of cycles from cycle 1: the states it passed through, each its own step.
+  CycleSnapshots run = CycleSnapshots::for_mesh(1);
+  for (int c = 1; c < 4; ++c) run.keep({Vec3{10.0 + c, 0, 0}}, c);
+  run.drop_from(3);
+  h.push_cycles(std::move(run), {0}, 1);
+  ASSERT_EQ(h.undo_depth(), 4u);
+  EXPECT_EQ(h.undo_stack().back().cycle, 3);
+  EXPECT_EQ(h.undo_stack().back().label, "cycle 4");
+  EXPECT_EQ(h.undo_stack().back().points[0].x, 12);
+}
+
 TEST(StudioDocument, LoadPinsTheBoundaryAndPinEditsUndo) {
   Document doc;
   doc.load(perturbed_grid(4), "grid");
@@ -442,7 +472,7 @@ TEST(StudioDocument, SelectRangeSelectsTheNodesOfThoseElements) {
     if (doc.quality()[e] >= 0.0 && doc.quality()[e] <= 0.9)
       for (int k = 0; k < 4; ++k) expect[doc.mesh().element(e)[k]] = 1;
   EXPECT_EQ(doc.selected(), expect);
-  ASSERT_TRUE(doc.highlight);
+  ASSERT_TRUE(doc.view.highlight);
   ASSERT_GT(doc.num_selected(), 0u);
   ASSERT_TRUE(apply(doc, command(CommandKind::PinSelection)).ok);
   for (size_t i = 0; i < expect.size(); ++i)

@@ -78,8 +78,8 @@ TEST(StudioBoxSelect3D, SelectsTheVisibleNodesInTheBoxOnly) {
 TEST(StudioBoxSelect3D, CommandReplacesAddsAndRemovesInViewPixels) {
   Document doc;
   doc.load(stacked_squares(), "stack");
-  doc.camera3d = looking(true);
-  doc.viewport3d = {400, 400};
+  doc.view.camera3d = looking(true);
+  doc.view.viewport3d = {400, 400};
   auto box = [&](double x0, double y0, double x1, double y1, long mode) {
     Command c;
     c.kind = CommandKind::SelectBox;
