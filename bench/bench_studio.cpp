@@ -60,7 +60,7 @@ using studio::Document;
 
 constexpr int kWidth = 1280, kHeight = 800;
 constexpr float kSidebar = 360;  // the editor's default sidebar width
-// The editor's threshold (app/studio/studio_app.cpp, kCoarseAbove): above it camera frames
+// The editor's threshold (app/studio/frame.h, FrameDrawer::kCoarseAbove): above it camera frames
 // draw the coarse stand-in.
 constexpr size_t kCoarseAbove = 400000;
 
@@ -165,7 +165,7 @@ void begin_panels(Scene& s) {
 
 enum class Frame { Idle, Camera, Full };
 
-// One editor frame, as studio_app.cpp draws it: the panels, then the mesh layers (from the
+// One editor frame, as the editor draws it (frame.cpp): the panels, then the mesh layers (from the
 // cache, coarse, or in full into the cache), the panels over them, swap, glFinish.
 // MESHSMOOTH_BENCH_SHOTS=DIR: the first frame of each kind and mesh is also written as a PNG
 // there, to look at what was timed.
@@ -210,7 +210,7 @@ void frame(Scene& s, Frame kind) {
   glfwPollEvents();
 }
 
-// One frame of the editor's progressive full redraw (studio_app.cpp draw_frame): the next
+// One frame of the editor's progressive full redraw (frame.cpp FrameDrawer::draw): the next
 // chunks that fit the frame budget into the building framebuffer, and the previous picture (the
 // camera did not move) until it is complete; panels, swap, glFinish. `spent_ms`: the re-upload's
 // time in this frame, off the budget. True when complete.
@@ -231,7 +231,7 @@ bool progressive_frame(Scene& s, double spent_ms) {
   return step.complete;
 }
 
-// The re-upload after positions changed (studio_app.cpp's sync_renderer).
+// The re-upload after positions changed (frame.cpp FrameDrawer::sync).
 void reupload(Scene& s) {
   s.renderer->update_points(s.doc.mesh());
   s.renderer->update_quality(s.doc.quality());

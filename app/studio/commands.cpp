@@ -251,8 +251,8 @@ CommandResult select_box(Document& doc, const Command& cmd) {
   if (mesh.dim == 3) {
     // Half a mean edge of depth slack: a node on the surface it sits on is never hidden by
     // its own faces, one on the far side of a body (many edges behind) always is.
-    for (size_t i : visible_nodes_in_box(mesh, doc.view.camera3d, doc.view.viewport3d, {x0, y0}, {x1, y1},
-                                         0.5 * doc.mean_edge()))
+    for (size_t i : visible_nodes_in_box(mesh, doc.view.camera3d, doc.view.viewport3d, {x0, y0},
+                                         {x1, y1}, 0.5 * doc.mean_edge()))
       doc.set_selected(i, cmd.n != 2);
   } else {
     for (size_t i = 0; i < mesh.num_nodes(); ++i) {

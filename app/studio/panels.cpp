@@ -62,7 +62,7 @@ void file_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
   ImGui::SetNextItemWidth(-60);
   ImGui::InputText("##export", ui.export_path, sizeof ui.export_path);
   ImGui::SameLine();
-  // The window asks before overwriting an existing file (studio_app.cpp's request()).
+  // The window asks before overwriting an existing file (dialogs.cpp's request()).
   if (ImGui::Button("Export") && ui.export_path[0])
     out.push_back(cmd(CommandKind::Export, ui.export_path));
   // Every format the writer knows, as one click on the extension.
@@ -158,8 +158,9 @@ void pins_panel(const Document& doc, std::vector<Command>& out) {
   ImGui::SameLine();
   if (ImGui::Button("Clear")) out.push_back(cmd(CommandKind::ClearSelection));
   if (doc.mesh().dim == 3)
-    ImGui::TextDisabled("click a node: pin/unpin; drag: orbit;\nShift+drag, right drag: pan; scroll: "
-                        "zoom;\nselect nodes by quality range (histogram)");
+    ImGui::TextDisabled(
+        "click a node: pin/unpin; drag: orbit;\nShift+drag, right drag: pan; scroll: "
+        "zoom;\nselect nodes by quality range (histogram)");
   else
     ImGui::TextDisabled("click a node: pin/unpin; drag: box select\n(Shift adds, Ctrl removes)");
 }

@@ -63,6 +63,21 @@ Words split(const std::string& raw) {
   return words;
 }
 
+// Reads `count` numbers after the command word into a, b, c, d in turn.
+void read_numbers(const std::vector<std::string>& w, size_t count, Command& c) {
+  double* slots[] = {&c.a, &c.b, &c.c, &c.d};
+  for (size_t i = 0; i < count; ++i) *slots[i] = number(w[i + 1], w[0].c_str());
+}
+
+// on: chunks per frame from the frame budget (0); off: the full redraw in one frame (-1); N:
+// exactly N chunks a frame (tests: a small mesh still takes several frames).
+long chunks(const std::string& s, const char* what) {
+  if (s == "on" || s == "off") return s == "on" ? 0 : -1;
+  const long n = integer(s, what);
+  if (n < 1) throw std::invalid_argument(std::string(what) + ": chunks per frame must be >= 1");
+  return n;
+}
+
 // Reads the arguments after words.w[0] into `c` as `form` says; `usage` is "WORD ARGS".
 void read_args(ScriptArgs form, const Words& words, const std::string& usage, Command& c) {
   const std::vector<std::string>& w = words.w;
@@ -74,66 +89,49 @@ void read_args(ScriptArgs form, const Words& words, const std::string& usage, Co
   switch (form) {
     case ScriptArgs::None:
       want(0);
-      return;
+      break;
     case ScriptArgs::Path:
       if (words.rest.empty()) throw std::invalid_argument("usage: " + usage);
       c.text = words.rest;
-      return;
+      break;
     case ScriptArgs::Word:
       want(1);
       c.text = w[1];
-      return;
+      break;
     case ScriptArgs::OnOff:
       want(1);
       c.n = on_off(w[1], what);
-      return;
+      break;
     case ScriptArgs::Integer:
       want(1);
       c.n = integer(w[1], what);
-      return;
+      break;
     case ScriptArgs::Number:
-      want(1);
-      c.a = number(w[1], what);
-      return;
     case ScriptArgs::Interval:
-      want(2);
-      c.a = number(w[1], what);
-      c.b = number(w[2], what);
-      return;
-    case ScriptArgs::Box:
-      want(4);
-      c.a = number(w[1], what);
-      c.b = number(w[2], what);
-      c.c = number(w[3], what);
-      c.d = number(w[4], what);
-      return;
+    case ScriptArgs::Box: {
+      const size_t count = form == ScriptArgs::Number ? 1 : form == ScriptArgs::Interval ? 2 : 4;
+      want(count);
+      read_numbers(w, count, c);
+      break;
+    }
     case ScriptArgs::ColourRange:
       if (nargs == 1 && (w[1] == "auto" || w[1] == "unit")) {
         c.text = w[1];
-        return;
+        break;
       }
       want(2);
       c.text = "fixed";
-      c.a = number(w[1], what);
-      c.b = number(w[2], what);
-      return;
+      read_numbers(w, 2, c);
+      break;
     case ScriptArgs::Chunks:
-      // on: chunks per frame from the frame budget; off: the full redraw in one frame; N:
-      // exactly N chunks a frame (tests: a small mesh still takes several frames).
       want(1);
-      if (w[1] == "on" || w[1] == "off") {
-        c.n = w[1] == "on" ? 0 : -1;
-        return;
-      }
-      c.n = integer(w[1], what);
-      if (c.n < 1)
-        throw std::invalid_argument(std::string(what) + ": chunks per frame must be >= 1");
-      return;
+      c.n = chunks(w[1], what);
+      break;
     case ScriptArgs::Cycles:
       if (nargs > 1) throw std::invalid_argument("usage: " + usage);
       c.n = nargs ? integer(w[1], what) : 1;
       if (c.n < 1) throw std::invalid_argument(std::string(what) + ": N must be at least 1");
-      return;
+      break;
   }
 }
 

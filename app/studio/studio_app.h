@@ -1,5 +1,7 @@
 // The window: GLFW + Dear ImGui + the mesh renderer around a Document. Input and panels become
-// Commands; the frame loop applies them, draws, and fulfils screenshot requests.
+// Commands (viewport_input.h, panels); the frame loop passes them through the dialogs
+// (dialogs.h), runs a script's lines (script_runner.h), draws (frame.h), and fulfils screenshot
+// requests.
 #pragma once
 #include <string>
 #include <vector>
@@ -13,9 +15,8 @@ struct StudioOptions {
   std::string script_path;
   std::vector<ScriptLine> script;
   int width = 1280, height = 800;
-  bool size_given = false;
-  bool timing = false;  ///< print frame and upload timings at exit (--timing)  ///< --size on the
-                        ///< command line (else the saved window size)
+  bool size_given = false;  ///< --size on the command line (else the saved window size)
+  bool timing = false;      ///< print frame and upload timings at exit (--timing)
 };
 
 /// Opens the window and runs until quit. Returns the process exit code: 0, 1 when no window can be

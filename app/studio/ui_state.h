@@ -1,5 +1,5 @@
-// Transient UI state that is not the user's work: text being typed, drags in progress, which
-// dialog is open. Panels read the Document and this, and emit Commands.
+// Transient UI state that is not the user's work: text being typed, drags in progress, the help
+// overlay. Panels read the Document and this, and emit Commands.
 #pragma once
 #include <optional>
 #include <string>
@@ -16,7 +16,6 @@ struct UiState {
   std::string export_for;  ///< the mesh path export_path was suggested for
   char screenshot_path[1024] = "screenshot.png";
   std::vector<std::string> recent_files;
-  std::optional<std::string> confirm_overwrite;  ///< export path waiting for "overwrite?"
   bool show_help = false;
   bool histogram_log = false;
   std::optional<double> histogram_drag_start;

@@ -1,0 +1,45 @@
+// Script mode's runner: a script's lines one a frame, each command through the command path (or,
+// after "interactive on", through the dialogs' request path as if the user had asked), and the
+// window's own lines: frames, interactive, wait-answer, drop.
+#pragma once
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "app/studio/dialogs.h"
+#include "app/studio/script.h"
+
+namespace ms::studio {
+
+class ScriptRunner {
+ public:
+  /// `drop` does what a file dropped onto the window does.
+  ScriptRunner(const std::vector<ScriptLine>& lines, std::string path,
+               std::function<void(const std::string&)> drop)
+      : lines_(lines), path_(std::move(path)), drop_(std::move(drop)) {}
+
+  /// Runs the next line, or waits (frames, an open question, a screenshot not yet taken).
+  /// Returns false when the script is done or a command failed (exit_code() 2, the failure
+  /// printed as PATH:LINE: message).
+  bool step(Document& doc, Dialogs& dialogs);
+  int exit_code() const { return exit_code_; }
+
+ private:
+  void run_directive(const ScriptLine& line);
+  bool run_command(Document& doc, Dialogs& dialogs, const ScriptLine& line);
+
+  const std::vector<ScriptLine>& lines_;
+  std::string path_;
+  std::function<void(const std::string&)> drop_;
+  size_t next_ = 0;
+  int wait_frames_ = 0;
+  bool interactive_ = false;  ///< commands go through Dialogs::request()
+  bool waiting_answer_ = false;
+  // A wait-answer holds until one more question has been answered than it had seen, so an
+  // answer that came before the line still counts.
+  unsigned answers_seen_ = 0;
+  int exit_code_ = 0;
+};
+
+}  // namespace ms::studio
