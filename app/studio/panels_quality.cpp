@@ -107,8 +107,9 @@ void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
       out.push_back(c);
     }
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("edges whose dihedral angle exceeds this are feature lines: their nodes "
-                        "slide along them; 180 = none");
+      ImGui::SetTooltip(
+          "edges whose dihedral angle exceeds this are feature lines: their nodes "
+          "slide along them; 180 = none");
     float deviation = float(o.max_deviation);
     if (ImGui::SliderFloat("Max deviation", &deviation, 0.0f, 0.2f, "%.3f")) {
       Command c = cmd(CommandKind::SetMaxDeviation);
@@ -116,8 +117,9 @@ void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
       out.push_back(c);
     }
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("geometric guard: a node moves at most this far (mean edge lengths) from "
-                        "the loaded surface; 0 = off");
+      ImGui::SetTooltip(
+          "geometric guard: a node moves at most this far (mean edge lengths) from "
+          "the loaded surface; 0 = off");
   }
   if (ImGui::Button("Step (S)")) out.push_back(cmd_n(CommandKind::Step, 1));
   ImGui::SameLine();
@@ -129,9 +131,8 @@ void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
   ImGui::SameLine();
   if (ImGui::Button("Reset")) out.push_back(cmd(CommandKind::Reset));
   ImGui::Text("cycle %ld%s", doc.cycle(), doc.playing ? "  (playing)" : "");
-  ImGui::TextWrapped("cycles on: %s",
-                     doc.cycle_device().empty() ? "(decided at the first cycle)"
-                                                : doc.cycle_device().c_str());
+  ImGui::TextWrapped("cycles on: %s", doc.cycle_device().empty() ? "(decided at the first cycle)"
+                                                                 : doc.cycle_device().c_str());
   if (doc.busy()) {
     auto [done, total] = doc.job_progress();
     char label[64];
@@ -142,19 +143,24 @@ void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
   }
 }
 
-void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
-  if (!ImGui::CollapsingHeader("Histogram", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::Checkbox("log counts", &ui.histogram_log);
-  ImGui::SameLine();
-  ImGui::TextDisabled("drag to select a quality range");
-  const float w = ImGui::GetContentRegionAvail().x, h = 110;
-  const ImVec2 p = ImGui::GetCursorScreenPos();
-  ImGui::InvisibleButton("hist", ImVec2(w, h));
-  const bool hovered = ImGui::IsItemHovered();
+namespace {
+
+// The histogram's rectangle: the invalid elements' bar at the left, then kHistogramBins bins over
+// [0, 1].
+struct HistogramArea {
+  ImVec2 p;
+  float w, h;
+  static constexpr float kInvalidWidth = 12, kGap = 4;
+  float x0() const { return p.x + kInvalidWidth + kGap; }
+  float bins_width() const { return w - kInvalidWidth - kGap; }
+  double q_at(float x) const { return std::clamp(double(x - x0()) / bins_width(), 0.0, 1.0); }
+};
+
+void draw_histogram_bars(const Document& doc, const UiState& ui, const HistogramArea& area) {
+  const ImVec2 p = area.p;
+  const float w = area.w, h = area.h, x0 = area.x0(), bw = area.bins_width() / kHistogramBins;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(p, ImVec2(p.x + w, p.y + h), IM_COL32(25, 25, 28, 255));
-  // The invalid elements get their own bar at the left, in the invalid colour.
-  const float inv_w = 12, gap = 4, x0 = p.x + inv_w + gap, bw = (w - inv_w - gap) / kHistogramBins;
   size_t peak = std::max<size_t>(1, ui.histogram_invalid);
   for (size_t c : ui.histogram) peak = std::max(peak, c);
   auto height = [&](size_t c) {
@@ -175,18 +181,25 @@ void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out
                       to_imgui(c, lit ? 255 : 70));
   }
   dl->AddRectFilled(ImVec2(p.x, p.y + h - height(ui.histogram_invalid)),
-                    ImVec2(p.x + inv_w, p.y + h), to_imgui(render::kInvalidColor));
-  auto q_at = [&](float x) { return std::clamp(double(x - x0) / (w - inv_w - gap), 0.0, 1.0); };
+                    ImVec2(p.x + HistogramArea::kInvalidWidth, p.y + h),
+                    to_imgui(render::kInvalidColor));
+}
+
+// A drag across the histogram selects a quality range (snapped to whole bins, so that the
+// selection is what the bars show); hovering shows a bin's range and count.
+void histogram_drag(UiState& ui, const HistogramArea& area, bool hovered,
+                    std::vector<Command>& out) {
   const ImVec2 m = ImGui::GetIO().MousePos;
-  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) ui.histogram_drag_start = q_at(m.x);
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left))
+    ui.histogram_drag_start = area.q_at(m.x);
   if (ui.histogram_drag_start) {
-    double a = *ui.histogram_drag_start, b = q_at(m.x);
-    float xa = x0 + float(std::min(a, b)) * (w - inv_w - gap);
-    float xb = x0 + float(std::max(a, b)) * (w - inv_w - gap);
-    dl->AddRectFilled(ImVec2(xa, p.y), ImVec2(xb, p.y + h), IM_COL32(255, 255, 255, 50));
+    double a = *ui.histogram_drag_start, b = area.q_at(m.x);
+    float xa = area.x0() + float(std::min(a, b)) * area.bins_width();
+    float xb = area.x0() + float(std::max(a, b)) * area.bins_width();
+    ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(xa, area.p.y), ImVec2(xb, area.p.y + area.h),
+                                              IM_COL32(255, 255, 255, 50));
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
       Command c = cmd(CommandKind::SelectRange);
-      // Snap to whole bins so the selection is what the bars show.
       c.a = std::floor(std::min(a, b) * kHistogramBins) / kHistogramBins;
       c.b = std::ceil(std::max(a, b) * kHistogramBins) / kHistogramBins;
       if (c.b <= c.a) c.b = c.a + 1.0 / kHistogramBins;
@@ -194,15 +207,164 @@ void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out
       ui.histogram_drag_start.reset();
     }
   } else if (hovered) {
-    if (m.x < x0) {
+    if (m.x < area.x0()) {
       ImGui::SetTooltip("invalid (q <= 0): %zu elements", ui.histogram_invalid);
     } else {
-      int b = std::min(kHistogramBins - 1, int(q_at(m.x) * kHistogramBins));
+      int b = std::min(kHistogramBins - 1, int(area.q_at(m.x) * kHistogramBins));
       ImGui::SetTooltip("quality [%.3f, %.3f): %zu elements", double(b) / kHistogramBins,
                         double(b + 1) / kHistogramBins, ui.histogram[size_t(b)]);
     }
   }
-  if (hl) {
+}
+
+void stats_table(const QualityStats& s) {
+  if (!ImGui::BeginTable("stats", 6, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg))
+    return;
+  for (const char* h : {"n", "count", "mean", "min", "max", "invalid"}) ImGui::TableSetupColumn(h);
+  ImGui::TableHeadersRow();
+  auto row = [](const char* name, const QualitySummary& q) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(name);
+    ImGui::TableNextColumn();
+    ImGui::Text("%zu", q.count);
+    ImGui::TableNextColumn();
+    ImGui::Text("%.3f", q.mean);
+    ImGui::TableNextColumn();
+    ImGui::Text("%.3f", q.min);
+    ImGui::TableNextColumn();
+    ImGui::Text("%.3f", q.max);
+    ImGui::TableNextColumn();
+    if (q.invalid)
+      ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "%zu", q.invalid);
+    else
+      ImGui::TextUnformatted("0");
+  };
+  row("all", s.total);
+  for (const auto& [size, q] : s.by_size) row(std::to_string(size).c_str(), q);
+  ImGui::EndTable();
+}
+
+// Surfaces: the geometric error at the current cycle.
+void geometric_error_line(const Document& doc) {
+  if (!doc.measures_geometric_error()) return;
+  const ConvergencePoint* now = nullptr;
+  for (const ConvergencePoint& c : doc.convergence())
+    if (c.cycle == doc.cycle() && c.geometric_error >= 0) now = &c;
+  if (now)
+    ImGui::Text("geometric error %.4f", now->geometric_error);
+  else
+    ImGui::TextDisabled("geometric error: not measured at this cycle");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "two-sided Hausdorff distance to the surface as loaded / its mean edge "
+        "length, measured after every cycle");
+  ImGui::TextDisabled("  coarse: sampled at %.2f edge (compare: 0.05)",
+                      doc.geometric_error_spacing_fraction());
+}
+
+// The convergence plot's rectangle and scales: cycles 0..last across, quality lo..hi up, and
+// for surfaces the geometric error 0..1.1 error_max on its own scale.
+struct ConvergenceArea {
+  ImVec2 p;
+  float w, h;
+  double lo = 1, hi = 0, last = 0, error_max = 0;
+  ImVec2 at(long cycle, double q) const {
+    return ImVec2(p.x + 4 + float(cycle / std::max(1.0, last)) * (w - 8),
+                  p.y + h - 4 - float((q - lo) / (hi - lo)) * (h - 8));
+  }
+  ImVec2 error_at(long cycle, double g) const {
+    return ImVec2(p.x + 4 + float(cycle / std::max(1.0, last)) * (w - 8),
+                  p.y + h - 4 - float(g / (1.1 * error_max)) * (h - 8));
+  }
+};
+
+void draw_convergence_lines(const Document& doc, const ConvergenceArea& area, bool plot_error) {
+  const auto& conv = doc.convergence();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(area.p, ImVec2(area.p.x + area.w, area.p.y + area.h),
+                    IM_COL32(25, 25, 28, 255));
+  for (size_t i = 1; i < conv.size(); ++i) {
+    dl->AddLine(area.at(conv[i - 1].cycle, conv[i - 1].mean), area.at(conv[i].cycle, conv[i].mean),
+                IM_COL32(240, 240, 240, 255), 1.5f);
+    dl->AddLine(area.at(conv[i - 1].cycle, conv[i - 1].min), area.at(conv[i].cycle, conv[i].min),
+                IM_COL32(255, 150, 40, 255), 1.5f);
+  }
+  if (plot_error)
+    for (size_t i = 1; i < conv.size(); ++i)
+      if (conv[i - 1].geometric_error >= 0 && conv[i].geometric_error >= 0)
+        dl->AddLine(area.error_at(conv[i - 1].cycle, conv[i - 1].geometric_error),
+                    area.error_at(conv[i].cycle, conv[i].geometric_error),
+                    IM_COL32(80, 200, 255, 255), 1.5f);
+  const ImVec2 now = area.at(doc.cycle(), area.hi);
+  dl->AddLine(ImVec2(now.x, area.p.y), ImVec2(now.x, area.p.y + area.h),
+              IM_COL32(0, 220, 255, 160));
+}
+
+// Hovering the plot shows a cycle's figures; a click jumps there.
+void convergence_hover(const Document& doc, const ConvergenceArea& area,
+                       std::vector<Command>& out) {
+  if (!ImGui::IsItemHovered()) return;
+  const auto& conv = doc.convergence();
+  const float mx = ImGui::GetIO().MousePos.x;
+  long cycle = std::lround((mx - area.p.x - 4) / (area.w - 8) * area.last);
+  cycle = std::clamp(cycle, 0L, long(area.last));
+  const ConvergencePoint& c = conv[size_t(std::min<long>(cycle, long(conv.size()) - 1))];
+  if (c.geometric_error >= 0)
+    ImGui::SetTooltip(
+        "cycle %ld: mean %.4f, min %.4f, %zu invalid, geometric error %.4f\nclick to go there",
+        c.cycle, c.mean, c.min, c.invalid, c.geometric_error);
+  else
+    ImGui::SetTooltip("cycle %ld: mean %.4f, min %.4f, %zu invalid\nclick to go there", c.cycle,
+                      c.mean, c.min, c.invalid);
+  if (ImGui::IsItemClicked()) out.push_back(cmd_n(CommandKind::JumpToCycle, cycle));
+}
+
+// Convergence: mean (white) and min (orange) quality against cycle, and for surfaces the
+// geometric error (cyan, its own scale); click to jump there.
+void convergence_plot(const Document& doc, std::vector<Command>& out) {
+  const auto& conv = doc.convergence();
+  if (conv.size() < 2) {
+    ImGui::TextDisabled("convergence plot after the first cycle");
+    return;
+  }
+  ConvergenceArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 90};
+  ImGui::InvisibleButton("conv", ImVec2(area.w, area.h));
+  for (const ConvergencePoint& c : conv) {
+    area.lo = std::min(area.lo, std::max(c.min, -1.0));
+    area.hi = std::max(area.hi, c.mean);
+    area.error_max = std::max(area.error_max, c.geometric_error);
+  }
+  area.hi = std::min(1.0, area.hi + 0.02);
+  area.lo = std::max(-1.0, area.lo - 0.02);
+  area.last = double(conv.back().cycle);
+  const bool plot_error = doc.measures_geometric_error() && area.error_max > 0;
+  draw_convergence_lines(doc, area, plot_error);
+  convergence_hover(doc, area, out);
+  ImGui::TextColored(ImVec4(0.95f, 0.95f, 0.95f, 1), "mean");
+  ImGui::SameLine();
+  ImGui::TextColored(ImVec4(1, 0.6f, 0.15f, 1), "min");
+  ImGui::SameLine();
+  if (plot_error) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.31f, 0.78f, 1, 1), "geom. error (0..%.3f)", 1.1 * area.error_max);
+  }
+  ImGui::TextDisabled("quality %.2f .. %.2f over %ld cycles", area.lo, area.hi, long(area.last));
+}
+
+}  // namespace
+
+void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
+  if (!ImGui::CollapsingHeader("Histogram", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::Checkbox("log counts", &ui.histogram_log);
+  ImGui::SameLine();
+  ImGui::TextDisabled("drag to select a quality range");
+  const HistogramArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 110};
+  ImGui::InvisibleButton("hist", ImVec2(area.w, area.h));
+  const bool hovered = ImGui::IsItemHovered();
+  draw_histogram_bars(doc, ui, area);
+  histogram_drag(ui, area, hovered, out);
+  if (const auto& hl = doc.view.highlight) {
     ImGui::Text("selected [%.3f, %.3f], %zu nodes", (*hl)[0], (*hl)[1], doc.num_selected());
     if (ImGui::Button("Pin these nodes")) out.push_back(cmd(CommandKind::PinSelection));
     ImGui::SameLine();
@@ -212,118 +374,11 @@ void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out
 
 void statistics_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
   if (!ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  const QualityStats& s = ui.stats;
   ImGui::Text("%zu nodes, %zu elements, metric %s", doc.mesh().num_nodes(),
               doc.mesh().num_elements(), metric_name(doc.metric()));
-  if (ImGui::BeginTable("stats", 6, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
-    for (const char* h : {"n", "count", "mean", "min", "max", "invalid"})
-      ImGui::TableSetupColumn(h);
-    ImGui::TableHeadersRow();
-    auto row = [](const char* name, const QualitySummary& q) {
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(name);
-      ImGui::TableNextColumn();
-      ImGui::Text("%zu", q.count);
-      ImGui::TableNextColumn();
-      ImGui::Text("%.3f", q.mean);
-      ImGui::TableNextColumn();
-      ImGui::Text("%.3f", q.min);
-      ImGui::TableNextColumn();
-      ImGui::Text("%.3f", q.max);
-      ImGui::TableNextColumn();
-      if (q.invalid)
-        ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "%zu", q.invalid);
-      else
-        ImGui::TextUnformatted("0");
-    };
-    row("all", s.total);
-    for (const auto& [size, q] : s.by_size) row(std::to_string(size).c_str(), q);
-    ImGui::EndTable();
-  }
-
-  const auto& conv = doc.convergence();
-  if (doc.measures_geometric_error()) {
-    const ConvergencePoint* now = nullptr;
-    for (const ConvergencePoint& c : conv)
-      if (c.cycle == doc.cycle() && c.geometric_error >= 0) now = &c;
-    if (now)
-      ImGui::Text("geometric error %.4f", now->geometric_error);
-    else
-      ImGui::TextDisabled("geometric error: not measured at this cycle");
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("two-sided Hausdorff distance to the surface as loaded / its mean edge "
-                        "length, measured after every cycle");
-    ImGui::TextDisabled("  coarse: sampled at %.2f edge (compare: 0.05)",
-                        doc.geometric_error_spacing_fraction());
-  }
-  // Convergence: mean (white) and min (orange) quality against cycle, and for surfaces the
-  // geometric error (cyan, its own scale); click to jump there.
-  if (conv.size() < 2) {
-    ImGui::TextDisabled("convergence plot after the first cycle");
-    return;
-  }
-  const float w = ImGui::GetContentRegionAvail().x, h = 90;
-  const ImVec2 p = ImGui::GetCursorScreenPos();
-  ImGui::InvisibleButton("conv", ImVec2(w, h));
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddRectFilled(p, ImVec2(p.x + w, p.y + h), IM_COL32(25, 25, 28, 255));
-  double lo = 1, hi = 0;
-  for (const ConvergencePoint& c : conv) {
-    lo = std::min(lo, std::max(c.min, -1.0));
-    hi = std::max(hi, c.mean);
-  }
-  hi = std::min(1.0, hi + 0.02);
-  lo = std::max(-1.0, lo - 0.02);
-  const double last = double(conv.back().cycle);
-  auto pt = [&](long cycle, double q) {
-    return ImVec2(p.x + 4 + float(cycle / std::max(1.0, last)) * (w - 8),
-                  p.y + h - 4 - float((q - lo) / (hi - lo)) * (h - 8));
-  };
-  for (size_t i = 1; i < conv.size(); ++i) {
-    dl->AddLine(pt(conv[i - 1].cycle, conv[i - 1].mean), pt(conv[i].cycle, conv[i].mean),
-                IM_COL32(240, 240, 240, 255), 1.5f);
-    dl->AddLine(pt(conv[i - 1].cycle, conv[i - 1].min), pt(conv[i].cycle, conv[i].min),
-                IM_COL32(255, 150, 40, 255), 1.5f);
-  }
-  double error_max = 0;
-  for (const ConvergencePoint& c : conv) error_max = std::max(error_max, c.geometric_error);
-  const bool plot_error = doc.measures_geometric_error() && error_max > 0;
-  auto error_pt = [&](long cycle, double g) {
-    return ImVec2(p.x + 4 + float(cycle / std::max(1.0, last)) * (w - 8),
-                  p.y + h - 4 - float(g / (1.1 * error_max)) * (h - 8));
-  };
-  if (plot_error)
-    for (size_t i = 1; i < conv.size(); ++i)
-      if (conv[i - 1].geometric_error >= 0 && conv[i].geometric_error >= 0)
-        dl->AddLine(error_pt(conv[i - 1].cycle, conv[i - 1].geometric_error),
-                    error_pt(conv[i].cycle, conv[i].geometric_error), IM_COL32(80, 200, 255, 255),
-                    1.5f);
-  const ImVec2 now = pt(doc.cycle(), hi);
-  dl->AddLine(ImVec2(now.x, p.y), ImVec2(now.x, p.y + h), IM_COL32(0, 220, 255, 160));
-  if (ImGui::IsItemHovered()) {
-    const float mx = ImGui::GetIO().MousePos.x;
-    long cycle = std::lround((mx - p.x - 4) / (w - 8) * last);
-    cycle = std::clamp(cycle, 0L, long(last));
-    const ConvergencePoint& c = conv[size_t(std::min<long>(cycle, long(conv.size()) - 1))];
-    if (c.geometric_error >= 0)
-      ImGui::SetTooltip(
-          "cycle %ld: mean %.4f, min %.4f, %zu invalid, geometric error %.4f\nclick to go there",
-          c.cycle, c.mean, c.min, c.invalid, c.geometric_error);
-    else
-      ImGui::SetTooltip("cycle %ld: mean %.4f, min %.4f, %zu invalid\nclick to go there", c.cycle,
-                        c.mean, c.min, c.invalid);
-    if (ImGui::IsItemClicked()) out.push_back(cmd_n(CommandKind::JumpToCycle, cycle));
-  }
-  ImGui::TextColored(ImVec4(0.95f, 0.95f, 0.95f, 1), "mean");
-  ImGui::SameLine();
-  ImGui::TextColored(ImVec4(1, 0.6f, 0.15f, 1), "min");
-  ImGui::SameLine();
-  if (plot_error) {
-    ImGui::SameLine();
-    ImGui::TextColored(ImVec4(0.31f, 0.78f, 1, 1), "geom. error (0..%.3f)", 1.1 * error_max);
-  }
-  ImGui::TextDisabled("quality %.2f .. %.2f over %ld cycles", lo, hi, long(last));
+  stats_table(ui.stats);
+  geometric_error_line(doc);
+  convergence_plot(doc, out);
 }
 
 void inspector_panel(const Document& doc, UiState&) {
