@@ -10,6 +10,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/io.h"
 #include "core/mesh/error.h"
+#include "core/smoother/option_table.h"
 
 namespace ms::studio {
 
@@ -18,6 +19,10 @@ namespace {
 CommandResult fail(Document& doc, std::string message) {
   doc.log(LogLine::Level::Error, message);
   return {false, std::move(message)};
+}
+
+CommandResult busy(Document& doc) {
+  return fail(doc, "busy: " + doc.job_label() + " (Cancel first)");
 }
 
 CommandResult done(Document& doc, std::string message) {
@@ -89,15 +94,6 @@ CommandResult quit(Document& doc, const Command&) {
 }
 
 // --- view ---
-
-CommandResult set_metric(Document& doc, const Command& cmd) {
-  auto m = parse_metric(cmd.text);
-  if (!m)
-    return fail(doc, "unknown metric '" + cmd.text +
-                         "' (auto, radius-ratio, mean-ratio, scaled-jacobian, min-angle)");
-  doc.set_metric(*m);
-  return done(doc, std::string("metric ") + metric_name(*m));
-}
 
 CommandResult set_colormap(Document& doc, const Command& cmd) {
   auto id = render::parse_colormap(cmd.text);
@@ -320,66 +316,13 @@ CommandResult jump_to_cycle(Document& doc, const Command& cmd) {
 
 // --- smoothing options (live: they apply from the next cycle) ---
 
-CommandResult set_method(Document& doc, const Command& cmd) {
-  SmoothMethod m;
-  if (!parse_method(cmd.text, &m))
-    return fail(doc, "unknown method '" + cmd.text + "' (sso, getme, smart-laplace, laplace)");
-  doc.smooth_options().method = m;
-  return done(doc, std::string("method ") + method_name(m));
-}
-
-CommandResult set_stretch(Document& doc, const Command& cmd) {
-  if (!(cmd.a > 0 && cmd.a < 100)) return fail(doc, "stretch scale must be in (0, 100)");
-  doc.smooth_options().sso.stretch = cmd.a;
-  return no_message();
-}
-
-CommandResult set_variant(Document& doc, const Command& cmd) {
-  SsoVariant v;
-  if (!parse_variant(cmd.text, &v))
-    return fail(doc, "unknown SSO variant '" + cmd.text + "' (default, paper)");
-  doc.smooth_options().sso.variant = v;
-  return done(doc, std::string("SSO variant ") + variant_name(v));
-}
-
-CommandResult set_boundary(Document& doc, const Command& cmd) {
-  BoundaryMode b;
-  if (!parse_boundary(cmd.text, &b))
-    return fail(doc, "unknown boundary mode '" + cmd.text + "' (fixed, slide)");
-  doc.smooth_options().boundary.mode = b;
-  return done(doc, std::string("boundary ") + boundary_name(b));
-}
-
-CommandResult set_guard(Document& doc, const Command& cmd) {
-  doc.smooth_options().guard.enabled = cmd.n != 0;
-  return no_message();
-}
-
-CommandResult set_finish_pass(Document& doc, const Command& cmd) {
-  doc.smooth_options().passes.finish = cmd.n != 0;
-  return no_message();
-}
-
-CommandResult set_project(Document& doc, const Command& cmd) {
-  doc.smooth_options().surface.project = cmd.n != 0;
-  return done(doc, std::string("projection onto the loaded surface ") + (cmd.n ? "on" : "off"));
-}
-
-CommandResult set_feature_angle(Document& doc, const Command& cmd) {
-  if (!(cmd.a >= 0 && cmd.a <= 180)) return fail(doc, "feature angle must be in [0, 180] degrees");
-  doc.smooth_options().surface.feature_angle_deg = cmd.a;
-  char line[64];
-  std::snprintf(line, sizeof line, "feature angle %.1f degrees", cmd.a);
-  return done(doc, line);
-}
-
-CommandResult set_max_deviation(Document& doc, const Command& cmd) {
-  if (!(cmd.a >= 0 && cmd.a < 100))
-    return fail(doc, "max deviation must be in [0, 100) mean edge lengths (0: off)");
-  doc.smooth_options().surface.max_deviation = cmd.a;
-  char line[64];
-  std::snprintf(line, sizeof line, "max deviation %.4g mean edge lengths", cmd.a);
-  return done(doc, line);
+CommandResult set_smoothing_option(Document& doc, const Command& cmd) {
+  // The metric re-measures the document's quality, which a running job measures too: it waits
+  // for the job.
+  if (cmd.text == "metric" && doc.busy()) return busy(doc);
+  const std::string error = doc.set_option(cmd.text, cmd.value);
+  if (!error.empty()) return fail(doc, error);
+  return done(doc, cmd.text + " " + option_value(doc.smooth_options(), cmd.text));
 }
 
 // --- cycles ---
@@ -458,7 +401,6 @@ const std::vector<CommandInfo> kCommands = {
     {K::Export, "export", "PATH", A::Path, kMesh, kAnyTime, export_mesh},
     {K::Screenshot, "screenshot", "PATH.png", A::Path, kMesh, kAnyTime, screenshot},
     {K::Quit, "quit", "", A::None, kNoMesh, kAnyTime, quit},
-    {K::SetMetric, "metric", "M", A::Word, kMesh, kIdle, set_metric},
     {K::SetColormap, "colormap", "NAME", A::Word, kNoMesh, kAnyTime, set_colormap},
     {K::SetReversed, "reverse", "on|off", A::OnOff, kNoMesh, kAnyTime, set_reversed},
     {K::SetRange, "range", "auto|unit|LO HI", A::ColourRange, kNoMesh, kAnyTime, set_range},
@@ -482,16 +424,7 @@ const std::vector<CommandInfo> kCommands = {
     {K::SelectRange, "select-range", "A B", A::Interval, kMesh, kAnyTime, select_range},
     {K::ClearSelection, "clear-selection", "", A::None, kMesh, kAnyTime, clear_selection},
     {K::Inspect, "inspect", "ELEMENT", A::Integer, kMesh, kAnyTime, inspect},
-    {K::SetMethod, "method", "sso|getme|smart-laplace|laplace", A::Word, kMesh, kAnyTime,
-     set_method},
-    {K::SetVariant, "variant", "default|paper", A::Word, kMesh, kAnyTime, set_variant},
-    {K::SetStretch, "stretch", "SIGMA", A::Number, kMesh, kAnyTime, set_stretch},
-    {K::SetBoundary, "boundary", "fixed|slide", A::Word, kMesh, kAnyTime, set_boundary},
-    {K::SetGuard, "guard", "on|off", A::OnOff, kMesh, kAnyTime, set_guard},
-    {K::SetFinishPass, "finish-pass", "on|off", A::OnOff, kMesh, kAnyTime, set_finish_pass},
-    {K::SetProject, "project", "on|off", A::OnOff, kMesh, kAnyTime, set_project},
-    {K::SetFeatureAngle, "feature-angle", "DEG", A::Number, kMesh, kAnyTime, set_feature_angle},
-    {K::SetMaxDeviation, "max-deviation", "D", A::Number, kMesh, kAnyTime, set_max_deviation},
+    {K::SetOption, nullptr, "KEY VALUE", A::None, kMesh, kAnyTime, set_smoothing_option},
     {K::Step, "step", "[N]", A::Cycles, kMesh, kIdle, step},
     {K::Finish, "finish", "", A::None, kMesh, kIdle, finish},
     {K::Reset, "reset", "", A::None, kMesh, kIdle, reset},
@@ -566,8 +499,7 @@ CommandResult apply(Document& doc, const Command& cmd) {
                                 [&](const CommandInfo& c) { return c.kind == cmd.kind; });
   if (row == kCommands.end()) return fail(doc, "internal: a command without a row in the table");
   if (row->needs_mesh && !doc.has_mesh()) return fail(doc, "no mesh is open");
-  if (row->refused_while_busy && doc.busy())
-    return fail(doc, "busy: " + doc.job_label() + " (Cancel first)");
+  if (row->refused_while_busy && doc.busy()) return busy(doc);
   return row->handler(doc, cmd);
 }
 

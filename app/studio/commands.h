@@ -14,7 +14,6 @@ enum class CommandKind {
   Export,      ///< text: output path (format by extension); also writes the pins file
   Screenshot,  ///< text: PNG path; taken after the next frame is drawn
   Quit,
-  SetMetric,       ///< text: metric name
   SetColormap,     ///< text: colour map name
   SetReversed,     ///< n: 0/1
   SetRange,        ///< text "auto" | "unit" | "fixed" with a, b
@@ -40,20 +39,12 @@ enum class CommandKind {
   Inspect,  ///< n: element shown in the SSO inspector (-1: none)
   Undo,
   Redo,
-  JumpToCycle,      ///< n: cycle number (back or forward through the history)
-  SetMethod,        ///< text: sso | getme | smart-laplace | laplace
-  SetStretch,       ///< a: stretch scale sigma (eq. 4), > 0
-  SetVariant,       ///< text: default | paper (SSO)
-  SetBoundary,      ///< text: fixed | slide
-  SetGuard,         ///< n: 0/1 validity guard
-  SetFinishPass,    ///< n: 0/1 worst-element pass in runs
-  SetProject,       ///< n: 0/1 surfaces: project moved nodes back onto the loaded surface
-  SetFeatureAngle,  ///< a: surfaces: dihedral angle (degrees, [0, 180]) above which edges are
-                    ///< features
-  SetMaxDeviation,  ///< a: surfaces: geometric guard, mean edge lengths (>= 0; 0 = off)
-  Step,             ///< n: cycles (one undoable step)
-  Finish,           ///< the worst-element pass now
-  Play,             ///< cycles run continuously, one per frame
+  JumpToCycle,  ///< n: cycle number (back or forward through the history)
+  SetOption,    ///< text: a smoothing option's key (core/smoother/option_table.h), value: its text
+                ///< form, within the table's bounds
+  Step,         ///< n: cycles (one undoable step)
+  Finish,       ///< the worst-element pass now
+  Play,         ///< cycles run continuously, one per frame
   Pause,
   TogglePlay,
   Reset,   ///< back to the positions as loaded (undoable)
@@ -65,6 +56,7 @@ struct Command {
   std::string text;
   double a = 0, b = 0, c = 0, d = 0;
   long n = 0;
+  std::string value;  ///< SetOption: the option's value as text
 };
 
 struct CommandResult {
@@ -99,7 +91,8 @@ struct CommandInfo {
 };
 
 /// Every command, in the order the script usage lists them. Adding a command is one row here
-/// (commands.cpp) and its handler.
+/// (commands.cpp) and its handler. The smoothing options are one command, SetOption, whose
+/// script words are the option table's keys (script.cpp).
 const std::vector<CommandInfo>& command_table();
 
 /// The row whose script word is `word`; nullptr if none.

@@ -5,6 +5,7 @@
 
 #include "core/quality/stats.h"
 #include "core/smoother/cycle_backend.h"
+#include "core/smoother/option_table.h"
 
 namespace ms::studio {
 
@@ -88,6 +89,21 @@ void Document::set_metric(Metric m) {
     recompute_quality(false);
     refresh_auto_range();
   }
+}
+
+const char* Document::option_not_settable(std::string_view key) {
+  return key == "pins" ? "pins: the editor pins nodes with pin, unpin, pin-selection and load-pins"
+                       : nullptr;
+}
+
+std::string Document::set_option(std::string_view key, std::string_view value) {
+  if (const char* why = option_not_settable(key)) return why;
+  SmoothOptions o = smooth_;
+  if (std::string error = ms::set_option(o, key, value); !error.empty()) return error;
+  const Metric metric = o.metric;
+  smooth_ = std::move(o);
+  if (metric != metric_) set_metric(metric);
+  return "";
 }
 
 void Document::refresh_auto_range() {
@@ -215,13 +231,10 @@ Smoother& Document::smoother() {
       smoother_->set_positions(mesh_->points);
     smoother_stale_ = false;
   }
-  SmoothOptions& live = smoother_->options();
-  const bool constraints = live.boundary.mode != smooth_.boundary.mode ||
-                           live.boundary.corner_angle_deg != smooth_.boundary.corner_angle_deg ||
-                           live.surface.feature_angle_deg != smooth_.surface.feature_angle_deg;
-  live = smooth_;
+  // The live options; the engine rebuilds its constraints when a change needs it.
+  SmoothOptions live = smooth_;
   live.keep_history = false;
-  if (constraints) smoother_->refresh_constraints();
+  smoother_->set_options(std::move(live));
   return *smoother_;
 }
 

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -91,7 +92,13 @@ class Document {
   /// device is auto: the cycles run on the GPU when one is present and the options are
   /// supported there, else on the CPU (cycle_device() says which).
   const SmoothOptions& smooth_options() const { return smooth_; }
-  SmoothOptions& smooth_options() { return smooth_; }
+  /// Sets option `key` of the option table (core/smoother/option_table.h) from its text form:
+  /// "" when done, else the table's one-line error (or option_not_settable()'s), the options
+  /// unchanged. The metric goes through set_metric(), so the quality shown follows it.
+  std::string set_option(std::string_view key, std::string_view value);
+  /// Why set_option() refuses `key`, or nullptr when it takes it: the pins are the document's
+  /// own (the pin commands, shown in the view), not an option of its engine.
+  static const char* option_not_settable(std::string_view key);
   /// Where the cycles run, one line for the UI: "GPU <name>", "CPU" or "CPU (<why not the
   /// GPU>)". Before the first cycle: what the machine offers; then where the last cycle ran.
   const std::string& cycle_device() const { return cycle_device_; }

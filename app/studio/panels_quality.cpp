@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "app/studio/ui_state.h"
 #include "core/planar/sso.h"
+#include "core/smoother/option_table.h"
 
 namespace ms::studio {
 
@@ -29,6 +31,77 @@ Command cmd_n(CommandKind k, long n) {
   Command c = cmd(k);
   c.n = n;
   return c;
+}
+
+// A slider of a numeric option; logarithmic where the default lies in the bottom twentieth of
+// the row's bounds (stretch, max-deviation), so that the values in use get most of its length.
+void option_slider(const char* label, const OptionInfo& row, const std::string& shown,
+                   std::string* chosen) {
+  if (row.type == OptionType::Int) {
+    int v = std::stoi(shown);
+    if (ImGui::SliderInt(label, &v, int(row.min), int(row.max))) *chosen = std::to_string(v);
+    return;
+  }
+  const bool log = std::stod(row.default_value) < row.min + (row.max - row.min) / 20;
+  float v = std::stof(shown);
+  if (!ImGui::SliderFloat(label, &v, float(row.min), float(row.max), "%.3g",
+                          log ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None))
+    return;
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", double(v));  // the float exactly
+  *chosen = text;
+}
+
+// One smoothing option's control, from its row of the option table: a combo of a choice's
+// values, a checkbox for a flag, a slider over the bounds for a number (none for a list), the
+// row's help as the tooltip. It shows the option's value in `shown`; a change is a SetOption
+// command.
+void option_control(const char* label, const char* key, const SmoothOptions& shown,
+                    std::vector<Command>& out) {
+  const OptionInfo& row = *find_option(key);
+  const std::string value = option_value(shown, key);
+  std::string chosen;
+  if (row.type == OptionType::Choice) {
+    if (ImGui::BeginCombo(label, value.c_str())) {
+      for (const std::string& c : row.choices)
+        if (ImGui::Selectable(c.c_str(), c == value)) chosen = c;
+      ImGui::EndCombo();
+    }
+  } else if (row.type == OptionType::Flag) {
+    bool on = value == "on";
+    if (ImGui::Checkbox(label, &on)) chosen = on ? "on" : "off";
+  } else if (row.type == OptionType::Int || row.type == OptionType::Real) {
+    option_slider(label, row, value, &chosen);
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", row.help.c_str());
+  if (chosen.empty()) return;
+  Command c = cmd(CommandKind::SetOption, key);
+  c.value = chosen;
+  out.push_back(c);
+}
+
+// Step, play and reset, where the cycles run, and the running job's progress.
+void cycle_controls(const Document& doc, std::vector<Command>& out) {
+  if (ImGui::Button("Step (S)")) out.push_back(cmd_n(CommandKind::Step, 1));
+  ImGui::SameLine();
+  if (ImGui::Button("Step x10")) out.push_back(cmd_n(CommandKind::Step, 10));
+  ImGui::SameLine();
+  if (ImGui::Button("x100")) out.push_back(cmd_n(CommandKind::Step, 100));
+  ImGui::SameLine();
+  if (ImGui::Button(doc.playing ? "Pause" : "Play")) out.push_back(cmd(CommandKind::TogglePlay));
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) out.push_back(cmd(CommandKind::Reset));
+  ImGui::Text("cycle %ld%s", doc.cycle(), doc.playing ? "  (playing)" : "");
+  ImGui::TextWrapped("cycles on: %s", doc.cycle_device().empty() ? "(decided at the first cycle)"
+                                                                 : doc.cycle_device().c_str());
+  if (doc.busy()) {
+    auto [done, total] = doc.job_progress();
+    char label[64];
+    std::snprintf(label, sizeof label, "%d / %d cycles", done, total);
+    ImGui::ProgressBar(total ? float(done) / float(total) : 0.0f, ImVec2(-70, 0), label);
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) out.push_back(cmd(CommandKind::Cancel));
+  }
 }
 
 }  // namespace
@@ -54,93 +127,24 @@ void refresh_quality_views(const Document& doc, UiState& ui) {
 void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
   if (!ImGui::CollapsingHeader("Smoothing", ImGuiTreeNodeFlags_DefaultOpen)) return;
   const SmoothOptions& o = doc.smooth_options();
-  const SmoothMethod methods[] = {SmoothMethod::Sso, SmoothMethod::Getme,
-                                  SmoothMethod::SmartLaplace, SmoothMethod::Laplace};
-  if (ImGui::BeginCombo("Method", method_name(o.method))) {
-    for (SmoothMethod m : methods)
-      if (ImGui::Selectable(method_name(m), m == o.method))
-        out.push_back(cmd(CommandKind::SetMethod, method_name(m)));
-    ImGui::EndCombo();
-  }
-  const Metric metrics[] = {Metric::Auto, Metric::RadiusRatio, Metric::MeanRatio,
-                            Metric::ScaledJacobian, Metric::MinAngle};
-  if (ImGui::BeginCombo("Metric", metric_name(doc.metric()))) {
-    for (Metric m : metrics)
-      if (ImGui::Selectable(metric_name(m), m == doc.metric()))
-        out.push_back(cmd(CommandKind::SetMetric, metric_name(m)));
-    ImGui::EndCombo();
-  }
+  option_control("Method", "method", o, out);
+  option_control("Metric", "metric", o, out);
   if (o.method == SmoothMethod::Sso) {
-    int variant = o.sso.variant == SsoVariant::Paper;
-    const char* variants[] = {"default (guard, finish)", "paper (eq. 3-7 only)"};
-    if (ImGui::Combo("Variant", &variant, variants, 2))
-      out.push_back(cmd(CommandKind::SetVariant, variant ? "paper" : "default"));
+    option_control("Variant", "variant", o, out);
     // 0 means "the variant's default" in the engine; the slider shows the value in effect.
-    float sigma = float(effective_options(o).sso.stretch);
-    if (ImGui::SliderFloat("Stretch sigma", &sigma, 0.05f, 3.0f, "%.2f")) {
-      Command c = cmd(CommandKind::SetStretch);
-      c.a = sigma;
-      out.push_back(c);
-    }
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip(
-          "eq. 4: lambda = sigma (1 - q) mean edge length; applies from the next "
-          "cycle");
+    option_control("Stretch sigma", "stretch", effective_options(o), out);
   }
-  int boundary = o.boundary.mode == BoundaryMode::Slide;
-  const char* boundaries[] = {"fixed", "slide"};
-  if (ImGui::Combo("Boundary", &boundary, boundaries, 2))
-    out.push_back(cmd(CommandKind::SetBoundary, boundaries[boundary]));
-  bool guard = o.guard.enabled;
-  if (ImGui::Checkbox("Validity guard", &guard)) out.push_back(cmd_n(CommandKind::SetGuard, guard));
+  option_control("Boundary", "boundary", o, out);
+  option_control("Validity guard", "guard", o, out);
   ImGui::SameLine();
   if (ImGui::Button("Worst-element pass")) out.push_back(cmd(CommandKind::Finish));
   if (doc.mesh().dim == 3) {
     // Surface options (SSO-QEM, core/surface/sso_surface.h); the paper variant ignores all three.
-    bool project = o.surface.project;
-    if (ImGui::Checkbox("Project onto loaded surface", &project))
-      out.push_back(cmd_n(CommandKind::SetProject, project));
-    float angle = float(o.surface.feature_angle_deg);
-    if (ImGui::SliderFloat("Feature angle", &angle, 0.0f, 180.0f, "%.0f deg")) {
-      Command c = cmd(CommandKind::SetFeatureAngle);
-      c.a = angle;
-      out.push_back(c);
-    }
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip(
-          "edges whose dihedral angle exceeds this are feature lines: their nodes "
-          "slide along them; 180 = none");
-    float deviation = float(o.surface.max_deviation);
-    if (ImGui::SliderFloat("Max deviation", &deviation, 0.0f, 0.2f, "%.3f")) {
-      Command c = cmd(CommandKind::SetMaxDeviation);
-      c.a = deviation;
-      out.push_back(c);
-    }
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip(
-          "geometric guard: a node moves at most this far (mean edge lengths) from "
-          "the loaded surface; 0 = off");
+    option_control("Project onto loaded surface", "project", o, out);
+    option_control("Feature angle", "feature-angle", o, out);
+    option_control("Max deviation", "max-deviation", o, out);
   }
-  if (ImGui::Button("Step (S)")) out.push_back(cmd_n(CommandKind::Step, 1));
-  ImGui::SameLine();
-  if (ImGui::Button("Step x10")) out.push_back(cmd_n(CommandKind::Step, 10));
-  ImGui::SameLine();
-  if (ImGui::Button("x100")) out.push_back(cmd_n(CommandKind::Step, 100));
-  ImGui::SameLine();
-  if (ImGui::Button(doc.playing ? "Pause" : "Play")) out.push_back(cmd(CommandKind::TogglePlay));
-  ImGui::SameLine();
-  if (ImGui::Button("Reset")) out.push_back(cmd(CommandKind::Reset));
-  ImGui::Text("cycle %ld%s", doc.cycle(), doc.playing ? "  (playing)" : "");
-  ImGui::TextWrapped("cycles on: %s", doc.cycle_device().empty() ? "(decided at the first cycle)"
-                                                                 : doc.cycle_device().c_str());
-  if (doc.busy()) {
-    auto [done, total] = doc.job_progress();
-    char label[64];
-    std::snprintf(label, sizeof label, "%d / %d cycles", done, total);
-    ImGui::ProgressBar(total ? float(done) / float(total) : 0.0f, ImVec2(-70, 0), label);
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) out.push_back(cmd(CommandKind::Cancel));
-  }
+  cycle_controls(doc, out);
 }
 
 namespace {

@@ -1,11 +1,14 @@
 #include "app/studio/script.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "core/mesh/error.h"
+#include "core/smoother/option_table.h"
 
 namespace ms::studio {
 
@@ -139,13 +142,81 @@ std::string usage_of(const char* word, const char* args) {
   return *args ? std::string(word) + " " + args : std::string(word);
 }
 
+// Script words kept from before the option table, and the keys they name.
+const std::pair<const char*, const char*> kOptionAliases[] = {{"finish-pass", "finish"}};
+
+const OptionInfo* find_option_word(const std::string& word) {
+  for (const auto& [alias, key] : kOptionAliases)
+    if (word == alias) return find_option(key);
+  return find_option(word);
+}
+
+std::string bounds_of(const OptionInfo& row) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%s%g, %g]", row.min_exclusive ? "(" : "[", row.min, row.max);
+  return text;
+}
+
+// An option's value as the usage shows it.
+std::string option_args(const OptionInfo& row) {
+  switch (row.type) {
+    case OptionType::Flag:
+      return "on|off";
+    case OptionType::Int:
+    case OptionType::Real:
+      return bounds_of(row);
+    case OptionType::Choice: {
+      std::string all;
+      for (const std::string& c : row.choices) all += (all.empty() ? "" : "|") + c;
+      return all;
+    }
+    case OptionType::NodeList:
+      return "ID,...";
+    case OptionType::RealList:
+      return bounds_of(row) + ",...";
+  }
+  return "";
+}
+
+// "KEY VALUE": SetOption. The value's form is checked as the line is read (a typo fails before
+// the window opens), its bounds by the option table when the command runs.
+Command parse_option(const OptionInfo& row, const Words& words) {
+  if (const char* why = Document::option_not_settable(row.key)) throw std::invalid_argument(why);
+  const std::string usage = "usage: " + words.w[0] + " " + option_args(row);
+  Command c;
+  c.kind = CommandKind::SetOption;
+  c.text = row.key;
+  if (row.type == OptionType::NodeList || row.type == OptionType::RealList) {
+    if (words.rest.empty()) throw std::invalid_argument(usage);
+    c.value = words.rest;  // items separated by commas or blanks
+    return c;
+  }
+  if (words.w.size() != 2) throw std::invalid_argument(usage);
+  c.value = words.w[1];
+  const char* what = row.key.c_str();
+  if (row.type == OptionType::Flag) on_off(c.value, what);
+  if (row.type == OptionType::Int) integer(c.value, what);
+  if (row.type == OptionType::Real) number(c.value, what);
+  return c;
+}
+
+// A command's word, else an option's key. Where a word is both ("finish", "metric"), the line
+// is the command when its arguments fit the command ("finish"), else the option ("finish on").
 Command parse_command(const Words& words) {
   const CommandInfo* info = find_command(words.w[0]);
-  if (!info) throw std::invalid_argument("unknown command '" + words.w[0] + "'");
-  Command c;
-  c.kind = info->kind;
-  read_args(info->script_args, words, usage_of(info->word, info->args), c);
-  return c;
+  const OptionInfo* option = find_option_word(words.w[0]);
+  if (!info && !option) throw std::invalid_argument("unknown command '" + words.w[0] + "'");
+  if (info) {
+    Command c;
+    c.kind = info->kind;
+    try {
+      read_args(info->script_args, words, usage_of(info->word, info->args), c);
+      return c;
+    } catch (const std::invalid_argument&) {
+      if (!option) throw;
+    }
+  }
+  return parse_option(*option, words);
 }
 
 // The lines that steer the window rather than the document, read with the commands' argument
@@ -194,18 +265,22 @@ ScriptLine parse_directive(const DirectiveInfo& d, const Words& words, int linen
 
 const std::string& script_usage() {
   static const std::string usage = [] {
-    // The commands' "WORD ARGS" joined by " | " in lines of at most 100 columns, then the
-    // window's own lines, one a line with what they do.
+    // The commands' "WORD ARGS", then the options' "KEY VALUE", joined by " | " in lines of at
+    // most 100 columns; then the window's own lines, one a line with what they do.
     std::string text, line;
-    for (const CommandInfo& c : command_table()) {
-      if (!c.word) continue;
-      const std::string item = usage_of(c.word, c.args);
+    const auto append = [&](const std::string& item) {
       if (!line.empty() && line.size() + 3 + item.size() > 100) {
         text += line + "\n";
         line.clear();
       }
       line += (line.empty() ? "" : " | ") + item;
-    }
+    };
+    for (const CommandInfo& c : command_table())
+      if (c.word) append(usage_of(c.word, c.args));
+    text += line + "\nsmoothing options (KEY VALUE; finish-pass is finish):\n";
+    line.clear();
+    for (const OptionInfo& row : option_table())
+      if (!Document::option_not_settable(row.key)) append(row.key + " " + option_args(row));
     text += line + "\n";
     for (const DirectiveInfo& d : kDirectives) {
       std::string item = usage_of(d.word, d.args);

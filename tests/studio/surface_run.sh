@@ -36,7 +36,7 @@ quit
 S
 xvfb-run -a -s "-screen 0 1280x800x24" "$STUDIO" --size 1000x600 --script surface.txt bunny.obj \
   2> log.txt || { cat log.txt; exit 1; }
-grep -q "feature angle 30.0 degrees" log.txt || { cat log.txt; exit 1; }
+grep -q "feature-angle 30$" log.txt || { cat log.txt; exit 1; }
 
 python3 - "$CLI" "$SRC/tests/studio" <<'PY'
 import json, subprocess, sys

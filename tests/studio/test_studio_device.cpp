@@ -1,7 +1,7 @@
 // The editor's choice of where the cycles run (Document::cycle_device, SmoothOptions::device
 // auto), GL-free: without a GPU the document says CPU and smooths exactly as the CPU engine;
-// with a backend standing in for the GPU (tests/support/cpu_cycle_backend.h) it says so, gives the same
-// states, and reads the positions back once per cycle shown (each cycle is an undo step).
+// with a backend standing in for the GPU (tests/support/cpu_cycle_backend.h) it says so, gives the
+// same states, and reads the positions back once per cycle shown (each cycle is an undo step).
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -73,8 +73,9 @@ TEST(StudioDevice, OnADeviceTheDocumentSaysSoAndReadsOncePerCycle) {
   EXPECT_EQ(calls.position_uploads, 1);
   EXPECT_TRUE(same_positions(doc.mesh().points, cpu_after(5)));
   // An option the device lacks: the next cycles run on the CPU, and the document says why.
-  Command slide = command(CommandKind::SetBoundary);
-  slide.text = "slide";
+  Command slide = command(CommandKind::SetOption);
+  slide.text = "boundary";
+  slide.value = "slide";
   ASSERT_TRUE(apply(doc, slide).ok);
   ASSERT_TRUE(apply(doc, command(CommandKind::Step, 1)).ok);
   EXPECT_EQ(calls.cycles, 6);

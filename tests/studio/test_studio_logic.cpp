@@ -18,6 +18,7 @@
 #include "app/studio/settings.h"
 #include "core/io/io.h"
 #include "core/mesh/error.h"
+#include "core/smoother/option_table.h"
 #include "render/colormap.h"
 #include "render/triangulate.h"
 
@@ -322,6 +323,45 @@ TEST(StudioScript, EveryWordOfTheCommandTableParsesAndIsInTheUsage) {
     EXPECT_NE(script_usage().find(directive), std::string::npos) << directive;
 }
 
+TEST(StudioScript, EveryOptionOfTheTableIsAScriptWordWithTheTablesBounds) {
+  Document doc;
+  doc.load(perturbed_grid(3), "grid");
+  for (const OptionInfo& row : option_table()) {
+    if (Document::option_not_settable(row.key)) {
+      EXPECT_THROW(parse_script_line(row.key + " 1"), std::invalid_argument) << row.key;
+      EXPECT_FALSE(doc.set_option(row.key, "1").empty()) << row.key;
+      continue;
+    }
+    EXPECT_NE(script_usage().find(row.key), std::string::npos) << row.key;
+    const std::optional<Command> c = parse_script_line(row.key + " " + row.default_value);
+    ASSERT_TRUE(c) << row.key;
+    EXPECT_EQ(c->kind, CommandKind::SetOption) << row.key;
+    EXPECT_EQ(c->text, row.key);
+    EXPECT_TRUE(apply(doc, *c).ok) << doc.log_lines().back().text;
+    EXPECT_EQ(option_value(doc.smooth_options(), row.key), row.default_value);
+    if (row.type != OptionType::Int && row.type != OptionType::Real) continue;
+    // Beyond the row's upper bound: refused by the table, naming the option; nothing changes.
+    Command beyond = *c;
+    beyond.value = std::to_string(long(row.max) + 1);
+    const CommandResult r = apply(doc, beyond);
+    EXPECT_FALSE(r.ok) << row.key;
+    EXPECT_EQ(r.message.rfind(row.key + ": ", 0), 0u) << r.message;
+    EXPECT_EQ(option_value(doc.smooth_options(), row.key), row.default_value);
+  }
+  // Words that are a command too: the command when its arguments fit, else the option.
+  EXPECT_EQ(parse_script_line("finish")->kind, CommandKind::Finish);
+  const std::optional<Command> finish_off = parse_script_line("finish off");
+  EXPECT_EQ(finish_off->kind, CommandKind::SetOption);
+  EXPECT_EQ(finish_off->value, "off");
+  EXPECT_EQ(parse_script_line("finish-pass off")->text, "finish");  // the word before the table
+  for (const char* bad : {"guard maybe", "cycles 1.5", "stretch", "stretch 1 2", "tol x"})
+    EXPECT_THROW(parse_script_line(bad), std::invalid_argument) << bad;
+  // The metric is an option whose change the document's quality follows.
+  ASSERT_TRUE(apply(doc, *parse_script_line("metric min-angle")).ok);
+  EXPECT_EQ(doc.metric(), Metric::MinAngle);
+  EXPECT_EQ(doc.quality()[0], element_quality(doc.mesh(), 0, Metric::MinAngle));
+}
+
 TEST(StudioScript, FileErrorsNameTheLine) {
   const std::string path = ::testing::TempDir() + "studio_bad_script.txt";
   std::ofstream(path) << "# header\nfit\n\nstep two\n";
@@ -598,6 +638,11 @@ TEST(StudioCommands, TheTableRefusesWithoutAMeshAndWhileBusyBeforeTheHandlerRuns
     EXPECT_FALSE(r.ok) << (row.word ? row.word : "");
     EXPECT_EQ(r.message, "busy: cycles (Cancel first)");
   }
+  Command metric = command(CommandKind::SetOption);
+  metric.text = "metric";
+  metric.value = "min-angle";  // re-measures the quality, which the job measures too
+  EXPECT_EQ(apply(doc, metric).message, "busy: cycles (Cancel first)");
+  EXPECT_EQ(doc.metric(), Metric::Auto);
   EXPECT_EQ(doc.undo_depth(), 0u);  // no refused pin edit, undo or reset left a trace
   EXPECT_EQ(doc.cycle(), 0);
   ASSERT_TRUE(apply(doc, command(CommandKind::Cancel)).ok);

@@ -36,6 +36,13 @@ Camera3D some_camera() {
 using testing::add_square;
 using testing::stacked_squares;
 
+Command command(CommandKind k, long n) {
+  Command c;
+  c.kind = k;
+  c.n = n;
+  return c;
+}
+
 }  // namespace
 
 TEST(StudioCamera3D, OrbitKeepsTheDistanceToTheCentre) {
@@ -210,7 +217,7 @@ TEST(StudioDocument, SurfaceCyclesRecordTheGeometricErrorAndPlanarOnesDoNot) {
   ASSERT_TRUE(doc.measures_geometric_error());
   ASSERT_EQ(doc.convergence().size(), 1u);
   EXPECT_EQ(doc.convergence()[0].geometric_error, 0.0);
-  ASSERT_TRUE(apply(doc, Command{CommandKind::Step, "", 0, 0, 0, 0, 3}).ok);
+  ASSERT_TRUE(apply(doc, command(CommandKind::Step, 3)).ok);
   ASSERT_EQ(doc.convergence().size(), 4u);
   for (size_t i = 1; i < 4; ++i) {
     EXPECT_GT(doc.convergence()[i].geometric_error, 0.0) << i;  // nodes moved off the facets
@@ -219,7 +226,7 @@ TEST(StudioDocument, SurfaceCyclesRecordTheGeometricErrorAndPlanarOnesDoNot) {
   EXPECT_GT(doc.convergence()[3].mean, doc.convergence()[0].mean);
   // The background path measures too, on its worker thread.
   doc.background_jobs = true;
-  ASSERT_TRUE(apply(doc, Command{CommandKind::Step, "", 0, 0, 0, 0, 2}).ok);
+  ASSERT_TRUE(apply(doc, command(CommandKind::Step, 2)).ok);
   doc.finish_job();
   ASSERT_EQ(doc.convergence().size(), 6u);
   EXPECT_GT(doc.convergence()[5].geometric_error, 0.0);
@@ -242,7 +249,7 @@ TEST(StudioDocument, UndoAndPinEditsKeepTheLoadedSurfaceAsReference) {
   o.subdivisions = 2;
   const Mesh sphere = generate_noisy_sphere(o).mesh;
   const auto step = [](Document& d, long n) {
-    ASSERT_TRUE(apply(d, Command{CommandKind::Step, "", 0, 0, 0, 0, n}).ok);
+    ASSERT_TRUE(apply(d, command(CommandKind::Step, n)).ok);
   };
   Document straight;
   straight.load(sphere, "sphere");
@@ -252,12 +259,12 @@ TEST(StudioDocument, UndoAndPinEditsKeepTheLoadedSurfaceAsReference) {
   Document edited;
   edited.load(sphere, "sphere");
   step(edited, 5);
-  ASSERT_TRUE(apply(edited, Command{CommandKind::Undo, "", 0, 0, 0, 0, 0}).ok);
-  ASSERT_TRUE(apply(edited, Command{CommandKind::Undo, "", 0, 0, 0, 0, 0}).ok);
+  ASSERT_TRUE(apply(edited, command(CommandKind::Undo, 0)).ok);
+  ASSERT_TRUE(apply(edited, command(CommandKind::Undo, 0)).ok);
   ASSERT_EQ(edited.cycle(), 3);
   // A pin toggled on and off again changes nothing but marks the engine out of date.
-  ASSERT_TRUE(apply(edited, Command{CommandKind::TogglePin, "", 0, 0, 0, 0, 7}).ok);
-  ASSERT_TRUE(apply(edited, Command{CommandKind::TogglePin, "", 0, 0, 0, 0, 7}).ok);
+  ASSERT_TRUE(apply(edited, command(CommandKind::TogglePin, 7)).ok);
+  ASSERT_TRUE(apply(edited, command(CommandKind::TogglePin, 7)).ok);
   step(edited, 2);
 
   const std::vector<Vec3>& a = straight.mesh().points;
