@@ -200,8 +200,8 @@ Command parse_option(const OptionInfo& row, const Words& words) {
   return c;
 }
 
-// A command's word, else an option's key. Where a word is both ("finish", "metric"), the line
-// is the command when its arguments fit the command ("finish"), else the option ("finish on").
+// A command's word, else an option's key. Where a word is both (finish), the line is the
+// command when its arguments fit the command ("finish"), else the option ("finish on").
 Command parse_command(const Words& words) {
   const CommandInfo* info = find_command(words.w[0]);
   const OptionInfo* option = find_option_word(words.w[0]);
