@@ -1,7 +1,6 @@
 #include "app/studio/script.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -151,12 +150,6 @@ const OptionInfo* find_option_word(const std::string& word) {
   return find_option(word);
 }
 
-std::string bounds_of(const OptionInfo& row) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%s%g, %g]", row.min_exclusive ? "(" : "[", row.min, row.max);
-  return text;
-}
-
 // An option's value as the usage shows it.
 std::string option_args(const OptionInfo& row) {
   switch (row.type) {
@@ -164,7 +157,7 @@ std::string option_args(const OptionInfo& row) {
       return "on|off";
     case OptionType::Int:
     case OptionType::Real:
-      return bounds_of(row);
+      return bounds_text(row);
     case OptionType::Choice: {
       std::string all;
       for (const std::string& c : row.choices) all += (all.empty() ? "" : "|") + c;
@@ -173,7 +166,7 @@ std::string option_args(const OptionInfo& row) {
     case OptionType::NodeList:
       return "ID,...";
     case OptionType::RealList:
-      return bounds_of(row) + ",...";
+      return bounds_text(row) + ",...";
   }
   return "";
 }
