@@ -60,7 +60,7 @@ using studio::Document;
 
 constexpr int kWidth = 1280, kHeight = 800;
 constexpr float kSidebar = 360;  // the editor's default sidebar width
-// The editor's threshold (app/studio/studio_app.cpp, kCoarseAbove): above it camera frames
+// The editor's threshold (app/studio/frame.h, FrameDrawer::kCoarseAbove): above it camera frames
 // draw the coarse stand-in.
 constexpr size_t kCoarseAbove = 400000;
 
@@ -128,7 +128,7 @@ Scene& scene(int which) {
     s->renderer->update_quality(s->doc.quality());
     s->renderer->update_node_flags(s->doc.node_flags());
     auto b = studio::mesh_bounds(s->doc.mesh());
-    s->doc.camera.fit(b[0], b[1], studio::Viewport{kWidth - kSidebar, double(kHeight)});
+    s->doc.view.camera.fit(b[0], b[1], studio::Viewport{kWidth - kSidebar, double(kHeight)});
   }
   return *s;
 }
@@ -138,9 +138,9 @@ render::ViewTransform view_of(const Document& doc) {
   v.x = int(kSidebar);
   v.width = kWidth - int(kSidebar);
   v.height = kHeight;
-  v.center_x = doc.camera.center.x;
-  v.center_y = doc.camera.center.y;
-  v.scale = doc.camera.scale;
+  v.center_x = doc.view.camera.center.x;
+  v.center_y = doc.view.camera.center.y;
+  v.scale = doc.view.camera.scale;
   return v;
 }
 
@@ -148,7 +148,7 @@ render::DrawStyle style_of(const Document& doc) {
   render::DrawStyle style;
   style.colormap = doc.view.colormap;
   style.range = doc.color_range();
-  style.edges = doc.view.show_edges && doc.mean_edge() * doc.camera.scale >= 3.0;
+  style.edges = doc.view.show_edges && doc.mean_edge() * doc.view.camera.scale >= 3.0;
   style.nodes = int(doc.view.nodes);
   return style;
 }
@@ -165,7 +165,7 @@ void begin_panels(Scene& s) {
 
 enum class Frame { Idle, Camera, Full };
 
-// One editor frame, as studio_app.cpp draws it: the panels, then the mesh layers (from the
+// One editor frame, as the editor draws it (frame.cpp): the panels, then the mesh layers (from the
 // cache, coarse, or in full into the cache), the panels over them, swap, glFinish.
 // MESHSMOOTH_BENCH_SHOTS=DIR: the first frame of each kind and mesh is also written as a PNG
 // there, to look at what was timed.
@@ -210,7 +210,7 @@ void frame(Scene& s, Frame kind) {
   glfwPollEvents();
 }
 
-// One frame of the editor's progressive full redraw (studio_app.cpp draw_frame): the next
+// One frame of the editor's progressive full redraw (frame.cpp FrameDrawer::draw): the next
 // chunks that fit the frame budget into the building framebuffer, and the previous picture (the
 // camera did not move) until it is complete; panels, swap, glFinish. `spent_ms`: the re-upload's
 // time in this frame, off the budget. True when complete.
@@ -231,7 +231,7 @@ bool progressive_frame(Scene& s, double spent_ms) {
   return step.complete;
 }
 
-// The re-upload after positions changed (studio_app.cpp's sync_renderer).
+// The re-upload after positions changed (frame.cpp FrameDrawer::sync).
 void reupload(Scene& s) {
   s.renderer->update_points(s.doc.mesh());
   s.renderer->update_quality(s.doc.quality());
@@ -250,7 +250,7 @@ void BM_CameraFrame(benchmark::State& state) {
   frame(s, Frame::Camera);  // builds the coarse triangles once (not timed)
   int i = 0;
   for (auto _ : state) {
-    s.doc.camera.pan((i++ & 1) ? 3 : -3, 0);
+    s.doc.view.camera.pan((i++ & 1) ? 3 : -3, 0);
     frame(s, Frame::Camera);
   }
   state.counters["coarse_triangles"] = double(s.renderer->num_coarse_triangles());

@@ -6,17 +6,19 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 #include <random>
+#include <set>
 
 #include "app/studio/commands.h"
 #include "app/studio/document.h"
 #include "app/studio/picking.h"
 #include "app/studio/script.h"
 #include "app/studio/settings.h"
-#include "core/mesh/error.h"
 #include "core/io/io.h"
+#include "core/mesh/error.h"
+#include "core/smoother/option_table.h"
 #include "render/colormap.h"
 #include "render/triangulate.h"
 
@@ -272,6 +274,94 @@ TEST(StudioScript, ParsesCommandsAndRejectsBadLines) {
     EXPECT_THROW(parse_script_line(bad), std::invalid_argument) << bad;
 }
 
+// An argument each form accepts, so that every word of the command table can be tried.
+std::string sample_args(ScriptArgs form) {
+  switch (form) {
+    case ScriptArgs::None:
+    case ScriptArgs::Cycles:
+      return "";
+    case ScriptArgs::Path:
+      return "my meshes/a.off";
+    case ScriptArgs::Word:
+      return "x";
+    case ScriptArgs::OnOff:
+    case ScriptArgs::Chunks:
+      return "on";
+    case ScriptArgs::Integer:
+      return "3";
+    case ScriptArgs::Number:
+      return "0.5";
+    case ScriptArgs::Interval:
+      return "0 1";
+    case ScriptArgs::Box:
+      return "0 0 1 1";
+    case ScriptArgs::ColourRange:
+      return "auto";
+  }
+  return "";
+}
+
+TEST(StudioScript, EveryWordOfTheCommandTableParsesAndIsInTheUsage) {
+  std::set<std::string> words;
+  std::set<CommandKind> kinds;
+  for (const CommandInfo& row : command_table()) {
+    EXPECT_TRUE(kinds.insert(row.kind).second) << "two rows for one kind";
+    if (!row.word) continue;
+    EXPECT_TRUE(words.insert(row.word).second) << row.word << " twice";
+    EXPECT_EQ(find_command(row.word), &row);
+    EXPECT_NE(script_usage().find(row.word), std::string::npos) << row.word;
+    const std::string line = std::string(row.word) + " " + sample_args(row.script_args);
+    const std::optional<Command> c = parse_script_line(line);
+    ASSERT_TRUE(c) << line;
+    EXPECT_EQ(c->kind, row.kind) << line;
+    if (row.script_args != ScriptArgs::Path) {  // a path takes the rest of the line
+      EXPECT_THROW(parse_script_line(line + " 1 2 3 4 5"), std::invalid_argument) << line;
+    }
+  }
+  EXPECT_FALSE(find_command("frobnicate"));
+  for (const char* directive : {"frames N", "interactive on|off", "wait-answer", "drop PATH"})
+    EXPECT_NE(script_usage().find(directive), std::string::npos) << directive;
+}
+
+TEST(StudioScript, EveryOptionOfTheTableIsAScriptWordWithTheTablesBounds) {
+  Document doc;
+  doc.load(perturbed_grid(3), "grid");
+  for (const OptionInfo& row : option_table()) {
+    if (Document::option_not_settable(row.key)) {
+      EXPECT_THROW(parse_script_line(row.key + " 1"), std::invalid_argument) << row.key;
+      EXPECT_FALSE(doc.set_option(row.key, "1").empty()) << row.key;
+      continue;
+    }
+    EXPECT_NE(script_usage().find(row.key), std::string::npos) << row.key;
+    const std::optional<Command> c = parse_script_line(row.key + " " + row.default_value);
+    ASSERT_TRUE(c) << row.key;
+    EXPECT_EQ(c->kind, CommandKind::SetOption) << row.key;
+    EXPECT_EQ(c->text, row.key);
+    EXPECT_TRUE(apply(doc, *c).ok) << doc.log_lines().back().text;
+    EXPECT_EQ(option_value(doc.smooth_options(), row.key), row.default_value);
+    if (row.type != OptionType::Int && row.type != OptionType::Real) continue;
+    // Beyond the row's upper bound: refused by the table, naming the option; nothing changes.
+    Command beyond = *c;
+    beyond.value = std::to_string(long(row.max) + 1);
+    const CommandResult r = apply(doc, beyond);
+    EXPECT_FALSE(r.ok) << row.key;
+    EXPECT_EQ(r.message.rfind(row.key + ": ", 0), 0u) << r.message;
+    EXPECT_EQ(option_value(doc.smooth_options(), row.key), row.default_value);
+  }
+  // Words that are a command too: the command when its arguments fit, else the option.
+  EXPECT_EQ(parse_script_line("finish")->kind, CommandKind::Finish);
+  const std::optional<Command> finish_off = parse_script_line("finish off");
+  EXPECT_EQ(finish_off->kind, CommandKind::SetOption);
+  EXPECT_EQ(finish_off->value, "off");
+  EXPECT_EQ(parse_script_line("finish-pass off")->text, "finish");  // the word before the table
+  for (const char* bad : {"guard maybe", "cycles 1.5", "stretch", "stretch 1 2", "tol x"})
+    EXPECT_THROW(parse_script_line(bad), std::invalid_argument) << bad;
+  // The metric is an option whose change the document's quality follows.
+  ASSERT_TRUE(apply(doc, *parse_script_line("metric min-angle")).ok);
+  EXPECT_EQ(doc.metric(), Metric::MinAngle);
+  EXPECT_EQ(doc.quality()[0], element_quality(doc.mesh(), 0, Metric::MinAngle));
+}
+
 TEST(StudioScript, FileErrorsNameTheLine) {
   const std::string path = ::testing::TempDir() + "studio_bad_script.txt";
   std::ofstream(path) << "# header\nfit\n\nstep two\n";
@@ -313,6 +403,36 @@ TEST(StudioScript, WindowDirectivesParseAndBadOnesNameTheLine) {
 }
 
 // --- document through commands ------------------------------------------------------------------
+
+TEST(StudioHistory, UndoHandsBackTheStateBeforeAndKeepsTheCurrentOneToRedo) {
+  auto state = [](double x, long cycle, std::string label) {
+    return Snapshot{{Vec3{x, 0, 0}}, {0}, cycle, std::move(label)};
+  };
+  History h;
+  EXPECT_FALSE(h.can_undo());
+  h.push(state(1, 0, "cycle 1"));
+  h.push(state(2, 1, "pin 3"));
+  Snapshot back = h.undo(state(3, 1, ""));
+  EXPECT_EQ(back.points[0].x, 2);
+  EXPECT_EQ(back.label, "pin 3");
+  ASSERT_EQ(h.redo_depth(), 1u);
+  Snapshot forward = h.redo(state(2, 1, ""));
+  EXPECT_EQ(forward.points[0].x, 3);  // the state undone, under the label of the step undone
+  EXPECT_EQ(forward.label, "pin 3");
+  EXPECT_EQ(h.undo_depth(), 2u);
+  h.undo(state(3, 1, ""));
+  h.push(state(4, 1, "pin 5"));  // a new step: what was undone can no longer be redone
+  EXPECT_FALSE(h.can_redo());
+  // A run of cycles from cycle 1: the states it passed through, each its own step.
+  CycleSnapshots run = CycleSnapshots::for_mesh(1);
+  for (int c = 1; c < 4; ++c) run.keep({Vec3{10.0 + c, 0, 0}}, c);
+  run.drop_from(3);
+  h.push_cycles(std::move(run), {0}, 1);
+  ASSERT_EQ(h.undo_depth(), 4u);
+  EXPECT_EQ(h.undo_stack().back().cycle, 3);
+  EXPECT_EQ(h.undo_stack().back().label, "cycle 4");
+  EXPECT_EQ(h.undo_stack().back().points[0].x, 12);
+}
 
 TEST(StudioDocument, LoadPinsTheBoundaryAndPinEditsUndo) {
   Document doc;
@@ -392,7 +512,7 @@ TEST(StudioDocument, SelectRangeSelectsTheNodesOfThoseElements) {
     if (doc.quality()[e] >= 0.0 && doc.quality()[e] <= 0.9)
       for (int k = 0; k < 4; ++k) expect[doc.mesh().element(e)[k]] = 1;
   EXPECT_EQ(doc.selected(), expect);
-  ASSERT_TRUE(doc.highlight);
+  ASSERT_TRUE(doc.view.highlight);
   ASSERT_GT(doc.num_selected(), 0u);
   ASSERT_TRUE(apply(doc, command(CommandKind::PinSelection)).ok);
   for (size_t i = 0; i < expect.size(); ++i)
@@ -497,6 +617,37 @@ TEST(StudioDocument, CancelStopsBackgroundCyclesAndKeepsThoseDone) {
   EXPECT_FALSE(doc.busy());
   EXPECT_LT(doc.cycle(), 100000);
   EXPECT_EQ(doc.convergence().size(), size_t(doc.cycle()) + 1);
+}
+
+TEST(StudioCommands, TheTableRefusesWithoutAMeshAndWhileBusyBeforeTheHandlerRuns) {
+  Document empty;
+  for (const CommandInfo& row : command_table()) {
+    if (!row.needs_mesh) continue;
+    CommandResult r = apply(empty, command(row.kind, 1));
+    EXPECT_FALSE(r.ok) << (row.word ? row.word : "");
+    EXPECT_EQ(r.message, "no mesh is open");
+  }
+  Document doc;
+  doc.load(perturbed_grid(20), "grid");
+  doc.background_jobs = true;
+  ASSERT_TRUE(apply(doc, command(CommandKind::Step, 100000)).ok);
+  ASSERT_TRUE(doc.busy());
+  for (const CommandInfo& row : command_table()) {
+    if (!row.refused_while_busy) continue;
+    CommandResult r = apply(doc, command(row.kind, 1));
+    EXPECT_FALSE(r.ok) << (row.word ? row.word : "");
+    EXPECT_EQ(r.message, "busy: cycles (Cancel first)");
+  }
+  Command metric = command(CommandKind::SetOption);
+  metric.text = "metric";
+  metric.value = "min-angle";  // re-measures the quality, which the job measures too
+  EXPECT_EQ(apply(doc, metric).message, "busy: cycles (Cancel first)");
+  EXPECT_EQ(doc.metric(), Metric::Auto);
+  EXPECT_EQ(doc.undo_depth(), 0u);  // no refused pin edit, undo or reset left a trace
+  EXPECT_EQ(doc.cycle(), 0);
+  ASSERT_TRUE(apply(doc, command(CommandKind::Cancel)).ok);
+  doc.finish_job();
+  EXPECT_FALSE(doc.busy());
 }
 
 // --- settings ----------------------------------------------------------------------------------
