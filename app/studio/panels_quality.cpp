@@ -33,19 +33,18 @@ Command cmd_n(CommandKind k, long n) {
   return c;
 }
 
-// A slider of a numeric option; logarithmic where the default lies in the bottom twentieth of
-// the row's bounds (stretch, max-deviation), so that the values in use get most of its length.
+// A slider of a numeric option over the row's slider span; Ctrl+click types any value, which
+// the option table then checks against the row's full bounds.
 void option_slider(const char* label, const OptionInfo& row, const std::string& shown,
                    std::string* chosen) {
   if (row.type == OptionType::Int) {
     int v = std::stoi(shown);
-    if (ImGui::SliderInt(label, &v, int(row.min), int(row.max))) *chosen = std::to_string(v);
+    if (ImGui::SliderInt(label, &v, int(row.slider_min), int(row.slider_max)))
+      *chosen = std::to_string(v);
     return;
   }
-  const bool log = std::stod(row.default_value) < row.min + (row.max - row.min) / 20;
   float v = std::stof(shown);
-  if (!ImGui::SliderFloat(label, &v, float(row.min), float(row.max), "%.3g",
-                          log ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None))
+  if (!ImGui::SliderFloat(label, &v, float(row.slider_min), float(row.slider_max), "%.3g"))
     return;
   char text[32];
   std::snprintf(text, sizeof text, "%.9g", double(v));  // the float exactly

@@ -194,6 +194,13 @@ OptionInfo real_list_row(std::string key, std::string help, Access access, doubl
   return row;
 }
 
+/// A numeric row whose editor slider spans [lo, hi] rather than all its bounds.
+OptionInfo slider_span(OptionInfo row, double lo, double hi) {
+  row.slider_min = lo;
+  row.slider_max = hi;
+  return row;
+}
+
 OptionInfo rebuilding(OptionInfo row) {
   row.rebuilds_constraints = true;
   return row;
@@ -221,9 +228,10 @@ std::vector<OptionInfo> build_table() {
       real_row(
           "tol", "stop once a cycle gains less mean quality (0 = run every cycle)",
           [](auto& o) -> auto& { return o.stop.tol; }, 0.0, 1.0),
-      real_row(
-          "stretch", "SSO stretch scale sigma of eq. 4 (0 = auto: 2, paper variant 1)",
-          [](auto& o) -> auto& { return o.sso.stretch; }, 0.0, 100.0),
+      slider_span(real_row(
+                      "stretch", "SSO stretch scale sigma of eq. 4 (0 = auto: 2, paper variant 1)",
+                      [](auto& o) -> auto& { return o.sso.stretch; }, 0.0, 100.0),
+                  0.0, 4.0),
       choice_row(
           "lambda-metric", "quality that drives the stretch of eq. 4 (auto: the metric)",
           [](auto& o) -> auto& { return o.sso.lambda_metric; }, metric_name, kMetrics),
@@ -261,9 +269,10 @@ std::vector<OptionInfo> build_table() {
           "feature-min-quality",
           "surfaces: feature edges only between elements of at least this radius ratio",
           [](auto& o) -> auto& { return o.surface.feature_min_quality; }, 0.0, 1.0)),
-      real_row(
-          "max-deviation", "surfaces: geometric tolerance, mean edge lengths (0 = off)",
-          [](auto& o) -> auto& { return o.surface.max_deviation; }, 0.0, 10.0),
+      slider_span(real_row(
+                      "max-deviation", "surfaces: geometric tolerance, mean edge lengths (0 = off)",
+                      [](auto& o) -> auto& { return o.surface.max_deviation; }, 0.0, 10.0),
+                  0.0, 0.2),
       flag_row(
           "finish", "worst-element pass after the cycles",
           [](auto& o) -> auto& { return o.passes.finish; }),
@@ -287,7 +296,10 @@ std::vector<OptionInfo> build_table() {
                  {CycleDevice::Cpu, CycleDevice::Cuda, CycleDevice::Auto}),
   };
   const SmoothOptions defaults;
-  for (OptionInfo& row : t) row.default_value = row.get(defaults);
+  for (OptionInfo& row : t) {
+    row.default_value = row.get(defaults);
+    if (row.slider_min == row.slider_max) row.slider_min = row.min, row.slider_max = row.max;
+  }
   return t;
 }
 

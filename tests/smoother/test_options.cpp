@@ -63,6 +63,14 @@ TEST(OptionTable, KeysAreUniqueAndEveryRowIsDescribed) {
         << row.key;
     if (numeric(row)) {
       EXPECT_LT(row.min, row.max) << row.key;
+      // An editor slider spans values the engine accepts, and the default lies on it.
+      EXPECT_LE(row.min, row.slider_min) << row.key;
+      EXPECT_LT(row.slider_min, row.slider_max) << row.key;
+      EXPECT_LE(row.slider_max, row.max) << row.key;
+      if (row.type != OptionType::RealList) {
+        const double d = std::stod(row.default_value);
+        EXPECT_TRUE(d >= row.slider_min && d <= row.slider_max) << row.key;
+      }
     }
     if (row.type == OptionType::Choice) {
       EXPECT_GE(row.choices.size(), 2u) << row.key;
