@@ -3,169 +3,192 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <functional>
-#include <queue>
 
+#include "core/passes/detail/worst_first.h"
 #include "core/quality/stats.h"
 
 namespace ms {
 
 namespace {
 
-struct HeapEntry {
-  double quality;
-  uint32_t element;
-  uint32_t version;
-  bool operator>(const HeapEntry& o) const {
-    return quality != o.quality ? quality > o.quality : element > o.element;
+// The pass, step by step: pick_worst() takes the worst element, deform() gives its SSO shape in
+// its own plane, try_sso_blends() looks for a blend the guards allow, accept() re-rates.
+class SurfaceFinishPass {
+ public:
+  SurfaceFinishPass(Mesh& mesh, const SurfaceSso& sso, const SurfaceFinishOptions& options)
+      : mesh_(mesh), sso_(sso), movable_(sso.movable()), options_(options) {
+    params_.metric = options.metric;
+    params_.lambda_metric = options.metric;
+    params_.sigma = options.sigma;
   }
+
+  FinishReport run() {
+    t0_ = std::chrono::steady_clock::now();
+    const size_t ne = mesh_.num_elements();
+    q_.resize(ne);
+    bool valid = true;
+    for (size_t e = 0; e < ne; ++e) {
+      q_[e] = element_quality(mesh_, e, options_.metric);
+      valid = valid && surface_element_is_valid(mesh_, e);
+    }
+    mean_and_min(q_, &report_.mean_before, &report_.min_before);
+    if (!valid) {
+      report_.skipped = true;
+      return done("mesh has invalid elements");
+    }
+    queue_.fill(q_);
+    const size_t max_attempts = size_t(options_.max_attempts_per_element * double(ne));
+    int failures = 0;
+    uint32_t e = 0;
+    for (;;) {
+      if (report_.attempts >= max_attempts) return done("attempt cap");
+      if (failures >= options_.max_failures_in_row)
+        return done("too many refused attempts in a row");
+      if (!pick_worst(&e)) return done("no element left to improve");
+      report_.attempts++;
+      if (!deform(e)) {
+        failures++;
+        continue;
+      }
+      collect_touched(e);
+      if (!try_sso_blends(e)) {
+        // Set aside until a neighbour's move touches it again (it is re-queued then).
+        failures++;
+        continue;
+      }
+      failures = 0;
+      accept();
+    }
+  }
+
+ private:
+  FinishReport done(const char* reason) {
+    mean_and_min(q_, &report_.mean_after, &report_.min_after);
+    report_.min_after_climb = report_.min_after;
+    report_.stop_reason = reason;
+    report_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    return report_;
+  }
+
+  // The worst element whose entry is current (stale entries: the element moved since).
+  bool pick_worst(uint32_t* e) {
+    while (!queue_.empty())
+      if (queue_.pop(e)) return true;
+    return false;
+  }
+
+  // The element's SSO in its own plane (eq. 3-6) into shrunk_, from its corners p_; a flat
+  // tolerance above any curvature gives eq. 5's k, as the default cycles. A triangle with one
+  // free node aims that node at the apex of the equilateral triangle on the opposite edge (in
+  // the element's plane): SSO's shrunk corner, meant to be averaged with the fixed corners'
+  // copies, falls short of it. False when the element has no free node or nothing to do.
+  bool deform(uint32_t e) {
+    const uint32_t* v = mesh_.element(e);
+    const int n = mesh_.element_size(e);
+    const Quadric* qs[kMaxElementSize];
+    bool any_free = false;
+    for (int i = 0; i < n; ++i) {
+      p_[i] = mesh_.points[v[i]];
+      qs[i] = &sso_.quadrics()[v[i]];
+      any_free = any_free || movable_[v[i]];
+    }
+    const SsoFactors f =
+        sso_surface_deform(p_, n, sso_.original().ref_normals[e], qs, params_, 2.0, 2.0, shrunk_);
+    if (!any_free || (f.lambda == 0 && f.k == 1)) return false;
+    int free_count = 0, free_corner = 0;
+    for (int i = 0; i < n; ++i)
+      if (movable_[v[i]]) free_count++, free_corner = i;
+    if (n == 3 && free_count == 1) {
+      const Vec3 a = p_[(free_corner + 1) % 3], b = p_[(free_corner + 2) % 3];
+      const Vec3 normal = normalized(cross(p_[1] - p_[0], p_[2] - p_[0]));
+      const Vec3 mid = 0.5 * (a + b);
+      // Perpendicular to ab in the element's plane, on the side of the free corner (which is
+      // the side of n x (b - a) for a counter-clockwise element).
+      const Vec3 up = normalized(cross(normal, b - a));
+      shrunk_[free_corner] = mid + (std::sqrt(3.0) / 2 * norm(b - a)) * up;
+    }
+    return true;
+  }
+
+  // The elements around the free nodes of e (sorted: local_deviation's sample order follows
+  // them) and their minimum quality now.
+  void collect_touched(uint32_t e) {
+    const uint32_t* v = mesh_.element(e);
+    touched_.clear();
+    for (int i = 0; i < mesh_.element_size(e); ++i)
+      if (movable_[v[i]])
+        touched_.insert(touched_.end(), mesh_.node_elems.begin() + mesh_.node_elem_offsets[v[i]],
+                        mesh_.node_elems.begin() + mesh_.node_elem_offsets[v[i] + 1]);
+    std::sort(touched_.begin(), touched_.end());
+    touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
+    old_min_ = 2.0;
+    for (uint32_t t : touched_) old_min_ = std::min(old_min_, q_[t]);
+  }
+
+  // Blends x <- (1 - rho) x + rho x'', largest first, each put back on its feature line or the
+  // surface; the first one that keeps every touched element valid, raises their minimum and
+  // passes the geometric guard per sample (within the limit, or no farther out than before) is
+  // kept. False, the element as it was, when none is.
+  bool try_sso_blends(uint32_t e) {
+    const uint32_t* v = mesh_.element(e);
+    const int n = mesh_.element_size(e);
+    sso_.local_deviation(mesh_, touched_, &excess_before_);
+    for (double rho : options_.blends) {
+      for (int i = 0; i < n; ++i)
+        if (movable_[v[i]])
+          mesh_.points[v[i]] =
+              sso_.constrain_from(v[i], (1 - rho) * p_[i] + rho * shrunk_[i], p_[i]);
+      if (blend_allowed()) return true;
+      for (int i = 0; i < n; ++i) mesh_.points[v[i]] = p_[i];
+    }
+    return false;
+  }
+
+  bool blend_allowed() {
+    double new_min = 2.0;
+    for (uint32_t t : touched_) {
+      if (!surface_element_is_valid(mesh_, t)) return false;
+      new_min = std::min(new_min, element_quality(mesh_, t, options_.metric));
+    }
+    if (!(new_min > old_min_ + options_.min_gain)) return false;
+    // No sample may leave the limit, none already outside may move farther out.
+    sso_.local_deviation(mesh_, touched_, &excess_after_);
+    for (size_t k = 0; k < excess_after_.size(); ++k)
+      if (!(excess_after_[k] <= excess_before_[k])) return false;
+    return true;
+  }
+
+  void accept() {
+    report_.accepted++;
+    report_.sso_moves++;
+    for (uint32_t t : touched_) {
+      q_[t] = element_quality(mesh_, t, options_.metric);
+      queue_.push(t, q_[t]);
+    }
+  }
+
+  Mesh& mesh_;
+  const SurfaceSso& sso_;
+  const std::vector<uint8_t>& movable_;
+  const SurfaceFinishOptions& options_;
+  SsoCycleParams params_;
+  std::chrono::steady_clock::time_point t0_;
+  FinishReport report_;
+  std::vector<double> q_;  ///< every element's current quality
+  detail::WorstFirstQueue queue_;
+  // The attempt on one element: its corners, their SSO targets, the elements around its free
+  // nodes, their minimum before and the geometric guard's samples before and after.
+  Vec3 p_[kMaxElementSize], shrunk_[kMaxElementSize];
+  std::vector<uint32_t> touched_;
+  double old_min_ = 2.0;
+  std::vector<double> excess_before_, excess_after_;
 };
 
 }  // namespace
 
 FinishReport surface_finish_worst_elements(Mesh& mesh, const SurfaceSso& sso,
                                            const SurfaceFinishOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  FinishReport report;
-  const size_t ne = mesh.num_elements();
-  std::vector<double> q(ne);
-  bool valid = true;
-  for (size_t e = 0; e < ne; ++e) {
-    q[e] = element_quality(mesh, e, options.metric);
-    valid = valid && surface_element_is_valid(mesh, e);
-  }
-  auto summarize = [&](double* mean, double* mn) { mean_and_min(q, mean, mn); };
-  summarize(&report.mean_before, &report.min_before);
-  auto done = [&](const char* reason) {
-    summarize(&report.mean_after, &report.min_after);
-    report.min_after_climb = report.min_after;
-    report.stop_reason = reason;
-    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return report;
-  };
-  if (!valid) {
-    report.skipped = true;
-    return done("mesh has invalid elements");
-  }
-
-  SsoCycleParams params;
-  params.metric = options.metric;
-  params.lambda_metric = options.metric;
-  params.sigma = options.sigma;
-  const std::vector<uint8_t>& movable = sso.movable();
-  const std::vector<Quadric>& quadrics = sso.quadrics();
-  const Mesh& original = sso.original();
-
-  std::vector<uint32_t> version(ne, 0);
-  std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>> heap;
-  for (size_t e = 0; e < ne; ++e) heap.push({q[e], uint32_t(e), 0});
-
-  const size_t max_attempts = size_t(options.max_attempts_per_element * double(ne));
-  int failures = 0;
-  std::vector<uint32_t> touched;
-  std::vector<double> excess_before, excess_after;
-  const char* reason = "no element left to improve";
-  while (!heap.empty()) {
-    if (report.attempts >= max_attempts) {
-      reason = "attempt cap";
-      break;
-    }
-    if (failures >= options.max_failures_in_row) {
-      reason = "too many refused attempts in a row";
-      break;
-    }
-    const HeapEntry top = heap.top();
-    heap.pop();
-    const uint32_t e = top.element;
-    if (top.version != version[e]) continue;  // stale: the element moved since
-    report.attempts++;
-    const uint32_t* v = mesh.element(e);
-    const int n = mesh.element_size(e);
-    Vec3 p[kMaxElementSize], shrunk[kMaxElementSize];
-    const Quadric* qs[kMaxElementSize];
-    bool any_free = false;
-    for (int i = 0; i < n; ++i) {
-      p[i] = mesh.points[v[i]];
-      qs[i] = &quadrics[v[i]];
-      any_free = any_free || movable[v[i]];
-    }
-    // The element's SSO in its own plane (eq. 3-6); a flat tolerance above any curvature gives
-    // eq. 5's k, as the default cycles.
-    const SsoFactors f =
-        sso_surface_deform(p, n, original.ref_normals[e], qs, params, 2.0, 2.0, shrunk);
-    if (!any_free || (f.lambda == 0 && f.k == 1)) {
-      failures++;
-      continue;
-    }
-    touched.clear();
-    for (int i = 0; i < n; ++i)
-      if (movable[v[i]])
-        touched.insert(touched.end(), mesh.node_elems.begin() + mesh.node_elem_offsets[v[i]],
-                       mesh.node_elems.begin() + mesh.node_elem_offsets[v[i] + 1]);
-    std::sort(touched.begin(), touched.end());
-    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-    double old_min = 2.0;
-    for (uint32_t t : touched) old_min = std::min(old_min, q[t]);
-
-    // A triangle with one free node: its best place for this element is the apex of the
-    // equilateral triangle on the opposite edge (in the element's plane); SSO's shrunk corner,
-    // meant to be averaged with the fixed corners' copies, falls short of it.
-    int free_count = 0, free_corner = 0;
-    for (int i = 0; i < n; ++i)
-      if (movable[v[i]]) free_count++, free_corner = i;
-    if (n == 3 && free_count == 1) {
-      const Vec3 a = p[(free_corner + 1) % 3], b = p[(free_corner + 2) % 3];
-      const Vec3 normal = normalized(cross(p[1] - p[0], p[2] - p[0]));
-      const Vec3 mid = 0.5 * (a + b);
-      // Perpendicular to ab in the element's plane, on the side of the free corner (which is
-      // the side of n x (b - a) for a counter-clockwise element).
-      const Vec3 up = normalized(cross(normal, b - a));
-      shrunk[free_corner] = mid + (std::sqrt(3.0) / 2 * norm(b - a)) * up;
-    }
-    // The geometric guard, per sample: within the limit, or no farther out than before.
-    sso.local_deviation(mesh, touched, &excess_before);
-    bool accepted = false;
-    for (double rho : options.blends) {
-      for (int i = 0; i < n; ++i)
-        if (movable[v[i]])
-          mesh.points[v[i]] = sso.constrain_from(v[i], (1 - rho) * p[i] + rho * shrunk[i], p[i]);
-      bool ok = true;
-      double new_min = 2.0;
-      for (uint32_t t : touched) {
-        if (!surface_element_is_valid(mesh, t)) {
-          ok = false;
-          break;
-        }
-        new_min = std::min(new_min, element_quality(mesh, t, options.metric));
-      }
-      if (ok && new_min > old_min + options.min_gain) {
-        // No sample may leave the limit, none already outside may move farther out.
-        sso.local_deviation(mesh, touched, &excess_after);
-        for (size_t k = 0; k < excess_after.size() && ok; ++k)
-          ok = excess_after[k] <= excess_before[k];
-      } else {
-        ok = false;
-      }
-      if (ok) {
-        accepted = true;
-        break;
-      }
-      for (int i = 0; i < n; ++i) mesh.points[v[i]] = p[i];
-    }
-    if (!accepted) {
-      // Set aside until a neighbour's move touches it again (it is re-queued then).
-      failures++;
-      continue;
-    }
-    failures = 0;
-    report.accepted++;
-    report.sso_moves++;
-    for (uint32_t t : touched) {
-      q[t] = element_quality(mesh, t, options.metric);
-      heap.push({q[t], t, ++version[t]});
-    }
-  }
-  return done(reason);
+  return SurfaceFinishPass(mesh, sso, options).run();
 }
 
 }  // namespace ms
