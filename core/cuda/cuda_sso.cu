@@ -1,6 +1,6 @@
 // CUDA backend of the SSO cycle: see cuda_sso.h. Device functions below transcribe core/planar/sso.cpp
 // (sso_deform, polygon_is_valid), core/quality/quality.cpp (radius_ratio, mean_ratio) and the guard of
-// Smoother::sso_step operation for operation: same expressions, same order, std::min/std::max
+// core/passes/guard.h operation for operation: same expressions, same order, std::min/std::max
 // spelled as their defining comparisons, so that with -fmad=false every result is bit-identical
 // to the CPU's (IEEE double +, *, / and sqrt are correctly rounded on both).
 #include <cuda_runtime.h>
@@ -191,7 +191,7 @@ __global__ void validity_kernel(const D2* pos, const uint32_t* offsets, const ui
 }
 
 // Guard round: every movable node of an invalid element is pulled back, halfway while
-// `partial`, else fully to its previous position (Smoother::sso_step). counts[0] gets the nodes
+// `partial`, else fully to its previous position (core/passes/guard.h). counts[0] gets the nodes
 // pulled this round, counts[1] the nodes pulled for the first time in this cycle.
 __global__ void pull_back_kernel(D2* pos, const D2* previous, const uint32_t* ne_offsets,
                                  const uint32_t* ne_elems, const uint8_t* movable,
@@ -381,6 +381,18 @@ struct CudaSsoBackend::Impl {
       known_invalid = long(r.invalid);
       return r;
     }
+    pull_back_rejected(r);
+    return r;
+  }
+
+  // The guard of core/passes/guard.h (pull_back_rejected), round for round: the movable nodes of
+  // every invalid element are pulled back halfway for the first `partial_rounds` rounds, then
+  // fully, until no element is invalid or no invalid element has a movable node. The re-check
+  // after a round runs the validity kernel over every element, not only those around the pulled
+  // nodes: the verdicts are the same. The shared guard's restore for extra offenders has no
+  // counterpart: the device cycle's only offence is invalidity.
+  // Sets r.guard_rounds, r.nodes_reset and r.invalid.
+  void pull_back_rejected(CycleReport& r) {
     check(cudaMemset(pulled, 0, size_t(nn)), "memset");
     check(cudaMemset(counter + 1, 0, sizeof(unsigned)), "memset");
     unsigned invalid = 0;  // of the positions as they are after each round
@@ -403,7 +415,6 @@ struct CudaSsoBackend::Impl {
     check(cudaMemcpy(&pulled_nodes, counter + 1, sizeof pulled_nodes, cudaMemcpyDeviceToHost),
           "pulled");
     r.nodes_reset = pulled_nodes;
-    return r;
   }
 
   ~Impl() {

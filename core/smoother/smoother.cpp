@@ -5,17 +5,18 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/detail/corner_scratch.h"
-#include "core/mesh/error.h"
 #include "core/baselines/getme.h"
-#include "core/detail/huge_pages.h"
 #include "core/baselines/laplace.h"
+#include "core/detail/corner_scratch.h"
+#include "core/detail/huge_pages.h"
+#include "core/mesh/error.h"
+#include "core/passes/guard.h"
 #include "core/passes/node_search.h"
+#include "core/planar/detail/sso_element_pass.h"
+#include "core/quality/stats.h"
 #include "core/smoother/detail/smoother_device.h"
 #include "core/surface/sso_surface.h"
-#include "core/quality/stats.h"
 #include "core/surface/surface_finish.h"
-#include "core/planar/detail/sso_element_pass.h"
 
 namespace ms {
 
@@ -23,19 +24,27 @@ namespace ms {
 
 const char* method_name(SmoothMethod m) {
   switch (m) {
-    case SmoothMethod::Sso: return "sso";
-    case SmoothMethod::Getme: return "getme";
-    case SmoothMethod::SmartLaplace: return "smart-laplace";
-    case SmoothMethod::Laplace: return "laplace";
+    case SmoothMethod::Sso:
+      return "sso";
+    case SmoothMethod::Getme:
+      return "getme";
+    case SmoothMethod::SmartLaplace:
+      return "smart-laplace";
+    case SmoothMethod::Laplace:
+      return "laplace";
   }
   return "?";
 }
-const char* variant_name(SsoVariant v) { return v == SsoVariant::Paper ? "paper" : "default"; }
-const char* boundary_name(BoundaryMode b) { return b == BoundaryMode::Slide ? "slide" : "fixed"; }
+const char* variant_name(SsoVariant v) {
+  return v == SsoVariant::Paper ? "paper" : "default";
+}
+const char* boundary_name(BoundaryMode b) {
+  return b == BoundaryMode::Slide ? "slide" : "fixed";
+}
 
 bool parse_method(const std::string& s, SmoothMethod* out) {
-  for (SmoothMethod m : {SmoothMethod::Sso, SmoothMethod::Getme, SmoothMethod::SmartLaplace,
-                         SmoothMethod::Laplace})
+  for (SmoothMethod m :
+       {SmoothMethod::Sso, SmoothMethod::Getme, SmoothMethod::SmartLaplace, SmoothMethod::Laplace})
     if (s == method_name(m)) return *out = m, true;
   return false;
 }
@@ -100,6 +109,28 @@ bool element_is_valid(const Mesh& mesh, size_t e) {
   return polygon_is_valid(p, n);
 }
 
+// The planar cycle's part of the shared guard (core/passes/guard.h): validity, and a pulled
+// node that slides goes back onto the boundary.
+class PlanarGuard final : public GuardedCycle<Vec2> {
+ public:
+  PlanarGuard(Mesh& mesh, std::vector<Vec2>& proposal, const BoundarySlide& slide)
+      : mesh_(mesh), proposal_(proposal), slide_(slide) {}
+  bool accepts(size_t e) const override { return element_is_valid(mesh_, e); }
+  Vec2 constrain(size_t node, Vec2 x, Vec2) const override {
+    return slide_.slides(node) ? slide_.project(node, x) : x;
+  }
+  void place(size_t node, Vec2 x) override {  // both position stores
+    proposal_[node] = x;
+    mesh_.points[node].x = x.x;
+    mesh_.points[node].y = x.y;
+  }
+
+ private:
+  Mesh& mesh_;
+  std::vector<Vec2>& proposal_;
+  const BoundarySlide& slide_;
+};
+
 }  // namespace
 
 size_t check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* valid,
@@ -111,7 +142,8 @@ size_t check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* val
   if (quality) quality->resize(size_t(ne));
   size_t invalid = 0;  // an integer sum: the same for any thread count
   if (mesh.dim == 2) {
-    // Planar: the cycle's own check (core/planar/detail/sso_element_pass.h), triangles eight at a time.
+    // Planar: the cycle's own check (core/planar/detail/sso_element_pass.h), triangles eight at a
+    // time.
     SsoCycleParams params;
     params.metric = metric;
     const detail::ElementPass pass(mesh, params, nullptr);
@@ -123,8 +155,8 @@ size_t check_elements(const Mesh& mesh, Metric metric, std::vector<uint8_t>* val
     const long runs = (ne + kRun - 1) / kRun;
 #pragma omp parallel for schedule(static) reduction(+ : invalid) if (ne >= kParallelMinItems)
     for (long r = 0; r < runs; ++r)
-      invalid += pass.check(size_t(r * kRun), size_t(std::min(ne, (r + 1) * kRun)),
-                            verdicts.data(), keep);
+      invalid +=
+          pass.check(size_t(r * kRun), size_t(std::min(ne, (r + 1) * kRun)), verdicts.data(), keep);
     return invalid;
   }
 #pragma omp parallel for schedule(static) reduction(+ : invalid) if (ne >= kParallelMinItems)
@@ -202,7 +234,8 @@ void Smoother::refresh_constraints() {
   if (surface_) {
     // Surfaces: feature lines (none in the paper variant) and open boundaries as features.
     FeatureOptions& f = surface_->options().features;
-    f.feature_angle_deg = options_.variant == SsoVariant::Paper ? 180.0 : options_.feature_angle_deg;
+    f.feature_angle_deg =
+        options_.variant == SsoVariant::Paper ? 180.0 : options_.feature_angle_deg;
     f.corner_angle_deg = options_.corner_angle_deg;
     f.boundary_slides = options_.boundary == BoundaryMode::Slide;
     surface_->refresh_constraints(mesh_.pinned);
@@ -262,10 +295,8 @@ void Smoother::release_cycle_buffers() {
   std::vector<Vec2>().swap(proposal_);
   std::vector<Vec2>().swap(ahead_);
   std::vector<uint8_t>().swap(valid_);
-  std::vector<uint8_t>().swap(offending_);
-  std::vector<uint8_t>().swap(pulled_);
+  guard_buffers_ = GuardBuffers();
   std::vector<double>().swap(quality_);
-  std::vector<uint32_t>().swap(recheck_mark_);
 }
 
 void Smoother::positions_changed() {
@@ -324,7 +355,8 @@ CycleReport Smoother::baseline_step(const SmoothOptions& eff) {
       r.guarded = true;
       break;
     }
-    case SmoothMethod::Sso: break;
+    case SmoothMethod::Sso:
+      break;
   }
   measure(r);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -377,16 +409,16 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
     for (long i = 0; i < nn; ++i) xy_[size_t(i)] = xy(mesh_.points[size_t(i)]);
     xy_synced_ = true;
   }
-  // The proposal (eq. 3-7 from the positions now, core/planar/detail/sso_blocks.h): computed by the last step
-  // when nothing changed since, else now, with the check of the positions now for free.
+  // The proposal (eq. 3-7 from the positions now, core/planar/detail/sso_blocks.h): computed by the
+  // last step when nothing changed since, else now, with the check of the positions now for free.
   MoveSummary moves;
   if (prepared_ && prepared_params_ == params) {
     std::swap(proposal_, ahead_);
     moves = ahead_moves_;
   } else {
-    const SsoBlockedCycle now = sso_cycle_blocked(mesh_, blocks_, params, movable_, xy_,
-                                                  block_buffers_, proposal_, &slide_,
-                                                  SsoBlockCheck{&valid_, nullptr});
+    const SsoBlockedCycle now =
+        sso_cycle_blocked(mesh_, blocks_, params, movable_, xy_, block_buffers_, proposal_, &slide_,
+                          SsoBlockCheck{&valid_, nullptr});
     known_invalid_ = now.invalid;
     moves = now.moves;
   }
@@ -415,65 +447,18 @@ CycleReport Smoother::sso_step(const SmoothOptions& eff) {
   };
 
   if (r.guarded && invalid > 0) {
-    pulled_.assign(size_t(nn), 0);
-    offending_.resize(size_t(nn));
-    for (int round = 0; invalid > 0; ++round) {
-      bool any = false;
-#pragma omp parallel for schedule(static) reduction(|| : any) if (nn >= kParallelMinItems)
-      for (long i = 0; i < nn; ++i) {
-        uint8_t off = 0;
-        if (movable_[size_t(i)])
-          for (uint32_t j = mesh_.node_elem_offsets[size_t(i)];
-               j < mesh_.node_elem_offsets[size_t(i) + 1]; ++j)
-            off |= uint8_t(valid_[mesh_.node_elems[j]] ^ 1);
-        offending_[size_t(i)] = off;
-        any = any || off;
-      }
-      if (!any) break;  // the invalid elements have no movable node: nothing can be pulled back
-      r.guard_rounds = round + 1;
-      // Halfway back first (the move was mostly right; a full reset would stall the node at the
-      // same place every cycle), then fully back: once every node of an element is at its
-      // previous, valid position the element is valid again, and each full round puts at least
-      // one more node back, so the loop ends.
-      const bool partial = round < eff.guard_partial_rounds;
-      moves_measured = false;
-#pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
-      for (long i = 0; i < nn; ++i) {
-        if (!offending_[size_t(i)]) continue;
-        pulled_[size_t(i)] = 1;
-        const Vec2 cur = proposal_[size_t(i)];
-        Vec2 x = xy_[size_t(i)];
-        if (partial) {
-          x = 0.5 * (cur + xy_[size_t(i)]);
-          if (slide_.slides(size_t(i))) x = slide_.project(size_t(i), x);
-        }
-        place(size_t(i), x);
-      }
-      // Only the elements around the nodes just pulled can have changed: they are checked again,
-      // each once (serially: a few per cent of the mesh at most), the others keep their verdict.
-      recheck_mark_.resize(size_t(ne), 0);
-      if (++recheck_stamp_ == 0) {  // wrapped: old marks would read as this round's
-        std::fill(recheck_mark_.begin(), recheck_mark_.end(), 0u);
-        recheck_stamp_ = 1;
-      }
-      for (long i = 0; i < nn; ++i) {
-        if (!offending_[size_t(i)]) continue;
-        for (uint32_t j = mesh_.node_elem_offsets[size_t(i)];
-             j < mesh_.node_elem_offsets[size_t(i) + 1]; ++j) {
-          const uint32_t e = mesh_.node_elems[j];
-          if (recheck_mark_[e] == recheck_stamp_) continue;
-          recheck_mark_[e] = recheck_stamp_;
-          const uint8_t v = element_is_valid(mesh_, e) ? 1 : 0;
-          invalid = invalid - (valid_[e] ? 0 : 1) + (v ? 0 : 1);
-          valid_[e] = v;
-        }
-      }
-    }
+    PlanarGuard part(mesh_, proposal_, slide_);
+    const GuardReport g = pull_back_rejected(mesh_, movable_, xy_, proposal_, valid_, invalid,
+                                             eff.guard_partial_rounds, part, guard_buffers_);
+    r.guard_rounds = g.rounds;
+    r.nodes_reset = g.nodes_reset;
+    invalid = g.rejected;
     // Pulled-back positions: one pass measures them for the report (one in all, however many
     // rounds the guard took).
-    if (!moves_measured)
+    if (g.rounds > 0) {
+      moves_measured = false;
       invalid = sso_check_positions(mesh_, params.metric, &proposal_, valid_, summary);
-    for (uint8_t p : pulled_) r.nodes_reset += p;
+    }
   }
 
   // Tangled and no longer untangling by cycles alone (the count of invalid elements did not drop):
@@ -554,9 +539,9 @@ FinishReport Smoother::finish() {
     f.stop_reason = "no finish pass for this method";
     return f;
   }
-  FinishReport f = finish_worst_elements(mesh_, movable_,
-                                         options_.boundary == BoundaryMode::Slide ? &slide_ : nullptr,
-                                         eff.finish_options);
+  FinishReport f = finish_worst_elements(
+      mesh_, movable_, options_.boundary == BoundaryMode::Slide ? &slide_ : nullptr,
+      eff.finish_options);
   snapshot();
   return f;
 }

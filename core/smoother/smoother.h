@@ -15,6 +15,7 @@
 #include "core/planar/boundary.h"
 #include "core/passes/explain.h"
 #include "core/passes/finish.h"
+#include "core/passes/guard.h"
 #include "core/mesh/mesh.h"
 #include "core/passes/polish.h"
 #include "core/quality/quality.h"
@@ -312,11 +313,9 @@ class Smoother {
   // The planar step's per-cycle buffers, kept so that a cycle allocates nothing.
   std::vector<Vec2> xy_;  ///< the planar positions, packed (with xy_synced_: equal to mesh_'s)
   bool xy_synced_ = false;
-  std::vector<uint8_t> valid_, offending_, pulled_;
+  std::vector<uint8_t> valid_;
   std::vector<double> quality_;
-  /// The guard's re-check after a pull: recheck_mark_[e] == recheck_stamp_ once e was checked.
-  std::vector<uint32_t> recheck_mark_;
-  uint32_t recheck_stamp_ = 0;
+  GuardBuffers guard_buffers_;
   struct Baselines;
   std::unique_ptr<Baselines> baselines_;
   std::unique_ptr<SurfaceSso> surface_;  ///< set for a surface mesh (dim 3)

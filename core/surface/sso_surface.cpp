@@ -99,10 +99,9 @@ QemShrink qem_shrink_factor(Vec3 c, const Vec3* d, const Quadric* const* quadric
   return s;
 }
 
-SsoFactors sso_surface_deform(const Vec3* p, int n, Vec3 ref_normal,
-                              const Quadric* const* quadrics, const SsoCycleParams& params,
-                              double flat_tolerance, double k_range, Vec3* shrunk,
-                              QemShrink* shrink) {
+SsoFactors sso_surface_deform(const Vec3* p, int n, Vec3 ref_normal, const Quadric* const* quadrics,
+                              const SsoCycleParams& params, double flat_tolerance, double k_range,
+                              Vec3* shrunk, QemShrink* shrink) {
   PlaneFrame frame;
   if (!element_frame(p, n, ref_normal, &frame)) {
     for (int i = 0; i < n; ++i) shrunk[i] = p[i];
@@ -279,7 +278,8 @@ void SurfaceSso::local_deviation(const Mesh& mesh, const std::vector<uint32_t>& 
   // centroid to each corner, against the original surface.
   auto result_sample = [&](Vec3 p) {
     ClosestPoint cp;
-    excess->push_back(bvh_.closest_point_below(p, limit, &cp) ? 0.0 : bvh_.closest_point(p).distance);
+    excess->push_back(bvh_.closest_point_below(p, limit, &cp) ? 0.0
+                                                              : bvh_.closest_point(p).distance);
   };
   for (uint32_t e : elements) {
     const uint32_t* v = mesh.element(e);
@@ -305,7 +305,8 @@ void SurfaceSso::local_deviation(const Mesh& mesh, const std::vector<uint32_t>& 
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   std::vector<uint32_t> candidates;
   for (uint32_t j : nodes)
-    candidates.insert(candidates.end(), original_.node_elems.begin() + original_.node_elem_offsets[j],
+    candidates.insert(candidates.end(),
+                      original_.node_elems.begin() + original_.node_elem_offsets[j],
                       original_.node_elems.begin() + original_.node_elem_offsets[j + 1]);
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
@@ -316,8 +317,8 @@ void SurfaceSso::local_deviation(const Mesh& mesh, const std::vector<uint32_t>& 
       if (triangle_box_distance2(p, mesh.points[v[0]], mesh.points[v[i]], mesh.points[v[i + 1]]) >=
           best)
         continue;  // cannot be closer than the best so far
-      const Vec3 q = closest_point_on_triangle(p, mesh.points[v[0]], mesh.points[v[i]],
-                                               mesh.points[v[i + 1]]);
+      const Vec3 q =
+          closest_point_on_triangle(p, mesh.points[v[0]], mesh.points[v[i]], mesh.points[v[i + 1]]);
       best = std::min(best, dot(q - p, q - p));
     }
     return best;
@@ -449,20 +450,74 @@ size_t SurfaceSso::mark_deviations(const Mesh& mesh, std::vector<uint8_t>& bad,
   return deviating;
 }
 
+// The surface cycle's part of the shared guard (core/passes/guard.h): validity in each element's
+// plane and the quality floor (when guarded), projection of pulled nodes, and the geometric
+// guard's deviations as extra offenders, found afresh before each round.
+class SurfaceSso::CycleGuard final : public GuardedCycle<Vec3> {
+ public:
+  CycleGuard(SurfaceSso& sso, Mesh& mesh, bool validity, double floor)
+      : sso_(sso), mesh_(mesh), validity_(validity), floor_(floor) {}
+
+  bool accepts(size_t e) const override {
+    return !validity_ || !surface_element_rejected(mesh_, e, sso_.options_.cycle.metric, floor_);
+  }
+  Vec3 constrain(size_t node, Vec3 x, Vec3 previous) const override {
+    return sso_.constrain_from(node, x, previous);
+  }
+  void place(size_t node, Vec3 x) override { mesh_.points[node] = x; }
+  GuardExtraOffenders extra_offenders() override {
+    if (!(sso_.deviation_limit_ > 0)) return {};
+    sso_.far_elements_.assign(mesh_.num_elements(), 0);
+    const size_t count = sso_.mark_deviations(mesh_, sso_.far_elements_, sso_.deviant_);
+    if (first_) deviating_first = count;
+    first_ = false;
+    return {sso_.far_elements_.data(), sso_.deviant_.data(), count};
+  }
+  void restored_all() override {
+    // The slacks were measured at positions now undone.
+    std::fill(sso_.sample_slack_.begin(), sso_.sample_slack_.end(), -1.0);
+    std::fill(sso_.element_slack_.begin(), sso_.element_slack_.end(), -1.0);
+  }
+
+  size_t deviating_first = 0;  ///< samples the geometric guard found too far in the first round
+
+ private:
+  SurfaceSso& sso_;
+  Mesh& mesh_;
+  const bool validity_;
+  const double floor_;
+  bool first_ = true;
+};
+
 SurfaceCycleReport SurfaceSso::cycle(Mesh& mesh) {
   SurfaceCycleReport r;
-  const long ne = long(mesh.num_elements());
-  const long nn = long(mesh.num_nodes());
   r.guarded = options_.guard && count_invalid_surface_elements(mesh) == 0;
+  deviation_limit_ = options_.max_deviation * mean_edge_;
+  r.flat_elements = deform_elements(mesh);
+  previous_ = mesh.points;
+  gather_nodes(mesh);
+  if (r.guarded || deviation_limit_ > 0) guard(mesh, r);
+  double move_sum = 0;
+  size_t moved = 0;
+  for (size_t i = 0; i < mesh.num_nodes(); ++i) {
+    if (!movable_[i]) continue;
+    const double d = norm(mesh.points[i] - previous_[i]);
+    move_sum += d;
+    r.max_move = std::max(r.max_move, d);
+    moved++;
+  }
+  r.mean_move = moved ? move_sum / double(moved) : 0.0;
+  return r;
+}
+
+size_t SurfaceSso::deform_elements(const Mesh& mesh) {
+  // Algorithm 2 step 3: every element deformed on its own into its own corner slots.
+  const long ne = long(mesh.num_elements());
   corners_.resize(mesh.elem_nodes.size());
   weights_.resize(size_t(ne));
   flat_.resize(size_t(ne));
-  proposal_.resize(size_t(nn));
   const SsoCycleParams& params = options_.cycle;
   const bool use_qem = options_.shrink == SurfaceSsoOptions::Shrink::Qem;
-  deviation_limit_ = options_.max_deviation * mean_edge_;
-
-  // Algorithm 2 step 3: every element deformed on its own into its own corner slots.
 #pragma omp parallel for schedule(static) if (ne > kParallelMin)
   for (long e = 0; e < ne; ++e) {
     const uint32_t* v = mesh.element(size_t(e));
@@ -475,24 +530,33 @@ SurfaceCycleReport SurfaceSso::cycle(Mesh& mesh) {
     }
     QemShrink s;
     // A flat tolerance above any curvature (> 1) makes every element take eq. 5's k.
-    const SsoFactors f =
-        sso_surface_deform(p, n, original_.ref_normals[size_t(e)], q, params,
-                           use_qem ? options_.flat_tolerance : 2.0, options_.k_range,
-                           corners_.data() + mesh.elem_offsets[size_t(e)], &s);
+    const SsoFactors f = sso_surface_deform(
+        p, n, original_.ref_normals[size_t(e)], q, params, use_qem ? options_.flat_tolerance : 2.0,
+        options_.k_range, corners_.data() + mesh.elem_offsets[size_t(e)], &s);
     flat_[size_t(e)] = s.flat ? 1 : 0;
     double w = 1.0;
     switch (params.weights) {
-      case WeightMode::QualityGain: w = f.q_after - f.q_before; break;
-      case WeightMode::Equal: w = 1.0; break;
-      case WeightMode::OneMinusQ: w = std::pow(std::max(0.0, 1.0 - f.q_before), params.eta); break;
+      case WeightMode::QualityGain:
+        w = f.q_after - f.q_before;
+        break;
+      case WeightMode::Equal:
+        w = 1.0;
+        break;
+      case WeightMode::OneMinusQ:
+        w = std::pow(std::max(0.0, 1.0 - f.q_before), params.eta);
+        break;
     }
     weights_[size_t(e)] = std::max(w, params.gain_floor);
   }
-  for (uint8_t f : flat_) r.flat_elements += f;
+  size_t flat_elements = 0;
+  for (uint8_t f : flat_) flat_elements += f;
+  return flat_elements;
+}
 
+void SurfaceSso::gather_nodes(Mesh& mesh) const {
   // Step 4 (eq. 7): each node gathers its copies in CSR order (deterministic for any thread
   // count), then is put back on its feature line or on the original surface.
-  previous_ = mesh.points;
+  const long nn = long(mesh.num_nodes());
 #pragma omp parallel for schedule(static) if (nn > kParallelMin)
   for (long i = 0; i < nn; ++i) {
     const uint32_t begin = mesh.node_elem_offsets[size_t(i)];
@@ -510,107 +574,43 @@ SurfaceCycleReport SurfaceSso::cycle(Mesh& mesh) {
       // Only the move within the node's tangent plane (normal: sum of its elements' Newell
       // normals, area-weighted): see SurfaceSsoOptions::tangential.
       Vec3 normal{};
-      for (uint32_t j = begin; j < end; ++j) normal += newell_normal_of(mesh, mesh.node_elems[j], previous_);
+      for (uint32_t j = begin; j < end; ++j)
+        normal += newell_normal_of(mesh, mesh.node_elems[j], previous_);
       normal = normalized(normal);
       const Vec3 move = x - previous_[size_t(i)];
       x = previous_[size_t(i)] + move - dot(move, normal) * normal;
     }
     mesh.points[size_t(i)] = constrain_from(size_t(i), x, previous_[size_t(i)]);
   }
+}
 
-  const bool check_deviation = deviation_limit_ > 0;
-  if (r.guarded || check_deviation) {
-    std::vector<uint8_t> bad(static_cast<size_t>(ne)), pulled(static_cast<size_t>(nn), 0),
-        offending(static_cast<size_t>(nn)), deviant(static_cast<size_t>(nn), 0),
-        pulled_last(static_cast<size_t>(nn), 0);
-    const bool floor = r.guarded && options_.keep_min_quality;
-    if (floor && (!floor_known_ || floor_metric_ != params.metric)) {
-      quality_floor_ = 2;
-      for (size_t e = 0; e < original_.num_elements(); ++e)
-        quality_floor_ = std::min(quality_floor_, element_quality(original_, e, params.metric));
-      floor_metric_ = params.metric;
-      floor_known_ = true;
-    }
-    std::vector<uint8_t> rejected(static_cast<size_t>(ne), 0);  // by validity or the floor
-    for (int round = 0;; ++round) {
-      if (r.guarded) {
-        // After the first round only elements at a node pulled back in the last round can
-        // have changed.
-#pragma omp parallel for schedule(static) if (ne > kParallelMin)
-        for (long e = 0; e < ne; ++e) {
-          if (round > 0) {
-            const uint32_t* v = mesh.element(size_t(e));
-            bool moved = false;
-            for (int i = 0; i < mesh.element_size(size_t(e)) && !moved; ++i) moved = pulled_last[v[i]];
-            if (!moved) continue;
-          }
-          rejected[size_t(e)] =
-              surface_element_rejected(mesh, size_t(e), params.metric, floor ? quality_floor_ : -2.0);
-        }
-      }
-      bad = rejected;
-      if (check_deviation) {
-        const size_t deviating = mark_deviations(mesh, bad, deviant);
-        if (round == 0) r.deviating = deviating;
-      }
-      bool any = false;
-      for (long i = 0; i < nn; ++i) {
-        uint8_t off = deviant[size_t(i)];
-        if (movable_[size_t(i)])
-          for (uint32_t j = mesh.node_elem_offsets[size_t(i)];
-               j < mesh.node_elem_offsets[size_t(i) + 1]; ++j)
-            off |= bad[mesh.node_elems[j]];
-        off = movable_[size_t(i)] ? off : 0;
-        offending[size_t(i)] = off;
-        any = any || off;
-      }
-      if (!any) break;
-      r.guard_rounds = round + 1;
-      // As the planar guard: halfway back first (then re-constrained), then fully back; a full
-      // round restores a previous valid state for every node it touches, so the loop ends.
-      // The geometric guard's offender may already be back while the original node is still too
-      // far (its nearest element changed): a full round that moves nothing restores the whole
-      // previous state, which passed both guards.
-      const bool partial = round < options_.guard_partial_rounds;
-      bool changed = false;
-      pulled_last = offending;
-      for (long i = 0; i < nn; ++i) {
-        if (!offending[size_t(i)]) continue;
-        pulled[size_t(i)] = 1;
-        const Vec3 back = previous_[size_t(i)];
-        const Vec3 x =
-            partial ? constrain_from(size_t(i), 0.5 * (mesh.points[size_t(i)] + back), back) : back;
-        changed = changed || x.x != mesh.points[size_t(i)].x || x.y != mesh.points[size_t(i)].y ||
-                  x.z != mesh.points[size_t(i)].z;
-        mesh.points[size_t(i)] = x;
-      }
-      if (!partial && !changed) {
-        for (long i = 0; i < nn; ++i)
-          if (movable_[size_t(i)] && (mesh.points[size_t(i)].x != previous_[size_t(i)].x ||
-                                      mesh.points[size_t(i)].y != previous_[size_t(i)].y ||
-                                      mesh.points[size_t(i)].z != previous_[size_t(i)].z))
-            pulled[size_t(i)] = 1;
-        mesh.points = previous_;
-        // The slacks were measured at positions now undone.
-        std::fill(sample_slack_.begin(), sample_slack_.end(), -1.0);
-        std::fill(element_slack_.begin(), element_slack_.end(), -1.0);
-        break;
-      }
-    }
-    for (uint8_t p : pulled) r.nodes_reset += p;
+void SurfaceSso::guard(Mesh& mesh, SurfaceCycleReport& r) {
+  const SsoCycleParams& params = options_.cycle;
+  const bool floor = r.guarded && options_.keep_min_quality;
+  if (floor && (!floor_known_ || floor_metric_ != params.metric)) {
+    quality_floor_ = 2;
+    for (size_t e = 0; e < original_.num_elements(); ++e)
+      quality_floor_ = std::min(quality_floor_, element_quality(original_, e, params.metric));
+    floor_metric_ = params.metric;
+    floor_known_ = true;
   }
-
-  double move_sum = 0;
-  size_t moved = 0;
-  for (long i = 0; i < nn; ++i) {
-    if (!movable_[size_t(i)]) continue;
-    const double d = norm(mesh.points[size_t(i)] - previous_[size_t(i)]);
-    move_sum += d;
-    r.max_move = std::max(r.max_move, d);
-    moved++;
+  // The proposal's verdicts (all accepted when only the geometric guard runs).
+  CycleGuard part(*this, mesh, r.guarded, floor ? quality_floor_ : -2.0);
+  const long ne = long(mesh.num_elements());
+  accepted_.resize(size_t(ne));
+  size_t rejected = 0;
+#pragma omp parallel for schedule(static) reduction(+ : rejected) if (ne > kParallelMin)
+  for (long e = 0; e < ne; ++e) {
+    accepted_[size_t(e)] = part.accepts(size_t(e)) ? 1 : 0;
+    rejected += accepted_[size_t(e)] ? 0 : 1;
   }
-  r.mean_move = moved ? move_sum / double(moved) : 0.0;
-  return r;
+  deviant_.assign(mesh.num_nodes(), 0);
+  const GuardReport g =
+      pull_back_rejected(mesh, movable_, previous_, mesh.points, accepted_, rejected,
+                         options_.guard_partial_rounds, part, guard_buffers_);
+  r.guard_rounds = g.rounds;
+  r.nodes_reset = g.nodes_reset;
+  r.deviating = part.deviating_first;
 }
 
 }  // namespace ms

@@ -1,6 +1,7 @@
 // SSO-QEM smoothing of surface meshes (Sun, Zhang & Gou 2015, section 4, eq. 8-10, Algorithm 2),
 // with two additions surface tools are expected to have: projection of moved nodes back onto the
-// surface as loaded (closest point through core/surface/bvh.h) and feature lines (core/surface/features.h).
+// surface as loaded (closest point through core/surface/bvh.h) and feature lines
+// (core/surface/features.h).
 //
 // Per element, in its own plane (the best-fit plane through its vertex centroid, normal the Newell
 // normal, seen from the side of its loaded normal): stretch exactly as the planar SSO (eq. 3-4,
@@ -19,20 +20,21 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/mesh/mesh.h"
+#include "core/passes/guard.h"
+#include "core/planar/sso.h"
+#include "core/quality/quality.h"
 #include "core/surface/bvh.h"
 #include "core/surface/features.h"
-#include "core/mesh/mesh.h"
 #include "core/surface/quadric.h"
-#include "core/quality/quality.h"
-#include "core/planar/sso.h"
 
 namespace ms {
 
 /// The shrink factor of eq. 9-10 and how it was chosen.
 struct QemShrink {
-  double k = 1;         ///< the factor used
-  double k_planar = 1;  ///< eq. 5's factor (mean edge length kept)
-  double k_qem = 1;     ///< -beta / alpha (equal to k_planar when flat)
+  double k = 1;                           ///< the factor used
+  double k_planar = 1;                    ///< eq. 5's factor (mean edge length kept)
+  double k_qem = 1;                       ///< -beta / alpha (equal to k_planar when flat)
   double alpha = 0, beta = 0, gamma = 0;  ///< E(k) = alpha k^2 + 2 beta k + gamma
   /// alpha / sum_i |d_i|^2 trace(A_i): the weighted mean squared sine between the move directions
   /// and the neighbourhood's planes, in [0, 1]; 0 for a flat neighbourhood.
@@ -50,10 +52,9 @@ QemShrink qem_shrink_factor(Vec3 c, const Vec3* d, const Quadric* const* quadric
 /// has turned against it is stretched as an inverted planar element is. Writes the shrunk corners
 /// (in the element's plane) to `shrunk`. A degenerate polygon (zero normal or zero mean edge
 /// length) is returned unchanged with factors.q_after = factors.q_before.
-SsoFactors sso_surface_deform(const Vec3* p, int n, Vec3 ref_normal,
-                              const Quadric* const* quadrics, const SsoCycleParams& params,
-                              double flat_tolerance, double k_range, Vec3* shrunk,
-                              QemShrink* shrink = nullptr);
+SsoFactors sso_surface_deform(const Vec3* p, int n, Vec3 ref_normal, const Quadric* const* quadrics,
+                              const SsoCycleParams& params, double flat_tolerance, double k_range,
+                              Vec3* shrunk, QemShrink* shrink = nullptr);
 
 /// A surface element is valid when it is not degenerate, its normal has not turned against its
 /// loaded normal (dot > 0), and it is strictly convex in its own plane seen from that side.
@@ -153,8 +154,8 @@ class SurfaceSso {
   /// surface (then the projection query is bounded by |p - on_surface|). Same result.
   Vec3 constrain_from(size_t node, Vec3 p, Vec3 on_surface) const;
 
-  /// The geometric guard around a local move (the finish pass, core/surface/surface_finish.h), with the
-  /// current positions of `mesh`. Writes to `excess`, one entry per sample in an order that
+  /// The geometric guard around a local move (the finish pass, core/surface/surface_finish.h), with
+  /// the current positions of `mesh`. Writes to `excess`, one entry per sample in an order that
   /// depends only on `elements` and the connectivity, the sample's distance when it lies farther
   /// than max_deviation, else 0. Samples: (a) the centroids, edge midpoints and centroid-to-corner
   /// halfway points of `elements`, against the original surface; (b) the original nodes, edge
@@ -180,9 +181,19 @@ class SurfaceSso {
   FeatureLines features_;
   std::vector<uint8_t> movable_;
   std::vector<uint32_t> slots_;
-  std::vector<Vec3> corners_, proposal_, previous_;
+  std::vector<Vec3> corners_, previous_;
   std::vector<double> weights_;
   std::vector<uint8_t> flat_;
+  // The cycle's steps: Algorithm 2 step 3 (returns the elements shrunk with eq. 5's k), step 4
+  // with the constraints, and the guards (core/passes/guard.h; CycleGuard is the surface's part).
+  size_t deform_elements(const Mesh& mesh);
+  void gather_nodes(Mesh& mesh) const;
+  void guard(Mesh& mesh, SurfaceCycleReport& r);
+  class CycleGuard;
+  std::vector<uint8_t> accepted_;      ///< the validity guard's verdict per element
+  std::vector<uint8_t> far_elements_;  ///< elements the geometric guard found too far
+  std::vector<uint8_t> deviant_;       ///< original nodes whose samples were too far
+  GuardBuffers guard_buffers_;
   /// Marks elements (bad) and nodes (deviant) that break max_deviation; returns how many samples
   /// did.
   size_t mark_deviations(const Mesh& mesh, std::vector<uint8_t>& bad,
@@ -197,14 +208,14 @@ class SurfaceSso {
     Vec3 point;
     uint32_t a, b;  ///< the original nodes it belongs to (a == b for a node)
   };
-  std::vector<DeviationSample> original_samples_;  ///< original nodes and edge midpoints
+  std::vector<DeviationSample> original_samples_;        ///< original nodes and edge midpoints
   std::vector<uint32_t> sample_hint_, element_hint_;     ///< element last found near each sample
   std::vector<uint8_t> sample_failed_, element_failed_;  ///< failed the last check
   /// Limit minus the distance last found from the hint element, less the moves since (< 0:
   /// search again); see mark_deviations.
   std::vector<double> sample_slack_, element_slack_;
-  std::vector<double> move_;  ///< each node's move since the last deviation check
-  std::vector<Vec3> checked_points_;  ///< the positions at the last deviation check
+  std::vector<double> move_;           ///< each node's move since the last deviation check
+  std::vector<Vec3> checked_points_;   ///< the positions at the last deviation check
   std::vector<uint32_t> fan_element_;  ///< element of each fan triangle of the current mesh
   double deviation_limit_ = 0;         ///< max_deviation * original mean edge length
   double mean_edge_ = 0;               ///< the original's mean edge length
