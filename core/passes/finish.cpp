@@ -27,8 +27,13 @@ bool element_valid(const Mesh& mesh, size_t e) {
 class FinishPass {
  public:
   FinishPass(Mesh& mesh, const std::vector<uint8_t>& movable, const BoundarySlide* slide,
-             const FinishOptions& options)
-      : mesh_(mesh), movable_(movable), slide_(slide), options_(options) {}
+             Metric metric, double stretch, const FinishOptions& options)
+      : mesh_(mesh),
+        movable_(movable),
+        slide_(slide),
+        metric_(metric),
+        stretch_(stretch),
+        options_(options) {}
 
   FinishReport run() {
     const auto t0 = std::chrono::steady_clock::now();
@@ -53,7 +58,7 @@ class FinishPass {
     q_.resize(ne);
     bool valid = true;
     for (size_t e = 0; e < ne; ++e) {
-      q_[e] = element_quality(mesh_, e, options_.metric);
+      q_[e] = element_quality(mesh_, e, metric_);
       valid = valid && element_valid(mesh_, e);
     }
     mean_and_min(q_, &report_.mean_before, &report_.min_before);
@@ -162,12 +167,12 @@ class FinishPass {
     trial_sorted_.clear();
     const double reject_below = best_sorted_.front() - options_.min_gain;
     for (uint32_t t : touched_) {
-      const double qt = element_quality(mesh_, t, options_.metric);
+      const double qt = element_quality(mesh_, t, metric_);
       if (!(qt >= reject_below)) return false;
       trial_sorted_.push_back(qt);
     }
     std::sort(trial_sorted_.begin(), trial_sorted_.end());
-    const bool beats_best = options_.leximin
+    const bool beats_best = options_.search.leximin
                                 ? leximin_better(trial_sorted_, best_sorted_, options_.min_gain)
                                 : trial_sorted_.front() > best_sorted_.front() + options_.min_gain;
     if (!beats_best) return false;
@@ -181,7 +186,7 @@ class FinishPass {
     const uint32_t* v = mesh_.element(e);
     const int n = mesh_.element_size(e);
     for (int i = 0; i < n; ++i) corners_[i] = xy(mesh_.points[v[i]]);
-    sso_deform(corners_, n, options_.metric, options_.metric, options_.sigma, shrunk_);
+    sso_deform(corners_, n, metric_, metric_, stretch_, shrunk_);
   }
 
   // Candidate 1: SSO on this element alone, blended: x <- (1 - rho) x + rho x'' for each blend.
@@ -216,9 +221,7 @@ class FinishPass {
     for (size_t m = 0; m < moving_.size(); ++m) {
       const uint32_t node = moving_[m];
       if (slide_ && slide_->slides(node)) continue;
-      NodeSearchOptions so = options_.search;
-      so.leximin = options_.leximin;
-      const NodeSearchResult r = best_position_for_node(mesh_, node, options_.metric, so);
+      const NodeSearchResult r = best_position_for_node(mesh_, node, metric_, options_.search);
       if (r.min_quality < best_sorted_.front()) continue;
       mesh_.points[node].x = r.position.x;
       mesh_.points[node].y = r.position.y;
@@ -250,7 +253,7 @@ class FinishPass {
     }
     report_.accepted++;
     for (uint32_t t : touched_) {
-      q_[t] = element_quality(mesh_, t, options_.metric);
+      q_[t] = element_quality(mesh_, t, metric_);
       lowest_.set(t, q_[t]);
     }
     const bool progress = lowest_.min() > global_min_ + options_.progress_gain;
@@ -314,7 +317,7 @@ class FinishPass {
     }
     if (lowest_.min() > best_global) best_points = mesh_.points;
     mesh_.points = best_points;
-    for (size_t t = 0; t < ne; ++t) q_[t] = element_quality(mesh_, t, options_.metric);
+    for (size_t t = 0; t < ne; ++t) q_[t] = element_quality(mesh_, t, metric_);
     lowest_ = detail::MinTree(q_);
   }
 
@@ -354,7 +357,7 @@ class FinishPass {
     }
     report_.relax_accepted++;
     for (uint32_t t : touched_) {
-      q_[t] = element_quality(mesh_, t, options_.metric);
+      q_[t] = element_quality(mesh_, t, metric_);
       lowest_.set(t, q_[t]);
       set_aside_[t] = 0;
       queue_.push(t, q_[t]);
@@ -364,6 +367,8 @@ class FinishPass {
   Mesh& mesh_;
   const std::vector<uint8_t>& movable_;
   const BoundarySlide* slide_;
+  const Metric metric_;   ///< the quality whose minimum is raised
+  const double stretch_;  ///< the single-element SSO's sigma (eq. 4)
   const FinishOptions& options_;
   FinishReport report_;
   std::vector<double> q_;  ///< every element's current quality
@@ -389,8 +394,9 @@ class FinishPass {
 }  // namespace
 
 FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movable,
-                                   const BoundarySlide* slide, const FinishOptions& options) {
-  return FinishPass(mesh, movable, slide, options).run();
+                                   const BoundarySlide* slide, Metric metric, double stretch,
+                                   const FinishOptions& options) {
+  return FinishPass(mesh, movable, slide, metric, stretch, options).run();
 }
 
 }  // namespace ms

@@ -113,7 +113,7 @@ SsoFactors sso_surface_deform(const Vec3* p, int n, Vec3 ref_normal, const Quadr
   // Algorithm 2 step 3: the stretch is the planar one, in the element's plane (eq. 3-4, 6); the
   // planar engine's shrink (eq. 5) comes with it and is the fallback for a flat neighbourhood.
   SsoFactors f =
-      sso_deform(local, n, params.metric, params.lambda_metric, params.sigma, planar, stretched);
+      sso_deform(local, n, params.metric, params.lambda_metric, params.stretch, planar, stretched);
   if (f.lambda == 0 && f.k == 1) {  // nothing to do (regular or degenerate): no move
     for (int i = 0; i < n; ++i) shrunk[i] = frame.lift(planar[i]);
     if (shrink) *shrink = QemShrink{};
@@ -543,7 +543,7 @@ size_t SurfaceSso::deform_elements(const Mesh& mesh) {
         w = 1.0;
         break;
       case WeightMode::OneMinusQ:
-        w = std::pow(std::max(0.0, 1.0 - f.q_before), params.eta);
+        w = std::pow(std::max(0.0, 1.0 - f.q_before), params.weight_eta);
         break;
     }
     weights_[size_t(e)] = std::max(w, params.gain_floor);

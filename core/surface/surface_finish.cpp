@@ -15,11 +15,12 @@ namespace {
 // its own plane, try_sso_blends() looks for a blend the guards allow, accept() re-rates.
 class SurfaceFinishPass {
  public:
-  SurfaceFinishPass(Mesh& mesh, const SurfaceSso& sso, const SurfaceFinishOptions& options)
+  SurfaceFinishPass(Mesh& mesh, const SurfaceSso& sso, Metric metric, double stretch,
+                    const SurfaceFinishOptions& options)
       : mesh_(mesh), sso_(sso), movable_(sso.movable()), options_(options) {
-    params_.metric = options.metric;
-    params_.lambda_metric = options.metric;
-    params_.sigma = options.sigma;
+    params_.metric = metric;
+    params_.lambda_metric = metric;
+    params_.stretch = stretch;
   }
 
   FinishReport run() {
@@ -28,7 +29,7 @@ class SurfaceFinishPass {
     q_.resize(ne);
     bool valid = true;
     for (size_t e = 0; e < ne; ++e) {
-      q_[e] = element_quality(mesh_, e, options_.metric);
+      q_[e] = element_quality(mesh_, e, params_.metric);
       valid = valid && surface_element_is_valid(mesh_, e);
     }
     mean_and_min(q_, &report_.mean_before, &report_.min_before);
@@ -148,7 +149,7 @@ class SurfaceFinishPass {
     double new_min = 2.0;
     for (uint32_t t : touched_) {
       if (!surface_element_is_valid(mesh_, t)) return false;
-      new_min = std::min(new_min, element_quality(mesh_, t, options_.metric));
+      new_min = std::min(new_min, element_quality(mesh_, t, params_.metric));
     }
     if (!(new_min > old_min_ + options_.min_gain)) return false;
     // No sample may leave the limit, none already outside may move farther out.
@@ -162,7 +163,7 @@ class SurfaceFinishPass {
     report_.accepted++;
     report_.sso_moves++;
     for (uint32_t t : touched_) {
-      q_[t] = element_quality(mesh_, t, options_.metric);
+      q_[t] = element_quality(mesh_, t, params_.metric);
       queue_.push(t, q_[t]);
     }
   }
@@ -171,7 +172,7 @@ class SurfaceFinishPass {
   const SurfaceSso& sso_;
   const std::vector<uint8_t>& movable_;
   const SurfaceFinishOptions& options_;
-  SsoCycleParams params_;
+  SsoCycleParams params_;  ///< metric and stretch of the single-element SSO
   std::chrono::steady_clock::time_point t0_;
   FinishReport report_;
   std::vector<double> q_;  ///< every element's current quality
@@ -186,9 +187,9 @@ class SurfaceFinishPass {
 
 }  // namespace
 
-FinishReport surface_finish_worst_elements(Mesh& mesh, const SurfaceSso& sso,
-                                           const SurfaceFinishOptions& options) {
-  return SurfaceFinishPass(mesh, sso, options).run();
+FinishReport surface_finish_worst_elements(Mesh& mesh, const SurfaceSso& sso, Metric metric,
+                                           double stretch, const SurfaceFinishOptions& options) {
+  return SurfaceFinishPass(mesh, sso, metric, stretch, options).run();
 }
 
 }  // namespace ms
