@@ -1,9 +1,9 @@
-// The Smoother: owns a planar mesh being smoothed, its options and a history of position
-// snapshots. step() runs one cycle of the selected method and reports it; run() loops steps with
-// the stopping rules, keeps the best valid state and runs the finish pass. The CLI, the editor (one
-// step per click or frame, live tuning of options, undo / jump to cycle) and the CUDA backend
-// (SmoothOptions::device; core/smoother/cycle_backend.h, core/smoother/detail/smoother_device.cpp)
-// all sit behind this interface.
+// The Smoother: owns a mesh being smoothed (planar, or a surface in space), its options, the
+// constraints and a history of position snapshots, and orchestrates: step() has the selected cycle
+// method (core/smoother/cycle_method.h: planar or surface SSO, a baseline, or SSO on a device,
+// core/smoother/cycle_backend.h) run one cycle; run() loops steps under the stopping rules, keeps
+// the best valid state and runs the finish rounds. The CLI and the editor (one step per click or
+// frame, live tuning of options, undo / jump to cycle) sit behind this interface.
 #pragma once
 #include <atomic>
 #include <cstdint>
@@ -15,18 +15,18 @@
 #include "core/mesh/mesh.h"
 #include "core/passes/explain.h"
 #include "core/passes/finish.h"
-#include "core/passes/guard.h"
 #include "core/passes/polish.h"
 #include "core/planar/boundary.h"
-#include "core/planar/detail/sso_blocks.h"
 #include "core/planar/sso.h"
 #include "core/quality/quality.h"
 #include "core/smoother/options.h"
 
 namespace ms {
 
-class SurfaceSso;
 class CycleBackend;
+class CycleMethod;
+class DeviceSso;
+struct SmootherState;
 
 /// The least stopping tolerance (mean quality gain per cycle) on surfaces: each surface cycle
 /// runs the geometric guard, and below 1e-4 the gains only move the fourth decimal of the mean.
@@ -40,7 +40,7 @@ struct CycleReport {
   size_t nodes_reset = 0;      ///< nodes the guard pulled back (partially or fully)
   int guard_rounds = 0;        ///< rounds of pulling back
   bool guarded = false;        ///< the guard was active (mesh valid before the cycle)
-  size_t nodes_untangled = 0;  ///< tangled, stalled: nodes moved by the node search (smoother.cpp)
+  size_t nodes_untangled = 0;  ///< tangled, stalled: nodes moved by the node search
   double max_move = 0;         ///< largest node displacement in the cycle
   double mean_move = 0;        ///< mean displacement over movable nodes
   double seconds = 0;
@@ -154,17 +154,17 @@ class Smoother {
   void use_backend(std::unique_ptr<CycleBackend> backend);
 
  private:
-  CycleReport sso_step(const SmoothOptions& eff);
-  CycleReport surface_step(const SmoothOptions& eff);  ///< SSO-QEM (core/surface/sso_surface.h)
-  CycleReport baseline_step(const SmoothOptions& eff);
-  // The device (core/smoother/detail/smoother_device.cpp).
-  struct Device;
-  std::unique_ptr<Device> device_;  ///< set once options().device asked for one
-  void ensure_backend();
-  /// Why the options cannot run on the backend (empty: they can).
-  std::string device_refusal(const SmoothOptions& eff) const;
-  bool cycle_on_device(const SmoothOptions& eff);  ///< the next cycle runs on the device
-  CycleReport device_step(const SmoothOptions& eff);
+  /// The state lent to a method for one call, under `effective` options.
+  SmootherState state(const SmoothOptions& effective);
+  /// The CPU method for `method`, made on first use and kept (with what it computed) while
+  /// another one runs. Throws MeshError for a baseline on a surface.
+  CycleMethod& cpu_method(SmoothMethod method);
+  /// The method that runs the next cycle: the device's when options().device asks for it and it
+  /// can, else the CPU method (the device's status says why).
+  CycleMethod& pick(const SmoothOptions& effective);
+  void run_cycles(const SmoothOptions& effective, RunReport& rep, const ProgressCallback& progress,
+                  const std::atomic<bool>* cancel);
+  void run_passes(const SmoothOptions& effective, RunReport& rep);  ///< finish and polish rounds
   /// Brings mesh_.points up to date after device cycles (logically const: a cache refill).
   void sync_host() const;
   /// The host is about to move the nodes: the device's positions come back and go stale.
@@ -176,47 +176,31 @@ class Smoother {
   };
   void remember_best(BestState& best);
   void restore_best(BestState& best);
-  void measure(CycleReport& r);  ///< quality and invalid count of the current positions
   void snapshot();
+  /// Anything but a cycle moved the nodes: every method forgets what it computed from them. The
+  /// host's positions are then the state (the device's are stale): callers that read them first
+  /// call sync_host().
+  void positions_changed();
+  /// The state starts again from new positions (reset, set_positions).
+  void restarted();
+  /// Frees the methods' per-cycle buffers (the next step allocates them again).
+  void release_cycle_buffers();
 
   Mesh mesh_;
   std::vector<Vec3> original_points_;
   SmoothOptions options_;
   std::vector<uint8_t> movable_;
   BoundarySlide slide_;
-  /// The planar cycle's blocks of elements (core/planar/detail/sso_blocks.h; planar meshes).
-  SsoBlocks blocks_;
-  SsoBlockBuffers block_buffers_;
-  std::vector<Vec2> proposal_;
-  /// The cycle after the current positions, computed by the last step while it checked them
-  /// (prepared_: still valid; under prepared_params_, with its moves ahead_moves_).
-  std::vector<Vec2> ahead_;
-  bool prepared_ = false;
-  SsoCycleParams prepared_params_;
-  MoveSummary ahead_moves_;
   std::vector<std::vector<Vec3>> history_;
   std::vector<int> history_cycles_;
   int cycle_ = 0;
-  size_t last_invalid_ = size_t(-1);  ///< invalid count after the last tangled SSO cycle
-  static constexpr size_t kUnknown = size_t(-1);
-  /// Invalid elements of the current positions, as the last step measured them; kUnknown once
-  /// anything else moved the nodes (finish, polish, reset, jump_to, set_positions).
-  size_t known_invalid_ = kUnknown;
-  /// Anything but the planar step moved the nodes: forget what was measured or computed on them.
-  /// The host's positions are then the state (the device's are stale): callers that read them
-  /// first call sync_host().
-  void positions_changed();
-  /// Frees the per-cycle buffers (the next step allocates them again).
-  void release_cycle_buffers();
-  // The planar step's per-cycle buffers, kept so that a cycle allocates nothing.
-  std::vector<Vec2> xy_;  ///< the planar positions, packed (with xy_synced_: equal to mesh_'s)
-  bool xy_synced_ = false;
-  std::vector<uint8_t> valid_;
-  std::vector<double> quality_;
-  GuardBuffers guard_buffers_;
-  struct Baselines;
-  std::unique_ptr<Baselines> baselines_;
-  std::unique_ptr<SurfaceSso> surface_;  ///< set for a surface mesh (dim 3)
+  /// Invalid elements of the current positions, as the last step measured them; unknown
+  /// (size_t(-1)) once anything else moved the nodes (finish, polish, reset, jump_to, ...).
+  size_t known_invalid_ = size_t(-1);
+  /// The CPU methods by SmoothMethod, made on first use (core/smoother/cycle_method.h).
+  std::unique_ptr<CycleMethod> methods_[size_t(SmoothMethod::Laplace) + 1];
+  /// The device SSO, made once options().device asked for one (detail/smoother_device.h).
+  std::unique_ptr<DeviceSso> device_;
 };
 
 /// One pass over the elements: (*valid)[e] = 1 when element e is strictly convex

@@ -1,7 +1,7 @@
-// The Smoother's planar SSO cycles on a device backend (core/smoother/cycle_backend.h; docs/gpu.md).
+// The device SSO cycle method (smoother_device.h; docs/gpu.md).
 //
-// Positions stay on the device across cycles. mesh_.points is the host's copy: after a device
-// cycle it is stale (Device::host_stale), and sync_host() downloads it the first time anything on
+// Positions stay on the device across cycles. The Smoother's mesh.points is the host's copy: after
+// a device cycle it is stale (host_stale_), and sync_host() downloads it the first time anything on
 // the host reads it: mesh(), a history snapshot (keep_history), the finish pass and the polish,
 // explain_worst(), qualities(), a CPU cycle, the end of run(). Whatever moves the nodes on the host
 // makes the device's copy stale: positions_changed() (set_positions, reset, jump_to, finish,
@@ -15,7 +15,6 @@
 #include <chrono>
 
 #include "core/mesh/error.h"
-#include "core/smoother/smoother.h"
 #ifdef MESHSMOOTH_HAVE_CUDA
 #include "core/cuda/cuda_sso.h"
 #endif
@@ -65,172 +64,121 @@ std::unique_ptr<CycleBackend> make_cuda_backend(std::string* why_not) {
 #endif
 }
 
-// ---- Smoother: the device side ------------------------------------------------------------------
+// ---- the device SSO method ---------------------------------------------------------------------
 
-const Mesh& Smoother::mesh() const {
-  sync_host();
-  return mesh_;
+void DeviceSso::use_backend(std::unique_ptr<CycleBackend> backend) {
+  backend_ = std::move(backend);
+  tried_ = true;
+  missing_ = backend_ ? "" : "no device backend";
+  uploaded_ = positions_current_ = movable_current_ = host_stale_ = false;
+  status_.backend = backend_ ? backend_->name() : "";
+  status_.last_on_device = false;
 }
 
-const DeviceStatus& Smoother::device_status() const {
-  static const DeviceStatus kNone;
-  return device_ ? device_->status : kNone;
-}
-
-std::string Smoother::device_label() const {
-  const DeviceStatus& s = device_status();
-  if (options_.device == CycleDevice::Cpu) return "CPU";
-  if (s.last_on_device) return "GPU " + s.backend;
-  return s.cpu_reason.empty() ? "CPU" : "CPU (" + s.cpu_reason + ")";
-}
-
-void Smoother::use_backend(std::unique_ptr<CycleBackend> backend) {
-  host_takes_positions();  // the old backend's positions, if any, come back first
-  if (!device_) device_ = std::make_unique<Device>();
-  Device& d = *device_;
-  d.backend = std::move(backend);
-  d.tried = true;
-  d.missing = d.backend ? "" : "no device backend";
-  d.uploaded = d.positions_current = d.movable_current = d.host_stale = false;
-  d.status.backend = d.backend ? d.backend->name() : "";
-  d.status.last_on_device = false;
-  // The status says where the next cycle runs (device cuda: refuses now, as the constructor).
-  if (options_.device != CycleDevice::Cpu) cycle_on_device(effective_options(options_));
-}
-
-void Smoother::ensure_backend() {
-  if (!device_) device_ = std::make_unique<Device>();
-  Device& d = *device_;
-  if (!d.tried) {
-    d.tried = true;
-    d.backend = make_cuda_backend(&d.missing);
-    if (d.backend) d.status.backend = d.backend->name();
+void DeviceSso::ensure_backend(CycleDevice device) {
+  if (!tried_) {
+    tried_ = true;
+    backend_ = make_cuda_backend(&missing_);
+    if (backend_) status_.backend = backend_->name();
   }
-  if (!d.backend) {
-    d.status.cpu_reason = d.missing;
-    d.status.last_on_device = false;
-    if (options_.device == CycleDevice::Cuda) throw MeshError(d.missing);
+  if (!backend_) {
+    status_.cpu_reason = missing_;
+    status_.last_on_device = false;
+    if (device == CycleDevice::Cuda) throw MeshError(missing_);
   }
 }
 
-std::string Smoother::device_refusal(const SmoothOptions& eff) const {
-  if (eff.method != SmoothMethod::Sso) return "only the sso method runs on the device";
-  if (surface_) return "surface meshes (SSO-QEM) run on the CPU";
-  if (options_.boundary.mode == BoundaryMode::Slide) return "boundary slide runs on the CPU";
-  return device_->backend->unsupported(backend_cycle_params(eff));
-}
-
-bool Smoother::cycle_on_device(const SmoothOptions& eff) {
-  if (options_.device == CycleDevice::Cpu) {
-    if (device_) device_->status.last_on_device = false;
+bool DeviceSso::runs_next_cycle(SmootherState& state, const CycleMethod& cpu, CycleDevice device,
+                                size_t& known_invalid) {
+  if (device == CycleDevice::Cpu) {
+    status_.last_on_device = false;
     return false;
   }
-  ensure_backend();  // throws for device cuda without one
-  Device& d = *device_;
-  if (!d.backend) return false;
-  const std::string refusal = device_refusal(eff);
-  if (!refusal.empty() && options_.device == CycleDevice::Cuda)
-    throw MeshError("device cuda: " + refusal);
+  ensure_backend(device);  // throws for device cuda without one
+  if (!backend_) return false;
+  const SmoothOptions& eff = state.options;
+  std::string refusal = cpu.device_refusal(eff);
+  if (refusal.empty()) refusal = backend_->unsupported(backend_cycle_params(eff));
+  if (!refusal.empty() && device == CycleDevice::Cuda) throw MeshError("device cuda: " + refusal);
   std::string why = refusal;
   // A default-variant cycle without the guard may need the untangling node search, which is
-  // sequential (Smoother::sso_step): such cycles run on the CPU, which keeps the results the CPU
-  // Smoother's. The guard acts from the first valid state on.
+  // sequential (the planar SSO method): such cycles run on the CPU, which keeps the results the
+  // CPU Smoother's. The guard acts from the first valid state on.
   if (why.empty() && eff.sso.variant == SsoVariant::Default) {
     if (!eff.guard.enabled) {
       why = "guard off: cycles that may need the node search run on the CPU";
     } else {
-      if (known_invalid_ == kUnknown) {
-        sync_host();
-        known_invalid_ = count_invalid_elements(mesh_);
+      if (known_invalid == kInvalidUnknown) {
+        sync_host(state.mesh);
+        known_invalid = count_invalid_elements(state.mesh);
       }
-      if (known_invalid_ > 0) why = "tangled: untangling cycles run on the CPU";
+      if (known_invalid > 0) why = "tangled: untangling cycles run on the CPU";
     }
   }
-  d.status.cpu_reason = why;
-  d.status.last_on_device = why.empty();
+  status_.cpu_reason = why;
+  status_.last_on_device = why.empty();
   return why.empty();
 }
 
-CycleReport Smoother::device_step(const SmoothOptions& eff) {
-  const auto t0 = Clock::now();
-  Device& d = *device_;
-  CycleBackend& b = *d.backend;
-  const BackendCycleParams params = backend_cycle_params(eff);
+CycleReport DeviceSso::step(SmootherState& state) {
+  CycleBackend& b = *backend_;
+  const BackendCycleParams params = backend_cycle_params(state.options);
   // Whatever the host changed since the backend last saw the state goes up first. A stale device
   // copy means the host's is current (the invariant), so no download is needed for it.
-  if (!d.uploaded) {
+  if (!uploaded_) {
     const auto tu = Clock::now();
-    b.upload(mesh_, movable_, params);
-    d.status.transfer_ms += ms_since(tu);
-    d.status.uploads++;
-    d.uploaded = d.positions_current = d.movable_current = true;
-    d.params = params;
+    b.upload(state.mesh, state.movable, params);
+    status_.transfer_ms += ms_since(tu);
+    status_.uploads++;
+    uploaded_ = positions_current_ = movable_current_ = true;
+    params_ = params;
   } else {
-    if (!d.positions_current) {
+    if (!positions_current_) {
       const auto tu = Clock::now();
-      b.upload_positions(mesh_.points);
-      d.status.transfer_ms += ms_since(tu);
-      d.status.uploads++;
-      d.positions_current = true;
+      b.upload_positions(state.mesh.points);
+      status_.transfer_ms += ms_since(tu);
+      status_.uploads++;
+      positions_current_ = true;
     }
-    if (!d.movable_current) {
-      b.set_movable(movable_);
-      d.movable_current = true;
+    if (!movable_current_) {
+      b.set_movable(state.movable);
+      movable_current_ = true;
     }
-    if (d.params != params) {
+    if (params_ != params) {
       b.set_params(params);
-      d.params = params;
+      params_ = params;
     }
   }
   CycleReport r = b.cycle();
-  // The CPU's caches of the positions (packed copy, prepared corners, invalid count) are out of
-  // date; the backend now holds the state and the host's copy is stale.
-  positions_changed();
-  d.positions_current = true;
-  d.host_stale = true;
-  d.status.cycles_on_device++;
-  d.status.device_ms = b.device_ms();
-  r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  // The backend now holds the state and the host's copy is stale.
+  host_stale_ = true;
+  status_.cycles_on_device++;
+  status_.device_ms = b.device_ms();
   return r;
 }
 
-void Smoother::sync_host() const {
-  if (!device_ || !device_->host_stale) return;
+void DeviceSso::positions_changed() {
+  positions_current_ = host_stale_ = false;
+}
+
+void DeviceSso::sync_host(Mesh& mesh) {
+  if (!host_stale_) return;
   const auto t0 = Clock::now();
-  // mesh_.points is a cache of the backend's positions: refilling it changes no observable state,
-  // which is why mesh() and the other readers can stay const.
-  device_->backend->download_positions(const_cast<Mesh&>(mesh_).points);
-  device_->host_stale = false;
-  device_->status.transfer_ms += ms_since(t0);
-  device_->status.downloads++;
+  backend_->download_positions(mesh.points);
+  host_stale_ = false;
+  status_.transfer_ms += ms_since(t0);
+  status_.downloads++;
 }
 
-void Smoother::host_takes_positions() {
-  if (!device_) return;
-  sync_host();
-  device_->positions_current = false;
+void DeviceSso::host_takes_positions(Mesh& mesh) {
+  sync_host(mesh);
+  positions_current_ = false;
 }
 
-void Smoother::remember_best(BestState& best) {
-  // Right after a device cycle the state is on the device only: a checkpoint there costs no
-  // transfer. Otherwise the host's copy is current.
-  best.on_device = device_ && device_->host_stale;
-  if (best.on_device)
-    device_->backend->store_checkpoint();
-  else
-    best.points = mesh_.points;
-}
-
-void Smoother::restore_best(BestState& best) {
-  if (!best.on_device) {
-    mesh_.points.swap(best.points);
-    positions_changed();
-    return;
-  }
-  device_->backend->restore_checkpoint();
-  positions_changed();  // the CPU's caches are out of date, the host's copy with them
-  device_->positions_current = true;
-  device_->host_stale = true;
+void DeviceSso::restore_checkpoint() {
+  backend_->restore_checkpoint();
+  positions_current_ = true;
+  host_stale_ = true;
 }
 
 }  // namespace ms
