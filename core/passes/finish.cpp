@@ -40,10 +40,13 @@ class FinishPass {
     if (!rate_all()) return report_;
     climb();
     report_.min_after_climb = lowest_.min();
-    for (const double rho : options_.relax_rhos)
-      if (rho > 0) relax(rho);
-    // The relaxation lets elements above the minimum get worse; a second climb takes them back up.
-    if (!options_.relax_rhos.empty()) climb();
+    if (options_.relax && !options_.relax_rhos.empty()) {
+      for (const double rho : options_.relax_rhos)
+        if (rho > 0) relax(rho);
+      // The relaxation lets elements above the minimum get worse; a second climb takes them back
+      // up.
+      climb();
+    }
     mean_and_min(q_, &report_.mean_after, &report_.min_after);
     report_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return report_;

@@ -80,6 +80,7 @@ void mean_min_quality(const Mesh& mesh, Metric metric, double* mean, double* min
 
 Smoother::Smoother(Mesh mesh, SmoothOptions options)
     : mesh_(std::move(mesh)), options_(std::move(options)) {
+  if (const std::string error = validate(options_); !error.empty()) throw MeshError(error);
   if (mesh_.node_elem_offsets.size() != mesh_.num_nodes() + 1) build_topology(mesh_);
   original_points_ = mesh_.points;
   cpu_method(options_.method);  // throws for a baseline on a surface
@@ -140,6 +141,13 @@ void Smoother::refresh_constraints() {
   for (std::unique_ptr<CycleMethod>& m : methods_)
     if (m) m->constraints_changed(options_, mesh_, movable_);  // surfaces: feature lines
   if (device_) device_->constraints_changed(options_, mesh_, movable_);
+}
+
+void Smoother::set_options(SmoothOptions options) {
+  if (const std::string error = validate(options); !error.empty()) throw MeshError(error);
+  const bool rebuild = constraints_change(options_, options);
+  options_ = std::move(options);
+  if (rebuild) refresh_constraints();
 }
 
 void Smoother::set_pinned(uint32_t node, bool pinned) {

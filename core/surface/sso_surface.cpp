@@ -543,7 +543,7 @@ size_t SurfaceSso::deform_elements(const Mesh& mesh) {
         w = 1.0;
         break;
       case WeightMode::OneMinusQ:
-        w = std::pow(std::max(0.0, 1.0 - f.q_before), params.weight_eta);
+        w = std::pow(std::max(0.0, 1.0 - f.q_before), params.eta);
         break;
     }
     weights_[size_t(e)] = std::max(w, params.gain_floor);
