@@ -30,10 +30,8 @@ struct NodeSearchOptions {
   /// change of quality that can be seen in the third decimal).
   double final_step = 1e-6;
   int max_evaluations = 600;
-  /// Compare positions by the sorted qualities of the node's elements (leximin: the minimum
-  /// first, then the second lowest, ...) instead of the minimum alone. Where several elements tie
-  /// at the minimum (a plateau, common once the worst elements have been lifted) the minimum alone
-  /// cannot tell positions apart; leximin still makes room, so a later move can lift the plateau.
+  /// Compare positions by the sorted qualities of the node's elements (leximin) rather than their
+  /// minimum (off): on a plateau of tied minima leximin still makes room (docs/tuning.md).
   bool leximin = false;
   /// Differences below this count as ties in the leximin comparison.
   double leximin_tolerance = 1e-12;

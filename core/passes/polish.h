@@ -1,30 +1,29 @@
 // A mean-raising polish after the SSO cycles: Gauss-Seidel sweeps over the free nodes in index
 // order; each node tries a few candidate positions (the mean of its SSO-deformed copies, eq. 3-7
-// for that node alone; the mean of its edge neighbours; halfway to each, three times as far) and takes the one that
-// most raises the summed quality of its elements, provided every one of them stays valid and at
-// or above the mesh's minimum quality at the start of the polish, and (optionally) no element
-// within `protect_band` of that minimum gets worse. So the mean rises and the minimum never
-// falls. Sequential by design (deterministic, independent of thread count). A node none of whose
-// element corners moved since it last found nothing better is skipped (same result, less work).
+// for that node alone; the mean of its edge neighbours; halfway to each, three times as far) and
+// takes the one that most raises the summed quality of its elements, provided every one of them
+// stays valid and at or above the mesh's minimum quality at the start of the polish, and
+// (optionally) no element within `protect_band` of that minimum gets worse. So the mean rises and
+// the minimum never falls. Sequential by design (deterministic, independent of thread count). A
+// node none of whose element corners moved since it last found nothing better is skipped (same
+// result, less work). Measurements behind the defaults: docs/tuning.md, section Polish.
 #pragma once
 #include <cstdint>
 #include <vector>
 
-#include "core/planar/boundary.h"
 #include "core/mesh/mesh.h"
+#include "core/planar/boundary.h"
 #include "core/quality/quality.h"
 
 namespace ms {
 
 struct PolishOptions {
-  int max_sweeps = 60;     ///< sweeps over all free nodes at most
-  /// Stop once a sweep raises the mean quality by less than this: 1e-5 (with the over-relaxed
-  /// candidates a sweep gains more; 1e-6 cost 2.5 times the sweeps for 0.0001 of mean on the mixed mesh).
+  int max_sweeps = 60;  ///< sweeps over all free nodes at most
+  /// Stop once a sweep raises the mean quality by less than this (1e-5: 1e-6 cost 2.5 times the
+  /// sweeps for 0.0001 of mean).
   double tol = 1e-5;
-  /// Elements whose quality is within this of the starting minimum may not get worse (so the
-  /// polish does not push near-worst elements down onto the minimum). 0 by measurement: the
-  /// minimum is the same either way, and a band of 0.02 cost 0.0012 of mean quality on the hard
-  /// plate (protecting every element below the mean cost 0.004-0.005 there and on the mixed mesh).
+  /// Elements within this of the starting minimum may not get worse (0, off: the minimum came out
+  /// the same with a band, and the mean lower).
   double protect_band = 0.0;
 };
 

@@ -22,8 +22,8 @@ struct SsoFactors {
 };
 
 /// Stretch direction of corner i (eq. 3): the unit normal of the segment p_{i-1} -> p_{i+1} on
-/// the side of p_i for a counter-clockwise polygon, unit(rot90ccw(p_{i-1} - p_{i+1})). Zero when the
-/// two neighbours coincide (no direction is defined; the corner is then not stretched).
+/// the side of p_i for a counter-clockwise polygon, unit(rot90ccw(p_{i-1} - p_{i+1})). Zero when
+/// the two neighbours coincide (no direction is defined; the corner is then not stretched).
 Vec2 stretch_direction(const Vec2* p, int n, int i);
 
 /// One SSO on the counter-clockwise polygon p[0..n). Writes the shrunk corners p'' to `shrunk`
@@ -78,10 +78,8 @@ struct SsoCycleParams {
   double stretch = 1.0;                 ///< stretch scale sigma (eq. 4); the paper: 1
   WeightMode weights = WeightMode::QualityGain;
   double eta = 1.0;  ///< exponent of OneMinusQ
-  /// Smallest weight. The gain q(p'') - q(p) is zero for a regular element and can be negative;
-  /// flooring it keeps eq. 7 defined everywhere, and a node whose elements are all regular stays
-  /// put (every deformed copy is the node itself). 1e-6 is far below any gain that matters, so
-  /// wherever some element improves, the floored ones hardly count.
+  /// Smallest eq. 7 weight (1e-6): the gain is zero for a regular element and can be negative;
+  /// the floor keeps eq. 7 defined and is far below any gain that matters (docs/tuning.md).
   double gain_floor = 1e-6;
 };
 
@@ -96,8 +94,9 @@ std::vector<uint32_t> incidence_corner_slots(const Mesh& mesh);
 
 /// Buffers reused by sso_cycle_positions across cycles (no allocation per cycle).
 struct SsoCycleBuffers {
-  std::vector<Vec2> corners;          ///< deformed corners, aligned with elem_nodes
-  std::vector<double> corner_weight;  ///< each corner's element's eq. 7 weight (empty: unit weights)
+  std::vector<Vec2> corners;  ///< deformed corners, aligned with elem_nodes
+  /// Each corner's element's eq. 7 weight (empty: unit weights).
+  std::vector<double> corner_weight;
 };
 
 /// The same parameters (a cycle computed under one is the cycle under the other).

@@ -13,10 +13,8 @@
 namespace ms {
 
 struct FeatureOptions {
-  /// An interior edge is a feature when its dihedral angle exceeds this. 30 degrees: well above
-  /// the angles between neighbouring elements of a smoothly tessellated surface (a sphere of
-  /// 1,000 triangles has about 7 degrees, the bunny of assets/ a few percent of its edges above
-  /// 30), well below the 90 degrees of a machined edge. 180 or more: no features.
+  /// An interior edge is a feature above this dihedral angle (degrees, 30: above a smooth
+  /// tessellation's angles, below a machined edge's 90; docs/tuning.md). 180 or more: none.
   double feature_angle_deg = 30.0;
   /// A node on exactly two feature edges whose line turns by more than this stays fixed (a
   /// corner of the line); the planar engine's default for boundary corners.

@@ -15,7 +15,8 @@
 // n n^T). Shrinking is a similarity, so k changes the element's size, never its shape or quality.
 // Where every plane of the neighbourhood contains the move directions (a flat neighbourhood) E is
 // constant in k and the planar k (mean edge length kept, eq. 5) is used; see
-// SurfaceSsoOptions::flat_tolerance.
+// SurfaceSsoOptions::flat_tolerance. Measurements behind the defaults: docs/tuning.md, section
+// Surface.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -63,14 +64,11 @@ size_t count_invalid_surface_elements(const Mesh& mesh);
 
 struct SurfaceSsoOptions {
   SsoCycleParams cycle;  ///< metric, stretch sigma, eq. 7 weights: as the planar engine
-  /// Project every moved node onto the surface as loaded (closest point on its triangles) after
-  /// each cycle. On by default: QEM alone only slows the drift off a curved surface.
+  /// Project every moved node onto the surface as loaded after each cycle (on): QEM alone only
+  /// slows the drift off a curved surface.
   bool project = true;
-  /// Keep only the tangential part of each node's eq. 7 move (normal: the area-weighted normal of
-  /// its elements) before the projection. The closest point on a faceted surface of a point off
-  /// it lies on an edge or a vertex of the facets whenever the point is outside their convex
-  /// hull locally, so raw moves snap nodes onto the original edges cycle after cycle; measured on
-  /// the noisy sphere (docs/results-surface.md) this costs mean quality. Off = the paper's move.
+  /// Keep only the tangential part of each node's eq. 7 move before the projection (on; off = the
+  /// paper's move): raw moves snap nodes onto the facets' edges, which costs mean quality.
   bool tangential = true;
   FeatureOptions features;
   /// How each element's shrink factor is chosen.
@@ -78,42 +76,24 @@ struct SurfaceSsoOptions {
     Qem,       ///< eq. 9-10: k minimising the element's quadric error (the paper; --variant paper)
     MeanEdge,  ///< eq. 5: the planar engine's k (mean edge length kept)
   };
-  /// MeanEdge by default, measured (docs/results-surface.md, docs/surface.md): with the
-  /// geometric guard below holding the shape, the quadric k only costs quality, with or without
-  /// projection (noisy sphere without projection: mean 0.944 / min 0.66 with Qem, 0.987 / 0.88
-  /// with MeanEdge, the same geometric error 0.02), since it sizes the copies that eq. 7 averages
-  /// inconsistently. Alone (the paper's variant, no guard) Qem does what the paper says: it keeps
-  /// nodes nearer the surface than eq. 5's k (bunny geometric error 0.41 against 0.82).
+  /// MeanEdge: with the geometric guard holding the shape the quadric k only costs quality; Qem
+  /// alone (the paper's variant) keeps nodes nearer the surface, as the paper says.
   Shrink shrink = Shrink::MeanEdge;
-  /// Geometric guard: no sample of the ORIGINAL mesh (nodes, edge midpoints, element centroids
-  /// and the points halfway from each centroid to its corners) may end farther than this from
-  /// the smoothed surface, nor the same samples of a smoothed element from the original, as a
-  /// fraction of the original mean edge length (the paper's geometric error is the Hausdorff
-  /// distance over that length). Offending nodes are pulled back as the validity guard does.
-  /// 0 = off. 0.0325, measured (docs/results-surface.md): projection alone leaves the bunny's
-  /// apexes cut off by sliding nodes (geometric error 0.12). With nodes, midpoints and centroids
-  /// only, measured errors reached 1.8 times the limit (0.025 gave up to 0.045); the face
-  /// samples bring that to about 1.4 times, and 0.0325 then gave errors of at most 0.046 with
-  /// the jittered bunny's mean at 0.786 (0.03: 0.777 / 0.042; 0.035: 0.793 but 0.049).
+  /// Geometric guard: the farthest original samples may lie from the result and result samples
+  /// from the original, in original mean edge lengths (0.0325, measured; 0 = off).
   double max_deviation = 0.0325;
-  /// The neighbourhood counts as flat, and eq. 5's k is used, when QemShrink::curvature is below
-  /// this. 1e-10: for an exactly planar neighbourhood the curvature is rounding noise (~1e-30),
-  /// while a surface whose neighbouring elements meet at 0.01 degrees already has ~1e-8; the
-  /// ratio -beta/alpha keeps at least 6 correct digits above it.
+  /// Below this QemShrink::curvature the neighbourhood is flat and eq. 5's k is used (1e-10:
+  /// above the rounding noise of a plane, below the curvature of 0.01-degree creases).
   double flat_tolerance = 1e-10;
-  /// k* is clamped to [k_planar / k_range, k_planar * k_range]. 2: a shrink that would halve or
-  /// double the element's size relative to eq. 5 only happens where alpha is tiny and the
-  /// minimum ill-conditioned, and such a copy would pull its nodes across their neighbours.
+  /// k* is clamped to [k_planar / k_range, k_planar * k_range] (2): beyond, alpha is tiny and the
+  /// minimum ill-conditioned, and the copy would pull its nodes across their neighbours.
   double k_range = 2.0;
-  /// Validity guard (as the planar engine): once the mesh is valid, offending nodes are pulled
-  /// back (halfway first, guard_partial_rounds times, then fully) until no element is invalid.
+  /// Validity guard (core/passes/guard.h, as the planar cycle; on): once the mesh is valid, no
+  /// cycle makes an element invalid.
   bool guard = true;
-  int guard_partial_rounds = 2;
-  /// Quality floor (with the validity guard): an element may not fall below the input's minimum
-  /// quality (cycle.metric); its nodes are pulled back as for an invalid element. A user expects
-  /// the worst element not to get worse: without it the jittered bunny's minimum fell from 0.051
-  /// to 0.040 (docs/results-surface.md), a node sliding on the surface under its other elements'
-  /// pull, and the geometric guard then kept the finish pass from undoing it.
+  int guard_partial_rounds = 2;  ///< halfway pull-backs before a full reset (2)
+  /// Quality floor with the guard (on): no element falls below the input's minimum quality, which
+  /// a user expects of the worst element, and which the finish pass could not undo.
   bool keep_min_quality = true;
 };
 

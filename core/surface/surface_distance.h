@@ -5,17 +5,14 @@
 #pragma once
 #include <cstddef>
 
-#include "core/surface/bvh.h"
 #include "core/mesh/mesh.h"
+#include "core/surface/bvh.h"
 
 namespace ms {
 
 struct SurfaceDistanceOptions {
-  /// Sample spacing as a fraction of the ORIGINAL mesh's mean edge length: each triangle gets a
-  /// barycentric grid of ceil(longest edge / spacing) steps per side. Distance to a surface is
-  /// 1-Lipschitz, so a one-sided maximum is exact to within `spacing` (an upper bound; on smooth
-  /// pairs of surfaces the error is far smaller). 0.05 keeps the bound at the level that matters
-  /// (geometric error 0.05) at about 400 samples per triangle.
+  /// Sample spacing in ORIGINAL mean edge lengths (0.05): a one-sided maximum is exact to within
+  /// it (distance is 1-Lipschitz), the level that matters, at about 400 samples per triangle.
   double spacing_fraction = 0.05;
 };
 

@@ -1,28 +1,27 @@
-// The worst-element pass on a surface mesh, the surface counterpart of core/passes/finish.h: after the
-// SSO-QEM cycles, repeatedly take the currently worst element, apply SSO to it alone in its own
-// plane (core/surface/sso_surface.h, eq. 3-6 with eq. 5's k), blend its free nodes towards the result,
-// put them back on their feature line or the input surface (SurfaceSso::constrain), and keep the
-// move only when every touched element stays valid (orientation as loaded), the geometric guard
-// holds around it (SurfaceSso::local_deviation: each sample within the limit, or
-// no farther out than before the move) and the minimum quality over the touched
-// elements rises. The cycles raise the mean; this lifts the minimum, which they cannot see.
+// The worst-element pass on a surface mesh, the surface counterpart of core/passes/finish.h: after
+// the SSO-QEM cycles, repeatedly take the currently worst element, apply SSO to it alone in its own
+// plane (core/surface/sso_surface.h, eq. 3-6 with eq. 5's k), blend its free nodes towards the
+// result, put them back on their feature line or the input surface (SurfaceSso::constrain), and
+// keep the move only when every touched element stays valid (orientation as loaded), the geometric
+// guard holds around it (SurfaceSso::local_deviation: each sample within the limit, or no farther
+// out than before the move) and the minimum quality over the touched elements rises. The cycles
+// raise the mean; this lifts the minimum, which they cannot see.
 #pragma once
 #include <vector>
 
-#include "core/passes/finish.h"
 #include "core/mesh/mesh.h"
+#include "core/passes/finish.h"
 #include "core/quality/quality.h"
 #include "core/surface/sso_surface.h"
 
 namespace ms {
 
 struct SurfaceFinishOptions {
-  /// Blend factors rho in x <- (1 - rho) x + rho x'' tried per attempt, largest first (a full
-  /// step often overshoots against the element's fixed neighbours; core/passes/finish.h measured the
-  /// same list).
+  /// Blend factors rho in x <- (1 - rho) x + rho x'' tried per attempt, largest first: a full
+  /// step often overshoots against the element's fixed neighbours (the planar pass's list).
   std::vector<double> blends{1.0, 0.5, 0.25, 0.125};
-  /// Stop after this many refused attempts in a row (a refused element is set aside until a
-  /// neighbour moves). 300: the pass ends in a few milliseconds on the assets' surfaces.
+  /// Stop after this many refused attempts in a row (100; a refused element waits until a
+  /// neighbour moves): the pass ends in a few milliseconds on the assets' surfaces.
   int max_failures_in_row = 100;
   /// Hard cap on attempts, as a multiple of the number of elements (keeps the pass O(E)).
   double max_attempts_per_element = 0.25;
