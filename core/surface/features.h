@@ -16,6 +16,9 @@ struct FeatureOptions {
   /// An interior edge is a feature above this dihedral angle (degrees, 30: above a smooth
   /// tessellation's angles, below a machined edge's 90; docs/tuning.md). 180 or more: none.
   double feature_angle_deg = 30.0;
+  /// An interior edge is judged only when both its elements have at least this radius ratio
+  /// (0: every edge): a sliver's normal is noise, so its dihedral angles are too.
+  double min_quality = 0.0;
   /// A node on exactly two feature edges whose line turns by more than this stays fixed (a
   /// corner of the line); the planar engine's default for boundary corners.
   double corner_angle_deg = 20.0;

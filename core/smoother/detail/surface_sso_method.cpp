@@ -58,6 +58,7 @@ class SurfaceSsoMethod final : public CycleMethod {
     f.feature_angle_deg =
         options.sso.variant == SsoVariant::Paper ? 180.0 : options.surface.feature_angle_deg;
     f.corner_angle_deg = options.boundary.corner_angle_deg;
+    f.min_quality = options.surface.feature_min_quality;
     f.boundary_slides = options.boundary.mode == BoundaryMode::Slide;
     sso_.refresh_constraints(mesh.pinned);
     movable = sso_.movable();
