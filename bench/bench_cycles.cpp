@@ -1,4 +1,4 @@
-// Timings of one smoothing cycle (issue 6): SSO (the bare cycle and the Smoother's full default
+// Timings of one smoothing cycle: SSO (the bare cycle and the Smoother's full default
 // step with guard and quality measurement), GETMe's simultaneous cycle and the plain Laplacian
 // cycle, on the Table 4 size triangle mesh and on quad and mixed meshes of a million elements;
 // the surface cycle (SSO-QEM) on a noisy sphere of 1.3 million triangles;

@@ -1,5 +1,5 @@
-// Frame and cycle times of the editor (issue 4: "with a one-million-element mesh the editor stays
-// interactive; measure frame time and cycle time"), in a real window with the editor's own
+// Frame and cycle times of the editor (with a one-million-element mesh the editor must stay
+// interactive: frame time and cycle time measured), in a real window with the editor's own
 // renderer, offscreen frame cache and panels (Dear ImGui), run under xvfb-run by
 // scripts/bench-studio (Mesa llvmpipe where there is no GPU). Every frame ends with glFinish()
 // after the swap, so its wall time is the time until the pixels exist.

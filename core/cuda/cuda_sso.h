@@ -1,4 +1,4 @@
-// The CUDA backend of the SSO cycle (issue 6): the CycleBackend (core/smoother/cycle_backend.h) behind
+// The CUDA backend of the SSO cycle: the CycleBackend (core/smoother/cycle_backend.h) behind
 // which the Smoother runs its planar cycles with `SmoothOptions::device` cuda or auto. A plain
 // C++ interface: no CUDA type or header leaks out, so core users compile without nvcc.
 //

@@ -1,4 +1,4 @@
-// Where the Smoother's planar SSO cycles can run besides the CPU (issue 6): a backend that holds
+// Where the Smoother's planar SSO cycles can run besides the CPU: a backend that holds
 // the mesh and its positions in memory of its own (the CUDA device, core/cuda/cuda_sso.h) and runs
 // whole cycles there. The Smoother keeps the positions in the backend across cycles and copies
 // them back only when something on the host reads them (core/smoother/detail/smoother_device.cpp), so this

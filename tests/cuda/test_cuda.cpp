@@ -1,4 +1,4 @@
-// The CUDA backend against the CPU Smoother (issue 6): after 50 guarded default cycles every node
+// The CUDA backend against the CPU Smoother: after 50 guarded default cycles every node
 // agrees to 1e-12 relative (the kernels transcribe the CPU operations in the same order, so in
 // practice bit for bit), on a triangle plate and a mixed mesh, with both weight modes, directly
 // on the backend and through the Smoother (SmoothOptions::device cuda); the device's report

@@ -1,4 +1,4 @@
-// Thread-count determinism (issue 6): 50 default-pipeline cycles give the same bytes on 1, 2 and
+// Thread-count determinism: 50 default-pipeline cycles give the same bytes on 1, 2 and
 // 4 OpenMP threads. Every parallel loop of the engine writes only its own element's or node's
 // slots and gathers in a fixed CSR order, and every reduction is summed serially in index order,
 // so the scheduling cannot reach the floating-point results. The meshes are above

@@ -1,4 +1,4 @@
-// The planar SSO cycle (Algorithm 1) in cache-sized blocks of elements (issue 6). The plain cycle
+// The planar SSO cycle (Algorithm 1) in cache-sized blocks of elements. The plain cycle
 // (core/planar/sso.h) deforms every element into a per-corner buffer, then gathers every node from it:
 // the buffer (16 bytes per corner, 43 MB on the paper's Table 4 mesh) goes to memory and back,
 // most of a cycle's traffic on a machine whose cores wait on memory. Here the elements are cut
