@@ -11,6 +11,7 @@
 
 #include "core/baselines/laplace.h"
 #include "core/detail/corner_scratch.h"
+#include "core/detail/min_tree.h"
 #include "core/quality/quality.h"
 
 namespace ms {
@@ -281,28 +282,6 @@ GetmeResult getme_simultaneous(Mesh& mesh, const GetmeSimultaneousOptions& optio
 
 namespace {
 
-// Minimum of a changing array in O(1), updates in O(log n): a complete binary tree of minima over
-// the leaves (padded with +inf to a power of two).
-class MinTree {
- public:
-  explicit MinTree(const std::vector<double>& values) {
-    while (size_ < values.size()) size_ *= 2;
-    tree_.assign(2 * size_, std::numeric_limits<double>::infinity());
-    std::copy(values.begin(), values.end(), tree_.begin() + std::ptrdiff_t(size_));
-    for (size_t i = size_ - 1; i >= 1; --i) tree_[i] = std::min(tree_[2 * i], tree_[2 * i + 1]);
-  }
-  void set(size_t i, double value) {
-    i += size_;
-    tree_[i] = value;
-    for (i /= 2; i >= 1; i /= 2) tree_[i] = std::min(tree_[2 * i], tree_[2 * i + 1]);
-  }
-  double min() const { return tree_[1]; }
-
- private:
-  size_t size_ = 1;
-  std::vector<double> tree_;
-};
-
 // The sequential GETMe relaxation: the worst element of a min-heap is transformed, its free nodes
 // move by rho towards the transformed element, and the move is undone (the element set aside
 // until a neighbour moves) if it makes a valid element invalid. The state with the best minimum at
@@ -459,7 +438,7 @@ class GetmeSequential {
   Mesh& mesh_;
   const GetmeSequentialOptions& options_;
   std::vector<double> q_;
-  MinTree qmin_;  ///< the minimum over all elements, kept current as qualities change
+  detail::MinTree qmin_;  ///< the minimum over all elements, kept current as qualities change
   std::priority_queue<Entry, std::vector<Entry>, WorseLast> heap_;
   std::vector<uint32_t> version_;
   std::vector<uint8_t> set_aside_;

@@ -8,6 +8,8 @@
 #include <queue>
 #include <vector>
 
+#include "core/detail/min_tree.h"
+
 namespace ms::detail {
 
 /// The elements by current quality, worst first. An element whose quality changed is pushed
@@ -52,30 +54,6 @@ class WorstFirstQueue {
   using Heap = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
   Heap heap_;
   std::vector<uint32_t> version_;
-};
-
-/// The minimum of an array under point updates: a complete binary tree of minima over the leaves
-/// (O(log E) per update, 16 bytes per element; an ordered set of (quality, element) cost 48 and
-/// most of the finish pass's time on 10^6 elements).
-class MinTree {
- public:
-  MinTree() = default;
-  explicit MinTree(const std::vector<double>& values) {
-    while (leaves_ < values.size()) leaves_ *= 2;
-    tree_.assign(2 * leaves_, 2.0);  // above every quality
-    std::copy(values.begin(), values.end(), tree_.begin() + long(leaves_));
-    for (size_t k = leaves_ - 1; k >= 1; --k) tree_[k] = std::min(tree_[2 * k], tree_[2 * k + 1]);
-  }
-  double min() const { return tree_[1]; }
-  void set(size_t i, double value) {
-    size_t k = leaves_ + i;
-    tree_[k] = value;
-    for (k /= 2; k >= 1; k /= 2) tree_[k] = std::min(tree_[2 * k], tree_[2 * k + 1]);
-  }
-
- private:
-  size_t leaves_ = 1;
-  std::vector<double> tree_;
 };
 
 }  // namespace ms::detail
