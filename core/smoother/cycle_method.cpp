@@ -29,9 +29,10 @@ std::string CycleMethod::device_refusal(const SmoothOptions&) const {
 }
 
 std::unique_ptr<CycleMethod> make_cycle_method(SmoothMethod method, const Mesh& mesh) {
-  if (mesh.dim != 2 && method != SmoothMethod::Sso)
+  if (mesh.dim != 2 && method != SmoothMethod::Sso && method != SmoothMethod::Laplace)
     throw MeshError(std::string("method ") + method_name(method) +
-                    " smooths planar meshes only; this mesh is a surface in space (use sso)");
+                    " smooths planar meshes only; this mesh is a surface in space (use sso or "
+                    "laplace)");
   switch (method) {
     case SmoothMethod::Sso:
       return mesh.dim == 2 ? make_planar_sso(mesh) : make_surface_sso(mesh);
@@ -40,7 +41,7 @@ std::unique_ptr<CycleMethod> make_cycle_method(SmoothMethod method, const Mesh& 
     case SmoothMethod::SmartLaplace:
       return make_smart_laplace(mesh);
     case SmoothMethod::Laplace:
-      return make_laplace(mesh);
+      return mesh.dim == 2 ? make_laplace(mesh) : make_surface_laplace(mesh);
   }
   throw MeshError("unknown smoothing method");
 }

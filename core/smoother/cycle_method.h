@@ -59,14 +59,15 @@ class CycleMethod {
   virtual void release_buffers() {}
 };
 
-/// The CPU method for `method` on `mesh` (topology built): planar SSO or, for a surface mesh
-/// (dim 3), surface SSO. Throws MeshError for a baseline on a surface.
+/// The CPU method for `method` on `mesh` (topology built). For a surface mesh (dim 3): surface
+/// SSO, or the tangential Laplacian for laplace; throws MeshError for the other baselines.
 std::unique_ptr<CycleMethod> make_cycle_method(SmoothMethod method, const Mesh& mesh);
 
 // One per file in core/smoother/detail/.
 std::unique_ptr<CycleMethod> make_planar_sso(const Mesh& mesh);
 std::unique_ptr<CycleMethod> make_surface_sso(const Mesh& mesh);
 std::unique_ptr<CycleMethod> make_laplace(const Mesh& mesh);
+std::unique_ptr<CycleMethod> make_surface_laplace(const Mesh& mesh);
 std::unique_ptr<CycleMethod> make_smart_laplace(const Mesh& mesh);
 std::unique_ptr<CycleMethod> make_getme();
 

@@ -29,7 +29,7 @@ SmoothOptions cycles_only() {
 }  // namespace
 
 // SSO (planar and surface) and GETMe have a finish pass and keep their best state (SSO only in
-// the default variant); the Laplacians have neither; only the surface has no polish.
+// the default variant); the Laplacians have neither; only the surface methods have no polish.
 TEST(CycleMethods, EachSaysWhatFollowsItsCycles) {
   const Mesh plane = ms::testing::perturbed_grid(4, 4, 0.2, 1, true);
   NoisySphereOptions n;
@@ -57,8 +57,14 @@ TEST(CycleMethods, EachSaysWhatFollowsItsCycles) {
     const auto laplace = make_cycle_method(m, plane);
     EXPECT_FALSE(laplace->has_finish() || laplace->keeps_best_state(standard)) << method_name(m);
     EXPECT_NE(laplace->device_refusal(standard).find("sso"), std::string::npos);
-    EXPECT_THROW(make_cycle_method(m, sphere), MeshError);
   }
+  for (SmoothMethod m : {SmoothMethod::SmartLaplace, SmoothMethod::Getme})
+    EXPECT_THROW(make_cycle_method(m, sphere), MeshError) << method_name(m);
+  // laplace on a surface: the tangential Laplacian, without the surface SSO's passes.
+  const auto tangential = make_cycle_method(SmoothMethod::Laplace, sphere);
+  EXPECT_FALSE(tangential->has_finish() || tangential->has_polish());
+  EXPECT_FALSE(tangential->keeps_best_state(standard));
+  EXPECT_NE(tangential->device_refusal(standard).find("sso"), std::string::npos);
 }
 
 // A Laplacian cycle between SSO cycles moves the nodes under the SSO method's cycle computed

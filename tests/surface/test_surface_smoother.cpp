@@ -144,11 +144,14 @@ TEST(SurfaceSmoother, SetPinnedFlagsReplacesEveryPin) {
   EXPECT_THROW(s.set_pinned_flags({1, 0}), MeshError);
 }
 
-TEST(SurfaceSmoother, BaselinesRefuseSurfaces) {
+TEST(SurfaceSmoother, PlanarBaselinesRefuseSurfaces) {
+  // laplace runs the tangential Laplacian on surfaces (tests/surface/test_tangential_laplace.cpp).
   const Mesh m = generate_noisy_sphere({}).mesh;
   SmoothOptions o;
-  o.method = SmoothMethod::Laplace;
-  EXPECT_THROW(Smoother(m, o), MeshError);
+  for (SmoothMethod method : {SmoothMethod::SmartLaplace, SmoothMethod::Getme}) {
+    o.method = method;
+    EXPECT_THROW(Smoother(m, o), MeshError) << method_name(method);
+  }
 }
 
 TEST(SurfaceSmoother, FeatureAngleOptionControlsFixedNodes) {
