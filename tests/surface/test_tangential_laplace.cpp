@@ -1,7 +1,7 @@
 // The tangential Laplacian (`--method laplace` on surfaces, core/surface/tangential_laplace.h):
-// never flipping, pins and feature corners kept, feature-line nodes on their lines, nodes on the
-// input surface, the mean raised, the same bytes for any thread count, and the fan's centre for
-// a symmetric flat fan.
+// never flipping (the guard on a fan whose mean would flip), pins and feature corners kept,
+// feature-line nodes on their lines, nodes on the input surface, the mean raised, the same bytes
+// for any thread count, and the fan's centre for a symmetric flat fan.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -178,6 +178,37 @@ TEST(TangentialLaplace, FreeNodeOfASymmetricFlatFanGoesToItsCentre) {
   smoother.step();
   EXPECT_LT(norm(smoother.mesh().points[0] - place({0, 0, 0})), 1e-12);
   for (size_t i = 1; i < 7; ++i) EXPECT_EQ(smoother.mesh().points[i].x, fan.points[i].x);
+}
+
+TEST(TangentialLaplace, GuardKeepsTheMeanOfADartFanFromFlipping) {
+  // One free node at the origin of a dart-shaped fan: its neighbours' mean, (1, 0), lies inside
+  // the dart's long arm but outside the fan's kernel, so the unguarded move turns the two
+  // triangles at the arm's root over.
+  const Vec3 ring[] = {{0.2, -0.1, 0}, {3, -0.1, 0},   {3.2, 0, 0},  {3, 0.1, 0},
+                       {0.2, 0.1, 0},  {-0.5, 0.5, 0}, {-0.6, 0, 0}, {-0.5, -0.5, 0}};
+  Mesh fan;
+  fan.points.push_back(place({0, 0, 0}));
+  for (const Vec3& p : ring) fan.points.push_back(place(p));
+  for (uint32_t k = 0; k < 8; ++k) {
+    fan.elem_nodes.insert(fan.elem_nodes.end(), {0, 1 + k, 1 + (k + 1) % 8});
+    fan.elem_offsets.push_back(uint32_t(fan.elem_nodes.size()));
+  }
+  validate_mesh(fan, "dart");
+  ASSERT_EQ(count_invalid_surface_elements(fan), 0u);
+  for (bool guard : {false, true}) {
+    SmoothOptions o = laplace_options();
+    o.guard.enabled = guard;
+    Smoother smoother(fan, o);
+    const CycleReport r = smoother.step();
+    if (guard) {
+      EXPECT_EQ(r.invalid, 0u);
+      EXPECT_GT(r.nodes_reset, 0u);
+      EXPECT_GT(norm(smoother.mesh().points[0] - fan.points[0]), 0.01);  // it still moved
+    } else {
+      EXPECT_EQ(r.invalid, 2u);
+      EXPECT_LT(norm(smoother.mesh().points[0] - place({1, 0, 0})), 1e-12);
+    }
+  }
 }
 
 }  // namespace
