@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # meshsmooth smooth on surface meshes: the default pipeline raises the mean quality of a generated
 # holed block, flips nothing and keeps the geometric error (meshsmooth compare) below 0.05;
-# --no-project and --feature-angle are accepted and recorded in the report; a baseline method or
-# a feature angle out of range exits 2.
+# --no-project and --feature-angle are accepted and recorded in the report; --method laplace (the
+# tangential Laplacian) smooths the bunny without flips; getme or a feature angle out of range
+# exits 2.
 # Usage: smooth_surface.sh BIN_DIR SOURCE_DIR
 set -u
 cli="$1/meshsmooth"
@@ -35,8 +36,17 @@ o = json.load(open(sys.argv[1]))["options"]
 assert o["project"] is False and o["feature-angle"] == 45, o
 ' "$tmp/np.json" || fail "options not recorded"
 
-"$cli" smooth "$tmp/block.obj" -o "$tmp/x.obj" --method laplace > /dev/null 2>&1
-[ $? -eq 2 ] || fail "laplace on a surface: expected exit 2"
+"$cli" smooth "$2/assets/bunny.obj" -o "$tmp/laplace.obj" --method laplace --cycles 10 \
+  --report "$tmp/laplace.json" 2>"$tmp/err" || fail "laplace on the bunny exited $?: $(cat "$tmp/err")"
+python3 -c '
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["after"]["quality"]["invalid"] == 0, r["after"]["quality"]
+assert r["after"]["quality"]["mean"] > r["before"]["quality"]["mean"], r["after"]["quality"]
+' "$tmp/laplace.json" || fail "laplace on the bunny out of bounds"
+"$cli" smooth "$tmp/block.obj" -o "$tmp/x.obj" --method getme > /dev/null 2>"$tmp/err"
+[ $? -eq 2 ] || fail "getme on a surface: expected exit 2"
+grep -q "planar meshes only" "$tmp/err" || fail "getme on a surface: unclear message: $(cat "$tmp/err")"
 "$cli" smooth "$tmp/block.obj" -o "$tmp/x.obj" --feature-angle 200 > /dev/null 2>&1
 [ $? -eq 2 ] || fail "feature angle 200: expected exit 2"
 
