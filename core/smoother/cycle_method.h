@@ -18,6 +18,7 @@
 namespace ms {
 
 struct CycleReport;
+class SurfaceSso;
 
 /// The Smoother's state, lent to a method for one call.
 struct SmootherState {
@@ -68,6 +69,11 @@ std::unique_ptr<CycleMethod> make_planar_sso(const Mesh& mesh);
 std::unique_ptr<CycleMethod> make_surface_sso(const Mesh& mesh);
 std::unique_ptr<CycleMethod> make_laplace(const Mesh& mesh);
 std::unique_ptr<CycleMethod> make_surface_laplace(const Mesh& mesh);
+/// A surface method's constraints from the Smoother's options: feature lines (none when
+/// `feature_lines` is false: SSO's paper variant has only eq. 8-10), open boundaries as
+/// features, pins; `movable` narrowed to the nodes the surface's rules let move.
+void refresh_surface_constraints(const SmoothOptions& options, const Mesh& mesh, bool feature_lines,
+                                 SurfaceSso& surface, std::vector<uint8_t>& movable);
 std::unique_ptr<CycleMethod> make_smart_laplace(const Mesh& mesh);
 std::unique_ptr<CycleMethod> make_getme();
 

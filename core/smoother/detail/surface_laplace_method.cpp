@@ -37,17 +37,10 @@ class SurfaceLaplaceMethod final : public CycleMethod {
     return r;
   }
   bool has_polish() const override { return false; }
-  // The feature lines of surface SSO (core/smoother/detail/surface_sso_method.cpp), default
-  // variant: the nodes that stay are the surface's own rule.
+  // The feature lines of surface SSO's default variant.
   void constraints_changed(const SmoothOptions& options, const Mesh& mesh,
                            std::vector<uint8_t>& movable) override {
-    FeatureOptions& f = constraints_.options().features;
-    f.feature_angle_deg = options.surface.feature_angle_deg;
-    f.corner_angle_deg = options.boundary.corner_angle_deg;
-    f.min_quality = options.surface.feature_min_quality;
-    f.boundary_slides = options.boundary.mode == BoundaryMode::Slide;
-    constraints_.refresh_constraints(mesh.pinned);
-    movable = constraints_.movable();
+    refresh_surface_constraints(options, mesh, true, constraints_, movable);
   }
   void release_buffers() override {
     std::vector<double>().swap(quality_);

@@ -50,18 +50,10 @@ class SurfaceSsoMethod final : public CycleMethod {
   std::string device_refusal(const SmoothOptions&) const override {
     return "surface meshes (SSO-QEM) run on the CPU";
   }
-  // Feature lines (none in the paper variant) and open boundaries as features: the nodes that
-  // stay are the surface's own rule.
   void constraints_changed(const SmoothOptions& options, const Mesh& mesh,
                            std::vector<uint8_t>& movable) override {
-    FeatureOptions& f = sso_.options().features;
-    f.feature_angle_deg =
-        options.sso.variant == SsoVariant::Paper ? 180.0 : options.surface.feature_angle_deg;
-    f.corner_angle_deg = options.boundary.corner_angle_deg;
-    f.min_quality = options.surface.feature_min_quality;
-    f.boundary_slides = options.boundary.mode == BoundaryMode::Slide;
-    sso_.refresh_constraints(mesh.pinned);
-    movable = sso_.movable();
+    refresh_surface_constraints(options, mesh, options.sso.variant != SsoVariant::Paper, sso_,
+                                movable);
   }
   void release_buffers() override { std::vector<double>().swap(quality_); }
 
@@ -71,6 +63,17 @@ class SurfaceSsoMethod final : public CycleMethod {
 };
 
 }  // namespace
+
+void refresh_surface_constraints(const SmoothOptions& options, const Mesh& mesh, bool feature_lines,
+                                 SurfaceSso& surface, std::vector<uint8_t>& movable) {
+  FeatureOptions& f = surface.options().features;
+  f.feature_angle_deg = feature_lines ? options.surface.feature_angle_deg : 180.0;
+  f.corner_angle_deg = options.boundary.corner_angle_deg;
+  f.min_quality = options.surface.feature_min_quality;
+  f.boundary_slides = options.boundary.mode == BoundaryMode::Slide;
+  surface.refresh_constraints(mesh.pinned);
+  movable = surface.movable();
+}
 
 std::unique_ptr<CycleMethod> make_surface_sso(const Mesh& mesh) {
   return std::make_unique<SurfaceSsoMethod>(mesh);
