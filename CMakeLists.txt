@@ -13,6 +13,8 @@ option(MESHSMOOTH_TESTS "Build the tests" ON)
 option(MESHSMOOTH_BENCH "Build the benchmarks" OFF)
 option(MESHSMOOTH_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(MESHSMOOTH_WERROR "Treat warnings as errors" ON)
+# Off until the one reformat commit is in (.git-blame-ignore-revs); then on, so CI keeps the format.
+option(MESHSMOOTH_FORMAT_CHECK "Run the ctest test 'format' (scripts/format --check)" OFF)
 option(MESHSMOOTH_CUDA "Build the CUDA backend (core/cuda) when nvcc is found" ON)
 option(MESHSMOOTH_OFFLINE_DEPS
        "Use only the header-only packages in third_party/offline (scripts/prepare-offline)" OFF)

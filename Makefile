@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 DEFAULT_MESH ?= assets/default.obj
 
-.PHONY: setup build test run bench fuzz results clean
+.PHONY: setup build test run bench fuzz results format format-check clean
 
 setup:
 	@bash scripts/setup
@@ -30,6 +30,12 @@ fuzz:
 results: build
 	@bash scripts/results $(BUILD)/bin/meshsmooth
 	@bash scripts/surface-results $(BUILD)/bin/meshsmooth
+
+format: setup
+	@bash scripts/format
+
+format-check: setup
+	@bash scripts/format --check
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-bench $(BUILD)-fuzz

@@ -35,3 +35,10 @@ foreach(t ${shell_tests})
   get_filename_component(name ${t} NAME_WE)
   add_test(NAME sh_${name} COMMAND bash ${t} ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# The source files as clang-format 14 lays them out (scripts/format --check lists those that differ).
+# ctest lists it as disabled until MESHSMOOTH_FORMAT_CHECK is on.
+add_test(NAME format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format --check)
+if(NOT MESHSMOOTH_FORMAT_CHECK)
+  set_tests_properties(format PROPERTIES DISABLED TRUE)
+endif()
