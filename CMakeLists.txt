@@ -11,7 +11,6 @@ endif()
 option(MESHSMOOTH_STUDIO "Build the editor (needs GLFW, Dear ImGui, GLM, libepoxy)" ON)
 option(MESHSMOOTH_TESTS "Build the tests" ON)
 option(MESHSMOOTH_BENCH "Build the benchmarks" OFF)
-option(MESHSMOOTH_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(MESHSMOOTH_WERROR "Treat warnings as errors" ON)
 # Off until the one reformat commit is in (.git-blame-ignore-revs); then on, so CI keeps the format.
 option(MESHSMOOTH_FORMAT_CHECK "Run the ctest test 'format' (scripts/format --check)" OFF)
