@@ -14,6 +14,8 @@ option(MESHSMOOTH_BENCH "Build the benchmarks" OFF)
 option(MESHSMOOTH_WERROR "Treat warnings as errors" ON)
 # Off until the one reformat commit is in (.git-blame-ignore-revs); then on, so CI keeps the format.
 option(MESHSMOOTH_FORMAT_CHECK "Run the ctest test 'format' (scripts/format --check)" OFF)
+# AddressSanitizer and UBSan on every C++ target, any undefined behaviour fatal (make check).
+option(MESHSMOOTH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(MESHSMOOTH_CUDA "Build the CUDA backend (core/cuda) when nvcc is found" ON)
 option(MESHSMOOTH_OFFLINE_DEPS
        "Use only the header-only packages in third_party/offline (scripts/prepare-offline)" OFF)
@@ -38,6 +40,16 @@ endif()
 # CLI11, nlohmann_json and GoogleTest from third_party/offline where the system packages are
 # absent (the GPU machine has none) or when MESHSMOOTH_OFFLINE_DEPS is on.
 include(${PROJECT_SOURCE_DIR}/third_party/offline/offline.cmake)
+
+if(MESHSMOOTH_SANITIZE)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fsanitize=address,undefined>
+                      $<$<COMPILE_LANGUAGE:CXX>:-fno-sanitize-recover=undefined>
+                      $<$<COMPILE_LANGUAGE:CXX>:-fno-omit-frame-pointer>)
+  add_link_options(-fsanitize=address,undefined)
+  # GCC 12 with the sanitizers' instrumentation at -O1 reports uninitialised values inside
+  # libstdc++'s <regex> that are not there; the Release build keeps the warning.
+  add_compile_options($<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
+endif()
 
 # Warnings on for the project's own code, through one interface target.
 add_library(meshsmooth_warnings INTERFACE)

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 DEFAULT_MESH ?= assets/default.obj
 
-.PHONY: setup build test run bench fuzz results format format-check clean
+.PHONY: setup build test check run bench fuzz results format format-check clean
 
 setup:
 	@bash scripts/setup
@@ -14,6 +14,16 @@ build: setup
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# Debug + ASan/UBSan unit tests (no editor window: the GL-free studio logic tests are in), then a
+# short fuzz run per parser. -O1: at -O0 the sanitized tests run about 20 times slower than Release.
+check:
+	@bash scripts/setup check
+	@cmake -S . -B $(BUILD)-check -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
+	  -DMESHSMOOTH_SANITIZE=ON -DMESHSMOOTH_CUDA=OFF >/dev/null
+	@cmake --build $(BUILD)-check -j $(JOBS) --target meshsmooth_tests studio_logic_tests meshsmooth
+	cd $(BUILD)-check && ctest --output-on-failure -j $(JOBS) -LE slow
+	@bash scripts/fuzz --smoke
 
 run: build
 	@bash scripts/run-studio $(BUILD)/bin/meshsmooth-studio $(DEFAULT_MESH)
@@ -38,4 +48,4 @@ format-check: setup
 	@bash scripts/format --check
 
 clean:
-	rm -rf $(BUILD) $(BUILD)-bench $(BUILD)-fuzz
+	rm -rf $(BUILD) $(BUILD)-check $(BUILD)-bench $(BUILD)-fuzz
