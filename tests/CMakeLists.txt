@@ -13,7 +13,30 @@ target_compile_definitions(meshsmooth_tests PRIVATE
   MESHSMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MESHSMOOTH_CLI="$<TARGET_FILE:meshsmooth>")
 add_dependencies(meshsmooth_tests meshsmooth)
-gtest_discover_tests(meshsmooth_tests DISCOVERY_TIMEOUT 60)
+# The tests that take about 2 s or more in Release on one core carry the label `slow`, so that
+# `ctest -LE slow` (and make check, under the sanitizers) runs the rest in seconds.
+set(slow_tests
+    FinishPass.CurvedQuadMinimumAtLeastGetme
+    FinishPass.FinishAndPolishNeverLowerMinimumNorInvalidate
+    GetmeFaithfulness.GearPlate
+    IoObjChunks.RandomFilesGiveTheSameMeshInAnyNumberOfChunks
+    SmootherDevice.TangledCyclesRunOnTheCpuThenTheDevice
+    SmootherSso.FixedBoundaryAndPinnedNodesAreBitIdentical
+    SmootherSso.GuardNeverMakesAValidMeshInvalid
+    SmootherSso.SlideKeepsBoundaryOnOriginalPolylineAndCornersFixed
+    SsoBlocks.CycleBitIdenticalToPlainCycle
+    SurfaceSso.PinnedNodesAreBitIdenticalAndNoElementFlips
+    Threads.MixedMeshSameBytesFor124Threads
+    Threads.TriangleMeshSameBytesFor124Threads)
+list(JOIN slow_tests ":" slow_filter)
+if(CMAKE_VERSION VERSION_LESS 3.22)  # no TEST_FILTER yet: every test found, none labelled
+  gtest_discover_tests(meshsmooth_tests DISCOVERY_TIMEOUT 60)
+else()
+  # Two discoveries of one executable: all tests but the slow ones, then the slow ones, labelled.
+  gtest_discover_tests(meshsmooth_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${slow_filter}")
+  gtest_discover_tests(meshsmooth_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${slow_filter}"
+                       PROPERTIES LABELS slow)
+endif()
 
 # The editor's GL-free logic (document, commands, script parser, colour maps, triangulation).
 if(TARGET meshsmooth_studio_logic AND studio_test_sources)
@@ -34,6 +57,9 @@ endif()
 foreach(t ${shell_tests})
   get_filename_component(name ${t} NAME_WE)
   add_test(NAME sh_${name} COMMAND bash ${t} ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+  # Whole runs of the tools: 2 to 45 s each in Release (sh_assets_reproducible 0.6 s, but 16 s
+  # under the sanitizers); make check builds no editor for the studio ones.
+  set_tests_properties(sh_${name} PROPERTIES LABELS slow)
 endforeach()
 
 # The source files as clang-format 14 lays them out (scripts/format --check lists those that differ).
