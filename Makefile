@@ -16,7 +16,8 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 # Debug + ASan/UBSan unit tests (no editor window: the GL-free studio logic tests are in), then a
-# short fuzz run per parser. -O1: at -O0 the sanitized tests run about 20 times slower than Release.
+# short fuzz run per parser. At -O1: at -O0 these tests took three times as long (545 s of test
+# time against 167 s; Release: 20 s).
 check:
 	@bash scripts/setup check
 	@cmake -S . -B $(BUILD)-check -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
