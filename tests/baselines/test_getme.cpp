@@ -16,14 +16,16 @@
 #include "core/baselines/getme.h"
 #include "core/baselines/laplace.h"
 #include "core/quality/quality.h"
-#include "tests/support/baseline_test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 using namespace ms;
 
 namespace {
 
 using ms::testing::generator_meshes;
-using ms::testing::jittered_grid;
+using ms::testing::grid_mesh;
+using ms::testing::GridCells;
+using ms::testing::GridLayout;
 using ms::testing::l_shape_fan;
 
 using cplx = std::complex<double>;
@@ -223,7 +225,7 @@ TEST(Getme, RandomPolygonsBecomeRegular) {
 }
 
 TEST(Getme, RegularQuadGridDoesNotMove) {
-  Mesh m = jittered_grid(6, 5, 0, 0.0, 1);
+  Mesh m = grid_mesh({6, 5, GridCells::Quads, 0.0, 1, GridLayout::UnitCells});
   const Mesh start = m;
   GetmeCycleReport r = getme_simultaneous_cycle(m);
   EXPECT_LT(r.max_move, 1e-14);
@@ -236,7 +238,7 @@ TEST(Getme, RegularQuadGridDoesNotMove) {
 
 TEST(Getme, FixedAndPinnedNodesAreBitIdentical) {
   for (int kind : {0, 1, 2}) {
-    Mesh m = jittered_grid(8, 7, kind, 0.35, 21u + unsigned(kind));
+    Mesh m = grid_mesh({8, 7, GridCells(kind), 0.35, 21u + unsigned(kind), GridLayout::UnitCells});
     for (size_t i = 0; i < m.num_nodes(); i += 4) m.pinned[i] = 1;
     for (Vec3& p : m.points) p.z = -1.5;
     const Mesh start = m;
@@ -321,7 +323,8 @@ TEST(Getme, GuardNeverMakesAValidMeshInvalid) {
   size_t meshes = 0, resets = 0;
   for (unsigned seed = 1; seed <= 20; ++seed)
     for (int kind : {0, 1, 2}) {
-      Mesh m = jittered_grid(8, 8, kind, 0.45, seed * 31u + unsigned(kind));
+      Mesh m = grid_mesh(
+          {8, 8, GridCells(kind), 0.45, seed * 31u + unsigned(kind), GridLayout::UnitCells});
       if (count_invalid(m)) continue;
       ++meshes;
       for (double lambda : {0.5, 0.0}) {
@@ -350,7 +353,8 @@ TEST(Getme, GuardNeverMakesAValidMeshInvalid) {
 TEST(Getme, SequentialNeverLowersTheMinimumAndSimultaneousKeepsTheBestMean) {
   for (unsigned seed = 1; seed <= 6; ++seed)
     for (int kind : {0, 1, 2}) {
-      Mesh m = jittered_grid(10, 9, kind, 0.4, seed + 100u * unsigned(kind));
+      Mesh m = grid_mesh(
+          {10, 9, GridCells(kind), 0.4, seed + 100u * unsigned(kind), GridLayout::UnitCells});
       const double min0 = mesh_min(m);
       GetmeResult a = getme_simultaneous(m);
       EXPECT_GE(a.mean_after, a.mean_before);
@@ -388,7 +392,7 @@ TEST(Getme, PropertiesOnGeneratorMeshes) {
 }
 
 TEST(Getme, PerturbedQuadGridApproachesTheRegularGrid) {
-  Mesh m = jittered_grid(12, 12, 0, 0.3, 77);
+  Mesh m = grid_mesh({12, 12, GridCells::Quads, 0.3, 77, GridLayout::UnitCells});
   GetmeSmoothResult r = getme_smooth(m);
   EXPECT_GT(r.mean_after, 0.99);
   EXPECT_GT(r.min_after, 0.95);
@@ -397,7 +401,7 @@ TEST(Getme, PerturbedQuadGridApproachesTheRegularGrid) {
 
 TEST(Getme, InvariantUnderSimilarity) {
   for (int kind : {0, 1, 2}) {
-    Mesh a = jittered_grid(7, 6, kind, 0.35, 41u + unsigned(kind));
+    Mesh a = grid_mesh({7, 6, GridCells(kind), 0.35, 41u + unsigned(kind), GridLayout::UnitCells});
     Mesh b = a;
     const double s = 0.37, angle = -2.1;
     const Vec2 t{1e3, -250.0};
@@ -421,7 +425,7 @@ TEST(Getme, InvariantUnderSimilarity) {
 }
 
 TEST(Getme, Deterministic) {
-  Mesh a = jittered_grid(9, 9, 2, 0.4, 5), b = a;
+  Mesh a = grid_mesh({9, 9, GridCells::MixedEveryThird, 0.4, 5, GridLayout::UnitCells}), b = a;
   getme_smooth(a);
   getme_smooth(b);
   for (size_t i = 0; i < a.num_nodes(); ++i) {
@@ -431,7 +435,7 @@ TEST(Getme, Deterministic) {
 }
 
 TEST(Getme, RejectsSurfaceMeshes) {
-  Mesh m = jittered_grid(3, 3, 1, 0.0, 1);
+  Mesh m = grid_mesh({3, 3, GridCells::Triangles, 0.0, 1, GridLayout::UnitCells});
   m.dim = 3;
   EXPECT_THROW(getme_simultaneous_cycle(m), std::invalid_argument);
   EXPECT_THROW(getme_sequential(m), std::invalid_argument);

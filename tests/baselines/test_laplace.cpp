@@ -10,14 +10,16 @@
 #include "generate/generate.h"
 #include "core/baselines/laplace.h"
 #include "core/quality/quality.h"
-#include "tests/support/baseline_test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 using namespace ms;
 
 namespace {
 
 using ms::testing::generator_meshes;
-using ms::testing::jittered_grid;
+using ms::testing::grid_mesh;
+using ms::testing::GridCells;
+using ms::testing::GridLayout;
 using ms::testing::l_shape_fan;
 
 double min_quality(const Mesh& m, Metric metric) {
@@ -45,7 +47,7 @@ void similarity(Mesh& m, double s, double angle, Vec2 t) {
 }  // namespace
 
 TEST(Laplace, NeighboursAreEdgeNeighboursOnly) {
-  Mesh quads = jittered_grid(3, 3, 0, 0.0, 1);
+  Mesh quads = grid_mesh({3, 3, GridCells::Quads, 0.0, 1, GridLayout::UnitCells});
   NodeNeighbours nb = build_node_neighbours(quads);
   // Interior node (1, 1) = index 5 of a 4x4 grid: 4 edge neighbours, no diagonals.
   ASSERT_EQ(nb.count(5), 4u);
@@ -92,7 +94,7 @@ TEST(Laplace, SmartLaplaceRefusesTheInvertingMove) {
 
 TEST(Laplace, RegularGridIsAFixedPoint) {
   for (int kind : {0, 1}) {
-    Mesh m = jittered_grid(5, 4, kind, 0.0, 1);
+    Mesh m = grid_mesh({5, 4, GridCells(kind), 0.0, 1, GridLayout::UnitCells});
     const Mesh start = m;
     NodeNeighbours nb = build_node_neighbours(m);
     LaplaceCycleReport r = laplace_cycle(m, nb);
@@ -106,7 +108,7 @@ TEST(Laplace, RegularGridIsAFixedPoint) {
 
 TEST(Laplace, FixedAndPinnedNodesAreBitIdentical) {
   for (int kind : {0, 1, 2}) {
-    Mesh m = jittered_grid(8, 7, kind, 0.3, 7u + unsigned(kind));
+    Mesh m = grid_mesh({8, 7, GridCells(kind), 0.3, 7u + unsigned(kind), GridLayout::UnitCells});
     for (size_t i = 0; i < m.num_nodes(); i += 5) m.pinned[i] = 1;
     for (Vec3& p : m.points) p.z = 0.25;  // z is carried through untouched
     const Mesh start = m;
@@ -132,7 +134,7 @@ TEST(Laplace, FixedAndPinnedNodesAreBitIdentical) {
 }
 
 TEST(Laplace, UnusedNodesStayPut) {
-  Mesh m = jittered_grid(4, 4, 1, 0.3, 3);
+  Mesh m = grid_mesh({4, 4, GridCells::Triangles, 0.3, 3, GridLayout::UnitCells});
   m.points.push_back({7, 7, 0});  // used by no element, so not "boundary"
   build_topology(m);
   NodeNeighbours nb = build_node_neighbours(m);
@@ -144,7 +146,7 @@ TEST(Laplace, UnusedNodesStayPut) {
 
 TEST(Laplace, InvariantUnderSimilarity) {
   for (int kind : {0, 1, 2}) {
-    Mesh a = jittered_grid(7, 6, kind, 0.35, 11u + unsigned(kind));
+    Mesh a = grid_mesh({7, 6, GridCells(kind), 0.35, 11u + unsigned(kind), GridLayout::UnitCells});
     Mesh b = a;
     const double s = 3.7, angle = 0.83;
     const Vec2 t{-120.5, 42.25};
@@ -170,7 +172,8 @@ TEST(Laplace, SmartLaplaceNeverLowersTheMinimum) {
   for (unsigned seed = 1; seed <= 30; ++seed) {
     for (int kind : {0, 1, 2}) {
       // Strong jitter: some of these start tangled; the guarantee holds for them too.
-      Mesh m = jittered_grid(9, 8, kind, 0.48, seed * 17u + unsigned(kind));
+      Mesh m = grid_mesh(
+          {9, 8, GridCells(kind), 0.48, seed * 17u + unsigned(kind), GridLayout::UnitCells});
       NodeNeighbours nb = build_node_neighbours(m);
       for (Metric metric : {Metric::Auto, Metric::MeanRatio, Metric::MinAngle}) {
         Mesh w = m;
@@ -220,7 +223,7 @@ TEST(Laplace, PropertiesOnGeneratorMeshes) {
 TEST(Laplace, PlainLaplaceImprovesAJitteredGrid) {
   // Not a guarantee of the method, but on a jittered structured grid (optimum: the regular grid,
   // a fixed point) plain Laplacian converges towards it.
-  Mesh m = jittered_grid(10, 10, 0, 0.3, 5);
+  Mesh m = grid_mesh({10, 10, GridCells::Quads, 0.3, 5, GridLayout::UnitCells});
   NodeNeighbours nb = build_node_neighbours(m);
   double last = 0;
   for (int c = 0; c < 200; ++c) last = laplace_cycle(m, nb).max_move;
@@ -229,7 +232,7 @@ TEST(Laplace, PlainLaplaceImprovesAJitteredGrid) {
 }
 
 TEST(Laplace, RejectsSurfaceMeshes) {
-  Mesh m = jittered_grid(3, 3, 1, 0.0, 1);
+  Mesh m = grid_mesh({3, 3, GridCells::Triangles, 0.0, 1, GridLayout::UnitCells});
   NodeNeighbours nb = build_node_neighbours(m);
   m.dim = 3;
   EXPECT_THROW(laplace_cycle(m, nb), std::invalid_argument);

@@ -14,7 +14,7 @@
 #include "core/quality/quality.h"
 #include "core/mesh/reorder.h"
 #include "core/smoother/smoother.h"
-#include "tests/support/sso_test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms {
 namespace {

@@ -15,7 +15,7 @@
 #include "core/planar/detail/sso_blocks.h"
 #include "core/quality/stats.h"
 #include "core/planar/detail/triangle_lanes.h"
-#include "tests/support/sso_test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -31,7 +31,7 @@ bool same_bits(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
 // Triangles and quadrilaterals mixed in runs, so that lane blocks of both kinds and mixed blocks
 // all occur.
 Mesh mixed_grid(int nx, int ny, uint32_t seed) {
-  return testing::split_quads(testing::perturbed_grid(nx, ny, 0.3, seed, false),
+  return testing::split_quads(testing::grid_mesh({nx, ny, testing::GridCells::Quads, 0.3, seed}),
                               [](size_t e) { return (e / 11) % 2 == 0; });
 }
 
@@ -44,15 +44,17 @@ Mesh with_lone_node(Mesh mesh) {
 
 std::vector<Mesh> test_meshes() {
   std::vector<Mesh> meshes;
-  meshes.push_back(testing::perturbed_grid(40, 30, 0.3, 1, true));
-  meshes.push_back(testing::perturbed_grid(30, 20, 0.3, 2, false));
+  meshes.push_back(testing::grid_mesh({40, 30, testing::GridCells::Triangles, 0.3, 1}));
+  meshes.push_back(testing::grid_mesh({30, 20, testing::GridCells::Quads, 0.3, 2}));
   meshes.push_back(mixed_grid(30, 20, 3));
   meshes.push_back(testing::honeycomb(12, 10, 0.2, 4));
-  meshes.push_back(testing::shuffled(testing::perturbed_grid(40, 30, 0.3, 5, true), 6));
+  meshes.push_back(
+      testing::shuffled(testing::grid_mesh({40, 30, testing::GridCells::Triangles, 0.3, 5}), 6));
   meshes.push_back(testing::shuffled(mixed_grid(30, 20, 7), 8));
-  meshes.push_back(with_lone_node(testing::perturbed_grid(20, 20, 0.3, 9, true)));
+  meshes.push_back(
+      with_lone_node(testing::grid_mesh({20, 20, testing::GridCells::Triangles, 0.3, 9})));
   // Several blocks of the default size, so that the quality summary spans blocks.
-  meshes.push_back(testing::perturbed_grid(120, 100, 0.3, 10, true));
+  meshes.push_back(testing::grid_mesh({120, 100, testing::GridCells::Triangles, 0.3, 10}));
   meshes.push_back(testing::shuffled(mixed_grid(100, 80, 11), 12));
   return meshes;
 }
@@ -151,7 +153,7 @@ TEST(SsoBlocks, EveryNodeAndCornerHasOnePlace) {
 }
 
 TEST(SsoBlocks, ShuffledNumberingPutsMostNodesOnSeams) {
-  const Mesh local = testing::perturbed_grid(40, 30, 0.3, 5, true);
+  const Mesh local = testing::grid_mesh({40, 30, testing::GridCells::Triangles, 0.3, 5});
   const Mesh random = testing::shuffled(local, 6);
   const SsoBlocks a = build_sso_blocks(local, 1024), b = build_sso_blocks(random, 1024);
   EXPECT_LT(a.seam_nodes.size(), local.num_nodes() / 8);
@@ -159,7 +161,7 @@ TEST(SsoBlocks, ShuffledNumberingPutsMostNodesOnSeams) {
 }
 
 TEST(SsoBlocks, RejectsBlockSizesThatSplitLaneBlocks) {
-  const Mesh mesh = testing::perturbed_grid(4, 4, 0.2, 1, true);
+  const Mesh mesh = testing::grid_mesh({4, 4, testing::GridCells::Triangles, 0.2, 1});
   EXPECT_THROW(build_sso_blocks(mesh, 0), std::invalid_argument);
   EXPECT_THROW(build_sso_blocks(mesh, 12), std::invalid_argument);
   EXPECT_NO_THROW(build_sso_blocks(mesh, 16));
@@ -251,7 +253,8 @@ TEST(SsoBlocks, CycleBitIdenticalToPlainCycle) {
 // A tangled state in a shuffled numbering (most elements touch seam nodes): the check counts
 // and marks the invalid elements as the separate check does.
 TEST(SsoBlocks, CheckOfATangledStateMatchesTheSeparateCheck) {
-  const Mesh mesh = testing::shuffled(testing::perturbed_grid(30, 30, 0.45, 11, true), 12);
+  const Mesh mesh =
+      testing::shuffled(testing::grid_mesh({30, 30, testing::GridCells::Triangles, 0.45, 11}), 12);
   std::vector<Vec2> start = positions_of(mesh);
   for (size_t i = 0; i < start.size(); i += 5)
     if (!mesh.boundary[i]) start[i].x += 0.05;  // far enough to tangle the mesh
@@ -278,7 +281,7 @@ TEST(SsoBlocks, CheckOfATangledStateMatchesTheSeparateCheck) {
 
 // Slide mode: sliding nodes are projected as the Smoother's write-back did.
 TEST(SsoBlocks, SlidingNodesAreProjectedOntoTheBoundary) {
-  Mesh mesh = testing::perturbed_grid(20, 15, 0.3, 13, true);
+  Mesh mesh = testing::grid_mesh({20, 15, testing::GridCells::Triangles, 0.3, 13});
   const BoundarySlide slide(mesh, 20.0);
   ASSERT_GT(slide.num_sliding(), 0u);
   std::vector<uint8_t> movable(mesh.num_nodes());

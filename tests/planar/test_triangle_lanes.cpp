@@ -15,7 +15,7 @@
 #include "core/planar/detail/sso_triangle.h"
 #include "core/quality/stats.h"
 #include "core/planar/detail/triangle_lanes.h"
-#include "tests/support/sso_test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms {
 namespace {
@@ -248,10 +248,12 @@ TEST(TriangleLanes, QuadLanesBitIdenticalToScalarKernels) {
 // mixed mesh (the blocks holding a quad go element by element), with equal and gain weights.
 TEST(TriangleLanes, CycleMatchesElementByElementDeform) {
   // Quadrilaterals with some cut into triangles: blocks of eight then mix sizes.
-  const Mesh mixed = testing::split_quads(testing::perturbed_grid(9, 7, 0.3, 5, false),
-                                          [](size_t e) { return e % 3 == 0; });
-  const Mesh triangles = testing::perturbed_grid(9, 7, 0.3, 5, true);
-  const Mesh quads = testing::perturbed_grid(9, 7, 0.3, 5, false);  // quadrilateral lanes
+  const Mesh mixed =
+      testing::split_quads(testing::grid_mesh({9, 7, testing::GridCells::Quads, 0.3, 5}),
+                           [](size_t e) { return e % 3 == 0; });
+  const Mesh triangles = testing::grid_mesh({9, 7, testing::GridCells::Triangles, 0.3, 5});
+  const Mesh quads =
+      testing::grid_mesh({9, 7, testing::GridCells::Quads, 0.3, 5});  // quadrilateral lanes
   for (const Mesh* mesh : {&triangles, &quads, static_cast<const Mesh*>(&mixed)}) {
     ASSERT_NE(mesh->num_elements() % kTriangleLanes, 0u);  // a tail block
     for (WeightMode w : {WeightMode::Equal, WeightMode::QualityGain}) {
@@ -296,9 +298,10 @@ TEST(TriangleLanes, CycleMatchesElementByElementDeform) {
 // positions that differ from them; check_elements (the Smoother's measure) agrees too.
 TEST(TriangleLanes, CheckPositionsMatchesSeparatePasses) {
   // Quadrilaterals with some cut into triangles: blocks of eight then mix sizes.
-  const Mesh mixed = testing::split_quads(testing::perturbed_grid(110, 100, 0.3, 9, false),
-                                          [](size_t e) { return e % 5 < 3; });
-  const Mesh triangles = testing::perturbed_grid(110, 100, 0.3, 9, true);
+  const Mesh mixed =
+      testing::split_quads(testing::grid_mesh({110, 100, testing::GridCells::Quads, 0.3, 9}),
+                           [](size_t e) { return e % 5 < 3; });
+  const Mesh triangles = testing::grid_mesh({110, 100, testing::GridCells::Triangles, 0.3, 9});
   for (const Mesh* mesh : {&triangles, static_cast<const Mesh*>(&mixed)}) {
     ASSERT_GT(mesh->num_elements(), 2 * kQualitySumChunk);
     // Packed positions: the mesh's, with some nodes pushed far enough to invert elements.

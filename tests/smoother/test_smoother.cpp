@@ -15,7 +15,7 @@
 #include "generate/generate.h"
 #include "core/io/io.h"
 #include "core/smoother/smoother.h"
-#include "tests/support/sso_test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms {
 namespace {
@@ -23,9 +23,10 @@ namespace {
 std::vector<Mesh> property_meshes() {
   std::vector<Mesh> out;
   for (uint32_t seed = 1; seed <= 4; ++seed) {
-    out.push_back(testing::perturbed_grid(7, 6, 0.35, seed, false));
-    out.push_back(testing::perturbed_grid(7, 6, 0.35, seed, true));
-    out.push_back(testing::perturbed_grid(6, 6, 0.3, seed, true, 0.5));
+    out.push_back(testing::grid_mesh({7, 6, testing::GridCells::Quads, 0.35, seed}));
+    out.push_back(testing::grid_mesh({7, 6, testing::GridCells::Triangles, 0.35, seed}));
+    out.push_back(testing::grid_mesh(
+        {6, 6, testing::GridCells::MixedRandom, 0.3, seed, testing::GridLayout::UnitSquare, 0.5}));
     out.push_back(testing::honeycomb(4, 5, 0.25, seed));
   }
   QuadGridOptions q;
@@ -79,7 +80,8 @@ TEST(SmootherSso, GuardNeverMakesAValidMeshInvalid) {
   int meshes = 0;
   for (uint32_t seed = 1; seed <= 12; ++seed)
     for (bool tri : {false, true}) {
-      Mesh m = testing::perturbed_grid(8, 7, 0.4, seed, tri);
+      Mesh m = testing::grid_mesh(
+          {8, 7, tri ? testing::GridCells::Triangles : testing::GridCells::Quads, 0.4, seed});
       if (count_invalid_elements(m) != 0) continue;
       meshes++;
       for (double sigma : {1.0, 4.0}) {
@@ -174,7 +176,9 @@ std::vector<Vec2> paper_cycle_by_hand(const Mesh& m) {
 TEST(SmootherSso, PaperVariantMatchesEq7Transcription) {
   for (uint32_t seed = 1; seed <= 3; ++seed)
     for (bool tri : {false, true}) {
-      Mesh m = testing::perturbed_grid(5, 4, 0.3, seed, tri, 0.6);
+      Mesh m = testing::grid_mesh(
+          {5, 4, tri ? testing::GridCells::MixedRandom : testing::GridCells::Quads, 0.3, seed,
+           testing::GridLayout::UnitSquare, 0.6});
       SmoothOptions o = quick(SsoVariant::Paper);
       Smoother s(m, o);
       for (int c = 0; c < 3; ++c) {
@@ -216,8 +220,8 @@ TEST(SmootherSso, ThreadCountDoesNotChangeBits) {
 #ifdef _OPENMP
   // Meshes above kParallelMinItems elements and nodes, so the loops really run on several threads.
   const int saved = omp_get_max_threads();
-  std::vector<Mesh> meshes = {testing::perturbed_grid(70, 70, 0.3, 1, true),
-                              testing::perturbed_grid(70, 70, 0.3, 2, false)};
+  std::vector<Mesh> meshes = {testing::grid_mesh({70, 70, testing::GridCells::Triangles, 0.3, 1}),
+                              testing::grid_mesh({70, 70, testing::GridCells::Quads, 0.3, 2})};
   ASSERT_GE(long(meshes[1].num_nodes()), kParallelMinItems);
   ASSERT_GE(long(meshes[1].num_elements()), kParallelMinItems);
   for (const Mesh& m : meshes) {
@@ -310,7 +314,7 @@ TEST(SmootherSso, ExplainsFixedAndSingleFreeNodeElements) {
   // A 2 x 2 grid has one interior node: every element has a single free node, whose best place
   // is the centre; after smoothing each element is at its ceiling (exact: all other corners are
   // boundary nodes).
-  Mesh m = testing::perturbed_grid(2, 2, 0.3, 3, false);
+  Mesh m = testing::grid_mesh({2, 2, testing::GridCells::Quads, 0.3, 3});
   Smoother s(m, SmoothOptions{});
   s.run();
   std::vector<WorstElement> w = s.explain_worst(4);
@@ -329,7 +333,7 @@ TEST(SmootherSso, ExplainsFixedAndSingleFreeNodeElements) {
 }
 
 TEST(SmootherSso, HistoryUndoAndReset) {
-  Mesh m = testing::perturbed_grid(5, 5, 0.3, 2, true);
+  Mesh m = testing::grid_mesh({5, 5, testing::GridCells::Triangles, 0.3, 2});
   Smoother s(m, quick());
   s.step();
   const std::vector<Vec3> after1 = s.mesh().points;
@@ -377,7 +381,8 @@ TEST(SmootherSso, GuardedStepReportsAFullCheckOfItsResult) {
 // positions, pins and options.
 TEST(SmootherSso, PreparedCycleNeverOutlivesItsPositionsOrOptions) {
   for (bool tri : {true, false}) {
-    const Mesh m = testing::perturbed_grid(9, 8, 0.35, 4, tri);
+    const Mesh m = testing::grid_mesh(
+        {9, 8, tri ? testing::GridCells::Triangles : testing::GridCells::Quads, 0.35, 4});
     SmoothOptions o;
     o.keep_history = true;
     // The next step of `s` against a fresh engine on s's positions with s's options.

@@ -16,7 +16,7 @@
 #include "generate/generate_surface.h"
 #include "core/smoother/smoother.h"
 #include "tests/support/cpu_cycle_backend.h"
-#include "tests/support/sso_test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms {
 namespace {
@@ -27,8 +27,10 @@ using testing::CpuCycleBackend;
 std::vector<Mesh> device_meshes() {
   std::vector<Mesh> out;
   for (uint32_t seed = 1; seed <= 2; ++seed) {
-    out.push_back(testing::perturbed_grid(8, 7, 0.3, seed, false));  // quadrilaterals
-    out.push_back(testing::perturbed_grid(8, 7, 0.3, seed, true));   // triangles
+    out.push_back(
+        testing::grid_mesh({8, 7, testing::GridCells::Quads, 0.3, seed}));  // quadrilaterals
+    out.push_back(
+        testing::grid_mesh({8, 7, testing::GridCells::Triangles, 0.3, seed}));  // triangles
     out.push_back(testing::honeycomb(4, 5, 0.25, seed));             // hexagons
   }
   MixedOptions m;
@@ -119,7 +121,7 @@ TEST(SmootherDevice, StepsMatchTheCpuSmootherOnEveryMesh) {
 }
 
 TEST(SmootherDevice, RunDownloadsOnceAndMatchesTheCpuRun) {
-  const Mesh mesh = testing::perturbed_grid(10, 9, 0.3, 3, true);
+  const Mesh mesh = testing::grid_mesh({10, 9, testing::GridCells::Triangles, 0.3, 3});
   ASSERT_EQ(count_invalid_elements(mesh), 0u);
   {
     SmoothOptions o = cycles_only();
@@ -156,7 +158,7 @@ TEST(SmootherDevice, RunDownloadsOnceAndMatchesTheCpuRun) {
 TEST(SmootherDevice, BestStateIsKeptOnTheDevice) {
   // Under the min-angle metric SSO's cycles (which raise the radius ratio) lower the mean after a
   // few cycles on this mesh (checked on the CPU below), so run() goes back to its best state.
-  const Mesh mesh = testing::perturbed_grid(8, 7, 0.3, 1, true);
+  const Mesh mesh = testing::grid_mesh({8, 7, testing::GridCells::Triangles, 0.3, 1});
   SmoothOptions o = cycles_only();
   o.cycles = 30;
   o.metric = Metric::MinAngle;
@@ -176,7 +178,7 @@ TEST(SmootherDevice, BestStateIsKeptOnTheDevice) {
 }
 
 TEST(SmootherDevice, PositionsAreDownloadedOnlyWhenRead) {
-  const Mesh mesh = testing::perturbed_grid(8, 8, 0.3, 5, true);
+  const Mesh mesh = testing::grid_mesh({8, 8, testing::GridCells::Triangles, 0.3, 5});
   BackendCalls calls;
   Smoother dev = on_test_backend(mesh, cycles_only(), &calls);
   for (int c = 0; c < 5; ++c) dev.step();
@@ -207,7 +209,7 @@ TEST(SmootherDevice, PositionsAreDownloadedOnlyWhenRead) {
 }
 
 TEST(SmootherDevice, HostEditsAreSentBeforeTheNextCycle) {
-  const Mesh mesh = testing::perturbed_grid(9, 8, 0.3, 7, true);
+  const Mesh mesh = testing::grid_mesh({9, 8, testing::GridCells::Triangles, 0.3, 7});
   SmoothOptions o = cycles_only();
   o.keep_history = true;  // for jump_to
   BackendCalls calls;
@@ -323,7 +325,7 @@ void expect_cuda_refuses(Smoother& dev, const std::string& what) {
 }
 
 TEST(SmootherDevice, UnsupportedOptionsRunOnTheCpuOrRefuse) {
-  const Mesh mesh = testing::perturbed_grid(7, 7, 0.3, 4, false);
+  const Mesh mesh = testing::grid_mesh({7, 7, testing::GridCells::Quads, 0.3, 4});
   SmoothOptions slide = cycles_only(), jacobian = cycles_only(), getme = cycles_only(),
                 unguarded = cycles_only();
   slide.boundary = BoundaryMode::Slide;
@@ -379,7 +381,7 @@ TEST(SmootherDevice, TangledCyclesRunOnTheCpuThenTheDevice) {
 TEST(SmootherDevice, WithoutAGpuAutoRunsOnTheCpuAndCudaRefusesInOneLine) {
   const CudaProbe probe = probe_cuda();
   if (probe.available) GTEST_SKIP() << "a CUDA device is present: " << probe.message;
-  const Mesh mesh = testing::perturbed_grid(6, 6, 0.3, 1, true);
+  const Mesh mesh = testing::grid_mesh({6, 6, testing::GridCells::Triangles, 0.3, 1});
   SmoothOptions o = cycles_only();
   o.device = CycleDevice::Auto;
   Smoother cpu(mesh, cycles_only()), dev(mesh, o);

@@ -11,13 +11,13 @@
 #include "core/smoother/cycle_backend.h"
 #include "core/smoother/smoother.h"
 #include "tests/support/cpu_cycle_backend.h"
-#include "tests/support/sso_test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms::studio {
 namespace {
 
 Mesh grid() {
-  return ms::testing::perturbed_grid(8, 8, 0.3, 2, true);
+  return ms::testing::grid_mesh({8, 8, ms::testing::GridCells::Triangles, 0.3, 2});
 }
 
 Command command(CommandKind k, long n = 0) {

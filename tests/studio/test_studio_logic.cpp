@@ -19,6 +19,7 @@
 #include "core/io/io.h"
 #include "render/colormap.h"
 #include "render/triangulate.h"
+#include "tests/support/test_meshes.h"
 
 using namespace ms;
 using namespace ms::studio;
@@ -32,21 +33,8 @@ Mesh validated(Mesh m) {
 
 // An n x n grid of unit quads with interior nodes displaced by a fixed pattern (none inverted).
 Mesh perturbed_grid(int n) {
-  Mesh m;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      double x = i, y = j;
-      if (i > 0 && i < n && j > 0 && j < n) {
-        x += 0.3 * (((i * 7 + j * 3) % 5) - 2) / 2.0;
-        y += 0.3 * (((i * 2 + j * 5) % 5) - 2) / 2.0;
-      }
-      m.points.push_back({x, y, 0});
-    }
-  auto id = [n](int i, int j) { return uint32_t(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i)
-      m.add_element({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
-  return validated(m);
+  return ms::testing::grid_mesh(
+      {n, n, ms::testing::GridCells::Quads, 0.3, 1, ms::testing::GridLayout::UnitCellsPattern});
 }
 
 double polygon_area(const Vec2* p, int n) {

@@ -13,7 +13,7 @@
 #include "app/studio/picking.h"
 #include "app/studio/script.h"
 #include "generate/generate_surface.h"
-#include "tests/support/studio_test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms::studio {
 namespace {

@@ -12,7 +12,7 @@
 #include "app/studio/picking.h"
 #include "render/vertex_clustering.h"
 #include "render/view_culling.h"
-#include "tests/support/studio_test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms::studio {
 namespace {

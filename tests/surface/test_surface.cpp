@@ -11,7 +11,7 @@
 #include "generate/generate_surface.h"
 #include "core/smoother/smoother.h"
 #include "core/surface/sso_surface.h"
-#include "tests/support/sso_test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms {
 namespace {
@@ -65,9 +65,12 @@ TEST(SurfaceSso, PlanarMeshInSpaceMatchesPlanarEngine) {
   std::vector<Case> cases;
   // Jitter 0.25: no triangle of the split grid is inverted (an inverted element in space would
   // meet its neighbours at 180 degrees, a feature edge, where the planar engine untangles).
-  cases.push_back({testing::perturbed_grid(8, 8, 0.25, 1, true), "triangles"});
-  cases.push_back({testing::perturbed_grid(8, 8, 0.35, 2, false), "quads"});
-  cases.push_back({testing::perturbed_grid(8, 8, 0.25, 3, true, 0.5), "mixed"});
+  cases.push_back(
+      {testing::grid_mesh({8, 8, testing::GridCells::Triangles, 0.25, 1}), "triangles"});
+  cases.push_back({testing::grid_mesh({8, 8, testing::GridCells::Quads, 0.35, 2}), "quads"});
+  cases.push_back({testing::grid_mesh({8, 8, testing::GridCells::MixedRandom, 0.25, 3,
+                                       testing::GridLayout::UnitSquare, 0.5}),
+                   "mixed"});
   cases.push_back({testing::honeycomb(4, 4, 0.2, 4), "hexagons"});
   for (WeightMode weights : {WeightMode::Equal, WeightMode::QualityGain}) {
     for (Case& c : cases) {
@@ -237,7 +240,7 @@ TEST(SurfaceSso, PinnedNodesAreBitIdenticalAndNoElementFlips) {
 }
 
 TEST(SurfaceSso, OrientationGuardRejectsFlippedElements) {
-  Mesh m = testing::perturbed_grid(3, 3, 0.0, 1, true);
+  Mesh m = testing::grid_mesh({3, 3, testing::GridCells::Triangles, 0.0, 1});
   Mesh s = embedded(m, random_rigid(5));
   EXPECT_EQ(count_invalid_surface_elements(s), 0u);
   // Push an interior node across its neighbours (in the plane): its elements turn over.

@@ -9,7 +9,7 @@
 #include "generate/generate_surface.h"
 #include "core/smoother/smoother.h"
 #include "core/surface/sso_surface.h"
-#include "tests/support/sso_test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms {
 namespace {
@@ -30,7 +30,7 @@ Vec3 unplace(Vec3 q) {
 
 TEST(SurfaceSmoother, PlanarMeshInSpaceMatchesPlanarSmoother) {
   for (bool guard : {false, true}) {
-    const Mesh planar = testing::perturbed_grid(10, 10, 0.25, 7, true);
+    const Mesh planar = testing::grid_mesh({10, 10, testing::GridCells::Triangles, 0.25, 7});
     Mesh surface;
     for (const Vec3& p : planar.points) surface.points.push_back(place(p));
     surface.elem_offsets = planar.elem_offsets;
@@ -104,7 +104,8 @@ TEST(SurfaceSmoother, PaperVariantUsesQuadricsOnly) {
 TEST(SurfaceSmoother, SetPositionsKeepsTheLoadedReference) {
   NoisySphereOptions so;
   so.subdivisions = 2;
-  for (const Mesh& mesh : {generate_noisy_sphere(so).mesh, testing::perturbed_grid(8, 8, 0.3, 3, true)}) {
+  for (const Mesh& mesh : {generate_noisy_sphere(so).mesh,
+                           testing::grid_mesh({8, 8, testing::GridCells::Triangles, 0.3, 3})}) {
     SmoothOptions o;
     Smoother a(mesh, o), b(mesh, o);
     for (int i = 0; i < 3; ++i) a.step();
@@ -128,7 +129,7 @@ TEST(SurfaceSmoother, SetPositionsKeepsTheLoadedReference) {
 }
 
 TEST(SurfaceSmoother, SetPinnedFlagsReplacesEveryPin) {
-  const Mesh mesh = testing::perturbed_grid(8, 8, 0.3, 3, true);
+  const Mesh mesh = testing::grid_mesh({8, 8, testing::GridCells::Triangles, 0.3, 3});
   SmoothOptions o;
   o.pins = {10, 11};
   Smoother s(mesh, o);
