@@ -144,7 +144,7 @@ def main():
         w(f"Reading a {int(load_b['elements']):,}-quad OBJ (parse, validation, topology): "
           f"{load_b['seconds_per_load']:.2f} s wall, {load_b['cpu_seconds_per_load']:.2f} s CPU.")
         w("")
-    w("## Targets (issue 6) on this machine")
+    w("## Targets on this machine")
     w("")
     w("| target | measured | met |")
     w("|---|---|---|")
