@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 DEFAULT_MESH ?= assets/default.obj
 
-.PHONY: setup build test run bench fuzz results clean
+.PHONY: setup build test check run bench fuzz results format format-check clean
 
 setup:
 	@bash scripts/setup
@@ -14,6 +14,17 @@ build: setup
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# Debug + ASan/UBSan unit tests (no editor window: the GL-free studio logic tests are in), then a
+# short fuzz run per parser. At -O1: at -O0 these tests took three times as long (545 s of test
+# time against 167 s; Release: 20 s).
+check:
+	@bash scripts/setup check
+	@cmake -S . -B $(BUILD)-check -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
+	  -DMESHSMOOTH_SANITIZE=ON -DMESHSMOOTH_CUDA=OFF >/dev/null
+	@cmake --build $(BUILD)-check -j $(JOBS) --target meshsmooth_tests studio_logic_tests meshsmooth
+	cd $(BUILD)-check && ctest --output-on-failure -j $(JOBS) -LE slow
+	@bash scripts/fuzz --smoke
 
 run: build
 	@bash scripts/run-studio $(BUILD)/bin/meshsmooth-studio $(DEFAULT_MESH)
@@ -31,5 +42,11 @@ results: build
 	@bash scripts/results $(BUILD)/bin/meshsmooth
 	@bash scripts/surface-results $(BUILD)/bin/meshsmooth
 
+format: setup
+	@bash scripts/format
+
+format-check: setup
+	@bash scripts/format --check
+
 clean:
-	rm -rf $(BUILD) $(BUILD)-bench $(BUILD)-fuzz
+	rm -rf $(BUILD) $(BUILD)-check $(BUILD)-bench $(BUILD)-fuzz
