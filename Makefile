@@ -39,6 +39,7 @@ fuzz:
 	@bash scripts/fuzz
 
 results: build
+	@bash scripts/setup results
 	@bash scripts/results $(BUILD)/bin/meshsmooth
 	@bash scripts/surface-results $(BUILD)/bin/meshsmooth
 
