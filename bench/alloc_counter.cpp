@@ -30,15 +30,33 @@ void counted_free(void* p) noexcept {
 }
 }  // namespace
 
-void* operator new(std::size_t size) { return counted_alloc(size); }
-void* operator new[](std::size_t size) { return counted_alloc(size); }
-void operator delete(void* p) noexcept { counted_free(p); }
-void operator delete[](void* p) noexcept { counted_free(p); }
-void operator delete(void* p, std::size_t) noexcept { counted_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { counted_free(p); }
+void* operator new(std::size_t size) {
+  return counted_alloc(size);
+}
+void* operator new[](std::size_t size) {
+  return counted_alloc(size);
+}
+void operator delete(void* p) noexcept {
+  counted_free(p);
+}
+void operator delete[](void* p) noexcept {
+  counted_free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  counted_free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  counted_free(p);
+}
 
 namespace ms::bench {
-long long heap_live_bytes() { return g_live.load(); }
-long long heap_peak_bytes() { return g_peak.load(); }
-void reset_heap_peak() { g_peak.store(g_live.load()); }
+long long heap_live_bytes() {
+  return g_live.load();
+}
+long long heap_peak_bytes() {
+  return g_peak.load();
+}
+void reset_heap_peak() {
+  g_peak.store(g_live.load());
+}
 }  // namespace ms::bench

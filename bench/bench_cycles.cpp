@@ -10,8 +10,8 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <string>
 #include <utility>
@@ -22,11 +22,11 @@
 #include "bench/alloc_counter.h"
 #include "bench/bench_meshes.h"
 #include "core/baselines/getme.h"
-#include "core/io/io.h"
 #include "core/baselines/laplace.h"
-#include "core/smoother/smoother.h"
-#include "core/planar/sso.h"
+#include "core/io/io.h"
 #include "core/planar/detail/sso_blocks.h"
+#include "core/planar/sso.h"
+#include "core/smoother/smoother.h"
 
 namespace ms::bench {
 namespace {
@@ -41,20 +41,30 @@ void set_threads(int threads) {
 
 const Mesh& mesh_by_id(int id) {
   switch (id) {
-    case 0: return table4_mesh();
-    case 1: return quad_mesh_1m();
-    case 2: return mixed_mesh_1m();
-    case 3: return table4_mesh_curve_ordered();
-    default: return sphere_mesh_1m();
+    case 0:
+      return table4_mesh();
+    case 1:
+      return quad_mesh_1m();
+    case 2:
+      return mixed_mesh_1m();
+    case 3:
+      return table4_mesh_curve_ordered();
+    default:
+      return sphere_mesh_1m();
   }
 }
 const char* mesh_label(int id) {
   switch (id) {
-    case 0: return "table4-triangles";
-    case 1: return "quad-1M";
-    case 2: return "mixed-1M";
-    case 3: return "table4-curve";
-    default: return "sphere-1.3M";
+    case 0:
+      return "table4-triangles";
+    case 1:
+      return "quad-1M";
+    case 2:
+      return "mixed-1M";
+    case 3:
+      return "table4-curve";
+    default:
+      return "sphere-1.3M";
   }
 }
 
@@ -106,7 +116,9 @@ double laplace_seconds(const Mesh& mesh, int threads) {
 
 // Process CPU time (all threads) in seconds: on a shared machine wall time includes the time the
 // scheduler gave to others; CPU time does not.
-double process_cpu_seconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
+double process_cpu_seconds() {
+  return double(std::clock()) / CLOCKS_PER_SEC;
+}
 
 void report(benchmark::State& state, const Mesh& mesh, int threads, double seconds_total,
             double cpu_seconds_total = -1) {
@@ -187,8 +199,8 @@ void BM_SmootherStep(benchmark::State& state) {
   time_cycles(state, source, threads, [&] { benchmark::DoNotOptimize(s.step()); });
 }
 
-// The surface cycle (Algorithm 2, SSO-QEM, core/surface/sso_surface.h) as the Smoother steps it: the
-// default (projected onto the input surface, tangential moves, the validity guard) or the
+// The surface cycle (Algorithm 2, SSO-QEM, core/surface/sso_surface.h) as the Smoother steps it:
+// the default (projected onto the input surface, tangential moves, the validity guard) or the
 // paper's variant (range 2 = 1), on the 1.3M-triangle noisy sphere.
 void BM_SurfaceStep(benchmark::State& state) {
   const int threads = int(state.range(1));
@@ -208,7 +220,9 @@ void BM_GetmeCycle(benchmark::State& state) {
   set_threads(threads);
   const Mesh& source = mesh_by_id(int(state.range(0)));
   Mesh mesh = source;
-  time_cycles(state, source, threads, [&] { benchmark::DoNotOptimize(getme_simultaneous_cycle(mesh, GetmeSimultaneousOptions{})); });
+  time_cycles(state, source, threads, [&] {
+    benchmark::DoNotOptimize(getme_simultaneous_cycle(mesh, GetmeSimultaneousOptions{}));
+  });
 }
 
 void BM_LaplaceCycle(benchmark::State& state) {
@@ -294,8 +308,8 @@ struct BlockedCycle {
   }
 };
 
-// The blocked cycle the Smoother runs (core/planar/detail/sso_blocks.h): the same positions as the plain
-// cycle, with the check of the positions it starts from (validity, mean and minimum quality)
+// The blocked cycle the Smoother runs (core/planar/detail/sso_blocks.h): the same positions as the
+// plain cycle, with the check of the positions it starts from (validity, mean and minimum quality)
 // and those positions written into the mesh points, as a step does.
 void BM_SsoBlockedCycle(benchmark::State& state) {
   const int threads = int(state.range(1));
@@ -399,7 +413,11 @@ BENCHMARK(BM_SurfaceStep)
     ->Iterations(3);
 BENCHMARK(BM_GetmeCycle)->Apply(cycle_args);
 BENCHMARK(BM_LaplaceCycle)->Apply(cycle_args);
-BENCHMARK(BM_Table4FiftyCycles)->DenseRange(0, 3)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Table4FiftyCycles)
+    ->DenseRange(0, 3)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 // At least half a second of cycles per size: five cycles of 10^4 elements last a millisecond, and
 // one context switch on a shared machine would decide the figure.
 BENCHMARK(BM_SsoScaling)

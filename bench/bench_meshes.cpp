@@ -4,9 +4,9 @@
 #include <map>
 #include <memory>
 
+#include "core/mesh/reorder.h"
 #include "generate/generate.h"
 #include "generate/generate_surface.h"
-#include "core/mesh/reorder.h"
 
 namespace ms::bench {
 

@@ -107,10 +107,10 @@ struct MixedOptions {
   double target_mean = 0.0;
   double min_quality = 0.03;  ///< floor for the distortion
 };
-/// Clipped Voronoi cells of a jittered point set in the rectangle (the dual of generate/delaunay.h's
-/// triangulation, with the points mirrored across the sides so the cells are cut exactly at the
-/// boundary), near-zero Voronoi edges merged, some cells split by chords so that every size from
-/// 3 to max_size occurs.
+/// Clipped Voronoi cells of a jittered point set in the rectangle (the dual of
+/// generate/delaunay.h's triangulation, with the points mirrored across the sides so the cells are
+/// cut exactly at the boundary), near-zero Voronoi edges merged, some cells split by chords so that
+/// every size from 3 to max_size occurs.
 GeneratedMesh generate_mixed(const MixedOptions& options);
 
 // ---- e. tangled mesh --------------------------------------------------------------------------

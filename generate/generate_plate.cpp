@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "core/mesh/error.h"
 #include "generate/delaunay.h"
 #include "generate/distort.h"
-#include "core/mesh/error.h"
 #include "generate/generate.h"
 
 namespace ms {

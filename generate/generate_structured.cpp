@@ -3,8 +3,8 @@
 #include <map>
 #include <utility>
 
-#include "generate/distort.h"
 #include "core/mesh/error.h"
+#include "generate/distort.h"
 #include "generate/generate.h"
 
 namespace ms {

@@ -5,10 +5,10 @@
 #include <map>
 #include <string>
 
-#include "core/surface/bvh.h"
 #include "core/mesh/error.h"
-#include "core/surface/features.h"
 #include "core/quality/quality.h"
+#include "core/surface/bvh.h"
+#include "core/surface/features.h"
 #include "generate/random.h"
 
 namespace ms {
@@ -31,17 +31,21 @@ struct NodeFreedom {
   double radius = 0;  // Sphere, Cylinder, Rim
 };
 
-Vec3 around_z(Vec3 p) { return normalized(Vec3{-p.y, p.x, 0}); }
+Vec3 around_z(Vec3 p) {
+  return normalized(Vec3{-p.y, p.x, 0});
+}
 
 Vec3 snap(const NodeFreedom& f, Vec3 p) {
   switch (f.kind) {
-    case Freedom::Sphere: return f.radius * normalized(p);
+    case Freedom::Sphere:
+      return f.radius * normalized(p);
     case Freedom::Cylinder:
     case Freedom::Rim: {
       const double r = std::hypot(p.x, p.y);
       return r > 0 ? Vec3{p.x * f.radius / r, p.y * f.radius / r, p.z} : p;
     }
-    default: return p;
+    default:
+      return p;
   }
 }
 
@@ -114,7 +118,8 @@ void jitter_on_surface(Mesh& mesh, const std::vector<NodeFreedom>& freedom, doub
   if (radial_noise > 0)
     for (size_t i = 0; i < mesh.num_nodes(); ++i) {
       const Vec3 start = mesh.points[i];
-      mesh.points[i] = start + (radial_noise * size[i] * rng.uniform(-1.0, 1.0)) * normalized(start);
+      mesh.points[i] =
+          start + (radial_noise * size[i] * rng.uniform(-1.0, 1.0)) * normalized(start);
       if (!acceptable(i)) mesh.points[i] = start;
     }
 }
@@ -126,13 +131,12 @@ GeneratedMesh generate_noisy_sphere(const NoisySphereOptions& o) {
     throw MeshError("noisy-sphere: subdivisions must be 0..8 (20 * 4^s triangles)");
   if (!(o.radius > 0)) throw MeshError("noisy-sphere: radius must be positive");
   const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Vec3> pts = {{-1, phi, 0}, {1, phi, 0},  {-1, -phi, 0}, {1, -phi, 0},
-                           {0, -1, phi}, {0, 1, phi},  {0, -1, -phi}, {0, 1, -phi},
-                           {phi, 0, -1}, {phi, 0, 1},  {-phi, 0, -1}, {-phi, 0, 1}};
-  std::vector<uint32_t> tris = {0, 11, 5, 0, 5,  1,  0,  1, 7, 0, 7,  10, 0, 10, 11,
-                                1, 5,  9, 5, 11, 4,  11, 10, 2, 10, 7, 6,  7, 1,  8,
-                                3, 9,  4, 3, 4,  2,  3,  2, 6, 3, 6,  8,  3, 8,  9,
-                                4, 9,  5, 2, 4,  11, 6,  2, 10, 8, 6, 7,  9, 8,  1};
+  std::vector<Vec3> pts = {{-1, phi, 0}, {1, phi, 0}, {-1, -phi, 0}, {1, -phi, 0},
+                           {0, -1, phi}, {0, 1, phi}, {0, -1, -phi}, {0, 1, -phi},
+                           {phi, 0, -1}, {phi, 0, 1}, {-phi, 0, -1}, {-phi, 0, 1}};
+  std::vector<uint32_t> tris = {0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
+                                4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3,  9,  4, 3,  4,  2, 3, 2, 6, 3,
+                                6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6,  2, 10, 8,  6, 7, 9, 8, 1};
   for (Vec3& p : pts) p = normalized(p);
   for (int s = 0; s < o.subdivisions; ++s) {
     std::map<uint64_t, uint32_t> midpoint;
@@ -198,11 +202,16 @@ GeneratedMesh generate_holed_block(const HoledBlockOptions& o) {
   auto outline = [&](int j) {
     const double q = double(j) / eighth;  // in [0, 8)
     double x, y;
-    if (q < 1) x = 1, y = q;
-    else if (q < 3) x = 2 - q, y = 1;
-    else if (q < 5) x = -1, y = 4 - q;
-    else if (q < 7) x = q - 6, y = -1;
-    else x = 1, y = q - 8;
+    if (q < 1)
+      x = 1, y = q;
+    else if (q < 3)
+      x = 2 - q, y = 1;
+    else if (q < 5)
+      x = -1, y = 4 - q;
+    else if (q < 7)
+      x = q - 6, y = -1;
+    else
+      x = 1, y = q - 8;
     return Vec2{a * x, a * y};
   };
   // Direction along the outline side through j (not a corner).
@@ -231,8 +240,10 @@ GeneratedMesh generate_holed_block(const HoledBlockOptions& o) {
         const double t = double(l) / L;
         const Vec2 p = (1 - t) * circle(j) + t * outline(j);
         NodeFreedom f = face;
-        if (l == 0) f = rim;
-        else if (l == L) f = is_corner(j) ? fixed : NodeFreedom{Freedom::Line, side_direction(j), {}, 0};
+        if (l == 0)
+          f = rim;
+        else if (l == L)
+          f = is_corner(j) ? fixed : NodeFreedom{Freedom::Line, side_direction(j), {}, 0};
         ids[size_t(j)][size_t(l)] = add({p.x, p.y, z}, f);
       }
   }
@@ -244,8 +255,9 @@ GeneratedMesh generate_holed_block(const HoledBlockOptions& o) {
     for (int k = 1; k < H; ++k) {
       const double z = h * k / H;
       const Vec2 p = outline(j), c = circle(j);
-      const NodeFreedom f = is_corner(j) ? NodeFreedom{Freedom::Line, {0, 0, 1}, {}, 0}
-                                         : NodeFreedom{Freedom::Plane, side_direction(j), {0, 0, 1}, 0};
+      const NodeFreedom f = is_corner(j)
+                                ? NodeFreedom{Freedom::Line, {0, 0, 1}, {}, 0}
+                                : NodeFreedom{Freedom::Plane, side_direction(j), {0, 0, 1}, 0};
       outer[size_t(j)][size_t(k)] = add({p.x, p.y, z}, f);
       hole[size_t(j)][size_t(k)] = add({c.x, c.y, z}, wall);
     }
@@ -316,7 +328,8 @@ GeneratedMesh generate_jittered_surface(const Mesh& surface, const SurfaceJitter
     bool kept = false;
     for (int attempt = 0; attempt < 3 && !kept; ++attempt, amplitude *= 0.5) {
       const Vec2 u = rng.in_unit_disc();
-      m.points[i] = bvh.closest_point(start + (amplitude * u.x) * t1 + (amplitude * u.y) * t2).point;
+      m.points[i] =
+          bvh.closest_point(start + (amplitude * u.x) * t1 + (amplitude * u.y) * t2).point;
       kept = acceptable(i);
     }
     if (!kept) m.points[i] = start;

@@ -1,8 +1,9 @@
-// Seeded surface meshes in space for the surface smoother (SSO-QEM, core/surface/sso_surface.h): a noisy
-// sphere and a CAD-like part with sharp edges. Deterministic for a given seed (generate/random.h),
-// validated (topology built, reference normals outward), and with every node exactly on the true
-// surface: the jitter moves nodes within the surface (and feature nodes along their feature line),
-// so the quality is poor but the shape is exact, as on a scanned or CAD-exported mesh.
+// Seeded surface meshes in space for the surface smoother (SSO-QEM, core/surface/sso_surface.h): a
+// noisy sphere and a CAD-like part with sharp edges. Deterministic for a given seed
+// (generate/random.h), validated (topology built, reference normals outward), and with every node
+// exactly on the true surface: the jitter moves nodes within the surface (and feature nodes along
+// their feature line), so the quality is poor but the shape is exact, as on a scanned or
+// CAD-exported mesh.
 #pragma once
 #include <cstdint>
 
@@ -48,8 +49,8 @@ struct SurfaceJitterOptions {
   /// As NoisySphereOptions::jitter. 0.45 takes the bunny of assets/ from mean radius ratio 0.87
   /// to about the paper's starting quality for its bunny (0.63).
   double jitter = 0.45;
-  /// Nodes on edges sharper than this (core/surface/features.h) and boundary nodes stay, so the input's
-  /// sharp features are kept exactly.
+  /// Nodes on edges sharper than this (core/surface/features.h) and boundary nodes stay, so the
+  /// input's sharp features are kept exactly.
   double feature_angle_deg = 30.0;
 };
 /// The input surface with its nodes jittered along it: each free node moved in its tangent plane

@@ -1,9 +1,10 @@
 // Draws a planar mesh (2D view) or a surface mesh (3D view: perspective, depth-tested, headlight
-// Lambert shading times the quality colour) with OpenGL 3.3 core: elements filled with a flat colour from their quality
-// through a colour map, true element edges, nodes as points, an optional ghost of other edges.
+// Lambert shading times the quality colour) with OpenGL 3.3 core: elements filled with a flat
+// colour from their quality through a colour map, true element edges, nodes as points, an optional
+// ghost of other edges.
 //
-// Layout on the GPU: node positions (float xyz relative to an origin, re-uploaded after each cycle),
-// display triangles indexing the nodes (static; element e owns a fixed slot so a rare
+// Layout on the GPU: node positions (float xyz relative to an origin, re-uploaded after each
+// cycle), display triangles indexing the nodes (static; element e owns a fixed slot so a rare
 // re-triangulation updates only that slot), a buffer texture mapping each triangle to its element
 // (static) and one of element qualities (re-uploaded after each cycle). The fragment shader reads
 // gl_PrimitiveID -> element -> quality -> colour, so the colour map, range and highlight are

@@ -22,7 +22,8 @@ struct CompareArgs {
 };
 
 nlohmann::json side_json(const OneSidedDistance& s) {
-  return {{"max", s.max}, {"mean", s.mean}, {"rms", s.rms}, {"area", s.area}, {"samples", s.samples}};
+  return {
+      {"max", s.max}, {"mean", s.mean}, {"rms", s.rms}, {"area", s.area}, {"samples", s.samples}};
 }
 
 void setup(CLI::App& app) {

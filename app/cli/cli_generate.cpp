@@ -11,11 +11,11 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/progress.h"
-#include "generate/distort.h"
 #include "core/mesh/error.h"
+#include "core/quality/stats.h"
+#include "generate/distort.h"
 #include "generate/generate.h"
 #include "generate/generate_surface.h"
-#include "core/quality/stats.h"
 
 namespace ms::cli {
 namespace {

@@ -1,13 +1,13 @@
 // The editor's live geometric error of a surface: the two-sided Hausdorff distance between the
 // surface as loaded and the current one, divided by the loaded mesh's mean edge length (the paper's
-// Table 3 measure, as `meshsmooth compare` computes it, core/surface/surface_distance.h), measured after
-// every cycle. GL-free; measure() is const and thread-safe, so the worker thread that runs the
-// cycles measures them too and the UI never waits for it.
+// Table 3 measure, as `meshsmooth compare` computes it, core/surface/surface_distance.h), measured
+// after every cycle. GL-free; measure() is const and thread-safe, so the worker thread that runs
+// the cycles measures them too and the UI never waits for it.
 #pragma once
 #include <memory>
 
-#include "core/surface/bvh.h"
 #include "core/mesh/mesh.h"
+#include "core/surface/bvh.h"
 
 namespace ms::studio {
 

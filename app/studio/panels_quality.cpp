@@ -44,8 +44,7 @@ void option_slider(const char* label, const OptionInfo& row, const std::string& 
     return;
   }
   float v = std::stof(shown);
-  if (!ImGui::SliderFloat(label, &v, float(row.slider_min), float(row.slider_max), "%.3g"))
-    return;
+  if (!ImGui::SliderFloat(label, &v, float(row.slider_min), float(row.slider_max), "%.3g")) return;
   char text[32];
   std::snprintf(text, sizeof text, "%.9g", double(v));  // the float exactly
   *chosen = text;

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/mesh/error.h"
 #include "core/io/atomic_file.h"
+#include "core/mesh/error.h"
 
 namespace ms::studio {
 

@@ -75,15 +75,15 @@ GetmeCycleReport getme_simultaneous_cycle(Mesh& mesh, const GetmeSimultaneousOpt
 
 /// Outcome of a GETMe run (simultaneous, sequential or both). Qualities are mean ratio.
 struct GetmeResult {
-  int cycles = 0;              ///< simultaneous cycles run
-  size_t steps = 0;            ///< sequential: element transformations tried
-  size_t steps_accepted = 0;   ///< sequential: of those, kept (valid)
-  int rounds = 0;              ///< sequential: rounds of steps_per_round steps
-  size_t nodes_reset = 0;      ///< simultaneous: node resets by the guard, summed over cycles
+  int cycles = 0;             ///< simultaneous cycles run
+  size_t steps = 0;           ///< sequential: element transformations tried
+  size_t steps_accepted = 0;  ///< sequential: of those, kept (valid)
+  int rounds = 0;             ///< sequential: rounds of steps_per_round steps
+  size_t nodes_reset = 0;     ///< simultaneous: node resets by the guard, summed over cycles
   double mean_before = 0, min_before = 0;
   double mean_after = 0, min_after = 0;
-  size_t invalid_after = 0;    ///< elements with mean ratio <= 0 in the returned state
-  double seconds = 0;          ///< wall-clock time
+  size_t invalid_after = 0;  ///< elements with mean ratio <= 0 in the returned state
+  double seconds = 0;        ///< wall-clock time
 };
 
 /// Simultaneous GETMe: getme_simultaneous_cycle until the mean quality gains less than

@@ -1,8 +1,9 @@
-// CUDA backend of the SSO cycle: see cuda_sso.h. Device functions below transcribe core/planar/sso.cpp
-// (sso_deform, polygon_is_valid), core/quality/quality.cpp (radius_ratio, mean_ratio) and the guard of
-// core/passes/guard.h operation for operation: same expressions, same order, std::min/std::max
-// spelled as their defining comparisons, so that with -fmad=false every result is bit-identical
-// to the CPU's (IEEE double +, *, / and sqrt are correctly rounded on both).
+// CUDA backend of the SSO cycle: see cuda_sso.h. Device functions below transcribe
+// core/planar/sso.cpp (sso_deform, polygon_is_valid), core/quality/quality.cpp (radius_ratio,
+// mean_ratio) and the guard of core/passes/guard.h operation for operation: same expressions, same
+// order, std::min/std::max spelled as their defining comparisons, so that with -fmad=false every
+// result is bit-identical to the CPU's (IEEE double +, *, / and sqrt are correctly rounded on
+// both).
 #include <cuda_runtime.h>
 
 #include <algorithm>
@@ -26,16 +27,34 @@ void check(cudaError_t e, const char* what) {
 struct D2 {
   double x, y;
 };
-__device__ inline D2 add(D2 a, D2 b) { return {a.x + b.x, a.y + b.y}; }
-__device__ inline D2 sub(D2 a, D2 b) { return {a.x - b.x, a.y - b.y}; }
-__device__ inline D2 mul(double s, D2 a) { return {s * a.x, s * a.y}; }
-__device__ inline double dot(D2 a, D2 b) { return a.x * b.x + a.y * b.y; }
-__device__ inline double cross(D2 a, D2 b) { return a.x * b.y - a.y * b.x; }
-__device__ inline double norm(D2 a) { return sqrt(dot(a, a)); }
-__device__ inline D2 rot90ccw(D2 a) { return {-a.y, a.x}; }
+__device__ inline D2 add(D2 a, D2 b) {
+  return {a.x + b.x, a.y + b.y};
+}
+__device__ inline D2 sub(D2 a, D2 b) {
+  return {a.x - b.x, a.y - b.y};
+}
+__device__ inline D2 mul(double s, D2 a) {
+  return {s * a.x, s * a.y};
+}
+__device__ inline double dot(D2 a, D2 b) {
+  return a.x * b.x + a.y * b.y;
+}
+__device__ inline double cross(D2 a, D2 b) {
+  return a.x * b.y - a.y * b.x;
+}
+__device__ inline double norm(D2 a) {
+  return sqrt(dot(a, a));
+}
+__device__ inline D2 rot90ccw(D2 a) {
+  return {-a.y, a.x};
+}
 // std::min(a, b) is (b < a) ? b : a and std::max(a, b) is (a < b) ? b : a, NaN and -0.0 included.
-__device__ inline double std_min(double a, double b) { return (b < a) ? b : a; }
-__device__ inline double std_max(double a, double b) { return (a < b) ? b : a; }
+__device__ inline double std_min(double a, double b) {
+  return (b < a) ? b : a;
+}
+__device__ inline double std_max(double a, double b) {
+  return (a < b) ? b : a;
+}
 
 // cos and sin of the regular n-gon's interior angle, computed on the host exactly as
 // core/quality/quality.cpp's table (same libm), so mean_ratio sees the same constants.
@@ -282,7 +301,9 @@ T* device_alloc(size_t count) {
   return d;
 }
 
-unsigned blocks_for(long items) { return unsigned((items + kBlock - 1) / kBlock); }
+unsigned blocks_for(long items) {
+  return unsigned((items + kBlock - 1) / kBlock);
+}
 
 }  // namespace
 
@@ -368,13 +389,12 @@ struct CudaSsoBackend::Impl {
     const long invalid_before = known_invalid >= 0 ? known_invalid : long(count_invalid());
     r.guarded = guard && invalid_before == 0;
     if (small)
-      deform_kernel<8>
-          <<<blocks_for(ne), kBlock>>>(pos, offsets, nodes, ne, prm, corners, weight);
+      deform_kernel<8><<<blocks_for(ne), kBlock>>>(pos, offsets, nodes, ne, prm, corners, weight);
     else
       deform_kernel<kMaxElementSize>
           <<<blocks_for(ne), kBlock>>>(pos, offsets, nodes, ne, prm, corners, weight);
-    gather_kernel<<<blocks_for(nn), kBlock>>>(pos, previous, ne_offsets, ne_elems, slots,
-                                              movable, corners, weight, nn);
+    gather_kernel<<<blocks_for(nn), kBlock>>>(pos, previous, ne_offsets, ne_elems, slots, movable,
+                                              corners, weight, nn);
     check(cudaGetLastError(), "cycle kernels");
     if (!r.guarded) {
       r.invalid = count_invalid();
@@ -418,10 +438,10 @@ struct CudaSsoBackend::Impl {
   }
 
   ~Impl() {
-    for (void* p : {(void*)pos, (void*)previous, (void*)corners, (void*)checkpoint,
-                    (void*)offsets, (void*)nodes, (void*)ne_offsets, (void*)ne_elems,
-                    (void*)slots, (void*)movable, (void*)bad, (void*)pulled, (void*)weight,
-                    (void*)block_sum, (void*)block_min, (void*)result, (void*)counter})
+    for (void* p : {(void*)pos, (void*)previous, (void*)corners, (void*)checkpoint, (void*)offsets,
+                    (void*)nodes, (void*)ne_offsets, (void*)ne_elems, (void*)slots, (void*)movable,
+                    (void*)bad, (void*)pulled, (void*)weight, (void*)block_sum, (void*)block_min,
+                    (void*)result, (void*)counter})
       if (p) cudaFree(p);
   }
 };
@@ -480,8 +500,7 @@ std::string CudaSsoBackend::unsupported(const BackendCycleParams& params) const 
   if (!device_metric(p.metric) || !device_metric(p.lambda_metric) || !lambda_same)
     return "metric not supported on the device (auto, radius-ratio, mean-ratio; lambda by the "
            "same metric)";
-  if (p.weights == WeightMode::OneMinusQ)
-    return "weights one-minus-q not supported on the device";
+  if (p.weights == WeightMode::OneMinusQ) return "weights one-minus-q not supported on the device";
   return "";
 }
 
@@ -494,8 +513,7 @@ void CudaSsoBackend::upload(const Mesh& mesh, const std::vector<uint8_t>& movabl
   auto d = std::make_unique<Impl>();
   d->nn = long(mesh.num_nodes());
   d->ne = long(mesh.num_elements());
-  for (size_t e = 0; e < mesh.num_elements(); ++e)
-    d->small = d->small && mesh.element_size(e) <= 8;
+  for (size_t e = 0; e < mesh.num_elements(); ++e) d->small = d->small && mesh.element_size(e) <= 8;
 
   double cosines[kMaxElementSize + 1] = {}, sines[kMaxElementSize + 1] = {};
   for (int k = kMinElementSize; k <= kMaxElementSize; ++k) {
@@ -582,8 +600,7 @@ void CudaSsoBackend::download_positions(std::vector<Vec3>& points) const {
   const Impl& d = state();
   if (long(points.size()) != d.nn) throw std::logic_error("CudaSsoBackend: node count changed");
   std::vector<D2> xy(size_t(d.nn));
-  check(cudaMemcpy(xy.data(), d.pos, xy.size() * sizeof(D2), cudaMemcpyDeviceToHost),
-        "download");
+  check(cudaMemcpy(xy.data(), d.pos, xy.size() * sizeof(D2), cudaMemcpyDeviceToHost), "download");
   for (size_t i = 0; i < xy.size(); ++i) {
     points[i].x = xy[i].x;
     points[i].y = xy[i].y;

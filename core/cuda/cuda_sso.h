@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "core/smoother/cycle_backend.h"
 #include "core/mesh/mesh.h"
+#include "core/smoother/cycle_backend.h"
 
 namespace ms {
 

@@ -9,10 +9,10 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "core/mesh/error.h"
 #include "core/detail/huge_pages.h"
 #include "core/io/atomic_file.h"
 #include "core/io/detail/formats.h"
+#include "core/mesh/error.h"
 
 namespace ms {
 

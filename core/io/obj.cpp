@@ -188,7 +188,8 @@ void on_face(void* user, tinyobj::index_t* indices, int n) {
   ObjChunkWriter& w = *static_cast<ObjChunkWriter*>(user);
   // Negative indices count back from the nodes read so far, in the whole file.
   const int64_t nv = int64_t(w.chunk->first.vertices + w.vertices);
-  if (n > kMaxElementSize) n = kMaxElementSize;  // excluded by check_obj(); the count check flags it
+  if (n > kMaxElementSize)
+    n = kMaxElementSize;  // excluded by check_obj(); the count check flags it
   const size_t f = w.chunk->first.faces + w.faces++;
   const size_t c = w.chunk->first.corners + w.corners;
   w.corners += size_t(n);
@@ -300,7 +301,7 @@ bool parse_chunks(std::vector<ObjChunk>& chunks, const std::string& name, Mesh& 
       start.vertices = c.first.vertices;
       c.counts = check_obj(c.text, name, start);
       failed = failed || c.counts.vertices != c.first.vertices + c.vertex_lines;
-    } catch (...) {  // nothing may leave an OpenMP loop; the one-pass read raises it again
+    } catch (...) {   // nothing may leave an OpenMP loop; the one-pass read raises it again
       failed = true;  // the whole-file pass gives the message, with the right line and element
     }
   }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/mesh/error.h"
 #include "core/detail/huge_pages.h"
+#include "core/mesh/error.h"
 
 namespace ms {
 
@@ -38,9 +38,9 @@ void build_node_elements(Mesh& mesh) {
 
 // One directed use of an edge by an element.
 struct EdgeUse {
-  uint32_t hi;       // the larger node of the edge (the smaller is the node being scanned)
+  uint32_t hi;  // the larger node of the edge (the smaller is the node being scanned)
   uint32_t element;
-  uint32_t from;     // first node in element order
+  uint32_t from;  // first node in element order
 };
 
 // What the edge scan found wrong: the first problem, or none.
@@ -220,7 +220,9 @@ ValidationReport validate_mesh(Mesh& mesh, const std::string& source) {
   // only that one is then checked again with its message.
   const long long nodes = (long long)nn, elements = (long long)ne;
   size_t first_bad_node = nn;
-#pragma omp parallel for schedule(static) reduction(min : first_bad_node) if (nodes >= kParallelElements)
+#pragma omp parallel for schedule(static) \
+    reduction(min                         \
+              : first_bad_node) if (nodes >= kParallelElements)
   for (long long i = 0; i < nodes; ++i) {
     const Vec3& p = mesh.points[size_t(i)];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
@@ -230,9 +232,12 @@ ValidationReport validate_mesh(Mesh& mesh, const std::string& source) {
     throw file_error(source, 0,
                      "node " + std::to_string(first_bad_node) + ": non-finite coordinate");
   size_t first_bad_element = ne;
-#pragma omp parallel for schedule(static) reduction(min : first_bad_element) if (elements >= kParallelElements)
+#pragma omp parallel for schedule(static) \
+    reduction(min                         \
+              : first_bad_element) if (elements >= kParallelElements)
   for (long long e = 0; e < elements; ++e)
-    if (!element_is_valid(mesh, size_t(e))) first_bad_element = std::min(first_bad_element, size_t(e));
+    if (!element_is_valid(mesh, size_t(e)))
+      first_bad_element = std::min(first_bad_element, size_t(e));
   if (first_bad_element < ne) throw element_error(mesh, first_bad_element, source);
 
   // Connectivity: every edge used once (boundary) or twice in opposite directions.

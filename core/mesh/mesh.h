@@ -51,7 +51,7 @@ struct Mesh {
 
 /// What validation found and did: warnings a user should see, none of them fatal.
 struct ValidationReport {
-  bool flipped = false;         ///< planar mesh was clockwise and has been reversed
+  bool flipped = false;  ///< planar mesh was clockwise and has been reversed
   size_t unreferenced_nodes = 0;
   size_t inverted_elements = 0;  ///< planar: elements with negative signed area after orienting
   std::vector<std::string> messages;

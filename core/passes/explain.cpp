@@ -9,17 +9,21 @@ namespace ms {
 
 const char* verdict_name(WorstVerdict v) {
   switch (v) {
-    case WorstVerdict::AllNodesFixed: return "all-nodes-fixed";
-    case WorstVerdict::AtCeiling: return "at-ceiling";
-    case WorstVerdict::SingleFreeNode: return "single-free-node";
-    case WorstVerdict::Improvable: return "improvable";
+    case WorstVerdict::AllNodesFixed:
+      return "all-nodes-fixed";
+    case WorstVerdict::AtCeiling:
+      return "at-ceiling";
+    case WorstVerdict::SingleFreeNode:
+      return "single-free-node";
+    case WorstVerdict::Improvable:
+      return "improvable";
   }
   return "?";
 }
 
 std::vector<WorstElement> explain_worst_elements(const Mesh& mesh,
-                                                 const std::vector<uint8_t>& movable,
-                                                 Metric metric, size_t k) {
+                                                 const std::vector<uint8_t>& movable, Metric metric,
+                                                 size_t k) {
   const size_t ne = mesh.num_elements();
   std::vector<double> q(ne);
   for (size_t e = 0; e < ne; ++e) q[e] = element_quality(mesh, e, metric);
@@ -66,11 +70,13 @@ std::vector<WorstElement> explain_worst_elements(const Mesh& mesh,
       w.verdict = at && w.ceiling_exact ? WorstVerdict::AtCeiling : WorstVerdict::SingleFreeNode;
       const char* tail = "";
       if (at && w.ceiling_exact)
-        tail = " (exact: the other corners of its elements are all fixed); at its ceiling: needs "
-               "a topology change, not more smoothing";
+        tail =
+            " (exact: the other corners of its elements are all fixed); at its ceiling: needs "
+            "a topology change, not more smoothing";
       else if (at)
-        tail = " with its neighbours held, and is there; only moving neighbouring nodes too can "
-               "lift it";
+        tail =
+            " with its neighbours held, and is there; only moving neighbouring nodes too can "
+            "lift it";
       else if (w.ceiling_exact)
         tail = " (exact: the other corners of its elements are all fixed)";
       std::snprintf(buf, sizeof buf,
@@ -79,8 +85,9 @@ std::vector<WorstElement> explain_worst_elements(const Mesh& mesh,
                     w.element, w.quality, free_node, w.ceiling, tail);
     } else {
       w.verdict = WorstVerdict::Improvable;
-      std::snprintf(buf, sizeof buf, "element %u (quality %.4f): %d free nodes; smoothing can move it",
-                    w.element, w.quality, w.free_nodes);
+      std::snprintf(buf, sizeof buf,
+                    "element %u (quality %.4f): %d free nodes; smoothing can move it", w.element,
+                    w.quality, w.free_nodes);
     }
     w.message = buf;
     out.push_back(std::move(w));

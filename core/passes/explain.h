@@ -41,7 +41,8 @@ struct WorstElement {
 
 /// The k lowest-quality elements (ties by index), each classified. `movable` says which nodes the
 /// smoother may move (Smoother::movable()). Cost O(E log k + k * a node search).
-std::vector<WorstElement> explain_worst_elements(const Mesh& mesh, const std::vector<uint8_t>& movable,
-                                                 Metric metric, size_t k);
+std::vector<WorstElement> explain_worst_elements(const Mesh& mesh,
+                                                 const std::vector<uint8_t>& movable, Metric metric,
+                                                 size_t k);
 
 }  // namespace ms

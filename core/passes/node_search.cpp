@@ -96,7 +96,10 @@ NodeSearchResult best_position_for_node(const Mesh& mesh, uint32_t node, Metric 
   };
   try_position((1.0 / ring_count) * ring);
 
-  static const Vec2 kDirections[8] = {{1, 0},        {0, 1},         {-1, 0},       {0, -1},
+  static const Vec2 kDirections[8] = {{1, 0},
+                                      {0, 1},
+                                      {-1, 0},
+                                      {0, -1},
                                       {0.7071067811865476, 0.7071067811865476},
                                       {-0.7071067811865476, 0.7071067811865476},
                                       {-0.7071067811865476, -0.7071067811865476},

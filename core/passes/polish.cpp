@@ -5,8 +5,8 @@
 
 #include "core/detail/corner_scratch.h"
 #include "core/passes/node_search.h"
-#include "core/planar/sso.h"
 #include "core/planar/detail/sso_triangle.h"
+#include "core/planar/sso.h"
 #include "core/quality/stats.h"
 
 namespace ms {
@@ -101,9 +101,8 @@ PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable,
       // towards the optimum in ever smaller steps; on the mixed mesh the longer steps reached a
       // higher mean in half the sweeps (0.9309 in 31 sweeps against 0.9306 in 112, measured;
       // factor 1.6 and 2 gained less).
-      const Vec2 candidates[6] = {sso,          ring,
-                                  0.5 * (x + sso), 0.5 * (x + ring),
-                                  x + 3.0 * (sso - x), x + 3.0 * (ring - x)};
+      const Vec2 candidates[6] = {
+          sso, ring, 0.5 * (x + sso), 0.5 * (x + ring), x + 3.0 * (sso - x), x + 3.0 * (ring - x)};
       double base = 0;
       for (uint32_t j = begin; j < end; ++j) base += q[mesh.node_elems[j]];
       double best = base;

@@ -15,7 +15,9 @@ Vec2 closest_on_segment(Vec2 p, Vec2 a, Vec2 b) {
 }
 }  // namespace
 
-double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) { return norm(p - closest_on_segment(p, a, b)); }
+double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+  return norm(p - closest_on_segment(p, a, b));
+}
 
 BoundarySlide::BoundarySlide(const Mesh& mesh, double corner_angle_deg) {
   const size_t nn = mesh.num_nodes();

@@ -46,7 +46,8 @@ SsoFactors sso_deform(const Vec2* p, int n, Metric metric, Metric lambda_metric,
                       Vec2* shrunk, Vec2* stretched) {
   SsoFactors f;
   f.q_before = polygon_quality(metric, p, n);
-  const double q_drive = lambda_metric == metric ? f.q_before : polygon_quality(lambda_metric, p, n);
+  const double q_drive =
+      lambda_metric == metric ? f.q_before : polygon_quality(lambda_metric, p, n);
   const double l_mean = polygon_mean_edge_length(p, n);
   if (!(l_mean > 0)) {
     for (int i = 0; i < n; ++i) shrunk[i] = p[i];
@@ -92,9 +93,12 @@ ElementDeformation deform_element(const std::vector<Vec2>& corners, Metric metri
 
 const char* weight_mode_name(WeightMode w) {
   switch (w) {
-    case WeightMode::QualityGain: return "quality-gain";
-    case WeightMode::Equal: return "equal";
-    case WeightMode::OneMinusQ: return "one-minus-q";
+    case WeightMode::QualityGain:
+      return "quality-gain";
+    case WeightMode::Equal:
+      return "equal";
+    case WeightMode::OneMinusQ:
+      return "one-minus-q";
   }
   return "?";
 }
@@ -114,8 +118,7 @@ std::vector<uint32_t> incidence_corner_slots(const Mesh& mesh) {
   return slots;
 }
 
-void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params,
-                         SsoCycleBuffers& buffers) {
+void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params, SsoCycleBuffers& buffers) {
   const long ne = long(mesh.num_elements());
   buffers.corners.resize(mesh.elem_nodes.size());
   // Unit weights need no weight array (8 bytes per corner less).
@@ -129,8 +132,8 @@ void sso_deform_elements(const Mesh& mesh, const SsoCycleParams& params,
   const long runs = long((size_t(ne) + kRun - 1) / kRun);
 #pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
   for (long r = 0; r < runs; ++r)
-    pass.deform(size_t(r) * kRun, std::min(size_t(r + 1) * kRun, size_t(ne)), place,
-                weight_place, nullptr, [](size_t, double) {});
+    pass.deform(size_t(r) * kRun, std::min(size_t(r + 1) * kRun, size_t(ne)), place, weight_place,
+                nullptr, [](size_t, double) {});
 }
 
 size_t sso_check_positions(const Mesh& mesh, Metric metric, const std::vector<Vec2>* positions,

@@ -66,8 +66,12 @@ const RegularCorner& regular_corner(int n) {
 
 }  // namespace
 
-double regular_corner_cos(int n) { return regular_corner(n).cos; }
-double regular_corner_sin(int n) { return regular_corner(n).sin; }
+double regular_corner_cos(int n) {
+  return regular_corner(n).cos;
+}
+double regular_corner_sin(int n) {
+  return regular_corner(n).sin;
+}
 
 double radius_ratio(Vec2 a, Vec2 b, Vec2 c) {
   // Side lengths opposite each corner; 2r/R = (b+c-a)(c+a-b)(a+b-c)/(abc) (from r = A/s and

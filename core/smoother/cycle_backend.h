@@ -1,9 +1,9 @@
 // Where the Smoother's planar SSO cycles can run besides the CPU: a backend that holds
 // the mesh and its positions in memory of its own (the CUDA device, core/cuda/cuda_sso.h) and runs
 // whole cycles there. The Smoother keeps the positions in the backend across cycles and copies
-// them back only when something on the host reads them (core/smoother/detail/smoother_device.cpp), so this
-// interface is the whole of what the Smoother needs from a device; tests implement it on the CPU
-// to exercise that plumbing without a GPU (tests/support/cpu_cycle_backend.h).
+// them back only when something on the host reads them (core/smoother/detail/smoother_device.cpp),
+// so this interface is the whole of what the Smoother needs from a device; tests implement it on
+// the CPU to exercise that plumbing without a GPU (tests/support/cpu_cycle_backend.h).
 //
 // A backend runs exactly the CPU Smoother's planar cycle: eq. 3-7 with the cycle's parameters and
 // the validity guard (from a valid state on, offending nodes pulled back halfway, then fully).
@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
-#include "core/smoother/smoother.h"
 #include "core/planar/sso.h"
+#include "core/smoother/smoother.h"
 
 namespace ms {
 

@@ -33,9 +33,9 @@ enum class OptionType {
 struct OptionInfo {
   std::string key;
   OptionType type = OptionType::Flag;
-  std::string help;                  ///< one line, for --help and the editor's tooltip
-  double min = 0, max = 0;           ///< bounds of Int, Real and RealList values (inclusive)
-  bool min_exclusive = false;        ///< the lower bound itself is refused
+  std::string help;            ///< one line, for --help and the editor's tooltip
+  double min = 0, max = 0;     ///< bounds of Int, Real and RealList values (inclusive)
+  bool min_exclusive = false;  ///< the lower bound itself is refused
   /// The span an editor slider covers (within [min, max]; typing a value may use all of it):
   /// the values in use, not every value the engine accepts (stretch: [0, 4] of [0, 100]).
   double slider_min = 0, slider_max = 0;

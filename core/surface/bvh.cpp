@@ -52,7 +52,9 @@ Vec3 closest_point_on_triangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
 
 namespace {
 
-double axis_gap(double x, double lo, double hi) { return x < lo ? lo - x : (x > hi ? x - hi : 0.0); }
+double axis_gap(double x, double lo, double hi) {
+  return x < lo ? lo - x : (x > hi ? x - hi : 0.0);
+}
 
 double box_distance2(Vec3 p, Vec3 lo, Vec3 hi) {
   const double dx = axis_gap(p.x, lo.x, hi.x), dy = axis_gap(p.y, lo.y, hi.y),
@@ -60,8 +62,12 @@ double box_distance2(Vec3 p, Vec3 lo, Vec3 hi) {
   return dx * dx + dy * dy + dz * dz;
 }
 
-Vec3 vmin(Vec3 a, Vec3 b) { return {std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)}; }
-Vec3 vmax(Vec3 a, Vec3 b) { return {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)}; }
+Vec3 vmin(Vec3 a, Vec3 b) {
+  return {std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)};
+}
+Vec3 vmax(Vec3 a, Vec3 b) {
+  return {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
+}
 
 constexpr uint32_t kLeafSize = 4;
 
@@ -88,7 +94,8 @@ TriangleBvh TriangleBvh::from_mesh(const Mesh& mesh) {
   tris.reserve(3 * mesh.elem_nodes.size());
   for (size_t e = 0; e < mesh.num_elements(); ++e) {
     const uint32_t* v = mesh.element(e);
-    for (int i = 1; i + 1 < mesh.element_size(e); ++i) tris.insert(tris.end(), {v[0], v[i], v[i + 1]});
+    for (int i = 1; i + 1 < mesh.element_size(e); ++i)
+      tris.insert(tris.end(), {v[0], v[i], v[i + 1]});
   }
   return TriangleBvh(mesh.points, std::move(tris));
 }

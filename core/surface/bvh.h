@@ -40,7 +40,7 @@ inline double triangle_box_distance2(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
 
 struct ClosestPoint {
   Vec3 point;
-  double distance = 0;   ///< |point - query|
+  double distance = 0;    ///< |point - query|
   uint32_t triangle = 0;  ///< index into TriangleBvh's triangles
 };
 

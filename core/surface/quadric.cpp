@@ -37,7 +37,9 @@ Vec3 Quadric::apply_a(Vec3 x) const {
           a02 * x.x + a12 * x.y + a22 * x.z};
 }
 
-double Quadric::evaluate(Vec3 x) const { return dot(x, apply_a(x)) + 2.0 * dot(linear(), x) + c; }
+double Quadric::evaluate(Vec3 x) const {
+  return dot(x, apply_a(x)) + 2.0 * dot(linear(), x) + c;
+}
 
 std::vector<Quadric> node_quadrics(const Mesh& mesh) {
   const size_t ne = mesh.num_elements();

@@ -12,7 +12,8 @@ OneSidedDistance one_sided_distance(const Mesh& from, const TriangleBvh& to, dou
   std::vector<uint32_t> tris;
   for (size_t e = 0; e < from.num_elements(); ++e) {
     const uint32_t* v = from.element(e);
-    for (int i = 1; i + 1 < from.element_size(e); ++i) tris.insert(tris.end(), {v[0], v[i], v[i + 1]});
+    for (int i = 1; i + 1 < from.element_size(e); ++i)
+      tris.insert(tris.end(), {v[0], v[i], v[i + 1]});
   }
   const long nt = long(tris.size() / 3);
   double max = 0, sum = 0, sum2 = 0, area = 0;

@@ -11,11 +11,11 @@
 #include <random>
 #include <vector>
 
-#include "generate/distort.h"
-#include "generate/generate.h"
 #include "core/baselines/getme.h"
 #include "core/baselines/laplace.h"
 #include "core/quality/quality.h"
+#include "generate/distort.h"
+#include "generate/generate.h"
 #include "tests/support/test_meshes.h"
 
 using namespace ms;

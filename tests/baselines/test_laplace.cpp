@@ -7,9 +7,9 @@
 #include <cmath>
 #include <random>
 
-#include "generate/generate.h"
 #include "core/baselines/laplace.h"
 #include "core/quality/quality.h"
+#include "generate/generate.h"
 #include "tests/support/test_meshes.h"
 
 using namespace ms;

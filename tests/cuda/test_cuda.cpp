@@ -9,10 +9,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/smoother/cycle_backend.h"
 #include "core/mesh/error.h"
-#include "generate/generate.h"
+#include "core/smoother/cycle_backend.h"
 #include "core/smoother/smoother.h"
+#include "generate/generate.h"
 #ifdef MESHSMOOTH_HAVE_CUDA
 #include "core/cuda/cuda_sso.h"
 #endif

@@ -9,8 +9,8 @@
 #include <string>
 #include <string_view>
 
-#include "core/mesh/error.h"
 #include "core/io/detail/formats.h"
+#include "core/mesh/error.h"
 
 namespace ms::fuzz {
 

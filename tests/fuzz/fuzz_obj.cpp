@@ -36,9 +36,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (many.error != one.error || many.mesh.elem_offsets != one.mesh.elem_offsets ||
         many.mesh.elem_nodes != one.mesh.elem_nodes ||
         many.mesh.points.size() != one.mesh.points.size() ||
-        (!one.mesh.points.empty() &&
-         std::memcmp(many.mesh.points.data(), one.mesh.points.data(),
-                     one.mesh.points.size() * sizeof(ms::Vec3)) != 0))
+        (!one.mesh.points.empty() && std::memcmp(many.mesh.points.data(), one.mesh.points.data(),
+                                                 one.mesh.points.size() * sizeof(ms::Vec3)) != 0))
       std::abort();
   }
   return ms::fuzz::run_one(data, size, ms::parse_obj, ms::write_obj, "fuzz.obj");

@@ -13,12 +13,12 @@
 #include <random>
 #include <sstream>
 
+#include "core/io/io.h"
+#include "core/quality/quality.h"
+#include "core/quality/stats.h"
 #include "generate/delaunay.h"
 #include "generate/distort.h"
 #include "generate/generate.h"
-#include "core/quality/stats.h"
-#include "core/io/io.h"
-#include "core/quality/quality.h"
 #include "generate/random.h"
 
 namespace ms {

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh/error.h"
 #include "core/io/detail/formats.h"
+#include "core/mesh/error.h"
 
 namespace ms {
 namespace {
@@ -35,13 +35,15 @@ std::string error_in_chunks(const std::string& text, size_t chunks) {
   return "";
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 void expect_same_mesh(const Mesh& a, const Mesh& b, size_t chunks) {
   ASSERT_EQ(a.num_nodes(), b.num_nodes()) << chunks << " chunks";
   for (size_t i = 0; i < a.num_nodes(); ++i) {
-    ASSERT_TRUE(same_bits(a.points[i].x, b.points[i].x) && same_bits(a.points[i].y, b.points[i].y) &&
-                same_bits(a.points[i].z, b.points[i].z))
+    ASSERT_TRUE(same_bits(a.points[i].x, b.points[i].x) &&
+                same_bits(a.points[i].y, b.points[i].y) && same_bits(a.points[i].z, b.points[i].z))
         << "node " << i << ", " << chunks << " chunks";
   }
   EXPECT_EQ(a.elem_offsets, b.elem_offsets) << chunks << " chunks";
@@ -127,7 +129,7 @@ TEST(IoObjChunks, NegativeIndicesInALaterChunkCountFromTheWholeFile) {
   // node counts of the chunks before.
   std::string text;
   for (int k = 0; k < 40; ++k) text += "v " + std::to_string(k) + " 0 0\n";
-  text += "f -1 -2 -3\n";       // nodes 39 38 37 (0-based)
+  text += "f -1 -2 -3\n";  // nodes 39 38 37 (0-based)
   text += "g later\n";
   text += "f -40 -39 -38 1\n";  // not a face 1-based: -40 is node 0, so '1' repeats it
   const std::string bad = text;
@@ -150,7 +152,8 @@ TEST(IoObjChunks, ErrorsAreThoseOfOnePassWithTheFileLine) {
   // A long valid file with one bad line inserted at line 500 (after 499 node lines, so 499
   // nodes are defined when it is read); each error names line 500, in any number of chunks.
   std::string head;
-  for (int k = 0; k < 499; ++k) head += "v " + std::to_string(k % 23) + " " + std::to_string(k / 23) + "\n";
+  for (int k = 0; k < 499; ++k)
+    head += "v " + std::to_string(k % 23) + " " + std::to_string(k / 23) + "\n";
   std::string tail;
   for (int k = 0; k < 300; ++k) tail += "f 1 2 24\nv 0.5 0.5 0\n";
   struct Case {
@@ -163,7 +166,8 @@ TEST(IoObjChunks, ErrorsAreThoseOfOnePassWithTheFileLine) {
       {"v 1 nan 0", "t.obj:500: non-finite node coordinate 'nan'"},
       {"v 1", "t.obj:500: node needs at least x and y coordinates"},
       {"f 1 2 500", "t.obj:500: element 0: node index 500 out of range (499 nodes defined so far)"},
-      {"f -500 1 2", "t.obj:500: element 0: node index -500 out of range (499 nodes defined so far)"},
+      {"f -500 1 2",
+       "t.obj:500: element 0: node index -500 out of range (499 nodes defined so far)"},
       {"f 1 -499 2", "t.obj:500: element 0: node 0 repeated"},  // -499 is node 0 too
       {"f 1 2 0", "t.obj:500: element 0: node index 0 out of range (499 nodes defined so far)"},
       {"f 1 2", "t.obj:500: element 0: has 2 nodes (a face needs 3 to 64)"},
@@ -181,7 +185,8 @@ TEST(IoObjChunks, ErrorsAreThoseOfOnePassWithTheFileLine) {
       }
       EXPECT_EQ(error_in_chunks(text, 1), c.expected) << c.line;
       for (size_t chunks : kChunkCounts)
-        EXPECT_EQ(error_in_chunks(text, chunks), c.expected) << c.line << ", " << chunks << " chunks";
+        EXPECT_EQ(error_in_chunks(text, chunks), c.expected)
+            << c.line << ", " << chunks << " chunks";
     }
   }
 }
@@ -216,9 +221,9 @@ TEST(IoObjChunks, AChunkStartingWithAByteOrderMarkReadsAsOnePass) {
 TEST(IoObjChunks, CoordinatesAreCheckedAsNumbersWhateverTheirForm) {
   // The strict pass checks plain decimals without converting them and hands every other form
   // to std::from_chars: both must accept and reject exactly as before.
-  const std::string ones300 = "1" + std::string(299, '0');    // 1e299: plain, finite
-  const std::string ones301 = "1" + std::string(300, '0');    // 1e300: converted, finite
-  const std::string ones400 = "1" + std::string(399, '0');    // 1e399: out of range
+  const std::string ones300 = "1" + std::string(299, '0');      // 1e299: plain, finite
+  const std::string ones301 = "1" + std::string(300, '0');      // 1e300: converted, finite
+  const std::string ones400 = "1" + std::string(399, '0');      // 1e399: out of range
   const std::string tiny = "0." + std::string(298, '0') + "1";  // 1e-299
   const char* accepted[] = {"+1.5", "-0", "0.5", "12", "-3.25", "1e5", "-1.5E-3", "+7"};
   const std::pair<std::string, std::string> rejected[] = {

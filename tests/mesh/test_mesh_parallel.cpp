@@ -17,14 +17,17 @@ namespace {
 
 constexpr uint32_t kN = 250;  // quads per side: 251^2 = 63001 nodes, four ranges of the scan
 
-uint32_t node(uint32_t i, uint32_t j) { return j * (kN + 1) + i; }
+uint32_t node(uint32_t i, uint32_t j) {
+  return j * (kN + 1) + i;
+}
 
 // The kN x kN unit grid, counter-clockwise quads, element (i, j) numbered j * kN + i. `z` lifts
 // node i into space when non-zero (a surface).
 Mesh grid(bool clockwise = false, double z = 0) {
   Mesh m;
   for (uint32_t j = 0; j <= kN; ++j)
-    for (uint32_t i = 0; i <= kN; ++i) m.points.push_back({double(i), double(j), z * std::sin(i + 0.3 * j)});
+    for (uint32_t i = 0; i <= kN; ++i)
+      m.points.push_back({double(i), double(j), z * std::sin(i + 0.3 * j)});
   for (uint32_t j = 0; j < kN; ++j)
     for (uint32_t i = 0; i < kN; ++i) {
       const uint32_t a = node(i, j), b = node(i + 1, j), c = node(i + 1, j + 1), d = node(i, j + 1);
@@ -86,10 +89,10 @@ void expect_grid_topology(const Mesh& m) {
   for (size_t k = 0; k < m.boundary_edges.size(); k += 2) {
     const uint32_t a = m.boundary_edges[k], b = m.boundary_edges[k + 1];
     const uint32_t ai = a % (kN + 1), aj = a / (kN + 1);
-    if (aj == 0 && b == a + 1) continue;                 // bottom, +x
-    if (ai == kN && b == a + kN + 1) continue;           // right, +y
-    if (aj == kN && b + 1 == a) continue;                // top, -x
-    if (ai == 0 && b + kN + 1 == a) continue;            // left, -y
+    if (aj == 0 && b == a + 1) continue;        // bottom, +x
+    if (ai == kN && b == a + kN + 1) continue;  // right, +y
+    if (aj == kN && b + 1 == a) continue;       // top, -x
+    if (ai == 0 && b + kN + 1 == a) continue;   // left, -y
     ADD_FAILURE() << "boundary edge " << a << " -> " << b << " is not counter-clockwise";
   }
   for (size_t v = 0; v < m.num_nodes(); ++v)

@@ -1,6 +1,6 @@
-// Space-filling-curve renumbering (core/mesh/reorder.h): a bijection of nodes and elements, the same
-// geometry under the new numbers (every element's quality bit-identical), an exact round trip of
-// positions into the user's numbering, smoothing that commutes with the renumbering, and better
+// Space-filling-curve renumbering (core/mesh/reorder.h): a bijection of nodes and elements, the
+// same geometry under the new numbers (every element's quality bit-identical), an exact round trip
+// of positions into the user's numbering, smoothing that commutes with the renumbering, and better
 // locality than a shuffled numbering.
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include <numeric>
 #include <random>
 
-#include "generate/generate.h"
-#include "core/quality/quality.h"
 #include "core/mesh/reorder.h"
+#include "core/quality/quality.h"
 #include "core/smoother/smoother.h"
+#include "generate/generate.h"
 #include "tests/support/test_meshes.h"
 
 namespace ms {
@@ -35,7 +35,6 @@ std::vector<Mesh> meshes() {
   out.push_back(generate_quad_grid(q).mesh);
   return out;
 }
-
 
 // Mean |i - j| over element edges (i, j): how far apart in memory an element's corners lie.
 double mean_edge_index_gap(const Mesh& mesh) {
@@ -82,9 +81,8 @@ TEST(Reorder, RoundTripAndSmoothingCommute) {
     Mesh back = mesh;
     for (Vec3& p : back.points) p = {};
     restore_positions(renumbered, r, back);
-    ASSERT_EQ(std::memcmp(back.points.data(), mesh.points.data(),
-                          mesh.points.size() * sizeof(Vec3)),
-              0);
+    ASSERT_EQ(
+        std::memcmp(back.points.data(), mesh.points.data(), mesh.points.size() * sizeof(Vec3)), 0);
     // 20 default cycles in either numbering: the same positions up to the order in which a
     // node's copies are summed (the CSR order follows the element numbers).
     SmoothOptions o;

@@ -1,10 +1,11 @@
-// The finish pass and the polish of the default pipeline (core/passes/finish.h, core/passes/polish.h).
+// The finish pass and the polish of the default pipeline (core/passes/finish.h,
+// core/passes/polish.h).
 #include <gtest/gtest.h>
 
 #include "core/passes/finish.h"
-#include "generate/generate.h"
 #include "core/passes/polish.h"
 #include "core/smoother/smoother.h"
+#include "generate/generate.h"
 
 using namespace ms;
 

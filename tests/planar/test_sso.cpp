@@ -130,9 +130,10 @@ TEST(SsoElement, RepeatedSsoReachesRegularShape) {
     }
     ASSERT_EQ(tested, 100);
     EXPECT_LE(worst, 150 * n * n) << "n " << n;
-    std::printf("[ SSO ] n = %d: q > 0.999 after %.1f iterations on average, %d at most (100 "
-                "random valid polygons)\n",
-                n, double(total) / tested, worst);
+    std::printf(
+        "[ SSO ] n = %d: q > 0.999 after %.1f iterations on average, %d at most (100 "
+        "random valid polygons)\n",
+        n, double(total) / tested, worst);
   }
 }
 
@@ -143,7 +144,9 @@ TEST(SsoElement, InvariantUnderSimilarity) {
       const std::vector<Vec2> p = random_polygon(n, rng);
       const double s = 37.5, a = 0.7, ca = std::cos(a), sa = std::sin(a);
       const Vec2 t{-12.0, 4.5};
-      auto map = [&](Vec2 v) { return Vec2{s * (ca * v.x - sa * v.y) + t.x, s * (sa * v.x + ca * v.y) + t.y}; };
+      auto map = [&](Vec2 v) {
+        return Vec2{s * (ca * v.x - sa * v.y) + t.x, s * (sa * v.x + ca * v.y) + t.y};
+      };
       std::vector<Vec2> q(n);
       for (int i = 0; i < n; ++i) q[i] = map(p[i]);
       ElementDeformation dp = deform_element(p, Metric::Auto, 1.0);

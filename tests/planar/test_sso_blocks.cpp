@@ -1,7 +1,7 @@
-// The blocked cycle (core/planar/detail/sso_blocks.h) against the plain one (core/planar/sso.h), bit for bit, on
-// triangle, quadrilateral, mixed and hexagon meshes, in a local and in a shuffled numbering (most
-// nodes on seams), for block sizes from one lane block up, weights, metrics, pins, a node in no
-// element, slide mode and 1, 2 and 4 threads; and the structure of the blocks itself.
+// The blocked cycle (core/planar/detail/sso_blocks.h) against the plain one (core/planar/sso.h),
+// bit for bit, on triangle, quadrilateral, mixed and hexagon meshes, in a local and in a shuffled
+// numbering (most nodes on seams), for block sizes from one lane block up, weights, metrics, pins,
+// a node in no element, slide mode and 1, 2 and 4 threads; and the structure of the blocks itself.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "core/planar/boundary.h"
-#include "core/smoother/smoother.h"
-#include "core/planar/sso.h"
 #include "core/planar/detail/sso_blocks.h"
-#include "core/quality/stats.h"
 #include "core/planar/detail/triangle_lanes.h"
+#include "core/planar/sso.h"
+#include "core/quality/stats.h"
+#include "core/smoother/smoother.h"
 #include "tests/support/test_meshes.h"
 
 #ifdef _OPENMP
@@ -210,9 +210,8 @@ TEST(SsoBlocks, CycleBitIdenticalToPlainCycle) {
             const SsoBlockedCycle r = sso_cycle_blocked(
                 mesh, blocks, params, movable, before, buffers, out, nullptr,
                 SsoBlockCheck{&valid, summary_here ? &summary : nullptr}, &points);
-            ASSERT_TRUE(same_bits(out, expected))
-                << mesh.num_elements() << " elements, block " << block << ", " << threads
-                << " threads";
+            ASSERT_TRUE(same_bits(out, expected)) << mesh.num_elements() << " elements, block "
+                                                  << block << ", " << threads << " threads";
             EXPECT_EQ(r.invalid, expected_invalid);
             EXPECT_EQ(valid, expected_valid);
             if (summary_here) {
@@ -306,8 +305,7 @@ TEST(SsoBlocks, SlidingNodesAreProjectedOntoTheBoundary) {
   }
   SsoBlockBuffers buffers;
   std::vector<Vec2> out;
-  sso_cycle_blocked(mesh, build_sso_blocks(mesh, 32), params, movable, start, buffers, out,
-                    &slide);
+  sso_cycle_blocked(mesh, build_sso_blocks(mesh, 32), params, movable, start, buffers, out, &slide);
   EXPECT_TRUE(same_bits(out, expected));
 }
 

@@ -1,23 +1,24 @@
-// The triangle kernel of the SSO cycle (core/planar/detail/sso_triangle.h) against the general sso_deform:
-// bit-identical shrunk corners and qualities on random (both orientations, scales 1e-6..1e6),
-// needle, cap and degenerate triangles.
+// The triangle kernel of the SSO cycle (core/planar/detail/sso_triangle.h) against the general
+// sso_deform: bit-identical shrunk corners and qualities on random (both orientations, scales
+// 1e-6..1e6), needle, cap and degenerate triangles.
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <random>
 
-#include "core/planar/sso.h"
 #include "core/planar/detail/sso_triangle.h"
+#include "core/planar/sso.h"
 
 namespace ms {
 namespace {
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 void expect_kernel_matches(const Vec2* p, double sigma) {
   Vec2 general[3], fast[3];
-  const SsoFactors f =
-      sso_deform(p, 3, Metric::RadiusRatio, Metric::RadiusRatio, sigma, general);
+  const SsoFactors f = sso_deform(p, 3, Metric::RadiusRatio, Metric::RadiusRatio, sigma, general);
   double qb = 0, qa = 0;
   sso_deform_triangle(p, sigma, fast, &qb, &qa);
   EXPECT_TRUE(same_bits(f.q_before, qb)) << f.q_before << " vs " << qb;

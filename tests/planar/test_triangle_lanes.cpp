@@ -1,6 +1,6 @@
-// The eight-lane triangle kernels (core/planar/detail/triangle_lanes.h) against the scalar ones, bit for bit:
-// random triangles over twelve orders of magnitude in both orientations, degenerate ones, and
-// the whole cycle on meshes where some blocks of eight are triangles and some are not.
+// The eight-lane triangle kernels (core/planar/detail/triangle_lanes.h) against the scalar ones,
+// bit for bit: random triangles over twelve orders of magnitude in both orientations, degenerate
+// ones, and the whole cycle on meshes where some blocks of eight are triangles and some are not.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,18 +9,20 @@
 #include <random>
 #include <vector>
 
-#include "core/quality/quality.h"
-#include "core/smoother/smoother.h"
-#include "core/planar/sso.h"
 #include "core/planar/detail/sso_triangle.h"
-#include "core/quality/stats.h"
 #include "core/planar/detail/triangle_lanes.h"
+#include "core/planar/sso.h"
+#include "core/quality/quality.h"
+#include "core/quality/stats.h"
+#include "core/smoother/smoother.h"
 #include "tests/support/test_meshes.h"
 
 namespace ms {
 namespace {
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 // Eight n-gons as the kernels read them: packed positions (stride 2) or mesh points (stride 3),
 // with their corners numbered out of order, as in a mesh.
@@ -56,16 +58,14 @@ struct LaneSink {
   bool guard_intact() const { return corner[kCount].x == 12345.0 && corner[kCount].y == 54321.0; }
 };
 
-using TriangleKernel = void (*)(const LaneCorners&, double, LaneOutput, double*, double*,
-                                uint8_t*);
+using TriangleKernel = void (*)(const LaneCorners&, double, LaneOutput, double*, double*, uint8_t*);
 
 // The implementations behind sso_deform_triangle_lanes that this CPU can run, by name.
 std::vector<std::pair<const char*, TriangleKernel>> triangle_kernels() {
   std::vector<std::pair<const char*, TriangleKernel>> k = {
-      {"dispatched", [](const LaneCorners& in, double sigma, LaneOutput out, double* qb,
-                        double* qa, uint8_t* valid) {
-         sso_deform_triangle_lanes(in, sigma, out, qb, qa, valid);
-       }},
+      {"dispatched",
+       [](const LaneCorners& in, double sigma, LaneOutput out, double* qb, double* qa,
+          uint8_t* valid) { sso_deform_triangle_lanes(in, sigma, out, qb, qa, valid); }},
       {"portable", detail::sso_deform_triangle_lanes_portable},
       // The pair kernel, on the block and on the block with its lanes in reverse order: the
       // second block's lane l must be the first's lane 7 - l.
@@ -80,9 +80,9 @@ std::vector<std::pair<const char*, TriangleKernel>> triangle_kernels() {
          LaneSink<3> twin;
          double twin_qb[kTriangleLanes], twin_qa[kTriangleLanes];
          uint8_t twin_valid[kTriangleLanes];
-         const LaneBlock pair[2] = {{in, out, qb, qa, valid},
-                                    {reversed, twin.place, twin_qb, qa ? twin_qa : nullptr,
-                                     valid ? twin_valid : nullptr}};
+         const LaneBlock pair[2] = {
+             {in, out, qb, qa, valid},
+             {reversed, twin.place, twin_qb, qa ? twin_qa : nullptr, valid ? twin_valid : nullptr}};
          sso_deform_triangle_lane_pair(pair, sigma);
          for (int l = 0; l < kTriangleLanes; ++l) {
            const int r = kTriangleLanes - 1 - l;
@@ -165,25 +165,27 @@ TEST(TriangleLanes, BitIdenticalToScalarKernelsOnRandomTriangles) {
 
 TEST(TriangleLanes, BitIdenticalOnDegenerateTriangles) {
   const double inf = std::numeric_limits<double>::infinity();
-  const Vec2 tri[2][kTriangleLanes][3] = {{
-      {{0, 0}, {1, 0}, {0.5, std::sqrt(3.0) / 2}},  // regular: a fixed point
-      {{0, 0}, {1, 0}, {2, 0}},                     // collinear
-      {{0, 0}, {0, 0}, {1, 1}},                     // two corners coincide
-      {{3, 3}, {3, 3}, {3, 3}},                     // a point: kept as it is
-      {{0, 0}, {1, 0}, {0.5, 1e-12}},               // cap
-      {{0, 0}, {1e-9, 0}, {0.5, 1}},                // needle
-      {{-0.0, 0}, {1, -0.0}, {0, 1}},               // signed zeros
-      {{0, 0}, {0, 1}, {1, 0}},                     // clockwise
-  }, {
-      {{0, 0}, {inf, 0}, {0, 1}},                   // overflow: NaN quality scores -1
-      {{-0.0, -0.0}, {-0.0, -0.0}, {-0.0, -0.0}},   // a signed-zero point
-      {{1e300, 0}, {-1e300, 0}, {0, 1e300}},        // side lengths overflow
-      {{1e-300, 0}, {0, 1e-300}, {0, 0}},           // side lengths underflow
-      {{0, 0}, {1, 1e-300}, {2, 0}},                // flat by a hair
-      {{5, 5}, {5, 5}, {5, 6}},                     // repeated corner
-      {{0, 0}, {2, 0}, {1, 1e8}},                   // tall needle
-      {{0, 0}, {1, 0}, {0, 1}},                     // right isosceles
-  }};
+  const Vec2 tri[2][kTriangleLanes][3] = {
+      {
+          {{0, 0}, {1, 0}, {0.5, std::sqrt(3.0) / 2}},  // regular: a fixed point
+          {{0, 0}, {1, 0}, {2, 0}},                     // collinear
+          {{0, 0}, {0, 0}, {1, 1}},                     // two corners coincide
+          {{3, 3}, {3, 3}, {3, 3}},                     // a point: kept as it is
+          {{0, 0}, {1, 0}, {0.5, 1e-12}},               // cap
+          {{0, 0}, {1e-9, 0}, {0.5, 1}},                // needle
+          {{-0.0, 0}, {1, -0.0}, {0, 1}},               // signed zeros
+          {{0, 0}, {0, 1}, {1, 0}},                     // clockwise
+      },
+      {
+          {{0, 0}, {inf, 0}, {0, 1}},                  // overflow: NaN quality scores -1
+          {{-0.0, -0.0}, {-0.0, -0.0}, {-0.0, -0.0}},  // a signed-zero point
+          {{1e300, 0}, {-1e300, 0}, {0, 1e300}},       // side lengths overflow
+          {{1e-300, 0}, {0, 1e-300}, {0, 0}},          // side lengths underflow
+          {{0, 0}, {1, 1e-300}, {2, 0}},               // flat by a hair
+          {{5, 5}, {5, 5}, {5, 6}},                    // repeated corner
+          {{0, 0}, {2, 0}, {1, 1e8}},                  // tall needle
+          {{0, 0}, {1, 0}, {0, 1}},                    // right isosceles
+      }};
   for (const auto& block : tri) expect_lanes_match(block, 2.0);
 }
 
@@ -201,7 +203,8 @@ void expect_quad_lanes_match(const Vec2 (*quad)[4], double sigma) {
   EXPECT_EQ(std::memcmp(qb, qb_points, sizeof qb), 0);
   for (int l = 0; l < kTriangleLanes; ++l) {
     Vec2 shrunk[4];
-    const SsoFactors f = sso_deform(quad[l], 4, Metric::MeanRatio, Metric::MeanRatio, sigma, shrunk);
+    const SsoFactors f =
+        sso_deform(quad[l], 4, Metric::MeanRatio, Metric::MeanRatio, sigma, shrunk);
     EXPECT_TRUE(same_bits(qb[l], f.q_before)) << l << ": " << qb[l] << " vs " << f.q_before;
     EXPECT_TRUE(same_bits(qb[l], mean_ratio(quad[l], 4))) << l;
     EXPECT_TRUE(same_bits(qa[l], f.q_after)) << l << ": " << qa[l] << " vs " << f.q_after;
@@ -222,7 +225,8 @@ TEST(TriangleLanes, QuadLanesBitIdenticalToScalarKernels) {
       const double s = std::pow(10.0, scale(rng));
       if (t % 2) {  // a jittered square: mostly convex, sometimes not
         const Vec2 sq[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-        for (int i = 0; i < 4; ++i) p[i] = {s * (sq[i].x + jitter(rng)), s * (sq[i].y + jitter(rng))};
+        for (int i = 0; i < 4; ++i)
+          p[i] = {s * (sq[i].x + jitter(rng)), s * (sq[i].y + jitter(rng))};
       } else {  // anything: inverted, bow-ties, reflex corners
         for (Vec2& c : p) c = {s * u(rng), s * u(rng)};
       }

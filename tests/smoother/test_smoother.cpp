@@ -11,10 +11,10 @@
 #include <omp.h>
 #endif
 
-#include "core/planar/boundary.h"
-#include "generate/generate.h"
 #include "core/io/io.h"
+#include "core/planar/boundary.h"
 #include "core/smoother/smoother.h"
+#include "generate/generate.h"
 #include "tests/support/test_meshes.h"
 
 namespace ms {
@@ -57,7 +57,9 @@ SmoothOptions quick(SsoVariant v = SsoVariant::Default) {
   return o;
 }
 
-bool same_bits(const Vec3& a, const Vec3& b) { return std::memcmp(&a, &b, sizeof(Vec3)) == 0; }
+bool same_bits(const Vec3& a, const Vec3& b) {
+  return std::memcmp(&a, &b, sizeof(Vec3)) == 0;
+}
 
 TEST(SmootherSso, FixedBoundaryAndPinnedNodesAreBitIdentical) {
   std::mt19937 rng(5);
@@ -126,7 +128,8 @@ TEST(SmootherSso, SlideKeepsBoundaryOnOriginalPolylineAndCornersFixed) {
   }
 }
 
-/// Eq. 3-7 transcribed directly, independent of core/planar/sso.cpp: the paper's SSO cycle on a mesh.
+/// Eq. 3-7 transcribed directly, independent of core/planar/sso.cpp: the paper's SSO cycle on a
+/// mesh.
 std::vector<Vec2> paper_cycle_by_hand(const Mesh& m) {
   const size_t ne = m.num_elements();
   std::vector<std::vector<Vec2>> deformed(ne);
@@ -238,7 +241,8 @@ TEST(SmootherSso, ThreadCountDoesNotChangeBits) {
       results.push_back(s.mesh().points);
     }
     for (size_t k = 1; k < results.size(); ++k)
-      ASSERT_EQ(std::memcmp(results[0].data(), results[k].data(), results[0].size() * sizeof(Vec3)), 0);
+      ASSERT_EQ(std::memcmp(results[0].data(), results[k].data(), results[0].size() * sizeof(Vec3)),
+                0);
   }
   omp_set_num_threads(saved);
 #else
@@ -259,7 +263,8 @@ TEST(SmootherSso, ReentrantCornerFoldsLaplaceNotSso) {
     SmoothOptions o = quick(v);
     o.stop.cycles = 20;
     Smoother s(m, o);
-    for (int c = 0; c < 20; ++c) EXPECT_EQ(s.step().invalid, 0u) << variant_name(v) << " cycle " << c;
+    for (int c = 0; c < 20; ++c)
+      EXPECT_EQ(s.step().invalid, 0u) << variant_name(v) << " cycle " << c;
   }
 }
 
@@ -331,7 +336,8 @@ TEST(SmootherSso, ExplainsFixedAndSingleFreeNodeElements) {
   SmoothOptions o;
   o.boundary.pins = {4};
   Smoother p(m, o);
-  for (const WorstElement& x : p.explain_worst(2)) EXPECT_EQ(x.verdict, WorstVerdict::AllNodesFixed);
+  for (const WorstElement& x : p.explain_worst(2))
+    EXPECT_EQ(x.verdict, WorstVerdict::AllNodesFixed);
 }
 
 TEST(SmootherSso, HistoryUndoAndReset) {

@@ -1,20 +1,20 @@
-// The Smoother's device plumbing (SmoothOptions::device, core/smoother/detail/smoother_device.cpp) without a GPU:
-// a CycleBackend that runs on the CPU (tests/support/cpu_cycle_backend.h) stands in for the CUDA device.
-// Its cycles are the CPU Smoother's, so a Smoother running on it must give the plain CPU
-// Smoother's positions bit for bit and the same reports; any state the host changes without
-// sending it to the backend (positions, pins, options) shows as a difference. The backend counts
-// its calls, so the tests also assert when positions cross: once at the start, once at the end
-// of run(), and on a read after cycles.
+// The Smoother's device plumbing (SmoothOptions::device, core/smoother/detail/smoother_device.cpp)
+// without a GPU: a CycleBackend that runs on the CPU (tests/support/cpu_cycle_backend.h) stands in
+// for the CUDA device. Its cycles are the CPU Smoother's, so a Smoother running on it must give the
+// plain CPU Smoother's positions bit for bit and the same reports; any state the host changes
+// without sending it to the backend (positions, pins, options) shows as a difference. The backend
+// counts its calls, so the tests also assert when positions cross: once at the start, once at the
+// end of run(), and on a read after cycles.
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <random>
 
-#include "core/smoother/cycle_backend.h"
 #include "core/mesh/error.h"
+#include "core/smoother/cycle_backend.h"
+#include "core/smoother/smoother.h"
 #include "generate/generate.h"
 #include "generate/generate_surface.h"
-#include "core/smoother/smoother.h"
 #include "tests/support/cpu_cycle_backend.h"
 #include "tests/support/test_meshes.h"
 
@@ -31,7 +31,7 @@ std::vector<Mesh> device_meshes() {
         testing::grid_mesh({8, 7, testing::GridCells::Quads, 0.3, seed}));  // quadrilaterals
     out.push_back(
         testing::grid_mesh({8, 7, testing::GridCells::Triangles, 0.3, seed}));  // triangles
-    out.push_back(testing::honeycomb(4, 5, 0.25, seed));             // hexagons
+    out.push_back(testing::honeycomb(4, 5, 0.25, seed));                        // hexagons
   }
   MixedOptions m;
   m.target_elements = 300;

@@ -10,8 +10,8 @@
 #include <omp.h>
 #endif
 
-#include "generate/generate.h"
 #include "core/smoother/smoother.h"
+#include "generate/generate.h"
 
 namespace ms {
 namespace {

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <string>
 
-#include "core/mesh/error.h"
 #include "core/io/io.h"
+#include "core/mesh/error.h"
 #include "core/mesh/mesh.h"
 
 namespace ms::test {

@@ -50,8 +50,8 @@ Soup random_soup(int n, uint32_t seed) {
 double brute_force(const Soup& s, Vec3 p) {
   double best = std::numeric_limits<double>::infinity();
   for (size_t t = 0; t < s.tris.size(); t += 3) {
-    const Vec3 q =
-        closest_point_on_triangle(p, s.points[s.tris[t]], s.points[s.tris[t + 1]], s.points[s.tris[t + 2]]);
+    const Vec3 q = closest_point_on_triangle(p, s.points[s.tris[t]], s.points[s.tris[t + 1]],
+                                             s.points[s.tris[t + 2]]);
     best = std::min(best, norm(q - p));
   }
   return best;

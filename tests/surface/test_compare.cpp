@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "core/mesh/error.h"
-#include "generate/generate_surface.h"
 #include "core/surface/surface_distance.h"
+#include "generate/generate_surface.h"
 
 namespace ms {
 namespace {
@@ -77,7 +77,8 @@ TEST(Compare, SphereAgainstFinerSphereBelowChordError) {
   coarse_o.subdivisions = 1;
   fine_o.subdivisions = 3;
   coarse_o.jitter = fine_o.jitter = 0;
-  const Mesh coarse = generate_noisy_sphere(coarse_o).mesh, fine = generate_noisy_sphere(fine_o).mesh;
+  const Mesh coarse = generate_noisy_sphere(coarse_o).mesh,
+             fine = generate_noisy_sphere(fine_o).mesh;
   const double sc = chord_error(coarse), sf = chord_error(fine);
   SurfaceDistanceOptions dense;
   dense.spacing_fraction = 0.02;

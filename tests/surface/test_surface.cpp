@@ -1,16 +1,16 @@
-// The surface cycle (SSO-QEM, core/surface/sso_surface.h): equivalence with the planar engine on a planar
-// mesh placed anywhere in space, the sphere staying within its chord error, feature lines kept,
-// validity (orientation), pinned nodes, the geometric guard.
+// The surface cycle (SSO-QEM, core/surface/sso_surface.h): equivalence with the planar engine on a
+// planar mesh placed anywhere in space, the sphere staying within its chord error, feature lines
+// kept, validity (orientation), pinned nodes, the geometric guard.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
 #include <random>
 
-#include "core/surface/features.h"
-#include "generate/generate_surface.h"
 #include "core/smoother/smoother.h"
+#include "core/surface/features.h"
 #include "core/surface/sso_surface.h"
+#include "generate/generate_surface.h"
 #include "tests/support/test_meshes.h"
 
 namespace ms {
@@ -27,7 +27,8 @@ struct Rigid {
   }
   Vec3 inverse(Vec3 p) const {
     const Vec3 q = p - t;
-    return {r[0][0] * q.x + r[1][0] * q.y + r[2][0] * q.z, r[0][1] * q.x + r[1][1] * q.y + r[2][1] * q.z,
+    return {r[0][0] * q.x + r[1][0] * q.y + r[2][0] * q.z,
+            r[0][1] * q.x + r[1][1] * q.y + r[2][1] * q.z,
             r[0][2] * q.x + r[1][2] * q.y + r[2][2] * q.z};
   }
 };
@@ -86,15 +87,16 @@ TEST(SurfaceSso, PlanarMeshInSpaceMatchesPlanarEngine) {
         std::vector<uint8_t> movable(c.mesh.num_nodes());
         for (size_t i = 0; i < movable.size(); ++i) movable[i] = c.mesh.is_fixed(i) ? 0 : 1;
         for (size_t i = 0; i < movable.size(); ++i)
-          ASSERT_EQ(sso.movable()[i], movable[i]) << c.name << " node " << i << " kind "
-                                                  << int(sso.features().kind(i));
+          ASSERT_EQ(sso.movable()[i], movable[i])
+              << c.name << " node " << i << " kind " << int(sso.features().kind(i));
         Mesh planar = c.mesh;
         const std::vector<uint32_t> slots = incidence_corner_slots(planar);
         SsoCycleBuffers buffers;
         std::vector<Vec2> out;
         for (int cycle = 0; cycle < 10; ++cycle) {
           sso_cycle_positions(planar, slots, o.cycle, movable, buffers, out);
-          for (size_t i = 0; i < out.size(); ++i) planar.points[i].x = out[i].x, planar.points[i].y = out[i].y;
+          for (size_t i = 0; i < out.size(); ++i)
+            planar.points[i].x = out[i].x, planar.points[i].y = out[i].y;
           const SurfaceCycleReport r = sso.cycle(surface);
           EXPECT_EQ(r.flat_elements, surface.num_elements());
         }
@@ -176,8 +178,8 @@ TEST(SurfaceSso, HoledBlockFeatureNodesStayOnTheirLines) {
     if (std::fabs(std::hypot(s.x, s.y) - bo.hole_radius) < 1e-9 &&
         std::fabs(std::hypot(t.x, t.y) - bo.hole_radius) < 1e-9) {
       const Vec3 axis_point{0, 0, s.z};
-      innermost_rim_chord =
-          std::min(innermost_rim_chord, norm(closest_point_on_segment(axis_point, s, t) - axis_point));
+      innermost_rim_chord = std::min(innermost_rim_chord,
+                                     norm(closest_point_on_segment(axis_point, s, t) - axis_point));
     }
   }
   EXPECT_LT(innermost_rim_chord, bo.hole_radius);
@@ -267,8 +269,9 @@ TEST(SurfaceSso, GeometricGuardBoundsOriginalNodeDeviation) {
     double best = 1e300;
     for (size_t e = 0; e < m.num_elements(); ++e) {
       const uint32_t* v = m.element(e);
-      best = std::min(best, norm(closest_point_on_triangle(p, m.points[v[0]], m.points[v[1]],
-                                                           m.points[v[2]]) - p));
+      best = std::min(
+          best,
+          norm(closest_point_on_triangle(p, m.points[v[0]], m.points[v[1]], m.points[v[2]]) - p));
     }
     worst = std::max(worst, best);
   }

@@ -6,15 +6,16 @@
 
 #include <algorithm>
 
-#include "generate/generate_surface.h"
 #include "core/surface/surface_finish.h"
+#include "generate/generate_surface.h"
 
 namespace ms {
 namespace {
 
 double min_quality(const Mesh& m) {
   double q = 2;
-  for (size_t e = 0; e < m.num_elements(); ++e) q = std::min(q, element_quality(m, e, Metric::Auto));
+  for (size_t e = 0; e < m.num_elements(); ++e)
+    q = std::min(q, element_quality(m, e, Metric::Auto));
   return q;
 }
 
@@ -23,8 +24,9 @@ double distance_to(const Mesh& m, Vec3 p) {
   double best = 1e300;
   for (size_t e = 0; e < m.num_elements(); ++e) {
     const uint32_t* v = m.element(e);
-    best = std::min(best, norm(closest_point_on_triangle(p, m.points[v[0]], m.points[v[1]],
-                                                         m.points[v[2]]) - p));
+    best = std::min(
+        best,
+        norm(closest_point_on_triangle(p, m.points[v[0]], m.points[v[1]], m.points[v[2]]) - p));
   }
   return best;
 }
@@ -78,8 +80,9 @@ TEST(SurfaceFinish, KeepsTheGeometricGuardsSamplesWithinTheLimit) {
     for (size_t e = 0; e < m.num_elements(); ++e) {
       const uint32_t* v = m.element(e);
       const uint32_t* w = original.element(e);
-      EXPECT_LE(distance_to(original, (1.0 / 3) * (m.points[v[0]] + m.points[v[1]] + m.points[v[2]])),
-                limit);
+      EXPECT_LE(
+          distance_to(original, (1.0 / 3) * (m.points[v[0]] + m.points[v[1]] + m.points[v[2]])),
+          limit);
       for (int i = 0; i < 3; ++i) {
         EXPECT_LE(distance_to(original, 0.5 * (m.points[v[i]] + m.points[v[(i + 1) % 3]])), limit);
         EXPECT_LE(distance_to(m, 0.5 * (original.points[w[i]] + original.points[w[(i + 1) % 3]])),

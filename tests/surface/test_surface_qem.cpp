@@ -23,7 +23,7 @@ TEST(SurfaceQuadric, PlaneQuadricIsSquaredDistance) {
   sum += xy;
   EXPECT_NEAR(sum.evaluate({2, 2, 7}), 36.0 + 4.5, 1e-13);
   EXPECT_NEAR(sum.evaluate({1, 0, 1}), 0.0, 1e-15);  // on both planes
-  EXPECT_DOUBLE_EQ(sum.trace_a(), 2.0);  // two unit normals
+  EXPECT_DOUBLE_EQ(sum.trace_a(), 2.0);              // two unit normals
 }
 
 // The corner of a cube: three quads in the planes x = 0, y = 0, z = 0 around node 0, outward
@@ -88,7 +88,8 @@ TEST(SurfaceQem, ClosedFormKMatchesGoldenSection) {
     const QemShrink s = qem_shrink_factor(c, d.data(), qp.data(), n, 1.0, 0.0, 1e300);
     ASSERT_FALSE(s.flat);
     const double k_numeric = golden_section_min(energy, -50, 50);
-    EXPECT_NEAR(s.k_qem, k_numeric, 1e-6 * std::max(1.0, std::fabs(k_numeric))) << "trial " << trial;
+    EXPECT_NEAR(s.k_qem, k_numeric, 1e-6 * std::max(1.0, std::fabs(k_numeric)))
+        << "trial " << trial;
     // The parabola's coefficients reproduce E.
     for (double k : {-1.0, 0.0, 0.5, 2.0})
       EXPECT_NEAR(s.alpha * k * k + 2 * s.beta * k + s.gamma, energy(k), 1e-9 * (1 + energy(k)));
@@ -108,7 +109,8 @@ TEST(SurfaceQem, DeformedElementMinimisesItsQuadricError) {
       p[i].y += u(rng);
       p[i].z = 0.5 * (p[i].x * p[i].x + p[i].y * p[i].y);
       for (int plane = 0; plane < 5; ++plane)
-        q[i] += Quadric::plane(normalized(Vec3{-p[i].x, -p[i].y, 1} + 0.3 * random_unit(rng)), p[i]);
+        q[i] +=
+            Quadric::plane(normalized(Vec3{-p[i].x, -p[i].y, 1} + 0.3 * random_unit(rng)), p[i]);
       qp[i] = &q[i];
     }
     SsoCycleParams params;

@@ -6,9 +6,9 @@
 #include <random>
 
 #include "core/mesh/error.h"
-#include "generate/generate_surface.h"
 #include "core/smoother/smoother.h"
 #include "core/surface/sso_surface.h"
+#include "generate/generate_surface.h"
 #include "tests/support/test_meshes.h"
 
 namespace ms {

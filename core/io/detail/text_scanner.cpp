@@ -25,9 +25,7 @@ size_t find_control_byte(std::string_view text) {
   // Blocks of 64 bytes tested without an early exit, so the compiler vectorises the test (this
   // runs over every byte of every text file); only a block that holds a bad byte is searched.
   constexpr size_t kBlock = 64;
-  const auto bad = [](unsigned char c) {
-    return c < 0x20 && c != '\t' && c != '\n' && c != '\r';
-  };
+  const auto bad = [](unsigned char c) { return c < 0x20 && c != '\t' && c != '\n' && c != '\r'; };
   const unsigned char* p = reinterpret_cast<const unsigned char*>(text.data());
   const size_t n = text.size();
   for (size_t start = 0; start < n; start += kBlock) {

@@ -198,9 +198,10 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
   // block (the deform reports its elements in order), the chunk sums in order at the end,
   // exactly as mean_and_min sums.
   if (check.summary && blocks.block_elements % kQualitySumChunk != 0)
-    throw std::invalid_argument("sso_cycle_blocked: a quality summary needs blocks of a multiple of " +
-                                std::to_string(kQualitySumChunk) + " elements, not " +
-                                std::to_string(blocks.block_elements));
+    throw std::invalid_argument(
+        "sso_cycle_blocked: a quality summary needs blocks of a multiple of " +
+        std::to_string(kQualitySumChunk) + " elements, not " +
+        std::to_string(blocks.block_elements));
   const size_t chunks = (ne + kQualitySumChunk - 1) / kQualitySumChunk;
   buffers.quality_chunks.assign(check.summary ? chunks : 0, QualityChunk{});
   QualityChunk* chunk_sums = buffers.quality_chunks.data();
@@ -239,8 +240,7 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
     // gathers read a copy's weight at the copy's own index. Through node_elems, the weights of a
     // seam node's elements lay anywhere in the mesh (reading weights as a constant ran the
     // paper's cycle 23 % faster; this layout gains about 15 %).
-    double* weight_scratch =
-        unit ? nullptr : buffers.weight_scratch[size_t(thread_index())].data();
+    double* weight_scratch = unit ? nullptr : buffers.weight_scratch[size_t(thread_index())].data();
     // Dynamic: blocks differ in cost (seam copies, element kinds), and no result depends on
     // which thread takes which block.
 #pragma omp for schedule(dynamic, 1)
@@ -263,8 +263,7 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
           chunk_sums[c0 / kQualitySumChunk] = chunk;
         }
       } else {
-        invalid += pass.deform(first, last, copy_place, weight_place, valid,
-                               [](size_t, double) {});
+        invalid += pass.deform(first, last, copy_place, weight_place, valid, [](size_t, double) {});
       }
       // The seam nodes' copies to the shared buffer, and the block's interior nodes, while
       // their copies are in cache.

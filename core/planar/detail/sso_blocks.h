@@ -1,30 +1,31 @@
 // The planar SSO cycle (Algorithm 1) in cache-sized blocks of elements. The plain cycle
-// (core/planar/sso.h) deforms every element into a per-corner buffer, then gathers every node from it:
-// the buffer (16 bytes per corner, 43 MB on the paper's Table 4 mesh) goes to memory and back,
+// (core/planar/sso.h) deforms every element into a per-corner buffer, then gathers every node from
+// it: the buffer (16 bytes per corner, 43 MB on the paper's Table 4 mesh) goes to memory and back,
 // most of a cycle's traffic on a machine whose cores wait on memory. Here the elements are cut
 // into blocks of consecutive elements; a node all of whose elements lie in one block (an
-// "interior" node: most nodes, when the mesh is numbered for locality, core/mesh/reorder.h) is gathered
-// right after its block is deformed, from a per-thread scratch buffer that stays in cache. Only
-// the copies of "seam" nodes, whose elements lie in several blocks, go to a shared buffer, gathered
-// after all blocks. Every node sums the same copies in the same CSR order as sso_gather_nodes, so
-// the positions are the plain cycle's bit for bit, for any thread count and any block size.
+// "interior" node: most nodes, when the mesh is numbered for locality, core/mesh/reorder.h) is
+// gathered right after its block is deformed, from a per-thread scratch buffer that stays in cache.
+// Only the copies of "seam" nodes, whose elements lie in several blocks, go to a shared buffer,
+// gathered after all blocks. Every node sums the same copies in the same CSR order as
+// sso_gather_nodes, so the positions are the plain cycle's bit for bit, for any thread count and
+// any block size.
 #pragma once
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
-#include "core/planar/boundary.h"
 #include "core/mesh/geometry.h"
 #include "core/mesh/mesh.h"
+#include "core/planar/boundary.h"
 #include "core/planar/sso.h"
 #include "core/quality/stats.h"
 
 namespace ms {
 
-/// Elements per block: mean_and_min's summing chunk (core/quality/stats.h), so that a block's quality sum
-/// is that chunk's and the check needs no quality array. The deformed copies of a block of
-/// triangles (about 3 per element, 16 bytes each) take 384 KiB, inside a core's L2 cache, and a
+/// Elements per block: mean_and_min's summing chunk (core/quality/stats.h), so that a block's
+/// quality sum is that chunk's and the check needs no quality array. The deformed copies of a block
+/// of triangles (about 3 per element, 16 bytes each) take 384 KiB, inside a core's L2 cache, and a
 /// block of 8192 triangles in a local numbering leaves about 5 % of the nodes on seams.
 constexpr uint32_t kSsoBlockElements = uint32_t(kQualitySumChunk);
 
@@ -55,7 +56,9 @@ struct SsoBlocks {
   std::vector<uint32_t> lone_nodes;  ///< nodes in no element (they keep their position)
   uint32_t scratch_corners = 0;      ///< the most corners of one block
 
-  size_t num_blocks() const { return block_node_offsets.empty() ? 0 : block_node_offsets.size() - 1; }
+  size_t num_blocks() const {
+    return block_node_offsets.empty() ? 0 : block_node_offsets.size() - 1;
+  }
   size_t seam_corners() const { return seam_offsets.empty() ? 0 : seam_offsets.back(); }
 };
 
@@ -77,7 +80,7 @@ struct SsoBlockBuffers {
   /// Without unit weights: each copy's eq. 7 weight, beside scratch and seam.
   std::vector<std::vector<double>> weight_scratch;
   std::vector<double> seam_weight;
-  std::vector<MoveSummary> moves;          ///< per block, then per chunk of seam nodes
+  std::vector<MoveSummary> moves;            ///< per block, then per chunk of seam nodes
   std::vector<QualityChunk> quality_chunks;  ///< the check's sum and minimum per summing chunk
 };
 

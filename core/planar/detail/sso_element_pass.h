@@ -1,10 +1,10 @@
 // The per-element half of an SSO cycle (Algorithm 1, step 2: every element deformed on its own,
 // eq. 3-6, with its eq. 7 weight), and the per-element check of a state (validity and quality),
-// over a range of elements. Shared by the cycle in element order (core/planar/sso.cpp) and the blocked
-// cycle (core/planar/detail/sso_blocks.cpp), which differ only in where the deformed corners are stored: the
-// caller passes that as `place(corner)`, the address of a corner's copy, consecutive for
-// consecutive corners (the lane kernels write a block's corners from place(first corner) on).
-// Internal to core.
+// over a range of elements. Shared by the cycle in element order (core/planar/sso.cpp) and the
+// blocked cycle (core/planar/detail/sso_blocks.cpp), which differ only in where the deformed
+// corners are stored: the caller passes that as `place(corner)`, the address of a corner's copy,
+// consecutive for consecutive corners (the lane kernels write a block's corners from place(first
+// corner) on). Internal to core.
 #pragma once
 #include <algorithm>
 #include <array>
@@ -13,13 +13,15 @@
 
 #include "core/detail/corner_scratch.h"
 #include "core/mesh/mesh.h"
-#include "core/planar/sso.h"
 #include "core/planar/detail/sso_triangle.h"
 #include "core/planar/detail/triangle_lanes.h"
+#include "core/planar/sso.h"
 
 namespace ms::detail {
 
-inline bool radius_ratio_metric(Metric m) { return m == Metric::Auto || m == Metric::RadiusRatio; }
+inline bool radius_ratio_metric(Metric m) {
+  return m == Metric::Auto || m == Metric::RadiusRatio;
+}
 
 /// Every weight is 1 (the gather can skip the weight reads: 1 * x == x, and counts sum exactly).
 inline bool unit_weights(const SsoCycleParams& params) {
@@ -73,7 +75,8 @@ class ElementPass {
     auto mean_ratio_for_quads = [](Metric m) {
       return radius_ratio_metric(m) || m == Metric::MeanRatio;
     };
-    quad_kernel_ = mean_ratio_for_quads(params.metric) && mean_ratio_for_quads(params.lambda_metric);
+    quad_kernel_ =
+        mean_ratio_for_quads(params.metric) && mean_ratio_for_quads(params.lambda_metric);
     need_q_after_ = params.weights == WeightMode::QualityGain;
     weighted_ = !unit_weights(params);
   }
@@ -81,12 +84,12 @@ class ElementPass {
   /// Deforms elements first .. last - 1 (first a multiple of kTriangleLanes): corner c's shrunk
   /// copy goes to *place(c), c an index into elem_nodes, and (without unit weights) its element's
   /// eq. 7 weight to *weight_place(c), consecutive for consecutive corners as place is; the gathers
-  /// read a copy's weight where they read the copy. With `valid` not null, also checks the positions deformed, for free: valid[e]
-  /// = polygon_is_valid and add_quality(e, q), q the element's quality under params.metric (the
-  /// deform computes it anyway). Blocks of kTriangleLanes triangles or quadrilaterals go through
-  /// the lane kernels (the same bits as sso_deform_triangle / sso_deform, polygon_is_valid and the
-  /// quality), any other block element by element. Returns the number of invalid elements (0
-  /// without `valid`).
+  /// read a copy's weight where they read the copy. With `valid` not null, also checks the
+  /// positions deformed, for free: valid[e] = polygon_is_valid and add_quality(e, q), q the
+  /// element's quality under params.metric (the deform computes it anyway). Blocks of
+  /// kTriangleLanes triangles or quadrilaterals go through the lane kernels (the same bits as
+  /// sso_deform_triangle / sso_deform, polygon_is_valid and the quality), any other block element
+  /// by element. Returns the number of invalid elements (0 without `valid`).
   template <class Place, class WeightPlace, class AddQuality>
   size_t deform(size_t first, size_t last, Place&& place, WeightPlace&& weight_place,
                 uint8_t* valid, AddQuality&& add_quality) const {
@@ -218,8 +221,12 @@ class ElementPass {
   double weight_of(double q_before, double q_after) const {
     double w = 1.0;
     switch (params_.weights) {
-      case WeightMode::QualityGain: w = q_after - q_before; break;
-      case WeightMode::Equal: w = 1.0; break;
+      case WeightMode::QualityGain:
+        w = q_after - q_before;
+        break;
+      case WeightMode::Equal:
+        w = 1.0;
+        break;
       case WeightMode::OneMinusQ:
         w = std::pow(std::max(0.0, 1.0 - q_before), params_.eta);
         break;

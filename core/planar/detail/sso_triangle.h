@@ -66,8 +66,8 @@ inline void sso_deform_triangle(const Vec2* p, double sigma, Vec2* shrunk, doubl
   shrunk[2] = c + k * (s2 - cs);
   if (q_after) {
     const Vec2 e0 = shrunk[2] - shrunk[1], e1 = shrunk[0] - shrunk[2], e2 = shrunk[1] - shrunk[0];
-    *q_after = radius_ratio_from_sides(norm(e0), norm(e1), norm(e2),
-                                       cross(e2, shrunk[2] - shrunk[0]));
+    *q_after =
+        radius_ratio_from_sides(norm(e0), norm(e1), norm(e2), cross(e2, shrunk[2] - shrunk[0]));
   }
 }
 

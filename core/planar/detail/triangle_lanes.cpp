@@ -42,8 +42,12 @@ void store_verdicts(const double* ok, uint8_t* valid) {
 }
 
 // std::max(a, b) and std::min(a, b) exactly: (a < b) ? b : a and (b < a) ? b : a.
-inline double max_of(double a, double b) { return a < b ? b : a; }
-inline double min_of(double a, double b) { return b < a ? b : a; }
+inline double max_of(double a, double b) {
+  return a < b ? b : a;
+}
+inline double min_of(double a, double b) {
+  return b < a ? b : a;
+}
 
 // radius_ratio_from_sides (core/planar/detail/sso_triangle.h) as selects.
 inline double radius_ratio_lane(double la, double lb, double lc, double area2) {
@@ -73,8 +77,8 @@ bool cpu_has_avx512_lanes() {
 #endif
 }
 
-// Machines with AVX-512 take the AVX-512 kernel (core/planar/detail/triangle_lanes_avx512.cpp), so no clone
-// for them here.
+// Machines with AVX-512 take the AVX-512 kernel (core/planar/detail/triangle_lanes_avx512.cpp), so
+// no clone for them here.
 MS_LANE_CLONES_BELOW_AVX512
 void sso_deform_triangle_lanes_portable(const LaneCorners& in, double sigma, LaneOutput out,
                                         double* q_before, double* q_after, uint8_t* valid) {
@@ -113,10 +117,10 @@ void sso_deform_triangle_lanes_portable(const LaneCorners& in, double sigma, Lan
     const double e01x = s1x - s0x, e01y = s1y - s0y;
     const double e12x = s2x - s1x, e12y = s2y - s1y;
     const double e20x = s0x - s2x, e20y = s0y - s2y;
-    const double l_stretched = (((0.0 + std::sqrt(e01x * e01x + e01y * e01y)) +
-                                 std::sqrt(e12x * e12x + e12y * e12y)) +
-                                std::sqrt(e20x * e20x + e20y * e20y)) /
-                               3.0;
+    const double l_stretched =
+        (((0.0 + std::sqrt(e01x * e01x + e01y * e01y)) + std::sqrt(e12x * e12x + e12y * e12y)) +
+         std::sqrt(e20x * e20x + e20y * e20y)) /
+        3.0;
     const double ratio = l_mean / l_stretched;  // computed in every lane, used where defined
     const double k = l_stretched > 0 ? ratio : 1.0;
     // A triangle of zero perimeter stays as it is.
@@ -141,13 +145,13 @@ void sso_deform_triangle_lanes_portable(const LaneCorners& in, double sigma, Lan
     const double e0x = shrunk->x[2][l] - shrunk->x[1][l], e0y = shrunk->y[2][l] - shrunk->y[1][l];
     const double e1x = shrunk->x[0][l] - shrunk->x[2][l], e1y = shrunk->y[0][l] - shrunk->y[2][l];
     const double e2x = shrunk->x[1][l] - shrunk->x[0][l], e2y = shrunk->y[1][l] - shrunk->y[0][l];
-    const double area2 = e2x * (shrunk->y[2][l] - shrunk->y[0][l]) -
-                         e2y * (shrunk->x[2][l] - shrunk->x[0][l]);
+    const double area2 =
+        e2x * (shrunk->y[2][l] - shrunk->y[0][l]) - e2y * (shrunk->x[2][l] - shrunk->x[0][l]);
     // For a kept (zero-perimeter) triangle this is its own radius ratio, q_before, as the
     // scalar kernel's early return gives.
-    q_after[l] = radius_ratio_lane(std::sqrt(e0x * e0x + e0y * e0y),
-                                   std::sqrt(e1x * e1x + e1y * e1y),
-                                   std::sqrt(e2x * e2x + e2y * e2y), area2);
+    q_after[l] =
+        radius_ratio_lane(std::sqrt(e0x * e0x + e0y * e0y), std::sqrt(e1x * e1x + e1y * e1y),
+                          std::sqrt(e2x * e2x + e2y * e2y), area2);
   }
 }
 
@@ -174,12 +178,14 @@ void sso_deform_triangle_lane_pair(const LaneBlock* pair, double sigma) {
 
 namespace {
 
-// The regular quadrilateral's corner from core/quality/quality.cpp's own table (not recomputed here: a
-// constant-folded cosine could differ from the library's in the last bit).
+// The regular quadrilateral's corner from core/quality/quality.cpp's own table (not recomputed
+// here: a constant-folded cosine could differ from the library's in the last bit).
 struct QuadCorner {
   double cos, sin;
 };
-QuadCorner quad_corner() { return {regular_corner_cos(4), regular_corner_sin(4)}; }
+QuadCorner quad_corner() {
+  return {regular_corner_cos(4), regular_corner_sin(4)};
+}
 
 // mean_ratio(p, 4) of one lane, as selects: its loop stops at the first NaN minimum (then -1),
 // which `nan` keeps here instead.
@@ -210,8 +216,8 @@ inline double mean_ratio_quad_lane(const double* px, const double* py, double ca
 }  // namespace
 
 MS_LANE_CLONES
-void sso_deform_quad_lanes(const LaneCorners& in, double sigma, LaneOutput out,
-                           double* q_before, double* q_after, uint8_t* valid) {
+void sso_deform_quad_lanes(const LaneCorners& in, double sigma, LaneOutput out, double* q_before,
+                           double* q_after, uint8_t* valid) {
   const QuadCorner rc = quad_corner();
   QuadLanes lanes;
   QuadLanes* const shrunk = &lanes;

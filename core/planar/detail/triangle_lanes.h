@@ -1,11 +1,12 @@
 // The triangle kernels of the planar cycle, eight triangles at a time: the SSO of
-// core/planar/detail/sso_triangle.h and the validity test plus radius ratio of every quality pass. Each lane
-// performs exactly the scalar kernel's IEEE operations in the same order (branches become
+// core/planar/detail/sso_triangle.h and the validity test plus radius ratio of every quality pass.
+// Each lane performs exactly the scalar kernel's IEEE operations in the same order (branches become
 // selects, and sqrt and division are correctly rounded in vector registers too), so the results
 // are bit-identical to sso_deform_triangle, polygon_is_valid and radius_ratio. The compiler turns
 // the lane loops into AVX-512, AVX2 or SSE2 code, picked at run time for the machine; the SSO of
 // triangles also has a hand-written AVX-512 kernel, which the compiler's vectoriser does not
-// match (tests/planar/test_triangle_lanes.cpp checks every implementation against the scalar kernels).
+// match (tests/planar/test_triangle_lanes.cpp checks every implementation against the scalar
+// kernels).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -72,8 +73,8 @@ struct LaneBlock {
 /// roots and divisions.
 void sso_deform_triangle_lane_pair(const LaneBlock* pair, double sigma);
 
-// An AVX-512 kernel exists on x86-64 builds by GCC (core/planar/detail/triangle_lanes_avx512.cpp: it selects
-// the instruction set with GCC's target pragma).
+// An AVX-512 kernel exists on x86-64 builds by GCC (core/planar/detail/triangle_lanes_avx512.cpp:
+// it selects the instruction set with GCC's target pragma).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define MS_TRIANGLE_LANES_AVX512 1
 #else
@@ -100,8 +101,8 @@ void check_triangle_lanes(const LaneCorners& in, uint8_t* valid, double* quality
 /// corners, the input's mean ratio (mean_ratio(p, 4), which is also element_quality of a planar
 /// quadrilateral under every metric the cycle's kernels take), the shrunk one's when q_after is
 /// not null, and polygon_is_valid of the input when valid is not null.
-void sso_deform_quad_lanes(const LaneCorners& in, double sigma, LaneOutput shrunk,
-                           double* q_before, double* q_after, uint8_t* valid = nullptr);
+void sso_deform_quad_lanes(const LaneCorners& in, double sigma, LaneOutput shrunk, double* q_before,
+                           double* q_after, uint8_t* valid = nullptr);
 
 /// True when elements first .. first + kTriangleLanes - 1 exist and are all quadrilaterals.
 inline bool quad_block(const Mesh& mesh, size_t first) {

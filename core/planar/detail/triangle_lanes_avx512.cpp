@@ -1,11 +1,11 @@
 // sso_deform_triangle_lanes written for AVX-512: one 512-bit register holds one quantity of all
-// eight lanes. The portable lane loop (core/planar/detail/triangle_lanes.cpp) is left to the compiler, and GCC
-// vectorises it with 256-bit registers even where 512 bits are available (the 32-bit node ids set
-// its vector width); on this machine's cores a 512-bit square root or division costs what a
-// 256-bit one does, and those are most of the kernel. Every lane performs the portable loop's
-// IEEE operations in the same order, each select written as the same comparison, so the bits
-// are the same (tests/planar/test_triangle_lanes.cpp runs both on the same triangles). Two blocks of
-// eight can go through at once, their operations interleaved: each block alone is a chain of
+// eight lanes. The portable lane loop (core/planar/detail/triangle_lanes.cpp) is left to the
+// compiler, and GCC vectorises it with 256-bit registers even where 512 bits are available (the
+// 32-bit node ids set its vector width); on this machine's cores a 512-bit square root or division
+// costs what a 256-bit one does, and those are most of the kernel. Every lane performs the portable
+// loop's IEEE operations in the same order, each select written as the same comparison, so the bits
+// are the same (tests/planar/test_triangle_lanes.cpp runs both on the same triangles). Two blocks
+// of eight can go through at once, their operations interleaved: each block alone is a chain of
 // square roots and divisions, latency the core then hides with the other block's work.
 #include "core/planar/detail/triangle_lanes.h"
 
