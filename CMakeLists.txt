@@ -13,7 +13,7 @@ option(MESHSMOOTH_TESTS "Build the tests" ON)
 option(MESHSMOOTH_BENCH "Build the benchmarks" OFF)
 option(MESHSMOOTH_WERROR "Treat warnings as errors" ON)
 # Off until the one reformat commit is in (.git-blame-ignore-revs); then on, so CI keeps the format.
-option(MESHSMOOTH_FORMAT_CHECK "Run the ctest test 'format' (scripts/format --check)" OFF)
+option(MESHSMOOTH_FORMAT_CHECK "Run the ctest test 'format' (scripts/format --check)" ON)
 # AddressSanitizer and UBSan on every C++ target, any undefined behaviour fatal (make check).
 option(MESHSMOOTH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(MESHSMOOTH_CUDA "Build the CUDA backend (core/cuda) when nvcc is found" ON)
