@@ -8,7 +8,7 @@
 #include "app/cli/json_report.h"
 #include "core/smoother/option_table.h"
 #include "core/smoother/smoother.h"
-#include "tests/support/sso_test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms {
 namespace {
@@ -72,7 +72,8 @@ TEST(JsonReport, OptionsBlockHasEveryRowTyped) {
 }
 
 TEST(JsonReport, SmoothReportCarriesTheRun) {
-  const Mesh mesh = testing::perturbed_grid(8, 7, 0.3, 2, true);
+  const Mesh mesh = testing::grid_mesh(
+      {8, 7, testing::GridCells::MixedRandom, 0.3, 2, testing::GridLayout::UnitSquare, 1.0});
   SmoothOptions o;
   o.stop.cycles = 4;
   o.keep_history = false;

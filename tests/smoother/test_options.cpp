@@ -19,7 +19,7 @@
 #include "core/surface/features.h"
 #include "generate/generate_surface.h"
 #include "tests/support/cpu_cycle_backend.h"
-#include "tests/support/sso_test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms {
 namespace {
@@ -228,7 +228,8 @@ TEST(OptionTable, ValidateCatchesEveryNumericField) {
 }
 
 TEST(SmootherOptions, ConstructorAndSetOptionsRefuseInvalidOptions) {
-  const Mesh mesh = testing::perturbed_grid(6, 5, 0.3, 1, true);
+  const Mesh mesh = testing::grid_mesh(
+      {6, 5, testing::GridCells::MixedRandom, 0.3, 1, testing::GridLayout::UnitSquare, 1.0});
   SmoothOptions bad;
   bad.stop.cycles = -3;
   try {
@@ -270,7 +271,8 @@ std::string other_value(const OptionInfo& row, const SmoothOptions& o) {
 // change of a row marked rebuilds_constraints, and only then; afterwards the constraints are
 // those of a Smoother made with the new options.
 TEST(SmootherOptions, SetOptionsRebuildsConstraintsExactlyWhenNeeded) {
-  const Mesh mesh = testing::perturbed_grid(8, 7, 0.3, 1, false);
+  const Mesh mesh = testing::grid_mesh(
+      {8, 7, testing::GridCells::Quads, 0.3, 1, testing::GridLayout::UnitSquare, 1.0});
   SmoothOptions base;
   base.device = CycleDevice::Auto;  // cuda would look for a real device in the constructor
   base.keep_history = false;
