@@ -170,16 +170,16 @@ SsoBlocks build_sso_blocks(const Mesh& mesh, uint32_t block_elements) {
   return b;
 }
 
-SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
-                                  const SsoCycleParams& params, const std::vector<uint8_t>& movable,
-                                  const std::vector<Vec2>& positions, SsoBlockBuffers& buffers,
-                                  std::vector<Vec2>& out, const BoundarySlide* slide,
-                                  const SsoBlockCheck& check, std::vector<Vec3>* points) {
+namespace {
+
+// Sizes the cycle's buffers for `blocks` and the check asked for (no allocation once they have
+// grown to it): the seam copies and their weights, each thread's block scratch, the per-part move
+// sums, the validity verdicts and the quality summary's chunks.
+void size_cycle_buffers(const Mesh& mesh, const SsoBlocks& blocks, bool unit,
+                        const SsoBlockCheck& check, SsoBlockBuffers& buffers,
+                        std::vector<Vec2>& out) {
   const size_t ne = mesh.num_elements();
-  const long nblocks = long(blocks.num_blocks());
-  const long nseam = long(seam_chunks(blocks));
   out.resize(mesh.num_nodes());
-  const bool unit = detail::unit_weights(params);
   reserve_on_huge_pages(buffers.seam, blocks.seam_corners());
   buffers.seam.resize(blocks.seam_corners());
   buffers.seam_weight.resize(unit ? 0 : blocks.seam_corners());
@@ -188,12 +188,8 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
   for (std::vector<Vec2>& s : buffers.scratch) s.resize(blocks.scratch_corners);
   buffers.weight_scratch.resize(unit ? 0 : threads);
   for (std::vector<double>& s : buffers.weight_scratch) s.resize(blocks.scratch_corners);
-  buffers.moves.assign(size_t(nblocks + nseam), MoveSummary{});
-  uint8_t* valid = nullptr;
-  if (check.valid) {
-    check.valid->resize(ne);
-    valid = check.valid->data();
-  }
+  buffers.moves.assign(blocks.num_blocks() + seam_chunks(blocks), MoveSummary{});
+  if (check.valid) check.valid->resize(ne);
   // The summary: each chunk of kQualitySumChunk elements summed in element order inside its
   // block (the deform reports its elements in order), the chunk sums in order at the end,
   // exactly as mean_and_min sums.
@@ -204,6 +200,21 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
         std::to_string(blocks.block_elements));
   const size_t chunks = (ne + kQualitySumChunk - 1) / kQualitySumChunk;
   buffers.quality_chunks.assign(check.summary ? chunks : 0, QualityChunk{});
+}
+
+}  // namespace
+
+SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
+                                  const SsoCycleParams& params, const std::vector<uint8_t>& movable,
+                                  const std::vector<Vec2>& positions, SsoBlockBuffers& buffers,
+                                  std::vector<Vec2>& out, const BoundarySlide* slide,
+                                  const SsoBlockCheck& check, std::vector<Vec3>* points) {
+  const size_t ne = mesh.num_elements();
+  const long nblocks = long(blocks.num_blocks());
+  const long nseam = long(seam_chunks(blocks));
+  const bool unit = detail::unit_weights(params);
+  size_cycle_buffers(mesh, blocks, unit, check, buffers, out);
+  uint8_t* const valid = check.valid ? check.valid->data() : nullptr;
   QualityChunk* chunk_sums = buffers.quality_chunks.data();
   const bool summing = check.summary != nullptr;
 
