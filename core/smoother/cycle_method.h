@@ -64,7 +64,7 @@ class CycleMethod {
 /// SSO, or the tangential Laplacian for laplace; throws MeshError for the other baselines.
 std::unique_ptr<CycleMethod> make_cycle_method(SmoothMethod method, const Mesh& mesh);
 
-// One per file in core/smoother/detail/.
+// In core/smoother/detail/: one file per method (the two Laplacians share laplace_method.cpp).
 std::unique_ptr<CycleMethod> make_planar_sso(const Mesh& mesh);
 std::unique_ptr<CycleMethod> make_surface_sso(const Mesh& mesh);
 std::unique_ptr<CycleMethod> make_laplace(const Mesh& mesh);
