@@ -17,10 +17,11 @@ test: build
 
 # Debug + ASan/UBSan unit tests (no editor window: the GL-free studio logic tests are in), then a
 # short fuzz run per parser. At -O1: at -O0 these tests took three times as long (545 s of test
-# time against 167 s; Release: 20 s).
+# time against 167 s; Release: 20 s). -g1: line tables are all the sanitizers' stack traces use,
+# and the build takes 28% less CPU than with -g.
 check:
 	@bash scripts/setup check
-	@cmake -S . -B $(BUILD)-check -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
+	@cmake -S . -B $(BUILD)-check -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g1 -O1" \
 	  -DMESHSMOOTH_SANITIZE=ON -DMESHSMOOTH_CUDA=OFF >/dev/null
 	@cmake --build $(BUILD)-check -j $(JOBS) --target meshsmooth_tests studio_logic_tests meshsmooth
 	cd $(BUILD)-check && ctest --output-on-failure -j $(JOBS) -LE slow
