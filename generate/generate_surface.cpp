@@ -91,8 +91,7 @@ double node_mean_edge(const Mesh& mesh, size_t i) {
 // the node keeps radius ratio >= floor (seen from its loaded normal, so a flip scores < 0), else
 // retried at half the amplitude, twice.
 void jitter_on_surface(Mesh& mesh, const std::vector<NodeFreedom>& freedom, double jitter,
-                       double radial_noise, SeededRandom& rng) {
-  constexpr double kFloor = 0.05;
+                       double radial_noise, double floor, SeededRandom& rng) {
   std::vector<uint32_t> order(mesh.num_nodes());
   for (size_t i = 0; i < order.size(); ++i) order[i] = uint32_t(i);
   rng.shuffle(order);
@@ -100,7 +99,7 @@ void jitter_on_surface(Mesh& mesh, const std::vector<NodeFreedom>& freedom, doub
   for (size_t i = 0; i < size.size(); ++i) size[i] = node_mean_edge(mesh, i);
   auto acceptable = [&](size_t i) {
     for (uint32_t j = mesh.node_elem_offsets[i]; j < mesh.node_elem_offsets[i + 1]; ++j)
-      if (!(element_quality(mesh, mesh.node_elems[j], Metric::RadiusRatio) >= kFloor)) return false;
+      if (!(element_quality(mesh, mesh.node_elems[j], Metric::RadiusRatio) >= floor)) return false;
     return true;
   };
   for (uint32_t i : order) {
@@ -174,7 +173,7 @@ GeneratedMesh generate_noisy_sphere(const NoisySphereOptions& o) {
     f.radius = o.radius;
   }
   SeededRandom rng(o.seed);
-  jitter_on_surface(m, freedom, o.jitter, o.radial_noise, rng);
+  jitter_on_surface(m, freedom, o.jitter, o.radial_noise, o.quality_floor, rng);
   validate_mesh(m, "noisy-sphere");
   return g;
 }
@@ -286,7 +285,7 @@ GeneratedMesh generate_holed_block(const HoledBlockOptions& o) {
   }
   validate_mesh(m, "holed-block");
   SeededRandom rng(o.seed);
-  jitter_on_surface(m, freedom, o.jitter, 0.0, rng);
+  jitter_on_surface(m, freedom, o.jitter, 0.0, o.quality_floor, rng);
   validate_mesh(m, "holed-block");
   return g;
 }
@@ -310,7 +309,8 @@ GeneratedMesh generate_jittered_surface(const Mesh& surface, const SurfaceJitter
   rng.shuffle(order);
   auto acceptable = [&](size_t i) {
     for (uint32_t j = m.node_elem_offsets[i]; j < m.node_elem_offsets[i + 1]; ++j)
-      if (!(element_quality(m, m.node_elems[j], Metric::RadiusRatio) >= 0.05)) return false;
+      if (!(element_quality(m, m.node_elems[j], Metric::RadiusRatio) >= o.quality_floor))
+        return false;
     return true;
   };
   for (uint32_t i : order) {

@@ -16,12 +16,15 @@ struct NoisySphereOptions {
   int subdivisions = 4;  ///< icosahedron split this many times: 20 * 4^s triangles (4: 5,120)
   double radius = 1.0;
   /// Tangential jitter of every node, fraction of its mean edge length (a move that would make
-  /// one of its triangles worse than radius ratio 0.05 or flip it is retried smaller). 0.45 takes
+  /// one of its triangles worse than quality_floor or flip it is retried smaller). 0.45 takes
   /// the mean radius ratio from 0.95 to 0.78 (seed 1, 5,120 triangles), minimum 0.05.
   double jitter = 0.45;
   /// Radial noise, fraction of the node's mean edge length, uniform in +-: 0 keeps every node on
   /// the sphere (then the mesh is within its chord error of the sphere).
   double radial_noise = 0.0;
+  /// A jitter move is kept only when every element of the node keeps at least this radius ratio
+  /// (0.05; 1e-4 plants slivers, whose normals are noise).
+  double quality_floor = 0.05;
 };
 /// A subdivided icosahedron projected onto the sphere, nodes jittered along the sphere.
 GeneratedMesh generate_noisy_sphere(const NoisySphereOptions& options);
@@ -36,6 +39,9 @@ struct HoledBlockOptions {
   /// wall, feature-edge nodes along their edge, the 8 box corners stay. 0.45: mean radius ratio
   /// 0.65, minimum 0.05 (seed 1, default size).
   double jitter = 0.45;
+  /// A jitter move is kept only when every element of the node keeps at least this radius ratio
+  /// (0.05; 1e-4 plants slivers, whose normals are noise).
+  double quality_floor = 0.05;
 };
 /// A square block [-w/2, w/2]^2 x [0, h] with a cylindrical hole of the given radius along z: 4
 /// planar outer walls, planar top and bottom faces, the cylinder wall; 90-degree feature edges at
@@ -52,10 +58,13 @@ struct SurfaceJitterOptions {
   /// Nodes on edges sharper than this (core/surface/features.h) and boundary nodes stay, so the
   /// input's sharp features are kept exactly.
   double feature_angle_deg = 30.0;
+  /// A jitter move is kept only when every element of the node keeps at least this radius ratio
+  /// (0.05; 1e-4 plants slivers, whose normals are noise).
+  double quality_floor = 0.05;
 };
 /// The input surface with its nodes jittered along it: each free node moved in its tangent plane
 /// and put back onto the input's triangles (closest point), a move kept when none of its elements
-/// falls below radius ratio 0.05 or flips. Same connectivity; every node on the input surface.
+/// falls below quality_floor or flips. Same connectivity; every node on the input surface.
 GeneratedMesh generate_jittered_surface(const Mesh& surface, const SurfaceJitterOptions& options);
 
 }  // namespace ms

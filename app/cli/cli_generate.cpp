@@ -44,11 +44,11 @@ const char* kKindsHelp =
     "hard-plate          the results-table triangle plate (about 14,000 triangles)\n"
     "default             the editor's default mesh (poor mixed mesh of 3- to 6-gons)\n"
     "noisy-sphere        surface: jittered icosphere; --size triangles (default 5120),\n"
-    "                    --distortion (jitter, default 0.45)\n"
+    "                    --distortion (jitter, default 0.45), --target-min (jitter floor, 0.05)\n"
     "holed-block         surface: block with a cylindrical hole, sharp edges; --size triangles\n"
-    "                    (default 4096), --distortion (jitter, default 0.45)\n"
+    "                    (default 4096), --distortion (jitter, default 0.45), --target-min\n"
     "jittered-surface    --surface FILE with its nodes jittered along it (sharp edges kept);\n"
-    "                    --distortion (jitter, default 0.45)";
+    "                    --distortion (jitter, default 0.45), --target-min (jitter floor)";
 
 // Rejects options that the kind does not take, naming the option and the ones it does take.
 void allow_only(const GenerateArgs& a, std::initializer_list<std::string> allowed) {
@@ -135,17 +135,18 @@ GeneratedMesh run_generator(const GenerateArgs& a) {
     return a.kind == "hard-plate" ? generate_hard_plate(a.seed) : generate_default_mesh(a.seed);
   }
   if (a.kind == "noisy-sphere") {
-    allow_only(a, {"--size", "--distortion"});
+    allow_only(a, {"--size", "--distortion", "--target-min"});
     NoisySphereOptions o;
     o.seed = a.seed;
     // 20 * 4^s triangles.
     if (sized)
       o.subdivisions = std::clamp(int(std::lround(std::log(a.size / 20.0) / std::log(4.0))), 0, 8);
     if (a.distortion) o.jitter = *a.distortion;
+    if (a.target_min) o.quality_floor = *a.target_min;
     return generate_noisy_sphere(o);
   }
   if (a.kind == "holed-block") {
-    allow_only(a, {"--size", "--distortion"});
+    allow_only(a, {"--size", "--distortion", "--target-min"});
     HoledBlockOptions o;
     o.seed = a.seed;
     // around = 8 L, radial = vertical = L: 64 L^2 triangles.
@@ -155,14 +156,16 @@ GeneratedMesh run_generator(const GenerateArgs& a) {
       o.radial = o.vertical = layers;
     }
     if (a.distortion) o.jitter = *a.distortion;
+    if (a.target_min) o.quality_floor = *a.target_min;
     return generate_holed_block(o);
   }
   if (a.kind == "jittered-surface") {
-    allow_only(a, {"--surface", "--distortion"});
+    allow_only(a, {"--surface", "--distortion", "--target-min"});
     if (a.surface.empty()) throw MeshError("generate jittered-surface: needs --surface FILE");
     SurfaceJitterOptions o;
     o.seed = a.seed;
     if (a.distortion) o.jitter = *a.distortion;
+    if (a.target_min) o.quality_floor = *a.target_min;
     return generate_jittered_surface(read_mesh(a.surface), o);
   }
   throw MeshError("generate: unknown kind '" + a.kind +
@@ -184,7 +187,9 @@ void setup(CLI::App& app) {
                   "interior jitter, fraction of the local edge length (quad-grid, plates)");
   cmd->add_option("--target-mean", a->target_mean,
                   "distort to this mean quality (curved-quad, mixed)");
-  cmd->add_option("--target-min", a->target_min, "planted worst quality (curved-quad)");
+  cmd->add_option("--target-min", a->target_min,
+                  "planted worst quality (curved-quad); the jitter's radius-ratio floor (surfaces, "
+                  "default 0.05)");
   cmd->add_option("--grading", a->grading,
                   "size ratio coarsest/finest towards holes and tooth roots (plate-unstructured)");
   cmd->add_option("--max-size", a->max_size, "largest polygon (mixed, 4..16)");

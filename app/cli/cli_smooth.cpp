@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -23,7 +24,7 @@ namespace {
 
 /// The smooth subcommand's own arguments; the smoothing options come from OptionFlags.
 struct SmoothArgs {
-  std::string in, out, report, pin_file;
+  std::string in, out, report, pin_file, feature_edges_file;
   std::string reorder = "auto";
   int threads = 0;
 };
@@ -51,6 +52,55 @@ std::vector<uint32_t> read_pin_file(const std::string& path, size_t num_nodes) {
           path, lineno,
           "node id " + tok + " out of range (mesh has " + std::to_string(num_nodes) + " nodes)");
     ids.push_back(uint32_t(id));
+  }
+  return ids;
+}
+
+/// True when a and b are consecutive corners of an element of `mesh` (topology built).
+bool is_mesh_edge(const Mesh& mesh, uint32_t a, uint32_t b) {
+  for (uint32_t j = mesh.node_elem_offsets[a]; j < mesh.node_elem_offsets[a + 1]; ++j) {
+    const uint32_t e = mesh.node_elems[j];
+    const uint32_t* v = mesh.element(e);
+    const int n = mesh.element_size(e);
+    for (int i = 0; i < n; ++i)
+      if ((v[i] == a && v[(i + 1) % n] == b) || (v[i] == b && v[(i + 1) % n] == a)) return true;
+  }
+  return false;
+}
+
+/// Feature edges from a file: two 0-based node ids per line (an edge of the mesh), `#` starts a
+/// comment, blank lines allowed. Returned flattened, as SurfaceOptions::feature_edges.
+std::vector<uint32_t> read_feature_edges_file(const std::string& path, const Mesh& mesh) {
+  std::ifstream f(path);
+  if (!f) throw file_error(path, 0, "cannot open feature-edge file");
+  std::vector<uint32_t> ids;
+  std::string line;
+  long long lineno = 0;
+  while (std::getline(f, line)) {
+    ++lineno;
+    const size_t hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::istringstream in(line);
+    std::string tok[3];
+    int count = 0;
+    while (count < 3 && in >> tok[count]) ++count;
+    if (count == 0) continue;
+    if (count != 2) throw file_error(path, lineno, "expected two node ids (0-based) per line");
+    uint32_t edge[2];
+    for (int k = 0; k < 2; ++k) {
+      if (tok[k].find_first_not_of("0123456789") != std::string::npos || tok[k].size() > 12)
+        throw file_error(path, lineno, "not a node id (0-based): '" + tok[k] + "'");
+      const unsigned long long id = std::stoull(tok[k]);
+      if (id >= mesh.num_nodes())
+        throw file_error(path, lineno,
+                         "node id " + tok[k] + " out of range (mesh has " +
+                             std::to_string(mesh.num_nodes()) + " nodes)");
+      edge[k] = uint32_t(id);
+    }
+    if (!is_mesh_edge(mesh, edge[0], edge[1]))
+      throw file_error(path, lineno,
+                       "nodes " + tok[0] + " and " + tok[1] + " are not joined by an edge");
+    ids.insert(ids.end(), {edge[0], edge[1]});
   }
   return ids;
 }
@@ -84,6 +134,12 @@ void print_summary(const SmoothOptions& o, const QualitySummary& before,
                method_name(o.method), variant.c_str(), before.mean, after.mean, before.min,
                after.min, rep.initial_invalid, rep.invalid_after, rep.cycles.size(), where.c_str(),
                rep.seconds, tangle.c_str());
+  const ToleranceReport& t = rep.tolerance;
+  if (t.ran && t.elements_over > 0)
+    std::fprintf(stderr,
+                 "meshsmooth: tolerance %.4g mean edge lengths: %zu elements were over it after "
+                 "the passes; %zu node moves pulled back in %d rounds\n",
+                 o.surface.max_deviation, t.elements_over, t.nodes_pulled_back, t.rounds);
 }
 
 void run_smooth(const SmoothArgs& a, const OptionFlags& flags) {
@@ -101,6 +157,8 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags) {
                       std::to_string(mesh.num_nodes()) + " nodes)");
   if (!a.pin_file.empty())
     for (uint32_t id : read_pin_file(a.pin_file, mesh.num_nodes())) o.boundary.pins.push_back(id);
+  if (!a.feature_edges_file.empty())
+    o.surface.feature_edges = read_feature_edges_file(a.feature_edges_file, mesh);
   const Metric metric = o.metric;
   const QualityStats before = compute_quality_stats(mesh, metric);
   SmoothReport report;
@@ -121,6 +179,7 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags) {
     Mesh engine = apply_order(mesh, order);
     const std::vector<uint32_t> node_engine = renumbered_nodes(order);
     for (uint32_t& id : o.boundary.pins) id = node_engine[id];
+    for (uint32_t& id : o.surface.feature_edges) id = node_engine[id];
     user_mesh = std::move(mesh);
     mesh = std::move(engine);
   }
@@ -176,6 +235,8 @@ void setup(CLI::App& app) {
   auto flags = std::make_shared<OptionFlags>(cmd);
   cmd->add_option("--pin-file", a->pin_file,
                   "file of 0-based node ids to keep fixed, one per line (added to --pins)");
+  cmd->add_option("--feature-edges", a->feature_edges_file,
+                  "surfaces: file of feature edges kept as lines, two 0-based node ids per line");
   cmd->add_option("--report", a->report, "write a JSON report here");
   cmd->add_option("--threads", a->threads, "OpenMP threads (default: all; results identical)");
   cmd->add_option("--reorder", a->reorder,

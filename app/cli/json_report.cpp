@@ -182,6 +182,12 @@ nlohmann::json smooth_report_json(const SmoothReport& r) {
                  {"mean_before", p.mean_before}, {"mean_after", p.mean_after},
                  {"min_before", p.min_before},   {"min_after", p.min_after},
                  {"seconds", p.seconds},         {"ran", run.polished}};
+  const ToleranceReport& t = run.tolerance;
+  j["tolerance"] = {{"ran", t.ran},
+                    {"rounds", t.rounds},
+                    {"elements_over", t.elements_over},
+                    {"nodes_pulled_back", t.nodes_pulled_back},
+                    {"seconds", t.seconds}};
   nlohmann::json worst = nlohmann::json::array();
   for (const WorstElement& w : r.worst) worst.push_back(worst_json(w));
   j["worst"] = worst;

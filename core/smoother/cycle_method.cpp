@@ -13,6 +13,10 @@ FinishReport CycleMethod::finish(SmootherState&) {
   return f;
 }
 
+ToleranceReport CycleMethod::conclude(SmootherState&) {
+  return ToleranceReport{};
+}
+
 PolishReport CycleMethod::polish(SmootherState& state) {
   const SmoothOptions& o = state.options;
   return polish_mean(state.mesh, state.movable,

@@ -14,6 +14,7 @@
 #include "core/passes/polish.h"
 #include "core/planar/boundary.h"
 #include "core/smoother/options.h"
+#include "core/surface/tolerance.h"
 
 namespace ms {
 
@@ -39,6 +40,9 @@ class CycleMethod {
   virtual bool has_finish() const { return false; }
   /// The worst-element pass; without one, a skipped report.
   virtual FinishReport finish(SmootherState& state);
+  /// Brings the result within the geometric tolerance (surfaces: core/surface/tolerance.h); the
+  /// Smoother calls it once a run, after the passes. Default: nothing to do (ran = false).
+  virtual ToleranceReport conclude(SmootherState& state);
   /// Whether polish() applies: the mean-raising polish works in the plane.
   virtual bool has_polish() const { return true; }
   /// The mean-raising polish (core/passes/polish.h) with the state's metric and stretch.

@@ -267,8 +267,11 @@ std::vector<OptionInfo> build_table() {
           [](auto& o) -> auto& { return o.surface.feature_angle_deg; }, 0.0, 180.0)),
       rebuilding(real_row(
           "feature-min-quality",
-          "surfaces: feature edges only between elements of at least this radius ratio",
+          "surfaces: element normals judged for features from this radius ratio up",
           [](auto& o) -> auto& { return o.surface.feature_min_quality; }, 0.0, 1.0)),
+      rebuilding(int_row(
+          "feature-min-chain", "surfaces: fewest edges in a detected feature line",
+          [](auto& o) -> auto& { return o.surface.feature_min_chain; }, 1, 1000)),
       slider_span(real_row(
                       "max-deviation", "surfaces: geometric tolerance, mean edge lengths (0 = off)",
                       [](auto& o) -> auto& { return o.surface.max_deviation; }, 0.0, 10.0),

@@ -78,12 +78,16 @@ struct SurfaceOptions {
   /// Edges with a dihedral angle above this (degrees, 30, as surface tools) are feature lines:
   /// their nodes slide along them (core/surface/features.h).
   double feature_angle_deg = 30.0;
-  /// Edges are judged only between elements of at least this radius ratio (0 = every edge): a
-  /// sliver's normal is noise, and its dihedral angles make spurious feature lines.
-  double feature_min_quality = 0.0;
-  /// Geometric guard (SurfaceSsoOptions::max_deviation): tolerance as a fraction of the input's
-  /// mean edge length (0.0325, measured; 0 = off; off in the paper variant).
-  double max_deviation = 0.0325;
+  /// Element normals are trusted at this radius ratio or more (0.1; 0 = all): a sliver's normal
+  /// is noise; its edges are judged with the trusted normals behind it (FeatureOptions).
+  double feature_min_quality = 0.1;
+  /// Detected feature edges count only in chains of at least this many edges (3; 1 = all).
+  int feature_min_chain = 3;
+  /// Feature edges the user gives (node id pairs, flattened; `--feature-edges FILE`).
+  std::vector<uint32_t> feature_edges;
+  /// Geometric tolerance: the largest two-sided Hausdorff distance from the input, as `compare`
+  /// measures it, in input mean edge lengths (0.05; 0 = off; off in the paper variant).
+  double max_deviation = 0.05;
 };
 
 /// When run() stops.

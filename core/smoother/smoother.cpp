@@ -265,6 +265,12 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
   rep.was_tangled = rep.initial_invalid > 0;
   run_cycles(eff, rep, progress, cancel);
   run_passes(eff, rep);
+  {
+    positions_changed();
+    SmootherState s = state(eff);
+    rep.tolerance = cpu_method(eff.method).conclude(s);
+    if (rep.tolerance.ran) snapshot();
+  }
   mean_min_quality(mesh_, options_.metric, &rep.mean_after, &rep.min_after);
   rep.invalid_after = count_invalid_elements(mesh_);
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

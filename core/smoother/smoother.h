@@ -21,6 +21,7 @@
 #include "core/quality/quality.h"
 #include "core/smoother/option_table.h"
 #include "core/smoother/options.h"
+#include "core/surface/tolerance.h"
 
 namespace ms {
 
@@ -60,6 +61,7 @@ struct RunReport {
   int finish_rounds = 0;  ///< rounds of (finish pass, polish) run
   bool polished = false;  ///< the polish ran (after the finish pass)
   PolishReport polish;
+  ToleranceReport tolerance;  ///< surfaces: the result brought within max_deviation
   double mean_before = 0, min_before = 0;
   double mean_after = 0, min_after = 0;
   size_t invalid_after = 0;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "core/mesh/error.h"
 #include "core/quality/quality.h"
 
 namespace ms {
@@ -21,6 +23,40 @@ struct EdgeUse {
   uint32_t element;
 };
 
+uint64_t edge_key(uint32_t a, uint32_t b) {
+  return (uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+}
+
+}  // namespace
+
+namespace {
+
+/// Drops the feature edges (pairs in `edges`) of every connected chain with fewer than
+/// `min_edges` edges; `keep` marks edges kept whatever their chain (user-given, boundary).
+void drop_short_chains(size_t num_nodes, std::vector<uint32_t>& edges,
+                       const std::vector<uint8_t>& keep, int min_edges) {
+  const size_t ne = edges.size() / 2;
+  if (min_edges <= 1 || ne == 0) return;
+  // Union-find over nodes: the chains are the connected components of the feature edges.
+  std::vector<uint32_t> parent(num_nodes);
+  for (size_t i = 0; i < num_nodes; ++i) parent[i] = uint32_t(i);
+  auto root = [&](uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (size_t k = 0; k < ne; ++k) parent[root(edges[2 * k])] = root(edges[2 * k + 1]);
+  std::vector<uint32_t> chain_edges(num_nodes, 0);
+  for (size_t k = 0; k < ne; ++k) chain_edges[root(edges[2 * k])]++;
+  size_t out = 0;
+  for (size_t k = 0; k < ne; ++k)
+    if (keep[k] || int(chain_edges[root(edges[2 * k])]) >= min_edges) {
+      edges[2 * out] = edges[2 * k];
+      edges[2 * out + 1] = edges[2 * k + 1];
+      out++;
+    }
+  edges.resize(2 * out);
+}
+
 }  // namespace
 
 FeatureLines::FeatureLines(const Mesh& mesh, const FeatureOptions& options)
@@ -33,49 +69,96 @@ FeatureLines::FeatureLines(const Mesh& mesh, const FeatureOptions& options)
     const int n = mesh.element_size(e);
     for (int i = 0; i < n; ++i) {
       const uint32_t a = v[i], b = v[(i + 1) % n];
-      uses.push_back({(uint64_t(std::min(a, b)) << 32) | std::max(a, b), uint32_t(e)});
+      uses.push_back({edge_key(a, b), uint32_t(e)});
     }
   }
-  std::sort(uses.begin(), uses.end(),
-            [](const EdgeUse& s, const EdgeUse& t) { return s.key < t.key; });
+  std::sort(uses.begin(), uses.end(), [](const EdgeUse& s, const EdgeUse& t) {
+    return s.key < t.key || (s.key == t.key && s.element < t.element);
+  });
+  // The element across edge (a, b) from e, or e itself when the edge is open or non-manifold.
+  auto across = [&](uint32_t e, uint32_t a, uint32_t b) {
+    const uint64_t key = edge_key(a, b);
+    auto it = std::lower_bound(uses.begin(), uses.end(), key,
+                               [](const EdgeUse& u, uint64_t k) { return u.key < k; });
+    if (it + 1 >= uses.end() || (it + 1)->key != key ||
+        (it + 2 < uses.end() && (it + 2)->key == key))
+      return e;
+    return it->element == e ? (it + 1)->element : it->element;
+  };
 
-  std::vector<Vec3> normals(mesh.num_elements());
-  for (size_t e = 0; e < normals.size(); ++e) normals[e] = normalized(newell_normal(mesh, e));
+  std::vector<Vec3> area_normals(mesh.num_elements());
+  for (size_t e = 0; e < area_normals.size(); ++e) area_normals[e] = newell_normal(mesh, e);
+  // An element's normal is reliable when its shape is: a sliver's plane through three nearly
+  // collinear surface points is tilted by noise, so its dihedral angles say nothing.
+  std::vector<uint8_t> reliable(mesh.num_elements(), 1);
+  if (options.min_quality > 0)
+    for (size_t e = 0; e < reliable.size(); ++e)
+      reliable[e] = element_quality(mesh, e, Metric::RadiusRatio) >= options.min_quality;
+  // The normal seen from edge (a, b) on element e's side: e's own when reliable, else the
+  // area-weighted normal of the reliable elements across e's other edges (the surface just
+  // behind the sliver); zero when there is none, and then the edge is not judged.
+  auto side_normal = [&](uint32_t e, uint32_t a, uint32_t b) {
+    if (reliable[e]) return normalized(area_normals[e]);
+    Vec3 sum{};
+    const uint32_t* v = mesh.element(e);
+    const int n = mesh.element_size(e);
+    for (int i = 0; i < n; ++i) {
+      const uint32_t p = v[i], q = v[(i + 1) % n];
+      if (edge_key(p, q) == edge_key(a, b)) continue;
+      const uint32_t f = across(e, p, q);
+      if (f != e && reliable[f]) sum += area_normals[f];
+    }
+    return norm(sum) > 0 ? normalized(sum) : Vec3{};
+  };
   const double cos_feature = std::cos(options.feature_angle_deg * kPi / 180.0);
-  std::vector<double> quality;  // with a quality floor only: 0 judges every edge
-  if (options.min_quality > 0) {
-    quality.resize(mesh.num_elements());
-    for (size_t e = 0; e < quality.size(); ++e)
-      quality[e] = element_quality(mesh, e, Metric::RadiusRatio);
-  }
-  auto judged = [&](uint32_t e) { return quality.empty() || quality[e] >= options.min_quality; };
 
-  std::vector<std::vector<uint32_t>> line_neighbours(nn);
-  std::vector<uint8_t> fixed_boundary(nn, 0);
+  std::vector<uint8_t> fixed_boundary(nn, 0), keep;
   for (size_t i = 0; i < uses.size();) {
     size_t j = i;
     while (j < uses.size() && uses[j].key == uses[i].key) ++j;
     const uint32_t a = uint32_t(uses[i].key >> 32), b = uint32_t(uses[i].key & 0xffffffffu);
-    bool feature = false;
+    bool feature = false, kept = false;
     if (j - i == 1) {
       if (options.boundary_slides)
-        feature = true;
+        feature = kept = true;
       else
         fixed_boundary[a] = fixed_boundary[b] = 1;
-    } else if (j - i == 2) {
-      // Dihedral angle above the threshold <=> the normals' cosine below cos(threshold). A
-      // degenerate element (zero normal) has cosine 0 with anything: its edges count as
-      // features whenever the threshold is below 90 degrees, which keeps such nodes still.
-      feature = options.feature_angle_deg < 180.0 && judged(uses[i].element) &&
-                judged(uses[i + 1].element) &&
-                dot(normals[uses[i].element], normals[uses[i + 1].element]) < cos_feature;
+    } else if (j - i == 2 && options.feature_angle_deg < 180.0) {
+      // Dihedral angle above the threshold <=> the side normals' cosine below cos(threshold).
+      const Vec3 left = side_normal(uses[i].element, a, b);
+      const Vec3 right = side_normal(uses[i + 1].element, a, b);
+      feature = norm(left) > 0 && norm(right) > 0 && dot(left, right) < cos_feature;
     }
     if (feature) {
       edges_.insert(edges_.end(), {a, b});
-      line_neighbours[a].push_back(b);
-      line_neighbours[b].push_back(a);
+      keep.push_back(kept);
     }
     i = j;
+  }
+  drop_short_chains(nn, edges_, keep, options.min_chain_edges);
+  for (size_t k = 0; k + 1 < options.user_edges.size(); k += 2) {
+    const uint32_t a = options.user_edges[k], b = options.user_edges[k + 1];
+    const uint64_t key = edge_key(a, b);
+    if (!std::binary_search(uses.begin(), uses.end(), EdgeUse{key, 0},
+                            [](const EdgeUse& s, const EdgeUse& t) { return s.key < t.key; }))
+      throw MeshError("feature edge " + std::to_string(k / 2 + 1) + " (" + std::to_string(a) +
+                      ", " + std::to_string(b) + ") is not an edge of the mesh");
+    edges_.insert(edges_.end(), {std::min(a, b), std::max(a, b)});
+  }
+  // User edges may repeat detected ones: one copy of each edge.
+  {
+    std::vector<uint64_t> keys;
+    for (size_t k = 0; k < edges_.size(); k += 2)
+      keys.push_back(edge_key(edges_[k], edges_[k + 1]));
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    edges_.clear();
+    for (uint64_t key : keys) edges_.insert(edges_.end(), {uint32_t(key >> 32), uint32_t(key)});
+  }
+  std::vector<std::vector<uint32_t>> line_neighbours(nn);
+  for (size_t k = 0; k < edges_.size(); k += 2) {
+    line_neighbours[edges_[k]].push_back(edges_[k + 1]);
+    line_neighbours[edges_[k + 1]].push_back(edges_[k]);
   }
 
   kind_.assign(nn, FeatureNodeKind::Free);

@@ -1,6 +1,7 @@
 // Feature lines of a surface mesh: edges whose dihedral angle (the angle between the normals of
 // the two elements sharing the edge, 0 on a flat surface, 90 degrees on a cube's edge) exceeds a
-// threshold. Smoothing keeps them: a node on one feature line moves only along it (on the line's
+// threshold, judged only with trustworthy normals and kept only in chains, plus edges the user
+// names. Smoothing keeps them: a node on one feature line moves only along it (on the line's
 // original segments), a node where lines meet, end or turn sharply stays fixed. Open boundaries are
 // either fixed or treated as feature lines themselves (sliding, as the planar engine's `slide`).
 #pragma once
@@ -16,9 +17,15 @@ struct FeatureOptions {
   /// An interior edge is a feature above this dihedral angle (degrees, 30: above a smooth
   /// tessellation's angles, below a machined edge's 90; docs/tuning.md). 180 or more: none.
   double feature_angle_deg = 30.0;
-  /// An interior edge is judged only when both its elements have at least this radius ratio
-  /// (0: every edge): a sliver's normal is noise, so its dihedral angles are too.
-  double min_quality = 0.0;
+  /// An element's normal is trusted only at this radius ratio or more (0: every element): a
+  /// sliver's normal is noise. An edge of an untrusted element is judged with the normal of the
+  /// trusted elements behind it (across its other edges), and not at all when there are none.
+  double min_quality = 0.1;
+  /// Detected feature edges count only in chains (connected runs) of at least this many edges
+  /// (3): noise makes isolated sharp edges, a real crease is a line. User edges always count.
+  int min_chain_edges = 3;
+  /// Feature edges given by the user (node id pairs, flattened), kept whatever their angle.
+  std::vector<uint32_t> user_edges;
   /// A node on exactly two feature edges whose line turns by more than this stays fixed (a
   /// corner of the line); the planar engine's default for boundary corners.
   double corner_angle_deg = 20.0;

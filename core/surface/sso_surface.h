@@ -80,8 +80,9 @@ struct SurfaceSsoOptions {
   /// alone (the paper's variant) keeps nodes nearer the surface, as the paper says.
   Shrink shrink = Shrink::MeanEdge;
   /// Geometric guard: the farthest original samples may lie from the result and result samples
-  /// from the original, in original mean edge lengths (0.0325, measured; 0 = off).
-  double max_deviation = 0.0325;
+  /// from the original, in original mean edge lengths (0.05, the default tolerance, which
+  /// core/surface/tolerance.h then makes exact; 0 = off).
+  double max_deviation = 0.05;
   /// Below this QemShrink::curvature the neighbourhood is flat and eq. 5's k is used (1e-10:
   /// above the rounding noise of a plane, below the curvature of 0.01-degree creases).
   double flat_tolerance = 1e-10;

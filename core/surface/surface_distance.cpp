@@ -23,22 +23,21 @@ OneSidedDistance one_sided_distance(const Mesh& from, const TriangleBvh& to, dou
   for (long t = 0; t < nt; ++t) {
     const Vec3 a = from.points[tris[3 * size_t(t)]], b = from.points[tris[3 * size_t(t) + 1]],
                c = from.points[tris[3 * size_t(t) + 2]];
-    const double longest = std::max({norm(b - a), norm(c - b), norm(a - c)});
-    const int m = std::max(1, int(std::ceil(longest / spacing)));
     const double tri_area = 0.5 * norm(cross(b - a, c - a));
-    const size_t count = size_t(m + 1) * size_t(m + 2) / 2;
+    double tri_sum = 0, tri_sum2 = 0;
+    size_t count = 0;
+    for_each_triangle_sample(a, b, c, spacing, [&](Vec3 p) {
+      const double d = to.closest_point(p).distance;
+      max = std::max(max, d);
+      tri_sum += d;
+      tri_sum2 += d * d;
+      count++;
+    });
     // Every grid point stands for an equal share of the triangle's area (the grid is uniform in
     // barycentric coordinates, so this is the area-weighted average up to the edge effects).
     const double w = tri_area / double(count);
-    for (int i = 0; i <= m; ++i)
-      for (int j = 0; i + j <= m; ++j) {
-        const double u = double(i) / m, v = double(j) / m;
-        const Vec3 p = a + u * (b - a) + v * (c - a);
-        const double d = to.closest_point(p).distance;
-        max = std::max(max, d);
-        sum += w * d;
-        sum2 += w * d * d;
-      }
+    sum += w * tri_sum;
+    sum2 += w * tri_sum2;
     area += tri_area;
     samples += count;
   }

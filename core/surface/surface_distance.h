@@ -3,6 +3,8 @@
 // sampled densely (a barycentric grid on every triangle) and every sample's exact distance to the
 // other surface is found through a BVH (core/surface/bvh.h).
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 #include "core/mesh/mesh.h"
@@ -36,6 +38,21 @@ struct SurfaceDistance {
   double hausdorff_relative = 0, mean_relative = 0, rms_relative = 0;
   double spacing = 0;  ///< absolute sample spacing used (the sampling error bound of the maxima)
 };
+
+/// Calls f(p) for every sample of triangle (a, b, c) at `spacing`: the grid uniform in barycentric
+/// coordinates with m = ceil(longest edge / spacing) steps per side, (m + 1)(m + 2) / 2 points.
+/// compare and the tolerance pass (core/surface/tolerance.h) sample through this one function,
+/// so they see the same points.
+template <class F>
+void for_each_triangle_sample(Vec3 a, Vec3 b, Vec3 c, double spacing, F&& f) {
+  const double longest = std::max({norm(b - a), norm(c - b), norm(a - c)});
+  const int m = std::max(1, int(std::ceil(longest / spacing)));
+  for (int i = 0; i <= m; ++i)
+    for (int j = 0; i + j <= m; ++j) {
+      const double u = double(i) / m, v = double(j) / m;
+      f(a + u * (b - a) + v * (c - a));
+    }
+}
 
 /// Samples `from` with the given spacing and measures each sample's distance to `to`.
 /// Precondition: spacing > 0, !to.empty(). Cost O(samples log T); memory O(1) beyond the BVH.

@@ -6,6 +6,7 @@
 
 #include "core/passes/detail/worst_first.h"
 #include "core/quality/stats.h"
+#include "core/surface/surface_node_search.h"
 
 namespace ms {
 
@@ -47,18 +48,22 @@ class SurfaceFinishPass {
         return done("too many refused attempts in a row");
       if (!pick_worst(&e)) return done("no element left to improve");
       report_.attempts++;
-      if (!deform(e)) {
-        failures++;
+      if (deform(e)) {
+        collect_touched(e);
+        if (try_sso_blends(e)) {
+          failures = 0;
+          accept(touched_);
+          report_.sso_moves++;
+          continue;
+        }
+      }
+      if (try_node_search(e)) {
+        failures = 0;
+        report_.node_moves++;
         continue;
       }
-      collect_touched(e);
-      if (!try_sso_blends(e)) {
-        // Set aside until a neighbour's move touches it again (it is re-queued then).
-        failures++;
-        continue;
-      }
-      failures = 0;
-      accept();
+      // Set aside until a neighbour's move touches it again (it is re-queued then).
+      failures++;
     }
   }
 
@@ -159,10 +164,42 @@ class SurfaceFinishPass {
     return true;
   }
 
-  void accept() {
+  // When no SSO blend helps, each free node of e in turn is optimised on its own on the surface
+  // (core/surface/surface_node_search.h); the first whose elements' minimum rises and that the
+  // geometric guard allows is kept.
+  bool try_node_search(uint32_t e) {
+    const uint32_t* v = mesh_.element(e);
+    for (int i = 0; i < mesh_.element_size(e); ++i) {
+      const uint32_t node = v[i];
+      if (!movable_[node]) continue;
+      star_.assign(mesh_.node_elems.begin() + mesh_.node_elem_offsets[node],
+                   mesh_.node_elems.begin() + mesh_.node_elem_offsets[node + 1]);
+      std::sort(star_.begin(), star_.end());
+      double old_min = 2.0;
+      for (uint32_t t : star_) old_min = std::min(old_min, q_[t]);
+      const SurfaceNodeSearchResult best =
+          best_surface_position(mesh_, sso_, node, params_.metric, options_.node_search);
+      if (!(best.min_quality > old_min + options_.min_gain)) continue;
+      sso_.local_deviation(mesh_, star_, &excess_before_);
+      const Vec3 x = mesh_.points[node];
+      mesh_.points[node] = best.position;
+      sso_.local_deviation(mesh_, star_, &excess_after_);
+      bool within = true;
+      for (size_t k = 0; k < excess_after_.size() && within; ++k)
+        within = excess_after_[k] <= excess_before_[k];
+      if (!within) {
+        mesh_.points[node] = x;
+        continue;
+      }
+      accept(star_);
+      return true;
+    }
+    return false;
+  }
+
+  void accept(const std::vector<uint32_t>& touched) {
     report_.accepted++;
-    report_.sso_moves++;
-    for (uint32_t t : touched_) {
+    for (uint32_t t : touched) {
       q_[t] = element_quality(mesh_, t, params_.metric);
       queue_.push(t, q_[t]);
     }
@@ -180,7 +217,7 @@ class SurfaceFinishPass {
   // The attempt on one element: its corners, their SSO targets, the elements around its free
   // nodes, their minimum before and the geometric guard's samples before and after.
   Vec3 p_[kMaxElementSize], shrunk_[kMaxElementSize];
-  std::vector<uint32_t> touched_;
+  std::vector<uint32_t> touched_, star_;
   double old_min_ = 2.0;
   std::vector<double> excess_before_, excess_after_;
 };

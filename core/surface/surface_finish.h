@@ -4,8 +4,9 @@
 // result, put them back on their feature line or the input surface (SurfaceSso::constrain), and
 // keep the move only when every touched element stays valid (orientation as loaded), the geometric
 // guard holds around it (SurfaceSso::local_deviation: each sample within the limit, or no farther
-// out than before the move) and the minimum quality over the touched elements rises. The cycles
-// raise the mean; this lifts the minimum, which they cannot see.
+// out than before the move) and the minimum quality over the touched elements rises; when no blend
+// does, optimise each free node alone on the surface (core/surface/surface_node_search.h) under
+// the same rules. The cycles raise the mean; this lifts the minimum, which they cannot see.
 #pragma once
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "core/passes/finish.h"
 #include "core/quality/quality.h"
 #include "core/surface/sso_surface.h"
+#include "core/surface/surface_node_search.h"
 
 namespace ms {
 
@@ -23,10 +25,13 @@ struct SurfaceFinishOptions {
   /// Stop after this many refused attempts in a row (100; a refused element waits until a
   /// neighbour moves): the pass ends in a few milliseconds on the assets' surfaces.
   int max_failures_in_row = 100;
-  /// Hard cap on attempts, as a multiple of the number of elements (keeps the pass O(E)).
-  double max_attempts_per_element = 0.25;
+  /// Hard cap on attempts, as a multiple of the number of elements (0.5; keeps the pass O(E)):
+  /// the node searches lift slivers' neighbourhoods one node at a time.
+  double max_attempts_per_element = 0.5;
   /// A move counts only when the touched minimum rises by more than this.
   double min_gain = 1e-9;
+  /// The single-node search tried when no blend helps (core/surface/surface_node_search.h).
+  SurfaceNodeSearchOptions node_search;
 };
 
 /// Runs the pass on `mesh` (the connectivity `sso` was built from) in place, raising the minimum of

@@ -47,8 +47,7 @@ TEST(CycleMethods, EachSaysWhatFollowsItsCycles) {
   EXPECT_EQ(planar->device_refusal(standard), "");
 
   const auto surface = make_cycle_method(SmoothMethod::Sso, sphere);
-  EXPECT_TRUE(surface->has_finish());
-  EXPECT_FALSE(surface->has_polish());
+  EXPECT_TRUE(surface->has_finish() && surface->has_polish());
   EXPECT_TRUE(surface->keeps_best_state(standard));
   EXPECT_NE(surface->device_refusal(standard).find("surface"), std::string::npos);
 

@@ -113,7 +113,7 @@ TEST(OptionTable, EveryRowRoundTripsItsDefault) {
 TEST(OptionTable, DefaultsAreReadFromTheStruct) {
   EXPECT_EQ(find_option("cycles")->default_value, "50");
   EXPECT_EQ(find_option("tol")->default_value, "1e-05");
-  EXPECT_EQ(find_option("max-deviation")->default_value, "0.0325");
+  EXPECT_EQ(find_option("max-deviation")->default_value, "0.05");
   EXPECT_EQ(find_option("guard")->default_value, "on");
   EXPECT_EQ(find_option("weights")->default_value, "equal");
   EXPECT_EQ(find_option("relax-rho")->default_value, "0.03,0.01");
@@ -205,6 +205,7 @@ TEST(OptionTable, ValidateCatchesEveryNumericField) {
       {"corner-angle", [](SmoothOptions& o) { o.boundary.corner_angle_deg = 181; }},
       {"feature-angle", [&](SmoothOptions& o) { o.surface.feature_angle_deg = nan; }},
       {"feature-min-quality", [](SmoothOptions& o) { o.surface.feature_min_quality = 1.5; }},
+      {"feature-min-chain", [](SmoothOptions& o) { o.surface.feature_min_chain = 0; }},
       {"max-deviation", [](SmoothOptions& o) { o.surface.max_deviation = 11; }},
       {"finish-rounds", [](SmoothOptions& o) { o.passes.rounds = 0; }},
       {"relax-rho",
@@ -307,33 +308,38 @@ TEST(SmootherOptions, SetOptionsRebuildsConstraintsExactlyWhenNeeded) {
   EXPECT_GE(rebuilding_rows, 5);  // variant, boundary, corner-angle, pins, feature-angle
 }
 
-// feature-min-quality (surfaces): on a coarse jittered sphere the slivers' normals make spurious
-// feature edges at the default 30 degrees (a sphere has none); judging edges only between
-// elements of radius ratio 0.3 or more removes them, and the nodes they fixed move again.
+// Feature detection on a jittered sphere with slivers (a sphere has no feature line): judging every
+// edge with every element's own normal, the slivers' noisy normals make spurious feature edges at
+// 30 degrees; the defaults (normals trusted from radius ratio 0.1, chains of 3 edges) find none,
+// and the nodes those edges fixed move again.
 TEST(FeatureMinQuality, RemovesTheSpuriousFeatureEdgesOfSlivers) {
   NoisySphereOptions so;
-  so.subdivisions = 2;
+  so.subdivisions = 3;
   so.jitter = 0.6;
+  so.quality_floor = 1e-4;
   Mesh sphere = generate_noisy_sphere(so).mesh;
   build_topology(sphere);
   double mean = 0, min = 0;
   mean_min_quality(sphere, Metric::RadiusRatio, &mean, &min);
-  ASSERT_LT(min, 0.3);  // slivers
+  ASSERT_LT(min, 0.01);  // slivers
 
   FeatureOptions every_edge;
-  FeatureOptions floored = every_edge;
-  floored.min_quality = 0.3;
+  every_edge.min_quality = 0;
+  every_edge.min_chain_edges = 1;
   EXPECT_GE(FeatureLines(sphere, every_edge).edges().size() / 2, 10u);
-  EXPECT_EQ(FeatureLines(sphere, floored).edges().size(), 0u);
+  EXPECT_EQ(FeatureLines(sphere, FeatureOptions{}).edges().size(), 0u);
 
   // Through the option table and the Smoother: every node of the closed sphere moves.
   SmoothOptions o;
+  ASSERT_EQ(set_option(o, "feature-min-quality", "0"), "");
+  ASSERT_EQ(set_option(o, "feature-min-chain", "1"), "");
   Smoother s(sphere, o);
   const auto moving = [](const Smoother& t) {
     return size_t(std::count(t.movable().begin(), t.movable().end(), 1));
   };
   EXPECT_LT(moving(s), sphere.num_nodes());
-  ASSERT_EQ(set_option(o, "feature-min-quality", "0.3"), "");
+  ASSERT_EQ(set_option(o, "feature-min-quality", "0.1"), "");
+  ASSERT_EQ(set_option(o, "feature-min-chain", "3"), "");
   s.set_options(o);
   EXPECT_EQ(moving(s), sphere.num_nodes());
 }

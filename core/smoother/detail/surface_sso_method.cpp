@@ -1,9 +1,12 @@
 // The surface SSO cycle method (SSO-QEM, core/surface/sso_surface.h) and its worst-element pass
-// (core/surface/surface_finish.h). No polish: it works in the plane.
+// (core/surface/surface_finish.h), its polish (core/surface/surface_polish.h) and the tolerance
+// pass that ends a run (core/surface/tolerance.h).
 #include "core/smoother/cycle_method.h"
 #include "core/smoother/smoother.h"
 #include "core/surface/sso_surface.h"
 #include "core/surface/surface_finish.h"
+#include "core/surface/surface_polish.h"
+#include "core/surface/tolerance.h"
 
 namespace ms {
 
@@ -43,7 +46,18 @@ class SurfaceSsoMethod final : public CycleMethod {
   FinishReport finish(SmootherState& s) override {
     return surface_finish_worst_elements(s.mesh, sso_, s.options.metric, s.options.sso.stretch);
   }
-  bool has_polish() const override { return false; }
+  // The surface polish: a guarded tangential Laplacian (core/surface/surface_polish.h).
+  PolishReport polish(SmootherState& s) override {
+    return surface_polish_mean(s.mesh, sso_, s.options.metric);
+  }
+  // The tolerance as a bound on what compare measures (not in the paper's variant, which has
+  // no geometric guard).
+  ToleranceReport conclude(SmootherState& s) override {
+    if (s.options.sso.variant == SsoVariant::Paper) return ToleranceReport{};
+    ToleranceOptions o;
+    o.max_deviation = s.options.surface.max_deviation;
+    return enforce_tolerance(s.mesh, sso_, s.options.metric, o);
+  }
   bool keeps_best_state(const SmoothOptions& effective) const override {
     return effective.sso.variant == SsoVariant::Default;
   }
@@ -70,6 +84,8 @@ void refresh_surface_constraints(const SmoothOptions& options, const Mesh& mesh,
   f.feature_angle_deg = feature_lines ? options.surface.feature_angle_deg : 180.0;
   f.corner_angle_deg = options.boundary.corner_angle_deg;
   f.min_quality = options.surface.feature_min_quality;
+  f.min_chain_edges = options.surface.feature_min_chain;
+  f.user_edges = options.surface.feature_edges;
   f.boundary_slides = options.boundary.mode == BoundaryMode::Slide;
   surface.refresh_constraints(mesh.pinned);
   movable = surface.movable();

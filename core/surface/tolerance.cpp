@@ -1,0 +1,123 @@
+#include "core/surface/tolerance.h"
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include "core/surface/surface_distance.h"
+
+namespace ms {
+
+namespace {
+
+// The fan triangles of every element (as compare and TriangleBvh::from_mesh take them) and the
+// element each belongs to.
+void fan_triangles(const Mesh& mesh, std::vector<uint32_t>& tris, std::vector<uint32_t>& element) {
+  for (size_t e = 0; e < mesh.num_elements(); ++e) {
+    const uint32_t* v = mesh.element(e);
+    for (int i = 1; i + 1 < mesh.element_size(e); ++i) {
+      tris.insert(tris.end(), {v[0], v[i], v[i + 1]});
+      element.push_back(uint32_t(e));
+    }
+  }
+}
+
+// True when every sample of triangle (a, b, c) lies within `limit` of `to`.
+bool within(const TriangleBvh& to, Vec3 a, Vec3 b, Vec3 c, double spacing, double limit) {
+  bool ok = true;
+  ClosestPoint cp;
+  for_each_triangle_sample(a, b, c, spacing,
+                           [&](Vec3 p) { ok = ok && to.closest_point_below(p, limit, &cp); });
+  return ok;
+}
+
+bool same(Vec3 a, Vec3 b) {
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
+}  // namespace
+
+ToleranceReport enforce_tolerance(Mesh& mesh, const SurfaceSso& sso, Metric metric,
+                                  const ToleranceOptions& options) {
+  ToleranceReport r;
+  const Mesh& original = sso.original();
+  if (!(options.max_deviation > 0) || original.num_elements() == 0) return r;
+  const auto t0 = std::chrono::steady_clock::now();
+  r.ran = true;
+  const double edge = mean_edge_length(original);
+  const double limit = options.max_deviation * edge;
+  const double spacing = SurfaceDistanceOptions{}.spacing_fraction * edge;
+  std::vector<uint32_t> tris, tri_element;
+  fan_triangles(original, tris, tri_element);
+  const long nt = long(tri_element.size());
+  const size_t ne = mesh.num_elements();
+  std::vector<double> q0(ne);
+  for (size_t e = 0; e < ne; ++e) q0[e] = element_quality(original, e, metric);
+  const double floor = ne ? *std::min_element(q0.begin(), q0.end()) : 0.0;
+  const std::vector<uint8_t>& movable = sso.movable();
+  std::vector<uint8_t> tri_over(static_cast<size_t>(nt)), over(ne), moved(mesh.num_nodes());
+
+  for (int round = 0;; ++round) {
+    // Measure: both sides, every sample of every triangle, as compare does.
+    const TriangleBvh result = TriangleBvh::from_mesh(mesh);
+#pragma omp parallel for schedule(dynamic, 64)
+    for (long t = 0; t < nt; ++t) {
+      const uint32_t* v = &tris[3 * size_t(t)];
+      tri_over[size_t(t)] = !within(sso.surface(), mesh.points[v[0]], mesh.points[v[1]],
+                                    mesh.points[v[2]], spacing, limit) ||
+                            !within(result, original.points[v[0]], original.points[v[1]],
+                                    original.points[v[2]], spacing, limit);
+    }
+    std::fill(over.begin(), over.end(), 0);
+    size_t count = 0;
+    for (long t = 0; t < nt; ++t)
+      if (tri_over[size_t(t)] && !over[tri_element[size_t(t)]])
+        over[tri_element[size_t(t)]] = 1, count++;
+    r.rounds++;
+    if (round == 0) r.elements_over = count;
+    if (count == 0) break;
+
+    // Pull back: halfway (put back on the surface) for the first rounds, then as loaded. An
+    // element whose nodes are all as loaded is the original element, within any limit, so every
+    // round puts at least one node back for good and the loop ends.
+    const bool all_the_way = round >= options.partial_rounds;
+    std::fill(moved.begin(), moved.end(), 0);
+    std::vector<uint32_t> changed;
+    for (size_t e = 0; e < ne; ++e) {
+      if (!over[e]) continue;
+      const uint32_t* v = mesh.element(e);
+      for (int i = 0; i < mesh.element_size(e); ++i) {
+        const uint32_t n = v[i];
+        if (!movable[n] || moved[n] || same(mesh.points[n], original.points[n])) continue;
+        moved[n] = 1;
+        changed.push_back(n);
+        const Vec3 x = mesh.points[n];
+        mesh.points[n] = all_the_way ? original.points[n]
+                                     : sso.constrain_from(n, 0.5 * (x + original.points[n]), x);
+        r.nodes_pulled_back++;
+      }
+    }
+    // Keep every element valid and at or above the input's minimum: the nodes of one that is
+    // not go back as loaded, until none is (all as loaded is the original element).
+    while (!changed.empty()) {
+      std::vector<uint32_t> next;
+      for (uint32_t n : changed)
+        for (uint32_t j = mesh.node_elem_offsets[n]; j < mesh.node_elem_offsets[n + 1]; ++j) {
+          const uint32_t e = mesh.node_elems[j];
+          if (surface_element_is_valid(mesh, e) && element_quality(mesh, e, metric) >= floor)
+            continue;
+          const uint32_t* v = mesh.element(e);
+          for (int i = 0; i < mesh.element_size(e); ++i)
+            if (movable[v[i]] && !same(mesh.points[v[i]], original.points[v[i]])) {
+              mesh.points[v[i]] = original.points[v[i]];
+              next.push_back(v[i]);
+            }
+        }
+      changed.swap(next);
+    }
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace ms

@@ -1,0 +1,41 @@
+// The geometric tolerance as a promise: after smoothing, the two-sided Hausdorff distance between
+// the surface as loaded and the result, measured exactly as `meshsmooth compare` measures it
+// (core/surface/surface_distance.h: the same samples on the same triangles, divided by the same
+// mean edge length), is at most SurfaceOptions::max_deviation. The cycles' and passes' own guards
+// check sparser samples (they run every cycle), so they can end a little over; this pass finds
+// every sample over the limit and pulls the nodes of its element back towards their positions as
+// loaded (halfway, twice, then all the way), keeping every element valid and at or above the
+// input's minimum quality (a node whose element would not be is put back as loaded, with its
+// element's other nodes, until none is). The mesh as loaded meets any tolerance, so the pass
+// ends, within the limit, in a bounded number of rounds.
+#pragma once
+#include <cstddef>
+
+#include "core/mesh/mesh.h"
+#include "core/quality/quality.h"
+#include "core/surface/sso_surface.h"
+
+namespace ms {
+
+struct ToleranceOptions {
+  /// The limit: the Hausdorff distance in the original's mean edge lengths (0 = no pass).
+  double max_deviation = 0.05;
+  int partial_rounds = 2;  ///< halfway pull-backs before nodes are put back as loaded (2)
+};
+
+struct ToleranceReport {
+  bool ran = false;
+  int rounds = 0;                ///< measurements taken (1 when the result was within the limit)
+  size_t elements_over = 0;      ///< elements with a sample over the limit, first measurement
+  size_t nodes_pulled_back = 0;  ///< node moves undone, in part or whole, over all rounds
+  double seconds = 0;
+};
+
+/// Brings `mesh` (smoothed from sso.original(), same connectivity) within the tolerance, in
+/// place. Nodes sso does not let move are never touched. Cost per round: that of `compare`
+/// (samples every spacing of 0.05 mean edge lengths on both surfaces), with one early-out
+/// distance query per sample.
+ToleranceReport enforce_tolerance(Mesh& mesh, const SurfaceSso& sso, Metric metric,
+                                  const ToleranceOptions& options = {});
+
+}  // namespace ms
