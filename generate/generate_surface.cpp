@@ -99,7 +99,7 @@ void jitter_on_surface(Mesh& mesh, const std::vector<NodeFreedom>& freedom, doub
   for (size_t i = 0; i < size.size(); ++i) size[i] = node_mean_edge(mesh, i);
   auto acceptable = [&](size_t i) {
     for (uint32_t j = mesh.node_elem_offsets[i]; j < mesh.node_elem_offsets[i + 1]; ++j)
-      if (!(element_quality(mesh, mesh.node_elems[j], Metric::RadiusRatio) >= floor)) return false;
+      if (!(element_quality(mesh, mesh.node_elems[j], Metric::Auto) >= floor)) return false;
     return true;
   };
   for (uint32_t i : order) {
@@ -261,10 +261,13 @@ GeneratedMesh generate_holed_block(const HoledBlockOptions& o) {
       hole[size_t(j)][size_t(k)] = add({c.x, c.y, z}, wall);
     }
   }
-  // Each quad (counter-clockwise seen from outside the solid) split along its shorter diagonal.
+  // Each quad (counter-clockwise seen from outside the solid) kept, or split along its shorter
+  // diagonal.
   auto quad = [&](uint32_t q0, uint32_t q1, uint32_t q2, uint32_t q3) {
     const Vec3 &p0 = m.points[q0], &p1 = m.points[q1], &p2 = m.points[q2], &p3 = m.points[q3];
-    if (norm(p2 - p0) <= norm(p3 - p1)) {
+    if (o.quads) {
+      m.add_element({q0, q1, q2, q3});
+    } else if (norm(p2 - p0) <= norm(p3 - p1)) {
       m.add_element({q0, q1, q2});
       m.add_element({q0, q2, q3});
     } else {

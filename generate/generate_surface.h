@@ -42,12 +42,13 @@ struct HoledBlockOptions {
   /// A jitter move is kept only when every element of the node keeps at least this radius ratio
   /// (0.05; 1e-4 plants slivers, whose normals are noise).
   double quality_floor = 0.05;
+  bool quads = false;  ///< keep the quads (a quad CAD surface; the cylinder's are not planar)
 };
 /// A square block [-w/2, w/2]^2 x [0, h] with a cylindrical hole of the given radius along z: 4
 /// planar outer walls, planar top and bottom faces, the cylinder wall; 90-degree feature edges at
 /// the outline, the vertical box edges and both rims of the hole. A closed surface of genus 1,
-/// triangles (quads split along their shorter diagonal), normals outward.
-/// 2 * around * (2 * radial + 2 * vertical) triangles (default 4,096).
+/// triangles (quads split along their shorter diagonal) or quads, normals outward.
+/// 2 * around * (2 * radial + 2 * vertical) triangles (default 4,096), half as many quads.
 GeneratedMesh generate_holed_block(const HoledBlockOptions& options);
 
 struct SurfaceJitterOptions {

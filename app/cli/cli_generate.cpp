@@ -26,6 +26,7 @@ struct GenerateArgs {
   size_t size = 0;  // 0: the kind's default
   std::optional<double> distortion, target_mean, target_min, grading, inverted_fraction;
   std::optional<int> max_size;
+  bool quads = false;
 };
 
 const char* kKindsHelp =
@@ -46,7 +47,8 @@ const char* kKindsHelp =
     "noisy-sphere        surface: jittered icosphere; --size triangles (default 5120),\n"
     "                    --distortion (jitter, default 0.45), --target-min (jitter floor, 0.05)\n"
     "holed-block         surface: block with a cylindrical hole, sharp edges; --size triangles\n"
-    "                    (default 4096), --distortion (jitter, default 0.45), --target-min\n"
+    "                    (default 4096), --distortion (jitter, default 0.45), --target-min,\n"
+    "                    --quads (quads, not triangles)\n"
     "jittered-surface    --surface FILE with its nodes jittered along it (sharp edges kept);\n"
     "                    --distortion (jitter, default 0.45), --target-min (jitter floor)";
 
@@ -59,7 +61,8 @@ void allow_only(const GenerateArgs& a, std::initializer_list<std::string> allowe
                                                 {"--grading", bool(a.grading)},
                                                 {"--max-size", bool(a.max_size)},
                                                 {"--inverted-fraction", bool(a.inverted_fraction)},
-                                                {"--surface", !a.surface.empty()}};
+                                                {"--surface", !a.surface.empty()},
+                                                {"--quads", a.quads}};
   std::string takes = "--seed";
   for (const std::string& name : allowed) takes += " " + name;
   for (const auto& [name, is_given] : given)
@@ -146,8 +149,9 @@ GeneratedMesh run_generator(const GenerateArgs& a) {
     return generate_noisy_sphere(o);
   }
   if (a.kind == "holed-block") {
-    allow_only(a, {"--size", "--distortion", "--target-min"});
+    allow_only(a, {"--size", "--distortion", "--target-min", "--quads"});
     HoledBlockOptions o;
+    o.quads = a.quads;
     o.seed = a.seed;
     // around = 8 L, radial = vertical = L: 64 L^2 triangles.
     if (sized) {
@@ -192,6 +196,7 @@ void setup(CLI::App& app) {
                   "default 0.05)");
   cmd->add_option("--grading", a->grading,
                   "size ratio coarsest/finest towards holes and tooth roots (plate-unstructured)");
+  cmd->add_flag("--quads", a->quads, "keep the quads (holed-block: a quad CAD surface)");
   cmd->add_option("--max-size", a->max_size, "largest polygon (mixed, 4..16)");
   cmd->add_option("--surface", a->surface, "input surface mesh (jittered-surface)");
   cmd->add_option("--inverted-fraction", a->inverted_fraction,
