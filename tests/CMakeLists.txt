@@ -25,6 +25,9 @@ set(slow_tests
     SmootherSso.GuardNeverMakesAValidMeshInvalid
     SmootherSso.SlideKeepsBoundaryOnOriginalPolylineAndCornersFixed
     SsoBlocks.CycleBitIdenticalToPlainCycle
+    SurfaceDefault.NoFlipErrorWithinToleranceMinNeverFalls
+    SurfaceDefault.SliverSphereMinimumExceeds09
+    SurfaceDefault.TheMinimumRisesOnEverySurfaceWithFreeNodes
     SurfaceSso.PinnedNodesAreBitIdenticalAndNoElementFlips
     Threads.MixedMeshSameBytesFor124Threads
     Threads.TriangleMeshSameBytesFor124Threads)

@@ -57,6 +57,46 @@ void drop_short_chains(size_t num_nodes, std::vector<uint32_t>& edges,
   edges.resize(2 * out);
 }
 
+/// Drops spurs: runs of fewer than `min_edges` feature edges from a node on one feature edge
+/// along nodes on two to a junction (a node on three or more). A crease found in noise next to a
+/// real one branches off it like that; a real line ends at corners, not in the open. Edges marked
+/// in `keep` stay.
+void drop_short_spurs(size_t num_nodes, std::vector<uint32_t>& edges,
+                      const std::vector<uint8_t>& keep, int min_edges) {
+  const size_t ne = edges.size() / 2;
+  if (min_edges <= 1 || ne == 0) return;
+  std::vector<std::vector<uint32_t>> at(num_nodes);  // edge indices at each node
+  for (size_t k = 0; k < ne; ++k) {
+    at[edges[2 * k]].push_back(uint32_t(k));
+    at[edges[2 * k + 1]].push_back(uint32_t(k));
+  }
+  std::vector<uint8_t> dropped(ne, 0);
+  std::vector<uint32_t> run;
+  for (size_t start = 0; start < num_nodes; ++start) {
+    if (at[start].size() != 1) continue;
+    run.clear();
+    uint32_t node = uint32_t(start), edge = at[start][0];
+    bool kept = false;
+    for (;;) {
+      run.push_back(edge);
+      kept = kept || keep[edge];
+      node = edges[2 * edge] == node ? edges[2 * edge + 1] : edges[2 * edge];
+      if (at[node].size() != 2 || int(run.size()) >= min_edges) break;
+      edge = at[node][0] == edge ? at[node][1] : at[node][0];
+    }
+    if (!kept && int(run.size()) < min_edges && at[node].size() >= 3)
+      for (uint32_t k : run) dropped[k] = 1;
+  }
+  size_t out = 0;
+  for (size_t k = 0; k < ne; ++k)
+    if (!dropped[k]) {
+      edges[2 * out] = edges[2 * k];
+      edges[2 * out + 1] = edges[2 * k + 1];
+      out++;
+    }
+  edges.resize(2 * out);
+}
+
 }  // namespace
 
 FeatureLines::FeatureLines(const Mesh& mesh, const FeatureOptions& options)
@@ -135,6 +175,7 @@ FeatureLines::FeatureLines(const Mesh& mesh, const FeatureOptions& options)
     }
     i = j;
   }
+  drop_short_spurs(nn, edges_, keep, options.min_chain_edges);
   drop_short_chains(nn, edges_, keep, options.min_chain_edges);
   for (size_t k = 0; k + 1 < options.user_edges.size(); k += 2) {
     const uint32_t a = options.user_edges[k], b = options.user_edges[k + 1];

@@ -21,8 +21,9 @@ struct FeatureOptions {
   /// sliver's normal is noise. An edge of an untrusted element is judged with the normal of the
   /// trusted elements behind it (across its other edges), and not at all when there are none.
   double min_quality = 0.1;
-  /// Detected feature edges count only in chains (connected runs) of at least this many edges
-  /// (3): noise makes isolated sharp edges, a real crease is a line. User edges always count.
+  /// Detected feature edges count only in chains (connected runs) of at least this many edges,
+  /// and spurs off a junction shorter than this are dropped (3): noise makes short sharp runs, a
+  /// real crease is a line from corner to corner. User edges always count.
   int min_chain_edges = 3;
   /// Feature edges given by the user (node id pairs, flattened), kept whatever their angle.
   std::vector<uint32_t> user_edges;
