@@ -103,7 +103,12 @@ SmootherState Smoother::state(const SmoothOptions& effective) {
 
 CycleMethod& Smoother::cpu_method(SmoothMethod method) {
   std::unique_ptr<CycleMethod>& m = methods_[size_t(method)];
-  if (!m) m = make_cycle_method(method, mesh_);
+  if (!m) {
+    m = make_cycle_method(method, mesh_);
+    // A method made after the constructor (another method chosen) takes the current
+    // constraints, as the ones made before did in refresh_constraints().
+    if (!movable_.empty()) m->constraints_changed(options_, mesh_, movable_);
+  }
   return *m;
 }
 
