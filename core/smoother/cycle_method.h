@@ -58,6 +58,9 @@ class CycleMethod {
   virtual void restarted() { positions_changed(); }
   /// Frees the per-cycle buffers (the next step allocates them again).
   virtual void release_buffers() {}
+  /// A surface method's constraints (feature lines, where a moved node lands); nullptr for the
+  /// planar methods.
+  virtual const SurfaceSso* surface() const { return nullptr; }
 };
 
 /// The CPU method for `method` on `mesh` (topology built). For a surface mesh (dim 3): surface

@@ -374,16 +374,43 @@ void Smoother::run_passes(const SmoothOptions& eff, RunReport& rep) {
 
 std::vector<WorstElement> Smoother::explain_worst(size_t k) const {
   sync_host();
-  std::vector<WorstElement> worst = explain_worst_elements(mesh_, movable_, options_.metric, k);
-  if (mesh_.dim == 3)
-    for (WorstElement& w : worst)  // the node search behind ceilings works in the plane
-      if (w.verdict == WorstVerdict::AtCeiling || w.verdict == WorstVerdict::SingleFreeNode) {
-        w.verdict = WorstVerdict::SingleFreeNode;
-        w.ceiling = -2;
-        w.ceiling_exact = false;
-        w.message = "a single free node (surface mesh: no ceiling computed)";
-      }
-  return worst;
+  NodePlacement place;
+  if (const SurfaceSso* surface = surface_constraints())
+    place = [surface](uint32_t node, Vec3 p) { return surface->constrain(node, p); };
+  return explain_worst_elements(mesh_, node_freedoms(), options_.metric, k, place);
+}
+
+std::vector<NodeFreedom> Smoother::node_freedoms() const {
+  const size_t nn = mesh_.num_nodes();
+  const SurfaceSso* surface = surface_constraints();
+  const bool boundary_slides = options_.boundary.mode == BoundaryMode::Slide;
+  std::vector<NodeFreedom> f(nn);
+  for (size_t i = 0; i < nn; ++i) {
+    if (movable_[i]) {
+      const bool slides =
+          surface ? surface->features().kind(i) == FeatureNodeKind::Line : slide_.slides(i);
+      f[i] = slides ? NodeFreedom::Sliding : NodeFreedom::Free;
+    } else if (mesh_.pinned[i]) {
+      f[i] = NodeFreedom::Pinned;
+    } else if (surface && !(mesh_.boundary[i] && !boundary_slides)) {
+      // Neither pinned nor a fixed boundary node: the feature rule fixed it.
+      f[i] = NodeFreedom::FeatureCorner;
+    } else {
+      f[i] = NodeFreedom::FixedBoundary;
+    }
+  }
+  return f;
+}
+
+const SurfaceSso* Smoother::surface_constraints() const {
+  if (mesh_.dim != 3) return nullptr;
+  // The selected method's; until it is made (at its first cycle), the one made before, whose
+  // constraints follow the same options.
+  if (const std::unique_ptr<CycleMethod>& m = methods_[size_t(options_.method)])
+    return m->surface();
+  for (const std::unique_ptr<CycleMethod>& m : methods_)
+    if (m && m->surface()) return m->surface();
+  return nullptr;
 }
 
 void Smoother::snapshot() {

@@ -27,6 +27,7 @@ namespace ms {
 class CycleBackend;
 class CycleMethod;
 class DeviceSso;
+class SurfaceSso;
 struct SmootherState;
 
 /// The least stopping tolerance (mean quality gain per cycle) on surfaces: each surface cycle
@@ -129,8 +130,14 @@ class Smoother {
   FinishReport finish();
   /// The mean-raising polish on the current state (SSO).
   PolishReport polish();
-  /// The k worst elements, each with what limits it (explain.h).
+  /// The k worst elements, each with what limits it (explain.h): on a surface, whose nodes are
+  /// feature corners or slide on a feature line, and single free nodes searched on the surface.
   std::vector<WorstElement> explain_worst(size_t k) const;
+  /// What each node may do under the current constraints, and why not when it cannot move.
+  std::vector<NodeFreedom> node_freedoms() const;
+  /// Surfaces: the constraints the selected method moves nodes under (its feature lines, and
+  /// SurfaceSso::constrain), kept up to date with the options; nullptr for a planar mesh.
+  const SurfaceSso* surface_constraints() const;
 
   /// Back to the original positions; clears the history.
   void reset();

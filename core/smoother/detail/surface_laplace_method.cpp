@@ -42,6 +42,7 @@ class SurfaceLaplaceMethod final : public CycleMethod {
                            std::vector<uint8_t>& movable) override {
     refresh_surface_constraints(options, mesh, true, constraints_, movable);
   }
+  const SurfaceSso* surface() const override { return &constraints_; }
   void release_buffers() override {
     std::vector<double>().swap(quality_);
     buffers_ = TangentialLaplaceBuffers{};

@@ -55,6 +55,7 @@ class SurfaceSsoMethod final : public CycleMethod {
     refresh_surface_constraints(options, mesh, options.sso.variant != SsoVariant::Paper, sso_,
                                 movable);
   }
+  const SurfaceSso* surface() const override { return &sso_; }
   void release_buffers() override { std::vector<double>().swap(quality_); }
 
  private:
