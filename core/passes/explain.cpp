@@ -127,12 +127,49 @@ void explain_single_free_node(const Mesh& mesh, const std::vector<NodeFreedom>& 
 
 }  // namespace
 
+WorstElement explain_element(const Mesh& mesh, const std::vector<NodeFreedom>& freedom,
+                             Metric metric, uint32_t element, const NodePlacement& place) {
+  const bool surface = mesh.dim == 3;
+  char buf[400];
+  WorstElement w;
+  w.element = element;
+  w.quality = element_quality(mesh, element, metric);
+  const uint32_t* v = mesh.element(element);
+  const int n = mesh.element_size(element);
+  w.nodes.assign(v, v + n);
+  uint32_t free_node = 0;
+  for (int i = 0; i < n; ++i) {
+    w.freedom.push_back(freedom[v[i]]);
+    if (can_move(freedom[v[i]])) {
+      w.free_nodes++;
+      free_node = v[i];
+    }
+  }
+  if (w.free_nodes == 0) {
+    w.verdict = WorstVerdict::AllNodesFixed;
+    std::snprintf(buf, sizeof buf,
+                  "element %u (quality %.4f): all %d nodes are fixed (%s): no smoothing can "
+                  "change it, only %s",
+                  w.element, w.quality, n, freedom_counts(w, surface, fixed).c_str(),
+                  remedies(w).c_str());
+    w.message = buf;
+  } else if (w.free_nodes == 1) {
+    explain_single_free_node(mesh, freedom, metric, place, free_node, freedom[free_node], w);
+  } else {
+    w.verdict = WorstVerdict::Improvable;
+    std::snprintf(buf, sizeof buf,
+                  "element %u (quality %.4f): %d free nodes (%s); smoothing can move it", w.element,
+                  w.quality, w.free_nodes, freedom_counts(w, surface, can_move).c_str());
+    w.message = buf;
+  }
+  return w;
+}
+
 std::vector<WorstElement> explain_worst_elements(const Mesh& mesh,
                                                  const std::vector<NodeFreedom>& freedom,
                                                  Metric metric, size_t k,
                                                  const NodePlacement& place) {
   const size_t ne = mesh.num_elements();
-  const bool surface = mesh.dim == 3;
   std::vector<double> q(ne);
   for (size_t e = 0; e < ne; ++e) q[e] = element_quality(mesh, e, metric);
   std::vector<uint32_t> order(ne);
@@ -142,41 +179,8 @@ std::vector<WorstElement> explain_worst_elements(const Mesh& mesh,
                     [&](uint32_t a, uint32_t b) { return q[a] != q[b] ? q[a] < q[b] : a < b; });
 
   std::vector<WorstElement> out;
-  char buf[400];
-  for (size_t r = 0; r < k; ++r) {
-    WorstElement w;
-    w.element = order[r];
-    w.quality = q[w.element];
-    const uint32_t* v = mesh.element(w.element);
-    const int n = mesh.element_size(w.element);
-    w.nodes.assign(v, v + n);
-    uint32_t free_node = 0;
-    for (int i = 0; i < n; ++i) {
-      w.freedom.push_back(freedom[v[i]]);
-      if (can_move(freedom[v[i]])) {
-        w.free_nodes++;
-        free_node = v[i];
-      }
-    }
-    if (w.free_nodes == 0) {
-      w.verdict = WorstVerdict::AllNodesFixed;
-      std::snprintf(buf, sizeof buf,
-                    "element %u (quality %.4f): all %d nodes are fixed (%s): no smoothing can "
-                    "change it, only %s",
-                    w.element, w.quality, n, freedom_counts(w, surface, fixed).c_str(),
-                    remedies(w).c_str());
-      w.message = buf;
-    } else if (w.free_nodes == 1) {
-      explain_single_free_node(mesh, freedom, metric, place, free_node, freedom[free_node], w);
-    } else {
-      w.verdict = WorstVerdict::Improvable;
-      std::snprintf(
-          buf, sizeof buf, "element %u (quality %.4f): %d free nodes (%s); smoothing can move it",
-          w.element, w.quality, w.free_nodes, freedom_counts(w, surface, can_move).c_str());
-      w.message = buf;
-    }
-    out.push_back(std::move(w));
-  }
+  for (size_t r = 0; r < k; ++r)
+    out.push_back(explain_element(mesh, freedom, metric, order[r], place));
   return out;
 }
 

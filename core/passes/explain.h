@@ -71,6 +71,11 @@ std::vector<WorstElement> explain_worst_elements(const Mesh& mesh,
                                                  Metric metric, size_t k,
                                                  const NodePlacement& place = {});
 
+/// One element (< mesh.num_elements()), classified as explain_worst_elements() classifies each
+/// (the editor's inspector and hover). Cost one node search at most.
+WorstElement explain_element(const Mesh& mesh, const std::vector<NodeFreedom>& freedom,
+                             Metric metric, uint32_t element, const NodePlacement& place = {});
+
 /// The same for a planar mesh given only which nodes may move (`movable`, e.g.
 /// Smoother::movable() in another node order): a node that cannot move is Pinned when
 /// mesh.pinned says so, else FixedBoundary; one that can is Free.

@@ -372,12 +372,20 @@ void Smoother::run_passes(const SmoothOptions& eff, RunReport& rep) {
   }
 }
 
+NodePlacement Smoother::placement() const {
+  const SurfaceSso* surface = surface_constraints();
+  if (!surface) return {};
+  return [surface](uint32_t node, Vec3 p) { return surface->constrain(node, p); };
+}
+
 std::vector<WorstElement> Smoother::explain_worst(size_t k) const {
   sync_host();
-  NodePlacement place;
-  if (const SurfaceSso* surface = surface_constraints())
-    place = [surface](uint32_t node, Vec3 p) { return surface->constrain(node, p); };
-  return explain_worst_elements(mesh_, node_freedoms(), options_.metric, k, place);
+  return explain_worst_elements(mesh_, node_freedoms(), options_.metric, k, placement());
+}
+
+WorstElement Smoother::explain_element(uint32_t element) const {
+  sync_host();
+  return ms::explain_element(mesh_, node_freedoms(), options_.metric, element, placement());
 }
 
 std::vector<NodeFreedom> Smoother::node_freedoms() const {

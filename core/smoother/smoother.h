@@ -133,6 +133,8 @@ class Smoother {
   /// The k worst elements, each with what limits it (explain.h): on a surface, whose nodes are
   /// feature corners or slide on a feature line, and single free nodes searched on the surface.
   std::vector<WorstElement> explain_worst(size_t k) const;
+  /// One element, classified as explain_worst() classifies each (the editor's inspector).
+  WorstElement explain_element(uint32_t element) const;
   /// What each node may do under the current constraints, and why not when it cannot move.
   std::vector<NodeFreedom> node_freedoms() const;
   /// Surfaces: the constraints the selected method moves nodes under (its feature lines, and
@@ -197,6 +199,9 @@ class Smoother {
   void restarted();
   /// Frees the methods' per-cycle buffers (the next step allocates them again).
   void release_cycle_buffers();
+  /// Where explain_worst() puts a moved node: SurfaceSso::constrain on a surface, none in the
+  /// plane.
+  NodePlacement placement() const;
 
   Mesh mesh_;
   std::vector<Vec3> original_points_;

@@ -160,6 +160,7 @@ TEST(ExplainSurface, RidgeNodeSlidesOnItsFeatureLineToTheHandDerivedCeiling) {
   EXPECT_TRUE(w.ceiling_exact);
   EXPECT_NEAR(w.ceiling, kRoofCeiling, 1e-3);
   EXPECT_NE(w.message.find("on a feature line"), std::string::npos) << w.message;
+  EXPECT_EQ(s.explain_element(w.element).message, w.message);  // one element, as in the list
 
   // At x = 1 it is there.
   std::vector<Vec3> points = s.mesh().points;
