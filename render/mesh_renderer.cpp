@@ -104,6 +104,39 @@ void main() {
 }
 )";
 
+// Marked lines wider than the one pixel a core context draws: each segment becomes a quad of
+// `width` pixels across, in screen space, at the segment's own depth.
+const char* kWideLineVs = R"(#version 330 core
+layout(location = 0) in vec3 pos;
+uniform mat4 mvp;
+void main() { gl_Position = mvp * vec4(pos, 1.0); }
+)";
+
+const char* kWideLineGs = R"(#version 330 core
+layout(lines) in;
+layout(triangle_strip, max_vertices = 4) out;
+uniform vec2 viewport;  // pixels
+uniform float width;    // pixels
+void main() {
+  vec4 a = gl_in[0].gl_Position, b = gl_in[1].gl_Position;
+  if (a.w <= 0.0 || b.w <= 0.0) return;  // behind the eye
+  vec2 half_viewport = 0.5 * viewport;
+  vec2 d = (b.xy / b.w - a.xy / a.w) * half_viewport;
+  float len = length(d);
+  vec2 across = len > 0.0 ? vec2(-d.y, d.x) / len : vec2(0.0, 1.0);
+  vec2 offset = 0.5 * width * across / half_viewport;  // NDC units
+  gl_Position = vec4(a.xy + offset * a.w, a.zw);
+  EmitVertex();
+  gl_Position = vec4(a.xy - offset * a.w, a.zw);
+  EmitVertex();
+  gl_Position = vec4(b.xy + offset * b.w, b.zw);
+  EmitVertex();
+  gl_Position = vec4(b.xy - offset * b.w, b.zw);
+  EmitVertex();
+  EndPrimitive();
+}
+)";
+
 unsigned compile(GLenum type, const char* src) {
   GLuint s = glCreateShader(type);
   glShaderSource(s, 1, &src, nullptr);
@@ -118,14 +151,18 @@ unsigned compile(GLenum type, const char* src) {
   return s;
 }
 
-unsigned link(const char* vs, const char* fs) {
+// `gs` may be null (no geometry shader).
+unsigned link(const char* vs, const char* fs, const char* gs = nullptr) {
   GLuint p = glCreateProgram();
   GLuint v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
+  GLuint g = gs ? compile(GL_GEOMETRY_SHADER, gs) : 0;
   glAttachShader(p, v);
   glAttachShader(p, f);
+  if (g) glAttachShader(p, g);
   glLinkProgram(p);
   glDeleteShader(v);
   glDeleteShader(f);
+  if (g) glDeleteShader(g);
   GLint ok = 0;
   glGetProgramiv(p, GL_LINK_STATUS, &ok);
   if (!ok) {
@@ -192,6 +229,7 @@ MeshRenderer::MeshRenderer() {
   fill_program_ = link(kFillVs, kFillFs);
   line_program_ = link(kFillVs, kLineFs);
   point_program_ = link(kPointVs, kPointFs);
+  wide_line_program_ = link(kWideLineVs, kLineFs, kWideLineGs);
   GLuint vaos[4], bufs[7], texs[3];
   glGenVertexArrays(4, vaos);
   glGenBuffers(7, bufs);
@@ -245,6 +283,14 @@ MeshRenderer::MeshRenderer() {
   coarse_elem_buffer_ = coarse_bufs[1];
   position_attrib(vao_coarse_, positions_);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, coarse_indices_);
+  glGenVertexArrays(1, &vao_marked_lines_);
+  glGenVertexArrays(1, &vao_marked_line_nodes_);
+  glGenBuffers(1, &marked_line_indices_);
+  glGenBuffers(1, &marked_line_node_indices_);
+  position_attrib(vao_marked_lines_, positions_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, marked_line_indices_);
+  position_attrib(vao_marked_line_nodes_, positions_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, marked_line_node_indices_);
   glBindVertexArray(0);
 
   glBindTexture(GL_TEXTURE_2D, colormap_tex_);
@@ -268,6 +314,11 @@ MeshRenderer::~MeshRenderer() {
   glDeleteVertexArrays(1, &vao_coarse_);
   glDeleteBuffers(2, coarse_bufs);
   glDeleteTextures(1, &coarse_elem_tex_);
+  GLuint marked_vaos[2] = {vao_marked_lines_, vao_marked_line_nodes_};
+  GLuint marked_bufs[2] = {marked_line_indices_, marked_line_node_indices_};
+  glDeleteVertexArrays(2, marked_vaos);
+  glDeleteBuffers(2, marked_bufs);
+  glDeleteProgram(wide_line_program_);
   glDeleteProgram(fill_program_);
   glDeleteProgram(line_program_);
   glDeleteProgram(point_program_);
@@ -386,6 +437,23 @@ void MeshRenderer::set_ghost_points(const std::vector<Vec3>& points) {
   have_ghost_ = true;
 }
 
+void MeshRenderer::set_marked_lines(const std::vector<uint32_t>& edges,
+                                    const std::vector<uint32_t>& corners,
+                                    const std::vector<uint32_t>& line_nodes) {
+  num_marked_line_edges_ = edges.size() / 2;
+  num_marked_corners_ = corners.size();
+  num_marked_line_nodes_ = line_nodes.size();
+  std::vector<uint32_t> nodes = corners;
+  nodes.insert(nodes.end(), line_nodes.begin(), line_nodes.end());
+  glBindVertexArray(vao_marked_lines_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, marked_line_indices_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(edges.size() * 4), edges.data(), GL_STATIC_DRAW);
+  glBindVertexArray(vao_marked_line_nodes_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, marked_line_node_indices_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(nodes.size() * 4), nodes.data(), GL_STATIC_DRAW);
+  glBindVertexArray(0);
+}
+
 void MeshRenderer::upload_colormap(ColorMapId id) {
   if (colormap_loaded_ == int(id)) return;
   // 256 samples of the piecewise-linear map; linear filtering between them reproduces it.
@@ -491,6 +559,12 @@ std::vector<LayerRuns> MeshRenderer::plan(const ViewTransform& view, const DrawS
   if (style.ghost && have_ghost_)
     layers.push_back({Layer::Ghost, {{0, uint32_t(num_edge_indices_ / 2)}}});
   if (style.edges) layers.push_back({Layer::Edges, visible_runs(edge_chunks_, mvp)});
+  // Not culled: a surface's feature lines are a small part of its edges.
+  if (style.lines && num_marked_line_edges_)
+    layers.push_back({Layer::Lines, {{0, uint32_t(num_marked_line_edges_)}}});
+  if (style.lines && num_marked_corners_ + num_marked_line_nodes_)
+    layers.push_back(
+        {Layer::LineNodes, {{0, uint32_t(num_marked_corners_ + num_marked_line_nodes_)}}});
   if (style.nodes == 1) layers.push_back({Layer::Nodes, {{0, uint32_t(num_marked_)}}});
   if (style.nodes == 2) layers.push_back({Layer::Nodes, visible_runs(node_chunks_, mvp)});
   return layers;
@@ -533,6 +607,41 @@ void MeshRenderer::draw_part(const ViewTransform& view, const DrawStyle& style, 
       glDisable(GL_BLEND);
       break;
     }
+    case Layer::Lines:
+      glUseProgram(wide_line_program_);
+      set_view_uniforms(wide_line_program_, view, origin_x_, origin_y_, origin_z_);
+      glUniform2f(glGetUniformLocation(wide_line_program_, "viewport"), float(view.width),
+                  float(view.height));
+      glUniform1f(glGetUniformLocation(wide_line_program_, "width"), kMarkedLineWidth);
+      glUniform4f(glGetUniformLocation(wide_line_program_, "line_color"), kMarkedLineColor.r,
+                  kMarkedLineColor.g, kMarkedLineColor.b, 1.0f);
+      glBindVertexArray(vao_marked_lines_);
+      draw_runs(GL_LINES, 2, runs, -1);
+      break;
+    case Layer::LineNodes:
+      // Flat squares of a fixed size (glPointSize): corners, then the nodes along the lines.
+      glDisable(GL_PROGRAM_POINT_SIZE);
+      glUseProgram(line_program_);
+      set_view_uniforms(line_program_, view, origin_x_, origin_y_, origin_z_);
+      glBindVertexArray(vao_marked_line_nodes_);
+      for (const auto& r : runs) {
+        const uint32_t end = r[0] + r[1], split = uint32_t(num_marked_corners_);
+        const auto draw_range = [](uint32_t first, uint32_t last) {
+          if (last > first)
+            glDrawElements(GL_POINTS, GLsizei(last - first), GL_UNSIGNED_INT,
+                           reinterpret_cast<const void*>(size_t(first) * 4));
+        };
+        glPointSize(kMarkedCornerSize);
+        glUniform4f(glGetUniformLocation(line_program_, "line_color"), kMarkedCornerColor.r,
+                    kMarkedCornerColor.g, kMarkedCornerColor.b, 1.0f);
+        draw_range(r[0], std::min(end, split));
+        glPointSize(kMarkedNodeSize);
+        glUniform4f(glGetUniformLocation(line_program_, "line_color"), kMarkedLineColor.r,
+                    kMarkedLineColor.g, kMarkedLineColor.b, 1.0f);
+        draw_range(std::max(r[0], split), end);
+      }
+      glPointSize(1.0f);
+      break;
     case Layer::Nodes:
       glEnable(GL_PROGRAM_POINT_SIZE);
       glUseProgram(point_program_);

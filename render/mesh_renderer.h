@@ -1,7 +1,8 @@
 // Draws a planar mesh (2D view) or a surface mesh (3D view: perspective, depth-tested, headlight
 // Lambert shading times the quality colour) with OpenGL 3.3 core: elements filled with a flat
 // colour from their quality through a colour map, true element edges, nodes as points, an optional
-// ghost of other edges.
+// ghost of other edges, and marked lines over the mesh with their nodes (a surface's feature
+// lines: drawn from arrays, whatever made them).
 //
 // Layout on the GPU: node positions (float xyz relative to an origin, re-uploaded after each
 // cycle), display triangles indexing the nodes (static; element e owns a fixed slot so a rare
@@ -52,10 +53,19 @@ struct DrawStyle {
   bool highlight = false;  ///< dim elements whose quality is outside highlight_range
   std::array<double, 2> highlight_range{0.0, 1.0};
   bool ghost = false;  ///< draw the ghost positions' edges (set_ghost_points)
+  bool lines = false;  ///< draw the marked lines and their nodes (set_marked_lines)
 };
 
+/// The marked lines' colour, and their nodes' (small squares); corners are larger white squares.
+/// Red: none of the colour maps has a red this bright with so little green and blue beside it
+/// in viridis (the default), and it stays clear of the magenta of invalid elements.
+constexpr Rgb kMarkedLineColor{1.0f, 0.12f, 0.12f};
+constexpr Rgb kMarkedCornerColor{1.0f, 1.0f, 1.0f};
+constexpr float kMarkedLineWidth = 2.5f;                           ///< pixels
+constexpr float kMarkedNodeSize = 4.0f, kMarkedCornerSize = 7.0f;  ///< pixels
+
 /// The layers of a full drawing, in the order draw() draws them.
-enum class Layer { Fill, Ghost, Edges, Nodes };
+enum class Layer { Fill, Ghost, Edges, Lines, LineNodes, Nodes };
 
 /// What one layer of a full drawing sends: its primitive runs (triangles, edges or nodes).
 struct LayerRuns {
@@ -83,6 +93,11 @@ class MeshRenderer {
   void update_node_flags(const std::vector<uint8_t>& flags);
   /// Positions whose edges are drawn as a ghost (the original mesh), same topology.
   void set_ghost_points(const std::vector<Vec3>& points);
+  /// Marked lines drawn over the mesh at the nodes' current positions: `edges` as pairs of node
+  /// ids, with the nodes `corners` (larger squares) and `line_nodes` (smaller) on them. Cost
+  /// O(edges + nodes) upload.
+  void set_marked_lines(const std::vector<uint32_t>& edges, const std::vector<uint32_t>& corners,
+                        const std::vector<uint32_t>& line_nodes);
 
   /// Draws every layer of `style`, skipping chunks outside the view: draw_part() of every run of
   /// plan(), in order.
@@ -121,7 +136,7 @@ class MeshRenderer {
   void build_coarse();
   void bind_fill(const ViewTransform& view, const DrawStyle& style, unsigned tri_elem_tex);
 
-  unsigned fill_program_ = 0, line_program_ = 0, point_program_ = 0;
+  unsigned fill_program_ = 0, line_program_ = 0, point_program_ = 0, wide_line_program_ = 0;
   unsigned vao_fill_ = 0, vao_edges_ = 0, vao_ghost_ = 0, vao_points_ = 0;
   unsigned positions_ = 0, ghost_positions_ = 0, tri_indices_ = 0, edge_indices_ = 0, flags_ = 0;
   unsigned tri_elem_buffer_ = 0, tri_elem_tex_ = 0, quality_buffer_ = 0, quality_tex_ = 0;
@@ -139,6 +154,10 @@ class MeshRenderer {
   unsigned vao_coarse_ = 0, coarse_indices_ = 0, coarse_elem_buffer_ = 0, coarse_elem_tex_ = 0;
   size_t num_coarse_indices_ = 0;
   bool coarse_valid_ = false;
+  // The marked lines: their edges, then their nodes (corners first).
+  unsigned vao_marked_lines_ = 0, marked_line_indices_ = 0;
+  unsigned vao_marked_line_nodes_ = 0, marked_line_node_indices_ = 0;
+  size_t num_marked_line_edges_ = 0, num_marked_corners_ = 0, num_marked_line_nodes_ = 0;
 };
 
 /// Reads the framebuffer rectangle (0, 0, width, height) and writes it as an RGB PNG, top row
