@@ -139,6 +139,11 @@ CommandResult show_ghost(Document& doc, const Command& cmd) {
   return no_message();
 }
 
+CommandResult show_features(Document& doc, const Command& cmd) {
+  doc.view.show_features = cmd.n < 0 ? !doc.view.show_features : cmd.n != 0;
+  return no_message();
+}
+
 CommandResult split_view(Document& doc, const Command& cmd) {
   doc.view.split = cmd.n != 0;
   doc.view.fit_requested = true;
@@ -283,7 +288,7 @@ CommandResult clear_selection(Document& doc, const Command&) {
   return no_message();
 }
 
-// n < 0 closes the inspector.
+// n < 0 closes the inspector. The element's explanation (what limits it) goes to the log.
 CommandResult inspect(Document& doc, const Command& cmd) {
   if (cmd.n < 0) {
     doc.view.inspected.reset();
@@ -293,7 +298,8 @@ CommandResult inspect(Document& doc, const Command& cmd) {
     return fail(doc, "no element " + std::to_string(cmd.n) + " (the mesh has " +
                          std::to_string(doc.mesh().num_elements()) + ", numbered from 0)");
   doc.view.inspected = size_t(cmd.n);
-  return no_message();
+  const std::string& why = doc.update_inspection();
+  return why.empty() ? no_message() : done(doc, why);
 }
 
 // --- history ---
@@ -407,6 +413,7 @@ const std::vector<CommandInfo> kCommands = {
     {K::ShowPanels, "panels", "on|off", A::OnOff, kNoMesh, kAnyTime, show_panels},
     {K::ShowEdges, "edges", "on|off", A::OnOff, kNoMesh, kAnyTime, show_edges},
     {K::ShowGhost, "ghost", "on|off", A::OnOff, kNoMesh, kAnyTime, show_ghost},
+    {K::ShowFeatures, "features", "on|off", A::OnOff, kNoMesh, kAnyTime, show_features},
     {K::SplitView, "split", "on|off", A::OnOff, kNoMesh, kAnyTime, split_view},
     {K::ShowNodes, "nodes", "none|marked|all", A::Word, kNoMesh, kAnyTime, show_nodes},
     {K::Fit, "fit", "", A::None, kNoMesh, kAnyTime, fit},

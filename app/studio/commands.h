@@ -20,6 +20,7 @@ enum class CommandKind {
   ShowPanels,      ///< n: 0/1
   ShowEdges,       ///< n: 0/1, -1 toggles
   ShowGhost,       ///< n: 0/1 original edges over the current mesh, -1 toggles
+  ShowFeatures,    ///< n: 0/1 a surface's feature lines and corners, -1 toggles
   SplitView,       ///< n: 0/1 original | now side by side
   ShowNodes,       ///< text: "none" | "marked" | "all"
   SetProgressive,  ///< n: chunks per frame of the full redraw (0 budget, -1 one frame)
@@ -36,7 +37,7 @@ enum class CommandKind {
                 ///< nodes only); n: 0 replace, 1 add, 2 remove
   SelectRange,  ///< quality range [a, b]: highlights those elements and selects their nodes
   ClearSelection,
-  Inspect,  ///< n: element shown in the SSO inspector (-1: none)
+  Inspect,  ///< n: element shown in the SSO inspector, with its explanation (-1: none)
   Undo,
   Redo,
   JumpToCycle,  ///< n: cycle number (back or forward through the history)

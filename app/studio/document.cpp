@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/mesh/error.h"
 #include "core/quality/stats.h"
 #include "core/smoother/cycle_backend.h"
 #include "core/smoother/option_table.h"
+#include "core/surface/sso_surface.h"
 
 namespace ms::studio {
 
@@ -51,6 +53,8 @@ void Document::load(Mesh mesh, std::string path) {
   num_selected_ = 0;
   view.highlight.reset();
   view.inspected.reset();
+  inspected_explanation_.clear();
+  inspected_known_ = false;
   cycle_ = 0;
   history_.clear();
   dirty_ = false;
@@ -79,6 +83,7 @@ void Document::load(Mesh mesh, std::string path) {
   ++rev_.points;
   ++rev_.flags;
   view.fit_requested = true;
+  refresh_feature_lines();
 }
 
 void Document::set_metric(Metric m) {
@@ -103,7 +108,63 @@ std::string Document::set_option(std::string_view key, std::string_view value) {
   const Metric metric = o.metric;
   smooth_ = std::move(o);
   if (metric != metric_) set_metric(metric);
+  // Feature angle and quality floor, boundary mode, variant, pins: the constraints, so the
+  // feature lines shown, may change.
+  if (has_mesh() && find_option(key)->rebuilds_constraints) refresh_feature_lines();
   return "";
+}
+
+void Document::refresh_feature_lines() {
+  if (busy()) {
+    feature_lines_stale_ = true;  // the engine is the job's: read once the job has ended
+    return;
+  }
+  feature_lines_stale_ = false;
+  FeatureLineView lines;
+  if (mesh_->dim == 3) {
+    try {
+      if (const SurfaceSso* surface = smoother().surface_constraints()) {
+        const FeatureLines& f = surface->features();
+        lines.edges = f.edges();
+        std::vector<uint8_t> on_line(mesh_->num_nodes(), 0);
+        for (uint32_t v : lines.edges) on_line[v] = 1;
+        for (size_t i = 0; i < on_line.size(); ++i) {
+          if (f.kind(i) == FeatureNodeKind::Line) lines.line_nodes.push_back(uint32_t(i));
+          if (f.kind(i) == FeatureNodeKind::Fixed && on_line[i])
+            lines.corners.push_back(uint32_t(i));
+        }
+      }
+    } catch (const MeshError& e) {
+      log(LogLine::Level::Error, std::string("feature lines: ") + e.what());
+    }
+  }
+  feature_lines_ = std::move(lines);
+  ++rev_.features;
+}
+
+std::optional<WorstElement> Document::explain_element(size_t e) {
+  if (busy() || !has_mesh() || e >= mesh_->num_elements()) return std::nullopt;
+  try {
+    return smoother().explain_element(uint32_t(e));
+  } catch (const MeshError&) {
+    return std::nullopt;  // the engine refuses the mesh (a planar-only method on a surface)
+  }
+}
+
+const std::string& Document::update_inspection() {
+  if (!has_mesh() || !view.inspected) {
+    inspected_explanation_.clear();
+    inspected_known_ = false;
+    return inspected_explanation_;
+  }
+  const std::array<uint64_t, 6> key{*view.inspected, rev_.topology, rev_.points,
+                                    rev_.flags,      rev_.quality,  rev_.features};
+  if (inspected_known_ && key == inspected_key_) return inspected_explanation_;
+  const std::optional<WorstElement> w = explain_element(*view.inspected);
+  inspected_explanation_ = w ? w->message : "";
+  inspected_known_ = w.has_value();  // while a job runs: again once it has ended
+  inspected_key_ = key;
+  return inspected_explanation_;
 }
 
 void Document::refresh_auto_range() {
@@ -360,6 +421,7 @@ void Document::adopt_job_cycles(JobResult& job) {
     log(LogLine::Level::Error, "smoothing failed: " + job.error);
     return;
   }
+  if (feature_lines_stale_) refresh_feature_lines();
   if (job.reports.empty()) return;
   // A cancelled run may end with a kept snapshot equal to its final state: drop it.
   job.snapshots.drop_from(int(job.reports.size()));

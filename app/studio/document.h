@@ -40,6 +40,13 @@ struct ConvergencePoint {
   double geometric_error = -1;
 };
 
+/// A surface's feature lines as the engine keeps them under the current options
+/// (Smoother::surface_constraints()): the feature edges as node pairs, the fixed nodes on them
+/// (corners: lines meet, end or turn sharply) and the nodes that slide along one.
+struct FeatureLineView {
+  std::vector<uint32_t> edges, corners, line_nodes;
+};
+
 /// Bits of the per-node flags the renderer draws.
 enum NodeFlag : uint8_t { kNodeBoundary = 1, kNodePinned = 2, kNodeSelected = 4 };
 
@@ -141,6 +148,23 @@ class Document {
   const std::vector<ConvergencePoint>& convergence() const { return convergence_; }
   bool playing = false;  ///< cycles run continuously, one per frame
 
+  /// Surfaces: the feature lines of the engine's constraints (empty for a planar mesh, or until
+  /// a running job has ended after a feature option changed); revisions().features counts
+  /// their changes.
+  const FeatureLineView& feature_lines() const { return feature_lines_; }
+
+  /// Why element e has its quality and whether smoothing can change it (core/passes/explain.h),
+  /// under the engine's current constraints and options; nullopt while a job runs (the engine is
+  /// the job's) or when the engine refuses the mesh.
+  std::optional<WorstElement> explain_element(size_t e);
+  /// The inspected element's explanation (view.inspected), for the inspector: "" when none is
+  /// inspected or it could not be explained (a job runs).
+  const std::string& inspected_explanation() const { return inspected_explanation_; }
+  /// Re-explains the inspected element when it, the positions, the pins or the options changed
+  /// since the last call (the Inspect command, and the window once a frame); returns the
+  /// sentence.
+  const std::string& update_inspection();
+
   /// Surfaces: the geometric error is measured after every cycle (on the thread that runs it).
   bool measures_geometric_error() const { return meter_ != nullptr; }
   /// The live figure's sample spacing as a fraction of the loaded mean edge length.
@@ -168,7 +192,7 @@ class Document {
 
   /// Revision counters: the renderer re-uploads only what changed since it last looked.
   struct Revisions {
-    uint64_t topology = 0, points = 0, quality = 0, flags = 0;
+    uint64_t topology = 0, points = 0, quality = 0, flags = 0, features = 0;
   };
   const Revisions& revisions() const { return rev_; }
 
@@ -191,6 +215,9 @@ class Document {
   void recompute_quality(bool as_cycle);
   /// Takes cycle_device_ from the engine, logging a change.
   void note_cycle_device();
+  /// Re-reads the feature lines from the engine (surfaces), or marks them stale while a job
+  /// holds it.
+  void refresh_feature_lines();
 
   std::optional<Mesh> mesh_;
   std::string path_;
@@ -216,6 +243,12 @@ class Document {
   bool smoother_stale_ = true;
   std::vector<ConvergencePoint> convergence_;
   std::shared_ptr<const GeometricErrorMeter> meter_;  ///< surfaces only
+  FeatureLineView feature_lines_;
+  bool feature_lines_stale_ = false;  ///< a feature option changed while a job ran
+  std::string inspected_explanation_;
+  /// What inspected_explanation_ was computed for: the element and the revisions.
+  std::array<uint64_t, 6> inspected_key_{};
+  bool inspected_known_ = false;
   bool dirty_ = false;
   std::vector<LogLine> log_;
   Revisions rev_;

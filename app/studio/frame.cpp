@@ -44,6 +44,7 @@ render::DrawStyle style_for(const Document& doc, const Region& r, bool before) {
   style.edges = doc.view.show_edges && doc.mean_edge() * pixels_per_unit >= 3.0;
   style.nodes = int(doc.view.nodes);
   style.ghost = doc.view.ghost && !before;
+  style.lines = doc.view.show_features && doc.mesh().dim == 3 && !before;
   if (doc.view.highlight) {
     style.highlight = true;
     style.highlight_range = *doc.view.highlight;
@@ -83,6 +84,10 @@ void FrameDrawer::sync(const Document& doc) {
     }
     if (all || rev.quality != seen_.quality) renderer_->update_quality(doc.quality());
     if (all || rev.flags != seen_.flags) renderer_->update_node_flags(doc.node_flags());
+    if (all || rev.features != seen_.features) {
+      const FeatureLineView& f = doc.feature_lines();
+      renderer_->set_marked_lines(f.edges, f.corners, f.line_nodes);
+    }
     seen_ = rev;
     synced_once_ = true;
     if (doc.view.split && (original_topology_ != rev.topology || original_metric_ != doc.metric() ||
@@ -122,13 +127,13 @@ FrameDrawer::Plan FrameDrawer::plan(const Document& doc, const std::vector<Regio
     }
     p.key.insert(p.key.end(), {double(style.colormap), double(style.reversed), style.range[0],
                                style.range[1], double(style.edges), double(style.nodes),
-                               double(style.ghost), double(style.highlight),
+                               double(style.ghost), double(style.lines), double(style.highlight),
                                style.highlight_range[0], style.highlight_range[1], double(before)});
   }
   const Document::Revisions& rev = doc.revisions();
   p.key.insert(p.key.end(),
-               {double(rev.points), double(rev.quality), double(rev.flags), double(rev.topology),
-                double(original_topology_), double(int(original_metric_))});
+               {double(rev.points), double(rev.quality), double(rev.flags), double(rev.features),
+                double(rev.topology), double(original_topology_), double(int(original_metric_))});
   p.key.insert(p.key.begin(), p.camera_key.begin(), p.camera_key.end());
   return p;
 }

@@ -139,6 +139,18 @@ void view_panel(const Document& doc, std::vector<Command>& out) {
     c.n = split;
     out.push_back(c);
   }
+  if (doc.has_mesh() && doc.mesh().dim == 3) {
+    bool features = v.show_features;
+    if (ImGui::Checkbox("Feature lines", &features)) {
+      Command c = cmd(CommandKind::ShowFeatures);
+      c.n = features;
+      out.push_back(c);
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "the edges nodes slide along (red), and the corners where they stay (white): from "
+          "feature-angle, feature-min-quality and boundary");
+  }
   if (ImGui::Button("Fit (F)")) out.push_back(cmd(CommandKind::Fit));
   ImGui::SameLine();
   ImGui::TextDisabled("? shows all shortcuts");

@@ -379,6 +379,14 @@ void statistics_panel(const Document& doc, UiState& ui, std::vector<Command>& ou
   ImGui::Text("%zu nodes, %zu elements, metric %s", doc.mesh().num_nodes(),
               doc.mesh().num_elements(), metric_name(doc.metric()));
   stats_table(ui.stats);
+  if (!ui.stats.total.worst.empty()) {
+    const uint32_t worst = ui.stats.total.worst.front();
+    char label[64];
+    std::snprintf(label, sizeof label, "Inspect the worst (element %u)", worst);
+    if (ImGui::Button(label)) out.push_back(cmd_n(CommandKind::Inspect, long(worst)));
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("the inspector says what limits it, and whether smoothing can lift it");
+  }
   geometric_error_line(doc);
   convergence_plot(doc, out);
 }
@@ -396,6 +404,11 @@ void inspector_panel(const Document& doc, UiState&) {
       o.sso.lambda_metric == Metric::Auto ? doc.metric() : o.sso.lambda_metric;
   const double sigma = effective_options(o).sso.stretch;
   ElementDeformation d = deform_element(corners, doc.metric(), sigma, lambda_metric);
+  // What limits it (core/passes/explain.h): fixed nodes, a single free node at its ceiling.
+  if (!doc.inspected_explanation().empty())
+    ImGui::TextWrapped("%s", doc.inspected_explanation().c_str());
+  else if (doc.busy())
+    ImGui::TextDisabled("explained once the cycles end");
   ImGui::Text("element %zu (%zu nodes), sigma %.2f", e, corners.size(), sigma);
   ImGui::Text("lambda %.4g   k %.4f", d.factors.lambda, d.factors.k);
   ImGui::Text("q before %.4f  ->  after %.4f", d.factors.q_before, d.factors.q_after);

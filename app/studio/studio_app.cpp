@@ -144,6 +144,7 @@ bool Studio::frame() {
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
 
+  if (doc_.has_mesh()) doc_.update_inspection();  // the inspector's explanation, when stale
   const std::vector<Command> commands = gather_commands();
   adopt_finished_job();
   for (const Command& c : commands) dialogs_.request(doc_, c);

@@ -24,6 +24,8 @@ struct ViewState {
   bool show_panels = true;
   bool ghost = false;  ///< the original mesh's edges over the current one
   bool split = false;  ///< side by side: original | now, with one camera for both
+  /// Surfaces: the feature lines the engine keeps nodes on, and their corners (fixed nodes).
+  bool show_features = true;
   /// The full redraw of the mesh layers, in 4,096-primitive chunks per frame: 0 as many as fit
   /// the frame budget (measured, render/progressive_schedule.h), N > 0 exactly N, -1 all in
   /// one frame (not progressive).

@@ -37,11 +37,16 @@ void draw_split_labels(const Document& doc, const std::vector<Region>& vs, ImDra
               IM_COL32(200, 200, 200, 255), 2);
 }
 
-void element_tooltip(const Document& doc, size_t e) {
+void element_tooltip(const Document& doc, size_t e, const std::string& explanation) {
   ImGui::BeginTooltip();
   ImGui::Text("element %zu  (%d nodes)", e, doc.mesh().element_size(e));
   ImGui::Text("quality %.4f", doc.quality()[e]);
   ImGui::Text("last cycle %+.4f", doc.quality_change()[e]);
+  if (!explanation.empty()) {
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28);
+    ImGui::TextUnformatted(explanation.c_str());
+    ImGui::PopTextWrapPos();
+  }
   ImGui::EndTooltip();
 }
 
@@ -69,6 +74,20 @@ void handle_keys(UiState& ui, std::vector<Command>& out) {
 void ViewportInput::clear_hover() {
   hover_node_.reset();
   hover_element_.reset();
+}
+
+void ViewportInput::explain_hover(Document& doc) {
+  if (!hover_element_) return;
+  const Document::Revisions& rev = doc.revisions();
+  const std::array<uint64_t, 6> key{*hover_element_, rev.topology, rev.points,
+                                    rev.flags,       rev.quality,  rev.features};
+  if (hover_explained_ == key) return;
+  const std::optional<WorstElement> w = doc.explain_element(*hover_element_);
+  hover_explanation_ = w ? w->message : "";
+  if (w)
+    hover_explained_ = key;
+  else
+    hover_explained_.reset();  // a job runs: again once it has ended
 }
 
 void ViewportInput::handle(Document& doc, const std::vector<Region>& views, bool pick_waits,
@@ -108,6 +127,7 @@ void ViewportInput::handle_2d(Document& doc, const Region& r, bool over, bool pi
     if (!hover_node_) hover_element_ = element_at(doc.mesh(), world);
     hover_key_ = key;
   }
+  explain_hover(doc);
 
   if (pick && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     left_down_ = true;
@@ -159,6 +179,7 @@ void ViewportInput::handle_3d(Document& doc, const Region& r, bool over, bool pi
     if (!hover_node_ && hit) hover_element_ = hit->element;
     hover_key_ = key;
   }
+  explain_hover(doc);
   if (left_down_ && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
     // Alt+drag: the visible nodes in the box, in the view's pixels.
     const bool box = box_3d_ && pick;
@@ -220,7 +241,10 @@ void ViewportInput::draw_overlays(const Document& doc, const std::vector<Region>
     outline(*doc.view.inspected, IM_COL32(255, 255, 255, 255), 2.5f);
   if (hover_element_) {
     outline(*hover_element_, IM_COL32(255, 255, 255, 200), 1.5f);
-    element_tooltip(doc, *hover_element_);
+    element_tooltip(doc, *hover_element_,
+                    hover_explained_ && (*hover_explained_)[0] == *hover_element_
+                        ? hover_explanation_
+                        : std::string());
   }
   if (hover_node_) {
     dl->AddCircle(screen(mesh.points[*hover_node_]), 7, IM_COL32(255, 255, 255, 255), 16, 2);

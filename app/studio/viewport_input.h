@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "app/studio/commands.h"
@@ -42,6 +43,8 @@ class ViewportInput {
   /// `box_end` when `box`.
   void release(ImVec2 mouse, Vec2 box_start, Vec2 box_end, bool pick, std::vector<Command>& out,
                bool box);
+  /// The hovered element's explanation, redone only when the element or the document changed.
+  void explain_hover(Document& doc);
 
   // Left-button drag in the viewport (box select) and hover state.
   bool left_down_ = false;
@@ -60,6 +63,8 @@ class ViewportInput {
     }
   };
   std::optional<HoverKey> hover_key_;
+  std::string hover_explanation_;  ///< what limits the hovered element ("" while a job runs)
+  std::optional<std::array<uint64_t, 6>> hover_explained_;  ///< element and revisions of it
 };
 
 }  // namespace ms::studio

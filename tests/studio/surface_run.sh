@@ -26,10 +26,12 @@ max-deviation 0.025
 step 5
 screenshot after.png
 export after.off
-# One colour for every element and no edges: what varies across the surface is the lighting.
+# One colour for every element, no edges and no feature lines: what varies across the surface
+# is the lighting.
 colormap grayscale
 range 0 0.000001
 edges off
+features off
 panels off
 screenshot lit.png
 quit
