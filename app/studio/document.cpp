@@ -157,8 +157,7 @@ const std::string& Document::update_inspection() {
     inspected_known_ = false;
     return inspected_explanation_;
   }
-  const std::array<uint64_t, 6> key{*view.inspected, rev_.topology, rev_.points,
-                                    rev_.flags,      rev_.quality,  rev_.features};
+  const std::array<uint64_t, 6> key = explanation_key(*view.inspected);
   if (inspected_known_ && key == inspected_key_) return inspected_explanation_;
   const std::optional<WorstElement> w = explain_element(*view.inspected);
   inspected_explanation_ = w ? w->message : "";

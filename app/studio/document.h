@@ -157,6 +157,11 @@ class Document {
   /// under the engine's current constraints and options; nullopt while a job runs (the engine is
   /// the job's) or when the engine refuses the mesh.
   std::optional<WorstElement> explain_element(size_t e);
+  /// What an explanation of element e depends on: e, and the revisions of the topology, the
+  /// positions, the pins, the quality (the metric) and the constraints (features).
+  std::array<uint64_t, 6> explanation_key(size_t e) const {
+    return {e, rev_.topology, rev_.points, rev_.flags, rev_.quality, rev_.features};
+  }
   /// The inspected element's explanation (view.inspected), for the inspector: "" when none is
   /// inspected or it could not be explained (a job runs).
   const std::string& inspected_explanation() const { return inspected_explanation_; }

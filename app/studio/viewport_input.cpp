@@ -78,9 +78,7 @@ void ViewportInput::clear_hover() {
 
 void ViewportInput::explain_hover(Document& doc) {
   if (!hover_element_) return;
-  const Document::Revisions& rev = doc.revisions();
-  const std::array<uint64_t, 6> key{*hover_element_, rev.topology, rev.points,
-                                    rev.flags,       rev.quality,  rev.features};
+  const std::array<uint64_t, 6> key = doc.explanation_key(*hover_element_);
   if (hover_explained_ == key) return;
   const std::optional<WorstElement> w = doc.explain_element(*hover_element_);
   hover_explanation_ = w ? w->message : "";
