@@ -75,9 +75,9 @@ struct SurfaceOptions {
   /// Project each moved node back onto the surface as loaded (on; off in the paper variant,
   /// which has only eq. 8-10's quadric control).
   bool project = true;
-  /// Edges with a dihedral angle above this (degrees, 30, as surface tools) are feature lines:
-  /// their nodes slide along them (core/surface/features.h).
-  double feature_angle_deg = 30.0;
+  /// Edges sharper than this dihedral angle (degrees, 45; at 30 the scanned bunny's rough patches
+  /// froze its worst elements) are feature lines, along which nodes slide.
+  double feature_angle_deg = 45.0;
   /// Element normals are trusted at this radius ratio or more (0.1; 0 = all): a sliver's normal
   /// is noise; its edges are judged with the trusted normals behind it (FeatureOptions).
   double feature_min_quality = 0.1;

@@ -32,9 +32,12 @@ uint64_t edge_key(uint32_t a, uint32_t b) {
 namespace {
 
 /// Drops the feature edges (pairs in `edges`) of every connected chain with fewer than
-/// `min_edges` edges; `keep` marks edges kept whatever their chain (user-given, boundary).
+/// `min_edges` edges that touches no node of the open boundary (`on_boundary`): a short crease
+/// running into the boundary is a real one on a small mesh. `keep` marks edges kept whatever
+/// their chain (user-given, boundary).
 void drop_short_chains(size_t num_nodes, std::vector<uint32_t>& edges,
-                       const std::vector<uint8_t>& keep, int min_edges) {
+                       const std::vector<uint8_t>& keep, const std::vector<uint8_t>& on_boundary,
+                       int min_edges) {
   const size_t ne = edges.size() / 2;
   if (min_edges <= 1 || ne == 0) return;
   // Union-find over nodes: the chains are the connected components of the feature edges.
@@ -46,10 +49,16 @@ void drop_short_chains(size_t num_nodes, std::vector<uint32_t>& edges,
   };
   for (size_t k = 0; k < ne; ++k) parent[root(edges[2 * k])] = root(edges[2 * k + 1]);
   std::vector<uint32_t> chain_edges(num_nodes, 0);
-  for (size_t k = 0; k < ne; ++k) chain_edges[root(edges[2 * k])]++;
+  std::vector<uint8_t> chain_on_boundary(num_nodes, 0);
+  for (size_t k = 0; k < ne; ++k) {
+    const uint32_t r = root(edges[2 * k]);
+    chain_edges[r]++;
+    if (on_boundary[edges[2 * k]] || on_boundary[edges[2 * k + 1]]) chain_on_boundary[r] = 1;
+  }
   size_t out = 0;
   for (size_t k = 0; k < ne; ++k)
-    if (keep[k] || int(chain_edges[root(edges[2 * k])]) >= min_edges) {
+    if (keep[k] || chain_on_boundary[root(edges[2 * k])] ||
+        int(chain_edges[root(edges[2 * k])]) >= min_edges) {
       edges[2 * out] = edges[2 * k];
       edges[2 * out + 1] = edges[2 * k + 1];
       out++;
@@ -57,12 +66,13 @@ void drop_short_chains(size_t num_nodes, std::vector<uint32_t>& edges,
   edges.resize(2 * out);
 }
 
-/// Drops spurs: runs of fewer than `min_edges` feature edges from a node on one feature edge
-/// along nodes on two to a junction (a node on three or more). A crease found in noise next to a
-/// real one branches off it like that; a real line ends at corners, not in the open. Edges marked
-/// in `keep` stay.
+/// Drops spurs: runs of fewer than `min_edges` feature edges from an interior node on one feature
+/// edge along nodes on two to a junction (a node on three or more). A crease found in noise next
+/// to a real one branches off it like that; a real line ends at corners or the boundary, not in
+/// the open. Edges marked in `keep` stay.
 void drop_short_spurs(size_t num_nodes, std::vector<uint32_t>& edges,
-                      const std::vector<uint8_t>& keep, int min_edges) {
+                      const std::vector<uint8_t>& keep, const std::vector<uint8_t>& on_boundary,
+                      int min_edges) {
   const size_t ne = edges.size() / 2;
   if (min_edges <= 1 || ne == 0) return;
   std::vector<std::vector<uint32_t>> at(num_nodes);  // edge indices at each node
@@ -73,7 +83,7 @@ void drop_short_spurs(size_t num_nodes, std::vector<uint32_t>& edges,
   std::vector<uint8_t> dropped(ne, 0);
   std::vector<uint32_t> run;
   for (size_t start = 0; start < num_nodes; ++start) {
-    if (at[start].size() != 1) continue;
+    if (at[start].size() != 1 || on_boundary[start]) continue;
     run.clear();
     uint32_t node = uint32_t(start), edge = at[start][0];
     bool kept = false;
@@ -150,33 +160,74 @@ FeatureLines::FeatureLines(const Mesh& mesh, const FeatureOptions& options)
     }
     return norm(sum) > 0 ? normalized(sum) : Vec3{};
   };
-  const double cos_feature = std::cos(options.feature_angle_deg * kPi / 180.0);
-
-  std::vector<uint8_t> fixed_boundary(nn, 0), keep;
+  // Every interior manifold edge's dihedral angle (degrees) between its side normals; -1 where
+  // it is not judged (open, non-manifold, or a side without a trusted normal).
+  struct EdgeAngle {
+    uint64_t key;
+    double degrees;
+  };
+  std::vector<EdgeAngle> angles;
+  std::vector<uint8_t> fixed_boundary(nn, 0), on_boundary(nn, 0), keep;
   for (size_t i = 0; i < uses.size();) {
     size_t j = i;
     while (j < uses.size() && uses[j].key == uses[i].key) ++j;
     const uint32_t a = uint32_t(uses[i].key >> 32), b = uint32_t(uses[i].key & 0xffffffffu);
-    bool feature = false, kept = false;
+    double degrees = -1;
     if (j - i == 1) {
-      if (options.boundary_slides)
-        feature = kept = true;
-      else
+      on_boundary[a] = on_boundary[b] = 1;
+      if (options.boundary_slides) {
+        edges_.insert(edges_.end(), {a, b});
+        keep.push_back(1);
+      } else {
         fixed_boundary[a] = fixed_boundary[b] = 1;
-    } else if (j - i == 2 && options.feature_angle_deg < 180.0) {
-      // Dihedral angle above the threshold <=> the side normals' cosine below cos(threshold).
+      }
+    } else if (j - i == 2) {
       const Vec3 left = side_normal(uses[i].element, a, b);
       const Vec3 right = side_normal(uses[i + 1].element, a, b);
-      feature = norm(left) > 0 && norm(right) > 0 && dot(left, right) < cos_feature;
+      if (norm(left) > 0 && norm(right) > 0)
+        degrees = std::acos(std::clamp(dot(left, right), -1.0, 1.0)) * 180.0 / kPi;
     }
-    if (feature) {
-      edges_.insert(edges_.end(), {a, b});
-      keep.push_back(kept);
-    }
+    angles.push_back({uses[i].key, degrees});
     i = j;
   }
-  drop_short_spurs(nn, edges_, keep, options.min_chain_edges);
-  drop_short_chains(nn, edges_, keep, options.min_chain_edges);
+  auto angle_of = [&](uint32_t a, uint32_t b) {
+    const uint64_t key = edge_key(a, b);
+    return std::lower_bound(angles.begin(), angles.end(), key,
+                            [](const EdgeAngle& x, uint64_t k) { return x.key < k; })
+        ->degrees;
+  };
+  // A feature edge is sharper than the threshold and than its surroundings: no edge of its two
+  // elements that is not sharp itself may reach 1 / min_contrast of its angle. On a scan or a
+  // coarse curved tessellation the dihedral angles are high all around (a rough patch, not a
+  // crease); beside a machined edge the faces are flat or gently curved.
+  auto contrast_ok = [&](uint32_t e, uint32_t a, uint32_t b, double degrees) {
+    const uint32_t* v = mesh.element(e);
+    const int n = mesh.element_size(e);
+    for (int i = 0; i < n; ++i) {
+      const uint32_t p = v[i], q = v[(i + 1) % n];
+      if (edge_key(p, q) == edge_key(a, b)) continue;
+      const double other = angle_of(p, q);
+      if (other <= options.feature_angle_deg && other * options.min_contrast > degrees)
+        return false;
+    }
+    return true;
+  };
+  if (options.feature_angle_deg < 180.0)
+    for (size_t i = 0; i < uses.size();) {
+      size_t j = i;
+      while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+      const uint32_t a = uint32_t(uses[i].key >> 32), b = uint32_t(uses[i].key & 0xffffffffu);
+      const double degrees = angle_of(a, b);
+      if (j - i == 2 && degrees > options.feature_angle_deg &&
+          contrast_ok(uses[i].element, a, b, degrees) &&
+          contrast_ok(uses[i + 1].element, a, b, degrees)) {
+        edges_.insert(edges_.end(), {a, b});
+        keep.push_back(0);
+      }
+      i = j;
+    }
+  drop_short_spurs(nn, edges_, keep, on_boundary, options.min_chain_edges);
+  drop_short_chains(nn, edges_, keep, on_boundary, options.min_chain_edges);
   for (size_t k = 0; k + 1 < options.user_edges.size(); k += 2) {
     const uint32_t a = options.user_edges[k], b = options.user_edges[k + 1];
     const uint64_t key = edge_key(a, b);

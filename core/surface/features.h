@@ -14,17 +14,22 @@
 namespace ms {
 
 struct FeatureOptions {
-  /// An interior edge is a feature above this dihedral angle (degrees, 30: above a smooth
-  /// tessellation's angles, below a machined edge's 90; docs/tuning.md). 180 or more: none.
-  double feature_angle_deg = 30.0;
+  /// An interior edge is a feature above this dihedral angle (degrees, 45: above a smooth
+  /// tessellation's and a scan's rough patches, below a machined edge's 90). 180 or more: none.
+  double feature_angle_deg = 45.0;
   /// An element's normal is trusted only at this radius ratio or more (0: every element): a
   /// sliver's normal is noise. An edge of an untrusted element is judged with the normal of the
   /// trusted elements behind it (across its other edges), and not at all when there are none.
   double min_quality = 0.1;
-  /// Detected feature edges count only in chains (connected runs) of at least this many edges,
-  /// and spurs off a junction shorter than this are dropped (3): noise makes short sharp runs, a
-  /// real crease is a line from corner to corner. User edges always count.
+  /// Detected feature edges count only in chains (connected runs) of at least this many edges or
+  /// reaching the open boundary, and spurs off a junction shorter than this that end inside the
+  /// surface are dropped (3): noise makes short sharp runs, a real crease runs from corner to
+  /// corner or to the boundary. User edges always count.
   int min_chain_edges = 3;
+  /// A detected feature edge's dihedral angle must be at least this many times that of every
+  /// non-feature edge of its two elements (2): a crease stands out from its faces, a rough patch
+  /// of a scan or a coarse curved tessellation does not. 0: no such test.
+  double min_contrast = 2.0;
   /// Feature edges given by the user (node id pairs, flattened), kept whatever their angle.
   std::vector<uint32_t> user_edges;
   /// A node on exactly two feature edges whose line turns by more than this stays fixed (a

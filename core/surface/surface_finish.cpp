@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "core/passes/detail/worst_first.h"
+#include "core/passes/surface_node_search.h"
 #include "core/quality/stats.h"
-#include "core/surface/surface_node_search.h"
 
 namespace ms {
 
@@ -177,14 +177,21 @@ class SurfaceFinishPass {
       std::sort(star_.begin(), star_.end());
       double old_min = 2.0;
       for (uint32_t t : star_) old_min = std::min(old_min, q_[t]);
+      // Every probe where the node may go: its feature line or the surface as loaded (the
+      // node's own position is on it, so the query is bounded by the probe's step).
+      const auto place = [&](uint32_t n, Vec3 p) {
+        return sso_.constrain_from(n, p, mesh_.points[n]);
+      };
       const SurfaceNodeSearchResult best =
-          best_surface_position(mesh_, sso_, node, params_.metric, options_.node_search);
+          best_surface_position_for_node(mesh_, node, params_.metric, place, options_.node_search);
       if (!(best.min_quality > old_min + options_.min_gain)) continue;
-      sso_.local_deviation(mesh_, star_, &excess_before_);
       const Vec3 x = mesh_.points[node];
+      sso_.local_deviation(mesh_, star_, &excess_before_);
       mesh_.points[node] = best.position;
-      sso_.local_deviation(mesh_, star_, &excess_after_);
       bool within = true;
+      for (size_t k = 0; k < star_.size() && within; ++k)
+        within = surface_element_is_valid(mesh_, star_[k]);
+      if (within) sso_.local_deviation(mesh_, star_, &excess_after_);
       for (size_t k = 0; k < excess_after_.size() && within; ++k)
         within = excess_after_[k] <= excess_before_[k];
       if (!within) {

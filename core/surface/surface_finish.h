@@ -5,16 +5,16 @@
 // keep the move only when every touched element stays valid (orientation as loaded), the geometric
 // guard holds around it (SurfaceSso::local_deviation: each sample within the limit, or no farther
 // out than before the move) and the minimum quality over the touched elements rises; when no blend
-// does, optimise each free node alone on the surface (core/surface/surface_node_search.h) under
+// does, optimise each free node alone on the surface (core/passes/surface_node_search.h) under
 // the same rules. The cycles raise the mean; this lifts the minimum, which they cannot see.
 #pragma once
 #include <vector>
 
 #include "core/mesh/mesh.h"
 #include "core/passes/finish.h"
+#include "core/passes/surface_node_search.h"
 #include "core/quality/quality.h"
 #include "core/surface/sso_surface.h"
-#include "core/surface/surface_node_search.h"
 
 namespace ms {
 
@@ -30,8 +30,11 @@ struct SurfaceFinishOptions {
   double max_attempts_per_element = 0.5;
   /// A move counts only when the touched minimum rises by more than this.
   double min_gain = 1e-9;
-  /// The single-node search tried when no blend helps (core/surface/surface_node_search.h).
-  SurfaceNodeSearchOptions node_search;
+  /// The single-node search tried when no blend helps (core/passes/surface_node_search.h): 30
+  /// probes down to 1/100 of an edge. The pass comes back to a node as its neighbours move, so a
+  /// rough optimum each time is enough; the explanation's defaults cost 2x the pass's time for
+  /// the same final minimum on the results surfaces.
+  SurfaceNodeSearchOptions node_search{0.25, 1e-2, 30};
 };
 
 /// Runs the pass on `mesh` (the connectivity `sso` was built from) in place, raising the minimum of

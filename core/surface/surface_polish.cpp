@@ -3,9 +3,36 @@
 #include <chrono>
 
 #include "core/quality/stats.h"
-#include "core/surface/surface_node_search.h"
 
 namespace ms {
+
+namespace {
+
+// The tangential neighbour mean: the uniform average of the node's neighbours minus its component
+// along the area-weighted normal of the node's elements. Each element adds the node's two
+// neighbours along its boundary: on a closed ring every neighbour counts twice.
+Vec3 tangential_neighbour_mean(const Mesh& mesh, uint32_t node) {
+  Vec3 sum{}, normal{};
+  int count = 0;
+  for (uint32_t j = mesh.node_elem_offsets[node]; j < mesh.node_elem_offsets[node + 1]; ++j) {
+    const uint32_t e = mesh.node_elems[j];
+    normal += newell_normal(mesh, e);
+    const uint32_t* v = mesh.element(e);
+    const int n = mesh.element_size(e);
+    for (int i = 0; i < n; ++i)
+      if (v[i] == node) {
+        sum += mesh.points[v[(i + 1) % n]] + mesh.points[v[(i + n - 1) % n]];
+        count += 2;
+      }
+  }
+  const Vec3 x = mesh.points[node];
+  if (count == 0) return x;
+  const Vec3 d = (1.0 / count) * sum - x;
+  normal = normalized(normal);
+  return x + (d - dot(d, normal) * normal);
+}
+
+}  // namespace
 
 PolishReport surface_polish_mean(Mesh& mesh, const SurfaceSso& sso, Metric metric,
                                  const SurfacePolishOptions& options) {

@@ -21,7 +21,7 @@ import json, sys
 r = json.load(open(sys.argv[1])); c = json.load(open(sys.argv[2]))
 assert r["after"]["quality"]["mean"] > r["before"]["quality"]["mean"] + 0.1, r["after"]["quality"]
 assert r["after"]["quality"]["invalid"] == 0, r["after"]["quality"]
-assert r["options"]["project"] is True and r["options"]["feature-angle"] == 30, r["options"]
+assert r["options"]["project"] is True and r["options"]["feature-angle"] == 45, r["options"]
 assert c["hausdorff"]["relative"] < 0.05, c["hausdorff"]
 ' "$tmp/r.json" "$tmp/c.json" || fail "default surface run out of bounds"
 else

@@ -56,7 +56,7 @@ TEST(JsonReport, OptionsBlockHasEveryRowTyped) {
   const nlohmann::json j = cli::options_to_json(defaults);
   EXPECT_EQ(j["cycles"], 50);
   EXPECT_EQ(j["guard"], true);
-  EXPECT_EQ(j["feature-angle"], 30.0);
+  EXPECT_EQ(j["feature-angle"], 45.0);
   EXPECT_EQ(j["relax-rho"], nlohmann::json::array({0.03, 0.01}));
   EXPECT_EQ(j["pins"], nlohmann::json::array());
   EXPECT_EQ(j["method"], "sso");

@@ -21,7 +21,6 @@
 #include "core/surface/features.h"
 #include "core/surface/sso_surface.h"
 #include "core/surface/surface_distance.h"
-#include "core/surface/surface_node_search.h"
 #include "generate/generate_surface.h"
 
 namespace ms {
@@ -224,24 +223,6 @@ TEST(SurfaceFeatures, UserEdgesAreKeptAndBadOnesNamed) {
   FeatureOptions bad;
   bad.user_edges = {b, c};
   EXPECT_THROW(FeatureLines(sphere, bad), MeshError);
-}
-
-// The surface node search keeps the node where it may go and never returns a worse position.
-TEST(SurfaceNodeSearch, NeverWorseAndOnTheSurface) {
-  NoisySphereOptions so;
-  so.subdivisions = 3;
-  so.jitter = 0.6;
-  Mesh sphere = generate_noisy_sphere(so).mesh;
-  const SurfaceSso sso(sphere, SurfaceSsoOptions{});
-  for (uint32_t node = 0; node < sphere.num_nodes(); node += 37) {
-    const double before =
-        surface_node_min_quality(sphere, node, sphere.points[node], Metric::RadiusRatio, -2.0);
-    const SurfaceNodeSearchResult r = best_surface_position(sphere, sso, node, Metric::RadiusRatio);
-    EXPECT_GE(r.min_quality, before) << node;
-    EXPECT_NEAR(norm(r.position), 1.0, 0.01) << node;  // on the input's facets, near the sphere
-    EXPECT_EQ(r.min_quality,
-              surface_node_min_quality(sphere, node, r.position, Metric::RadiusRatio, -2.0));
-  }
 }
 
 }  // namespace
