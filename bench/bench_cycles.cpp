@@ -91,6 +91,56 @@ void surface_laplace_cycle(Mesh& mesh, const NodeNeighbours& nb, std::vector<Vec
   mesh.points.swap(next);
 }
 
+// The naive tangential Laplacian the surface cycle is measured against (issue 13's baseline):
+// every free node to the uniform mean of its neighbours, less the part of the move along its
+// normal (the sum of its elements' Newell normals: area-weighted), Jacobi into `next`; no
+// projection onto the input surface, no guard.
+void naive_tangential_laplace(Mesh& mesh, const NodeNeighbours& nb, std::vector<Vec3>& next) {
+  const long nn = long(mesh.num_nodes());
+  next.resize(size_t(nn));
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < nn; ++i) {
+    const size_t n = size_t(i);
+    next[n] = mesh.points[n];
+    if (!is_free_node(mesh, n) || nb.count(n) == 0) continue;
+    Vec3 sum{};
+    for (uint32_t j = nb.offsets[n]; j < nb.offsets[n + 1]; ++j)
+      sum = sum + mesh.points[nb.nodes[j]];
+    Vec3 normal{};
+    for (uint32_t j = mesh.node_elem_offsets[n]; j < mesh.node_elem_offsets[n + 1]; ++j) {
+      const size_t e = mesh.node_elems[j];
+      const uint32_t* v = mesh.element(e);
+      const int k = mesh.element_size(e);
+      for (int c = 0; c < k; ++c)
+        normal = normal + cross(mesh.points[v[c]], mesh.points[v[(c + 1) % k]]);
+    }
+    const double len = norm(normal);
+    const Vec3 move = (1.0 / double(nb.count(n))) * sum - mesh.points[n];
+    next[n] = len > 0 ? mesh.points[n] + move - (dot(move, normal) / (len * len)) * normal
+                      : mesh.points[n] + move;
+  }
+  mesh.points.swap(next);
+}
+
+// Seconds of one naive tangential Laplacian iteration on `mesh` with the current thread count
+// (best of 3, on a copy), cached per mesh and thread count: the denominator of "x_tangential".
+double tangential_seconds(const Mesh& mesh, int threads) {
+  static std::map<std::pair<const Mesh*, int>, double> cache;
+  auto it = cache.find({&mesh, threads});
+  if (it != cache.end()) return it->second;
+  Mesh copy = mesh;
+  const NodeNeighbours nb = build_node_neighbours(copy);
+  std::vector<Vec3> next;
+  double best = 1e30;
+  for (int k = 0; k < 3; ++k) {
+    const auto t0 = Clock::now();
+    naive_tangential_laplace(copy, nb, next);
+    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  cache[{&mesh, threads}] = best;
+  return best;
+}
+
 // Seconds of one plain Laplacian cycle on `mesh` with the current thread count (best of 3, on
 // a copy), cached per mesh and thread count: the denominator of every "x_laplace" counter.
 double laplace_seconds(const Mesh& mesh, int threads) {
@@ -213,6 +263,56 @@ void BM_SurfaceStep(benchmark::State& state) {
   benchmark::DoNotOptimize(s.step());  // as BM_SmootherStep: the first step allocates
   time_cycles(state, source, threads, [&] { benchmark::DoNotOptimize(s.step()); });
   state.counters["paper_variant"] = double(state.range(2));
+  state.counters["x_tangential"] =
+      state.counters["ms_per_cycle"] / (1e3 * tangential_seconds(source, threads));
+}
+
+// One iteration of the naive tangential Laplacian (naive_tangential_laplace) on the noisy sphere.
+void BM_SurfaceTangentialLaplace(benchmark::State& state) {
+  const int threads = int(state.range(1));
+  set_threads(threads);
+  const Mesh& source = mesh_by_id(int(state.range(0)));
+  Mesh mesh = source;
+  const NodeNeighbours nb = build_node_neighbours(mesh);
+  std::vector<Vec3> next;
+  time_cycles(state, source, threads, [&] {
+    naive_tangential_laplace(mesh, nb, next);
+    benchmark::DoNotOptimize(mesh.points.data());
+  });
+}
+
+// Issue 13's speed figure: 50 default surface cycles (Smoother::step, as `meshsmooth smooth` runs
+// them before its finish pass) against 50 naive tangential Laplacian iterations, timed one after
+// the other in the same process with the same threads, on the 1.3M-triangle noisy sphere.
+void BM_SurfaceFiftyCycles(benchmark::State& state) {
+  const int threads = int(state.range(0));
+  set_threads(threads);
+  const Mesh& source = sphere_mesh_1m();
+  double sso_seconds = 0, naive_seconds = 0, sso_cpu = 0;
+  for (auto _ : state) {
+    Mesh mesh = source;
+    const NodeNeighbours nb = build_node_neighbours(mesh);
+    std::vector<Vec3> next;
+    auto t0 = Clock::now();
+    for (int c = 0; c < 50; ++c) naive_tangential_laplace(mesh, nb, next);
+    naive_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    benchmark::DoNotOptimize(mesh.points.data());
+    SmoothOptions o;
+    o.keep_history = false;
+    Smoother s(source, o);
+    t0 = Clock::now();
+    const double c0 = process_cpu_seconds();
+    for (int c = 0; c < 50; ++c) benchmark::DoNotOptimize(s.step());
+    sso_cpu = process_cpu_seconds() - c0;
+    sso_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  state.counters["elements"] = double(source.num_elements());
+  state.counters["threads"] = threads;
+  state.counters["seconds_50_cycles"] = sso_seconds;
+  state.counters["cpu_seconds_50_cycles"] = sso_cpu;
+  state.counters["seconds_50_tangential"] = naive_seconds;
+  state.counters["x_tangential"] = sso_seconds / naive_seconds;
+  state.SetLabel("sphere-1.3M");
 }
 
 void BM_GetmeCycle(benchmark::State& state) {
@@ -411,6 +511,18 @@ BENCHMARK(BM_SurfaceStep)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
+BENCHMARK(BM_SurfaceTangentialLaplace)
+    ->ArgsProduct({{4}, {1, 2}})
+    ->ArgNames({"mesh", "threads"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
+BENCHMARK(BM_SurfaceFiftyCycles)
+    ->DenseRange(1, 2)
+    ->ArgName("threads")
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GetmeCycle)->Apply(cycle_args);
 BENCHMARK(BM_LaplaceCycle)->Apply(cycle_args);
 BENCHMARK(BM_Table4FiftyCycles)
