@@ -11,6 +11,7 @@
 // surface.
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -74,6 +75,10 @@ class TriangleBvh {
   bool closest_point_below(Vec3 p, double bound, ClosestPoint* out) const {
     return search(p, bound * bound, out);
   }
+  /// Calls visit(t, distance) for every triangle t closer to p than `radius`, in the tree's
+  /// order; only boxes within the radius are opened.
+  template <class Visit>
+  void for_each_within(Vec3 p, double radius, Visit visit) const;
   /// Triangle t's corners.
   void triangle(uint32_t t, Vec3* a, Vec3* b, Vec3* c) const;
 
@@ -92,5 +97,42 @@ class TriangleBvh {
   std::vector<uint32_t> order_;  ///< triangle indices, grouped by leaf
   std::vector<Node> nodes_;
 };
+
+template <class Visit>
+void TriangleBvh::for_each_within(Vec3 p, double radius, Visit visit) const {
+  if (nodes_.empty()) return;
+  const double r2 = radius * radius;
+  auto box_gap2 = [&](const Node& n) {
+    double s = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double x = k == 0 ? p.x : (k == 1 ? p.y : p.z);
+      const double lo = k == 0 ? n.lo.x : (k == 1 ? n.lo.y : n.lo.z);
+      const double hi = k == 0 ? n.hi.x : (k == 1 ? n.hi.y : n.hi.z);
+      const double g = x < lo ? lo - x : (x > hi ? x - hi : 0.0);
+      s += g * g;
+    }
+    return s;
+  };
+  uint32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (box_gap2(node) >= r2) continue;
+    if (node.count == 0) {
+      stack[top++] = node.right;
+      stack[top++] = node.first;
+      continue;
+    }
+    for (uint32_t k = node.first; k < node.first + node.count; ++k) {
+      Vec3 a, b, c;
+      triangle(order_[k], &a, &b, &c);
+      if (triangle_box_distance2(p, a, b, c) >= r2) continue;
+      const Vec3 q = closest_point_on_triangle(p, a, b, c);
+      const double d2 = dot(q - p, q - p);
+      if (d2 < r2) visit(order_[k], std::sqrt(d2));
+    }
+  }
+}
 
 }  // namespace ms

@@ -203,6 +203,9 @@ SurfaceSso::SurfaceSso(const Mesh& original, const SurfaceSsoOptions& options,
   element_failed_.assign(original_.num_elements(), 0);
   bvh_ = TriangleBvh::from_mesh(original_);
   current_ = bvh_;
+  walk_ = SurfaceWalk(original_, bvh_);
+  foot_.resize(original_.num_nodes());
+  for (uint32_t i = 0; i < original_.num_nodes(); ++i) foot_[i] = walk_.node_triangle(i);
   slots_ = incidence_corner_slots(original_);
   std::vector<uint8_t> pinned = original_.pinned;
   pinned.resize(original_.num_nodes(), 0);
@@ -232,14 +235,31 @@ Vec3 SurfaceSso::constrain(size_t node, Vec3 p) const {
   return p;
 }
 
+ClosestPoint SurfaceSso::project_from_foot(Vec3 p, uint32_t foot, double within) const {
+  if (foot == SurfaceWalk::kNoTriangle) return bvh_.closest_point_within(p, within);
+  const SurfaceWalkResult w = walk_.walk(p, foot);
+  // The walked point lies on the surface: the BVH query bounded by its distance misses nothing
+  // nearer.
+  if (w.exact) return w.closest;
+  return bvh_.closest_point_within(p, std::min(within, w.closest.distance));
+}
+
 Vec3 SurfaceSso::constrain_from(size_t node, Vec3 p, Vec3 on_surface) const {
   if (features_.kind(node) == FeatureNodeKind::Line) return features_.project(node, p);
   // When `on_surface` lies on the original surface (every node after a projected cycle, and the
   // original's own vertices), some triangle is within |p - on_surface|; if not, the bounded
   // query falls back to the full one, so the result is exact either way.
   if (options_.project && !bvh_.empty())
-    return bvh_.closest_point_within(p, norm(p - on_surface)).point;
+    return project_from_foot(p, foot_[node], norm(p - on_surface)).point;
   return p;
+}
+
+Vec3 SurfaceSso::project_node(size_t node, Vec3 p, Vec3 on_surface) {
+  if (features_.kind(node) == FeatureNodeKind::Line) return features_.project(node, p);
+  if (!options_.project || bvh_.empty()) return p;
+  const ClosestPoint c = project_from_foot(p, foot_[node], norm(p - on_surface));
+  foot_[node] = c.triangle;
+  return c.point;
 }
 
 bool SurfaceSso::near_element(const std::vector<Vec3>& points, uint32_t hint, Vec3 p,
@@ -462,7 +482,7 @@ class SurfaceSso::CycleGuard final : public GuardedCycle<Vec3> {
     return !validity_ || !surface_element_rejected(mesh_, e, sso_.options_.cycle.metric, floor_);
   }
   Vec3 constrain(size_t node, Vec3 x, Vec3 previous) const override {
-    return sso_.constrain_from(node, x, previous);
+    return sso_.project_node(node, x, previous);
   }
   void place(size_t node, Vec3 x) override { mesh_.points[node] = x; }
   GuardExtraOffenders extra_offenders() override {
@@ -553,7 +573,7 @@ size_t SurfaceSso::deform_elements(const Mesh& mesh) {
   return flat_elements;
 }
 
-void SurfaceSso::gather_nodes(Mesh& mesh) const {
+void SurfaceSso::gather_nodes(Mesh& mesh) {
   // Step 4 (eq. 7): each node gathers its copies in CSR order (deterministic for any thread
   // count), then is put back on its feature line or on the original surface.
   const long nn = long(mesh.num_nodes());
@@ -580,7 +600,7 @@ void SurfaceSso::gather_nodes(Mesh& mesh) const {
       const Vec3 move = x - previous_[size_t(i)];
       x = previous_[size_t(i)] + move - dot(move, normal) * normal;
     }
-    mesh.points[size_t(i)] = constrain_from(size_t(i), x, previous_[size_t(i)]);
+    mesh.points[size_t(i)] = project_node(size_t(i), x, previous_[size_t(i)]);
   }
 }
 

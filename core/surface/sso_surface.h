@@ -28,6 +28,7 @@
 #include "core/surface/bvh.h"
 #include "core/surface/features.h"
 #include "core/surface/quadric.h"
+#include "core/surface/surface_walk.h"
 
 namespace ms {
 
@@ -131,8 +132,16 @@ class SurfaceSso {
   Vec3 constrain(size_t node, Vec3 p) const;
 
   /// constrain() for a node that moved to p from `on_surface`, usually a point of the original
-  /// surface (then the projection query is bounded by |p - on_surface|). Same result.
+  /// surface (then the projection query is bounded by |p - on_surface|). Same result; the
+  /// projection walks from the node's last foot (project_from_foot).
   Vec3 constrain_from(size_t node, Vec3 p, Vec3 on_surface) const;
+
+  /// p's closest point on the original surface, found by walking from original triangle `foot`
+  /// (core/surface/surface_walk.h), then confirmed by a BVH query bounded by the walked distance
+  /// (which opens almost nothing when p lies near the surface): exact, the distance of
+  /// surface().closest_point(p) (the point itself may differ where two triangles tie).
+  /// `within`: a distance at which some original triangle is known to lie (or infinity).
+  ClosestPoint project_from_foot(Vec3 p, uint32_t foot, double within) const;
 
   /// The geometric guard around a local move (the finish pass, core/surface/surface_finish.h), with
   /// the current positions of `mesh`. Writes to `excess`, one entry per sample in an order that
@@ -150,6 +159,7 @@ class SurfaceSso {
   const Mesh& original() const { return original_; }
   const FeatureLines& features() const { return features_; }
   const TriangleBvh& surface() const { return bvh_; }
+  const SurfaceWalk& walker() const { return walk_; }
   const std::vector<Quadric>& quadrics() const { return quadrics_; }
 
  private:
@@ -158,6 +168,12 @@ class SurfaceSso {
   std::vector<Quadric> quadrics_;
   TriangleBvh bvh_;
   TriangleBvh current_;  ///< the smoothed surface's BVH: the original's tree, refitted
+  SurfaceWalk walk_;     ///< the original's triangles, numbered as bvh_'s, for projections
+  /// Each node's foot: the original triangle its last projection landed on, where the next one
+  /// starts walking. Only a starting point: a stale foot costs steps, not exactness.
+  std::vector<uint32_t> foot_;
+  /// constrain_from() that also records the node's new foot (nodes distinct when concurrent).
+  Vec3 project_node(size_t node, Vec3 p, Vec3 on_surface);
   FeatureLines features_;
   std::vector<uint8_t> movable_;
   std::vector<uint32_t> slots_;
@@ -167,7 +183,7 @@ class SurfaceSso {
   // The cycle's steps: Algorithm 2 step 3 (returns the elements shrunk with eq. 5's k), step 4
   // with the constraints, and the guards (core/passes/guard.h; CycleGuard is the surface's part).
   size_t deform_elements(const Mesh& mesh);
-  void gather_nodes(Mesh& mesh) const;
+  void gather_nodes(Mesh& mesh);
   void guard(Mesh& mesh, SurfaceCycleReport& r);
   class CycleGuard;
   std::vector<uint8_t> accepted_;      ///< the validity guard's verdict per element
