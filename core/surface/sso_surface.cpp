@@ -119,6 +119,15 @@ SsoFactors sso_surface_deform(const Vec3* p, int n, Vec3 ref_normal, const Quadr
     if (shrink) *shrink = QemShrink{};
     return f;
   }
+  if (!quadrics) {  // eq. 5's k asked for: the planar shrink as it is
+    for (int i = 0; i < n; ++i) shrunk[i] = frame.lift(planar[i]);
+    if (shrink) {
+      *shrink = QemShrink{};
+      shrink->k = shrink->k_planar = shrink->k_qem = f.k;
+      shrink->flat = true;
+    }
+    return f;
+  }
   const Vec2 c = vertex_centroid(local, n);
   const Vec2 c_stretched = vertex_centroid(stretched, n);
   Vec3 d[kMaxElementSize];
@@ -549,10 +558,11 @@ size_t SurfaceSso::deform_elements(const Mesh& mesh) {
       q[i] = &quadrics_[v[i]];
     }
     QemShrink s;
-    // A flat tolerance above any curvature (> 1) makes every element take eq. 5's k.
-    const SsoFactors f = sso_surface_deform(
-        p, n, original_.ref_normals[size_t(e)], q, params, use_qem ? options_.flat_tolerance : 2.0,
-        options_.k_range, corners_.data() + mesh.elem_offsets[size_t(e)], &s);
+    // Without quadrics every element takes eq. 5's k.
+    const SsoFactors f =
+        sso_surface_deform(p, n, original_.ref_normals[size_t(e)], use_qem ? q : nullptr, params,
+                           options_.flat_tolerance, options_.k_range,
+                           corners_.data() + mesh.elem_offsets[size_t(e)], &s);
     flat_[size_t(e)] = s.flat ? 1 : 0;
     double w = 1.0;
     switch (params.weights) {

@@ -53,7 +53,8 @@ QemShrink qem_shrink_factor(Vec3 c, const Vec3* d, const Quadric* const* quadric
 /// its loaded normal: the polygon is deformed as seen from that side, so an element whose normal
 /// has turned against it is stretched as an inverted planar element is. Writes the shrunk corners
 /// (in the element's plane) to `shrunk`. A degenerate polygon (zero normal or zero mean edge
-/// length) is returned unchanged with factors.q_after = factors.q_before.
+/// length) is returned unchanged with factors.q_after = factors.q_before. Null `quadrics`: eq. 5's
+/// k (SurfaceSsoOptions::Shrink::MeanEdge), as a flat neighbourhood gets.
 SsoFactors sso_surface_deform(const Vec3* p, int n, Vec3 ref_normal, const Quadric* const* quadrics,
                               const SsoCycleParams& params, double flat_tolerance, double k_range,
                               Vec3* shrunk, QemShrink* shrink = nullptr);
