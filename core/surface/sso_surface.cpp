@@ -386,10 +386,10 @@ size_t SurfaceSso::mark_deviations(const Mesh& mesh, std::vector<uint8_t>& bad,
   // the element it was last found near (nodes move a fraction of an edge per cycle), so the BVHs
   // answer only the samples that moved out of that element's neighbourhood. Samples with slack
   // left (below) are not checked at all.
-  // Serial, so the marks are the same for any thread count.
-  bool refitted = false;
+  // Each sample's check reads the positions and writes only that sample's state, so the samples
+  // are checked in parallel; the marks are set afterwards in sample order: the same for any
+  // thread count.
   std::fill(deviant.begin(), deviant.end(), 0);
-  size_t deviating = 0;
   // Slack: how far inside the limit a sample was found from its hint element. A point's distance
   // to a triangle changes by at most the largest move of the triangle's corners (and a moving
   // sample's by its own move), so a sample whose slack exceeds the moves around it since it was
@@ -398,10 +398,13 @@ size_t SurfaceSso::mark_deviations(const Mesh& mesh, std::vector<uint8_t>& bad,
   // pulls (so samples near a pulled node with room left are not searched again), or positions set
   // between cycles (the finish pass, the editor's undo). Before the first check every slack is -1,
   // so the base does not matter.
-  move_.resize(mesh.num_nodes());
+  const long nn = long(mesh.num_nodes());
+  move_.resize(size_t(nn));
   const std::vector<Vec3>& checked_at =
       checked_points_.size() == mesh.num_nodes() ? checked_points_ : previous_;
-  for (size_t i = 0; i < mesh.num_nodes(); ++i) move_[i] = norm(mesh.points[i] - checked_at[i]);
+#pragma omp parallel for schedule(static) if (nn > kParallelMin)
+  for (long i = 0; i < nn; ++i)
+    move_[size_t(i)] = norm(mesh.points[size_t(i)] - checked_at[size_t(i)]);
   checked_points_ = mesh.points;
   auto element_move = [&](uint32_t e) {
     const uint32_t* v = original_.element(e);
@@ -409,51 +412,73 @@ size_t SurfaceSso::mark_deviations(const Mesh& mesh, std::vector<uint8_t>& bad,
     for (int i = 0; i < original_.element_size(e); ++i) m = std::max(m, move_[v[i]]);
     return m;
   };
-  for (size_t k = 0; k < original_samples_.size(); ++k) {
-    const DeviationSample& s = original_samples_[k];
-    if (!sample_failed_[k]) {
-      sample_slack_[k] -= element_move(sample_hint_[k]);
-      if (sample_slack_[k] >= 0) continue;
+  // sample_failed_: 0 within the limit, 1 too far, 2 not near its hint: the BVH of the smoothed
+  // surface decides (refitted once, when some sample needs it).
+  const long ns = long(original_samples_.size());
+  long unresolved = 0;
+#pragma omp parallel for schedule(static) reduction(+ : unresolved) if (ns > kParallelMin)
+  for (long k = 0; k < ns; ++k) {
+    const DeviationSample& s = original_samples_[size_t(k)];
+    if (!sample_failed_[size_t(k)]) {
+      sample_slack_[size_t(k)] -= element_move(sample_hint_[size_t(k)]);
+      if (sample_slack_[size_t(k)] >= 0) continue;
     }
-    sample_failed_[k] = 0;
-    sample_slack_[k] = -1;
+    sample_failed_[size_t(k)] = 0;
+    sample_slack_[size_t(k)] = -1;
     double d = 0;
-    if (near_element(mesh.points, sample_hint_[k], s.point, &sample_hint_[k], &d)) {
-      sample_slack_[k] = deviation_limit_ - d;
+    if (near_element(mesh.points, sample_hint_[size_t(k)], s.point, &sample_hint_[size_t(k)], &d)) {
+      sample_slack_[size_t(k)] = deviation_limit_ - d;
       continue;
     }
-    if (!refitted) current_.refit(mesh.points);
-    refitted = true;
-    ClosestPoint cp;
-    if (current_.closest_point_below(s.point, deviation_limit_, &cp)) {
-      sample_hint_[k] = fan_element_[cp.triangle];
-      sample_slack_[k] = deviation_limit_ - cp.distance;
-    } else {
+    sample_failed_[size_t(k)] = 2;
+    unresolved++;
+  }
+  size_t deviating = 0;
+  if (unresolved > 0) {
+    current_.refit(mesh.points);
+#pragma omp parallel for schedule(static) if (ns > kParallelMin)
+    for (long k = 0; k < ns; ++k) {
+      if (sample_failed_[size_t(k)] != 2) continue;
+      ClosestPoint cp;
+      if (current_.closest_point_below(original_samples_[size_t(k)].point, deviation_limit_, &cp)) {
+        sample_hint_[size_t(k)] = fan_element_[cp.triangle];
+        sample_slack_[size_t(k)] = deviation_limit_ - cp.distance;
+        sample_failed_[size_t(k)] = 0;
+      } else {
+        sample_failed_[size_t(k)] = 1;
+      }
+    }
+    for (long k = 0; k < ns; ++k) {
+      if (sample_failed_[size_t(k)] != 1) continue;
       // Too far from every smoothed element: the one it was last found near offends.
-      bad[sample_hint_[k]] = 1;
+      const DeviationSample& s = original_samples_[size_t(k)];
+      bad[sample_hint_[size_t(k)]] = 1;
       deviant[s.a] = deviant[s.b] = 1;
-      sample_failed_[k] = 1;
       deviating++;
     }
   }
-  for (size_t e = 0; e < mesh.num_elements(); ++e) {
-    if (!element_failed_[e]) {
+  const long ne = long(mesh.num_elements());
+  size_t far_elements = 0;
+#pragma omp parallel for schedule(static) reduction(+ : far_elements) if (ne > kParallelMin)
+  for (long e = 0; e < ne; ++e) {
+    if (!element_failed_[size_t(e)]) {
       // The element's samples move by at most its nodes' largest move.
-      element_slack_[e] -= element_move(uint32_t(e));
-      if (element_slack_[e] >= 0) continue;
+      element_slack_[size_t(e)] -= element_move(uint32_t(e));
+      if (element_slack_[size_t(e)] >= 0) continue;
     }
-    const uint32_t* v = mesh.element(e);
-    const int n = mesh.element_size(e);
+    const uint32_t* v = mesh.element(size_t(e));
+    const int n = mesh.element_size(size_t(e));
+    uint32_t& hint = element_hint_[size_t(e)];
     double slack = deviation_limit_;
     auto far = [&](Vec3 p) {
       double d = 0;
-      if (near_element(original_.points, element_hint_[e], p, &element_hint_[e], &d)) {
+      if (near_element(original_.points, hint, p, &hint, &d)) {
         slack = std::min(slack, deviation_limit_ - d);
         return false;
       }
       ClosestPoint cp;
       if (!bvh_.closest_point_below(p, deviation_limit_, &cp)) return true;
-      element_hint_[e] = fan_element_[cp.triangle];
+      hint = fan_element_[cp.triangle];
       // The hint element is at most this far; the slack is measured from it.
       slack = std::min(slack, deviation_limit_ - cp.distance);
       return false;
@@ -469,14 +494,14 @@ size_t SurfaceSso::mark_deviations(const Mesh& mesh, std::vector<uint8_t>& bad,
       if (a > b && !mesh.boundary[a]) continue;
       is_far = far(0.5 * (mesh.points[a] + mesh.points[b]));
     }
-    element_failed_[e] = is_far ? 1 : 0;
-    element_slack_[e] = is_far ? -1 : slack;
+    element_failed_[size_t(e)] = is_far ? 1 : 0;
+    element_slack_[size_t(e)] = is_far ? -1 : slack;
     if (is_far) {
-      bad[e] = 1;
-      deviating++;
+      bad[size_t(e)] = 1;
+      far_elements++;
     }
   }
-  return deviating;
+  return deviating + far_elements;
 }
 
 // The surface cycle's part of the shared guard (core/passes/guard.h): validity in each element's
