@@ -89,6 +89,7 @@ def main():
              ("BM_SmootherStep", "SSO default step (cycle + guard + report)"),
              ("BM_SurfaceStep", "surface SSO-QEM step, default (projected, guarded)"),
              ("BM_SurfaceStep/paper", "surface SSO-QEM step, the paper's Algorithm 2"),
+             ("BM_SurfaceTangentialLaplace", "naive tangential Laplacian iteration (no projection)"),
              ("BM_GetmeCycle", "GETMe simultaneous cycle"),
              ("BM_LaplaceCycle", "plain Laplacian cycle")]
     cycle_rows = []
@@ -106,6 +107,32 @@ def main():
           f"{b['ms_per_cycle']:.1f} | {cpu_ms:.1f} | {b['elements_per_s'] / 1e6:.1f} M | "
           f"{b['x_laplace']:.1f} |")
     w("")
+
+    fifty = sorted(by.get("BM_SurfaceFiftyCycles", []), key=lambda b: b["threads"])
+    if fifty:
+        w("## Surfaces: 50 cycles against a naive tangential Laplacian")
+        w("")
+        w("The 1.3M-triangle noisy sphere: 50 default surface cycles (`Smoother::step()`: SSO-QEM, "
+          "tangential moves, projection onto the input surface by the walk of "
+          "`core/surface/surface_walk.h`, feature lines, the validity and geometric guards, the "
+          "report's measurements; no finish pass) against 50 iterations of a naive tangential "
+          "Laplacian (uniform neighbour mean, the move's normal part removed with the area-weighted "
+          "normal of the node's star, Jacobi, no projection, no guard), timed one after the other "
+          "in the same process with the same threads (`BM_SurfaceFiftyCycles`). Issue 13 asks for "
+          "a ratio of at most 2.")
+        w("")
+        w("| threads | 50 surface cycles (wall) | CPU (all threads) | 50 naive iterations (wall) "
+          "| ratio |")
+        w("|---:|---:|---:|---:|---:|")
+        for b in fifty:
+            w(f"| {int(b['threads'])} | {b['seconds_50_cycles']:.2f} s | "
+              f"{b['cpu_seconds_50_cycles']:.2f} s | {b['seconds_50_tangential']:.2f} s | "
+              f"{b['x_tangential']:.1f} |")
+        w("")
+        w("Reproduce: `cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DMESHSMOOTH_BENCH=ON && "
+          "cmake --build build-bench -j2 --target meshsmooth_bench && "
+          "build-bench/bin/meshsmooth_bench --benchmark_filter=BM_Surface`.")
+        w("")
 
     w("## Scaling: default SSO steps on split quad grids")
     w("")
@@ -156,6 +183,11 @@ def main():
         w(f"| 50 SSO cycles on the Table 4 mesh <= 0.5 s ({what}) | {sec:.2f} s wall "
           f"(CPU time {c['cpu_seconds_50_cycles']:.2f} s over {int(c['threads'])} threads) | "
           f"{'yes' if sec <= 0.5 else 'no'} |")
+    for b in fifty:
+        x = b["x_tangential"]
+        w(f"| 50 default surface cycles on the 1.3M-triangle sphere <= 2x 50 naive tangential "
+          f"Laplacian iterations ({int(b['threads'])} threads) | {x:.1f}x | "
+          f"{'yes' if x <= 2 else 'no'} |")
     scal = [b for b in by.get("BM_SsoScaling", []) if int(b["threads"]) == 1]
     if len(scal) >= 2:
         scal.sort(key=lambda b: b["elements"])
