@@ -48,8 +48,8 @@ bool element_frame(const Vec3* p, int n, Vec3 ref_normal, PlaneFrame* f) {
   return true;
 }
 
-// Newell normal of element e with the given positions (the positions before the cycle: the
-// gather loop writes mesh.points while other nodes read).
+// Newell normal of element e with the given positions (unnormalised: its length is twice the
+// area, so sums of them are area-weighted).
 Vec3 newell_normal_of(const Mesh& mesh, size_t e, const std::vector<Vec3>& points) {
   const uint32_t* v = mesh.element(e);
   const int n = mesh.element_size(e);
@@ -570,6 +570,7 @@ size_t SurfaceSso::deform_elements(const Mesh& mesh) {
   corners_.resize(mesh.elem_nodes.size());
   weights_.resize(size_t(ne));
   flat_.resize(size_t(ne));
+  element_normals_.resize(options_.tangential ? size_t(ne) : 0);
   const SsoCycleParams& params = options_.cycle;
   const bool use_qem = options_.shrink == SurfaceSsoOptions::Shrink::Qem;
 #pragma omp parallel for schedule(static) if (ne > kParallelMin)
@@ -589,6 +590,8 @@ size_t SurfaceSso::deform_elements(const Mesh& mesh) {
                            options_.flat_tolerance, options_.k_range,
                            corners_.data() + mesh.elem_offsets[size_t(e)], &s);
     flat_[size_t(e)] = s.flat ? 1 : 0;
+    if (options_.tangential)
+      element_normals_[size_t(e)] = newell_normal_of(mesh, size_t(e), mesh.points);
     double w = 1.0;
     switch (params.weights) {
       case WeightMode::QualityGain:
@@ -629,8 +632,7 @@ void SurfaceSso::gather_nodes(Mesh& mesh) {
       // Only the move within the node's tangent plane (normal: sum of its elements' Newell
       // normals, area-weighted): see SurfaceSsoOptions::tangential.
       Vec3 normal{};
-      for (uint32_t j = begin; j < end; ++j)
-        normal += newell_normal_of(mesh, mesh.node_elems[j], previous_);
+      for (uint32_t j = begin; j < end; ++j) normal += element_normals_[mesh.node_elems[j]];
       normal = normalized(normal);
       const Vec3 move = x - previous_[size_t(i)];
       x = previous_[size_t(i)] + move - dot(move, normal) * normal;

@@ -181,6 +181,9 @@ class SurfaceSso {
   std::vector<Vec3> corners_, previous_;
   std::vector<double> weights_;
   std::vector<uint8_t> flat_;
+  /// Each element's Newell normal at the cycle's start, for the nodes' tangent planes (computed
+  /// once per element rather than once per corner).
+  std::vector<Vec3> element_normals_;
   // The cycle's steps: Algorithm 2 step 3 (returns the elements shrunk with eq. 5's k), step 4
   // with the constraints, and the guards (core/passes/guard.h; CycleGuard is the surface's part).
   size_t deform_elements(const Mesh& mesh);
