@@ -102,7 +102,8 @@ SurfaceWalk::SurfaceWalk(const Mesh& mesh, const TriangleBvh& bvh,
     const double rho = std::max({norm(a - m), norm(b - m), norm(d - m)});
     double clear = options_.clearance * std::max({norm(b - a), norm(d - b), norm(a - d)});
     const Vec3 tri[3] = {a, b, d};
-    bvh.for_each_within(m, rho + clear, [&](uint32_t u, double) {
+    bvh.for_each_within(m, rho + clear, [&](uint32_t u, double distance) {
+      if (distance - rho >= clear) return;  // no nearer than the clearance already found
       const uint32_t* w = &corners_[3 * size_t(u)];
       for (int i = 0; i < 3; ++i)
         if (w[i] == c[0] || w[i] == c[1] || w[i] == c[2]) return;  // in t's ring

@@ -28,11 +28,12 @@ struct SurfaceWalkOptions {
   /// Triangles stepped to before the walk gives up (8): a node that moved a fraction of an edge
   /// crosses one or two; more means a long move, for which the BVH is the better search.
   int max_steps = 8;
-  /// The clearance searched for around each triangle, in its longest edges (0.25): a scan is
+  /// The clearance searched for around each triangle, in its longest edges (0.15): a scan is
   /// exact when the node's distance from the scanned triangle plus its distance from the surface
-  /// stays below it, which a move of a fifth of an edge does; a larger radius costs set-up time
-  /// (more triangles near).
-  double clearance = 0.25;
+  /// stays below it, which most moves do (a longer one is settled by the next scan, from the
+  /// triangle it lands on); a larger radius costs set-up time (0.25 took 7.6 s instead of 6.0 s
+  /// on one thread for 1.3M triangles).
+  double clearance = 0.15;
 };
 
 /// What a walk found.
