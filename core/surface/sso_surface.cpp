@@ -48,8 +48,8 @@ bool element_frame(const Vec3* p, int n, Vec3 ref_normal, PlaneFrame* f) {
   return true;
 }
 
-// Newell normal of element e with the given positions (the positions before the cycle: the
-// gather loop writes mesh.points while other nodes read).
+// Newell normal of element e with the given positions (unnormalised: its length is twice the
+// area, so sums of them are area-weighted).
 Vec3 newell_normal_of(const Mesh& mesh, size_t e, const std::vector<Vec3>& points) {
   const uint32_t* v = mesh.element(e);
   const int n = mesh.element_size(e);
@@ -117,6 +117,15 @@ SsoFactors sso_surface_deform(const Vec3* p, int n, Vec3 ref_normal, const Quadr
   if (f.lambda == 0 && f.k == 1) {  // nothing to do (regular or degenerate): no move
     for (int i = 0; i < n; ++i) shrunk[i] = frame.lift(planar[i]);
     if (shrink) *shrink = QemShrink{};
+    return f;
+  }
+  if (!quadrics) {  // eq. 5's k asked for: the planar shrink as it is
+    for (int i = 0; i < n; ++i) shrunk[i] = frame.lift(planar[i]);
+    if (shrink) {
+      *shrink = QemShrink{};
+      shrink->k = shrink->k_planar = shrink->k_qem = f.k;
+      shrink->flat = true;
+    }
     return f;
   }
   const Vec2 c = vertex_centroid(local, n);
@@ -203,6 +212,9 @@ SurfaceSso::SurfaceSso(const Mesh& original, const SurfaceSsoOptions& options,
   element_failed_.assign(original_.num_elements(), 0);
   bvh_ = TriangleBvh::from_mesh(original_);
   current_ = bvh_;
+  walk_ = SurfaceWalk(original_, bvh_);
+  foot_.resize(original_.num_nodes());
+  for (uint32_t i = 0; i < original_.num_nodes(); ++i) foot_[i] = walk_.node_triangle(i);
   slots_ = incidence_corner_slots(original_);
   std::vector<uint8_t> pinned = original_.pinned;
   pinned.resize(original_.num_nodes(), 0);
@@ -232,14 +244,31 @@ Vec3 SurfaceSso::constrain(size_t node, Vec3 p) const {
   return p;
 }
 
+ClosestPoint SurfaceSso::project_from_foot(Vec3 p, uint32_t foot, double within) const {
+  if (foot == SurfaceWalk::kNoTriangle) return bvh_.closest_point_within(p, within);
+  const SurfaceWalkResult w = walk_.walk(p, foot);
+  // The walked point lies on the surface: the BVH query bounded by its distance misses nothing
+  // nearer.
+  if (w.exact) return w.closest;
+  return bvh_.closest_point_within(p, std::min(within, w.closest.distance));
+}
+
 Vec3 SurfaceSso::constrain_from(size_t node, Vec3 p, Vec3 on_surface) const {
   if (features_.kind(node) == FeatureNodeKind::Line) return features_.project(node, p);
   // When `on_surface` lies on the original surface (every node after a projected cycle, and the
   // original's own vertices), some triangle is within |p - on_surface|; if not, the bounded
   // query falls back to the full one, so the result is exact either way.
   if (options_.project && !bvh_.empty())
-    return bvh_.closest_point_within(p, norm(p - on_surface)).point;
+    return project_from_foot(p, foot_[node], norm(p - on_surface)).point;
   return p;
+}
+
+Vec3 SurfaceSso::project_node(size_t node, Vec3 p, Vec3 on_surface) {
+  if (features_.kind(node) == FeatureNodeKind::Line) return features_.project(node, p);
+  if (!options_.project || bvh_.empty()) return p;
+  const ClosestPoint c = project_from_foot(p, foot_[node], norm(p - on_surface));
+  foot_[node] = c.triangle;
+  return c.point;
 }
 
 bool SurfaceSso::near_element(const std::vector<Vec3>& points, uint32_t hint, Vec3 p,
@@ -357,10 +386,10 @@ size_t SurfaceSso::mark_deviations(const Mesh& mesh, std::vector<uint8_t>& bad,
   // the element it was last found near (nodes move a fraction of an edge per cycle), so the BVHs
   // answer only the samples that moved out of that element's neighbourhood. Samples with slack
   // left (below) are not checked at all.
-  // Serial, so the marks are the same for any thread count.
-  bool refitted = false;
+  // Each sample's check reads the positions and writes only that sample's state, so the samples
+  // are checked in parallel; the marks are set afterwards in sample order: the same for any
+  // thread count.
   std::fill(deviant.begin(), deviant.end(), 0);
-  size_t deviating = 0;
   // Slack: how far inside the limit a sample was found from its hint element. A point's distance
   // to a triangle changes by at most the largest move of the triangle's corners (and a moving
   // sample's by its own move), so a sample whose slack exceeds the moves around it since it was
@@ -369,10 +398,13 @@ size_t SurfaceSso::mark_deviations(const Mesh& mesh, std::vector<uint8_t>& bad,
   // pulls (so samples near a pulled node with room left are not searched again), or positions set
   // between cycles (the finish pass, the editor's undo). Before the first check every slack is -1,
   // so the base does not matter.
-  move_.resize(mesh.num_nodes());
+  const long nn = long(mesh.num_nodes());
+  move_.resize(size_t(nn));
   const std::vector<Vec3>& checked_at =
       checked_points_.size() == mesh.num_nodes() ? checked_points_ : previous_;
-  for (size_t i = 0; i < mesh.num_nodes(); ++i) move_[i] = norm(mesh.points[i] - checked_at[i]);
+#pragma omp parallel for schedule(static) if (nn > kParallelMin)
+  for (long i = 0; i < nn; ++i)
+    move_[size_t(i)] = norm(mesh.points[size_t(i)] - checked_at[size_t(i)]);
   checked_points_ = mesh.points;
   auto element_move = [&](uint32_t e) {
     const uint32_t* v = original_.element(e);
@@ -380,51 +412,73 @@ size_t SurfaceSso::mark_deviations(const Mesh& mesh, std::vector<uint8_t>& bad,
     for (int i = 0; i < original_.element_size(e); ++i) m = std::max(m, move_[v[i]]);
     return m;
   };
-  for (size_t k = 0; k < original_samples_.size(); ++k) {
-    const DeviationSample& s = original_samples_[k];
-    if (!sample_failed_[k]) {
-      sample_slack_[k] -= element_move(sample_hint_[k]);
-      if (sample_slack_[k] >= 0) continue;
+  // sample_failed_: 0 within the limit, 1 too far, 2 not near its hint: the BVH of the smoothed
+  // surface decides (refitted once, when some sample needs it).
+  const long ns = long(original_samples_.size());
+  long unresolved = 0;
+#pragma omp parallel for schedule(static) reduction(+ : unresolved) if (ns > kParallelMin)
+  for (long k = 0; k < ns; ++k) {
+    const DeviationSample& s = original_samples_[size_t(k)];
+    if (!sample_failed_[size_t(k)]) {
+      sample_slack_[size_t(k)] -= element_move(sample_hint_[size_t(k)]);
+      if (sample_slack_[size_t(k)] >= 0) continue;
     }
-    sample_failed_[k] = 0;
-    sample_slack_[k] = -1;
+    sample_failed_[size_t(k)] = 0;
+    sample_slack_[size_t(k)] = -1;
     double d = 0;
-    if (near_element(mesh.points, sample_hint_[k], s.point, &sample_hint_[k], &d)) {
-      sample_slack_[k] = deviation_limit_ - d;
+    if (near_element(mesh.points, sample_hint_[size_t(k)], s.point, &sample_hint_[size_t(k)], &d)) {
+      sample_slack_[size_t(k)] = deviation_limit_ - d;
       continue;
     }
-    if (!refitted) current_.refit(mesh.points);
-    refitted = true;
-    ClosestPoint cp;
-    if (current_.closest_point_below(s.point, deviation_limit_, &cp)) {
-      sample_hint_[k] = fan_element_[cp.triangle];
-      sample_slack_[k] = deviation_limit_ - cp.distance;
-    } else {
+    sample_failed_[size_t(k)] = 2;
+    unresolved++;
+  }
+  size_t deviating = 0;
+  if (unresolved > 0) {
+    current_.refit(mesh.points);
+#pragma omp parallel for schedule(static) if (ns > kParallelMin)
+    for (long k = 0; k < ns; ++k) {
+      if (sample_failed_[size_t(k)] != 2) continue;
+      ClosestPoint cp;
+      if (current_.closest_point_below(original_samples_[size_t(k)].point, deviation_limit_, &cp)) {
+        sample_hint_[size_t(k)] = fan_element_[cp.triangle];
+        sample_slack_[size_t(k)] = deviation_limit_ - cp.distance;
+        sample_failed_[size_t(k)] = 0;
+      } else {
+        sample_failed_[size_t(k)] = 1;
+      }
+    }
+    for (long k = 0; k < ns; ++k) {
+      if (sample_failed_[size_t(k)] != 1) continue;
       // Too far from every smoothed element: the one it was last found near offends.
-      bad[sample_hint_[k]] = 1;
+      const DeviationSample& s = original_samples_[size_t(k)];
+      bad[sample_hint_[size_t(k)]] = 1;
       deviant[s.a] = deviant[s.b] = 1;
-      sample_failed_[k] = 1;
       deviating++;
     }
   }
-  for (size_t e = 0; e < mesh.num_elements(); ++e) {
-    if (!element_failed_[e]) {
+  const long ne = long(mesh.num_elements());
+  size_t far_elements = 0;
+#pragma omp parallel for schedule(static) reduction(+ : far_elements) if (ne > kParallelMin)
+  for (long e = 0; e < ne; ++e) {
+    if (!element_failed_[size_t(e)]) {
       // The element's samples move by at most its nodes' largest move.
-      element_slack_[e] -= element_move(uint32_t(e));
-      if (element_slack_[e] >= 0) continue;
+      element_slack_[size_t(e)] -= element_move(uint32_t(e));
+      if (element_slack_[size_t(e)] >= 0) continue;
     }
-    const uint32_t* v = mesh.element(e);
-    const int n = mesh.element_size(e);
+    const uint32_t* v = mesh.element(size_t(e));
+    const int n = mesh.element_size(size_t(e));
+    uint32_t& hint = element_hint_[size_t(e)];
     double slack = deviation_limit_;
     auto far = [&](Vec3 p) {
       double d = 0;
-      if (near_element(original_.points, element_hint_[e], p, &element_hint_[e], &d)) {
+      if (near_element(original_.points, hint, p, &hint, &d)) {
         slack = std::min(slack, deviation_limit_ - d);
         return false;
       }
       ClosestPoint cp;
       if (!bvh_.closest_point_below(p, deviation_limit_, &cp)) return true;
-      element_hint_[e] = fan_element_[cp.triangle];
+      hint = fan_element_[cp.triangle];
       // The hint element is at most this far; the slack is measured from it.
       slack = std::min(slack, deviation_limit_ - cp.distance);
       return false;
@@ -440,14 +494,14 @@ size_t SurfaceSso::mark_deviations(const Mesh& mesh, std::vector<uint8_t>& bad,
       if (a > b && !mesh.boundary[a]) continue;
       is_far = far(0.5 * (mesh.points[a] + mesh.points[b]));
     }
-    element_failed_[e] = is_far ? 1 : 0;
-    element_slack_[e] = is_far ? -1 : slack;
+    element_failed_[size_t(e)] = is_far ? 1 : 0;
+    element_slack_[size_t(e)] = is_far ? -1 : slack;
     if (is_far) {
-      bad[e] = 1;
-      deviating++;
+      bad[size_t(e)] = 1;
+      far_elements++;
     }
   }
-  return deviating;
+  return deviating + far_elements;
 }
 
 // The surface cycle's part of the shared guard (core/passes/guard.h): validity in each element's
@@ -462,7 +516,7 @@ class SurfaceSso::CycleGuard final : public GuardedCycle<Vec3> {
     return !validity_ || !surface_element_rejected(mesh_, e, sso_.options_.cycle.metric, floor_);
   }
   Vec3 constrain(size_t node, Vec3 x, Vec3 previous) const override {
-    return sso_.constrain_from(node, x, previous);
+    return sso_.project_node(node, x, previous);
   }
   void place(size_t node, Vec3 x) override { mesh_.points[node] = x; }
   GuardExtraOffenders extra_offenders() override {
@@ -516,6 +570,7 @@ size_t SurfaceSso::deform_elements(const Mesh& mesh) {
   corners_.resize(mesh.elem_nodes.size());
   weights_.resize(size_t(ne));
   flat_.resize(size_t(ne));
+  element_normals_.resize(options_.tangential ? size_t(ne) : 0);
   const SsoCycleParams& params = options_.cycle;
   const bool use_qem = options_.shrink == SurfaceSsoOptions::Shrink::Qem;
 #pragma omp parallel for schedule(static) if (ne > kParallelMin)
@@ -529,11 +584,14 @@ size_t SurfaceSso::deform_elements(const Mesh& mesh) {
       q[i] = &quadrics_[v[i]];
     }
     QemShrink s;
-    // A flat tolerance above any curvature (> 1) makes every element take eq. 5's k.
-    const SsoFactors f = sso_surface_deform(
-        p, n, original_.ref_normals[size_t(e)], q, params, use_qem ? options_.flat_tolerance : 2.0,
-        options_.k_range, corners_.data() + mesh.elem_offsets[size_t(e)], &s);
+    // Without quadrics every element takes eq. 5's k.
+    const SsoFactors f =
+        sso_surface_deform(p, n, original_.ref_normals[size_t(e)], use_qem ? q : nullptr, params,
+                           options_.flat_tolerance, options_.k_range,
+                           corners_.data() + mesh.elem_offsets[size_t(e)], &s);
     flat_[size_t(e)] = s.flat ? 1 : 0;
+    if (options_.tangential)
+      element_normals_[size_t(e)] = newell_normal_of(mesh, size_t(e), mesh.points);
     double w = 1.0;
     switch (params.weights) {
       case WeightMode::QualityGain:
@@ -553,7 +611,7 @@ size_t SurfaceSso::deform_elements(const Mesh& mesh) {
   return flat_elements;
 }
 
-void SurfaceSso::gather_nodes(Mesh& mesh) const {
+void SurfaceSso::gather_nodes(Mesh& mesh) {
   // Step 4 (eq. 7): each node gathers its copies in CSR order (deterministic for any thread
   // count), then is put back on its feature line or on the original surface.
   const long nn = long(mesh.num_nodes());
@@ -574,13 +632,12 @@ void SurfaceSso::gather_nodes(Mesh& mesh) const {
       // Only the move within the node's tangent plane (normal: sum of its elements' Newell
       // normals, area-weighted): see SurfaceSsoOptions::tangential.
       Vec3 normal{};
-      for (uint32_t j = begin; j < end; ++j)
-        normal += newell_normal_of(mesh, mesh.node_elems[j], previous_);
+      for (uint32_t j = begin; j < end; ++j) normal += element_normals_[mesh.node_elems[j]];
       normal = normalized(normal);
       const Vec3 move = x - previous_[size_t(i)];
       x = previous_[size_t(i)] + move - dot(move, normal) * normal;
     }
-    mesh.points[size_t(i)] = constrain_from(size_t(i), x, previous_[size_t(i)]);
+    mesh.points[size_t(i)] = project_node(size_t(i), x, previous_[size_t(i)]);
   }
 }
 
