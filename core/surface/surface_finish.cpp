@@ -138,13 +138,12 @@ class SurfaceFinishPass {
   bool try_sso_blends(uint32_t e) {
     const uint32_t* v = mesh_.element(e);
     const int n = mesh_.element_size(e);
-    sso_.local_deviation(mesh_, touched_, &excess_before_);
     for (double rho : options_.blends) {
       for (int i = 0; i < n; ++i)
         if (movable_[v[i]])
           mesh_.points[v[i]] =
               sso_.constrain_from(v[i], (1 - rho) * p_[i] + rho * shrunk_[i], p_[i]);
-      if (blend_allowed()) return true;
+      if (blend_allowed() && deviation_allows(touched_, v, p_, n)) return true;
       for (int i = 0; i < n; ++i) mesh_.points[v[i]] = p_[i];
     }
     return false;
@@ -156,9 +155,25 @@ class SurfaceFinishPass {
       if (!surface_element_is_valid(mesh_, t)) return false;
       new_min = std::min(new_min, element_quality(mesh_, t, params_.metric));
     }
-    if (!(new_min > old_min_ + options_.min_gain)) return false;
-    // No sample may leave the limit, none already outside may move farther out.
-    sso_.local_deviation(mesh_, touched_, &excess_after_);
+    return new_min > old_min_ + options_.min_gain;
+  }
+
+  // The geometric guard after `count` nodes moved from `from` to where they are: no sample may
+  // leave the limit, none already outside may move farther out. The samples before the move are
+  // measured only when one is outside after it (most moves stay well inside).
+  bool deviation_allows(const std::vector<uint32_t>& elements, const uint32_t* nodes,
+                        const Vec3* from, int count) {
+    sso_.local_deviation(mesh_, elements, &excess_after_);
+    bool outside = false;
+    for (double x : excess_after_) outside = outside || x > 0;
+    if (!outside) return true;
+    Vec3 to[kMaxElementSize];
+    for (int i = 0; i < count; ++i) {
+      to[i] = mesh_.points[nodes[i]];
+      mesh_.points[nodes[i]] = from[i];
+    }
+    sso_.local_deviation(mesh_, elements, &excess_before_);
+    for (int i = 0; i < count; ++i) mesh_.points[nodes[i]] = to[i];
     for (size_t k = 0; k < excess_after_.size(); ++k)
       if (!(excess_after_[k] <= excess_before_[k])) return false;
     return true;
@@ -186,15 +201,11 @@ class SurfaceFinishPass {
           best_surface_position_for_node(mesh_, node, params_.metric, place, options_.node_search);
       if (!(best.min_quality > old_min + options_.min_gain)) continue;
       const Vec3 x = mesh_.points[node];
-      sso_.local_deviation(mesh_, star_, &excess_before_);
       mesh_.points[node] = best.position;
       bool within = true;
       for (size_t k = 0; k < star_.size() && within; ++k)
         within = surface_element_is_valid(mesh_, star_[k]);
-      if (within) sso_.local_deviation(mesh_, star_, &excess_after_);
-      for (size_t k = 0; k < excess_after_.size() && within; ++k)
-        within = excess_after_[k] <= excess_before_[k];
-      if (!within) {
+      if (!within || !deviation_allows(star_, &node, &x, 1)) {
         mesh_.points[node] = x;
         continue;
       }
