@@ -140,6 +140,11 @@ void print_summary(const SmoothOptions& o, const QualitySummary& before,
                  "meshsmooth: tolerance %.4g mean edge lengths: %zu elements were over it after "
                  "the passes; %zu node moves pulled back in %d rounds\n",
                  o.surface.max_deviation, t.elements_over, t.nodes_pulled_back, t.rounds);
+  if (t.elements_left > 0)
+    std::fprintf(stderr,
+                 "meshsmooth: warning: %zu elements stay over the tolerance: their nodes are "
+                 "pinned away from where they were loaded\n",
+                 t.elements_left);
 }
 
 void run_smooth(const SmoothArgs& a, const OptionFlags& flags) {

@@ -187,6 +187,7 @@ nlohmann::json smooth_report_json(const SmoothReport& r) {
                     {"rounds", t.rounds},
                     {"elements_over", t.elements_over},
                     {"nodes_pulled_back", t.nodes_pulled_back},
+                    {"elements_left", t.elements_left},
                     {"seconds", t.seconds}};
   nlohmann::json worst = nlohmann::json::array();
   for (const WorstElement& w : r.worst) worst.push_back(worst_json(w));

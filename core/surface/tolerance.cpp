@@ -141,6 +141,10 @@ ToleranceReport enforce_tolerance(Mesh& mesh, const SurfaceSso& sso, Metric metr
         r.nodes_pulled_back++;
       }
     }
+    if (changed.empty()) {  // over only through nodes that may not move (pinned elsewhere)
+      r.elements_left = count;
+      break;
+    }
     // Keep every element valid and at or above the input's minimum: the nodes of one that is
     // not go back as loaded, until none is (all as loaded is the original element).
     while (!changed.empty()) {

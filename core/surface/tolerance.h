@@ -28,6 +28,9 @@ struct ToleranceReport {
   int rounds = 0;                ///< measurements taken (1 when the result was within the limit)
   size_t elements_over = 0;      ///< elements with a sample over the limit, first measurement
   size_t nodes_pulled_back = 0;  ///< node moves undone, in part or whole, over all rounds
+  /// Elements left over the limit: every node that could go back is back, the rest may not move
+  /// (pinned away from where they were loaded, e.g. in the editor). 0 otherwise.
+  size_t elements_left = 0;
   double seconds = 0;
 };
 

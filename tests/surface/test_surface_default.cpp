@@ -21,6 +21,7 @@
 #include "core/surface/features.h"
 #include "core/surface/sso_surface.h"
 #include "core/surface/surface_distance.h"
+#include "core/surface/tolerance.h"
 #include "generate/generate_surface.h"
 
 namespace ms {
@@ -165,6 +166,33 @@ TEST(SurfaceFeatures, HoledBlockKeepsEverySharpEdgeUnderJitterAndSlivers) {
     smoother.run();
     expect_edges(truth, edge_set(FeatureLines(smoother.mesh(), FeatureOptions{})), extra, "result");
   }
+}
+
+// The tolerance pass ends even where it cannot succeed: a node pinned far from where it was
+// loaded (as the editor allows) keeps its elements over the limit; the pass puts every other node
+// back as needed, stops, and says how many elements stay over.
+TEST(SurfaceTolerance, EndsAndReportsElementsItCannotFix) {
+  NoisySphereOptions so;
+  so.subdivisions = 3;
+  const Mesh sphere = generate_noisy_sphere(so).mesh;
+  const uint32_t pinned = 7;
+  const SurfaceSso sso(sphere, SurfaceSsoOptions{}, {pinned});
+  Mesh moved = sphere;
+  moved.points[pinned] = 1.2 * moved.points[pinned];  // off the surface, and may not move
+  ToleranceOptions o;
+  o.max_deviation = 0.05;
+  const ToleranceReport r = enforce_tolerance(moved, sso, Metric::Auto, o);
+  EXPECT_TRUE(r.ran);
+  EXPECT_GT(r.elements_over, 0u);
+  EXPECT_GT(r.elements_left, 0u);
+  EXPECT_EQ(norm(moved.points[pinned] - 1.2 * sphere.points[pinned]), 0.0);
+  // And on a mesh it can fix it fixes everything: the same move on a free node.
+  const SurfaceSso free_sso(sphere, SurfaceSsoOptions{});
+  Mesh fixable = sphere;
+  fixable.points[pinned] = 1.2 * fixable.points[pinned];
+  const ToleranceReport fixed = enforce_tolerance(fixable, free_sso, Metric::Auto, o);
+  EXPECT_EQ(fixed.elements_left, 0u);
+  EXPECT_LE(surface_distance(sphere, fixable).hausdorff_relative, 0.05);
 }
 
 TEST(SurfaceFeatures, NoisySpheresHaveNoFeatureLine) {
