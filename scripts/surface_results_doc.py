@@ -14,7 +14,8 @@ meshes = [("bunny", "Stanford bunny (assets/bunny.obj)"),
           ("noisy-sphere", "noisy sphere (generate noisy-sphere --seed 1)"),
           ("sliver-sphere", "sliver sphere (noisy-sphere --seed 2 --distortion 0.6 --target-min 1e-4)"),
           ("holed-block", "holed block (generate holed-block --seed 1)"),
-          ("quad-block", "quad holed block (generate holed-block --seed 1 --quads)")]
+          ("quad-block", "quad holed block (generate holed-block --seed 1 --quads)"),
+          ("gmsh-part", "Gmsh quad CAD part (tests/data/surface/gmsh-quad-part.obj)")]
 runs = [("paper", "SSO-QEM as the paper (eq. 8-10, no projection)"),
         ("no-project", "default without projection"),
         ("no-features", "default, no feature lines"),

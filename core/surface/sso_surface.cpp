@@ -10,6 +10,27 @@ namespace ms {
 
 namespace {
 
+// The face samples of polygon v[0..n) with corners `points`: per fan triangle (v0, vt, vt+1), the
+// surface compare measures, its centroid and the points halfway from it to each of its corners;
+// f(point, corner) with corner -1 for the centroid. For a triangle, its own centroid and halfway
+// points. A warped quad's own centroid lies off its fan triangles by half the warp: on a Gmsh quad
+// surface every such sample was "too far" before anything moved, and the guard reset every node.
+template <class F>
+void for_each_face_sample(const std::vector<Vec3>& points, const uint32_t* v, int n, F&& f) {
+  for (int t = 1; t + 1 < n; ++t) {
+    const int corner[3] = {0, t, t + 1};
+    Vec3 c{};
+    for (int k = 0; k < 3; ++k) c += points[v[corner[k]]];
+    c = (1.0 / 3) * c;
+    f(c, -1);
+    for (int k = 0; k < 3; ++k) f(0.5 * (c + points[v[corner[k]]]), corner[k]);
+  }
+}
+
+}  // namespace
+
+namespace {
+
 // Below this many items a loop runs on one thread: starting an OpenMP team costs more than the
 // work, and far more when the cores are shared (the engine measured 70x on small meshes).
 constexpr long kParallelMin = 4096;
@@ -191,12 +212,12 @@ SurfaceSso::SurfaceSso(const Mesh& original, const SurfaceSsoOptions& options,
     // Inside the face: the centroid and the points halfway from it to each corner, where the
     // smoothed surface, cutting across, deviates most (without them the measured Hausdorff
     // distance reached 1.8 times the limit).
-    Vec3 c{};
-    for (int i = 0; i < n; ++i) c += original_.points[v[i]];
-    c = (1.0 / n) * c;
-    original_samples_.push_back({c, v[0], v[1]});
-    for (int i = 0; i < n; ++i)
-      original_samples_.push_back({0.5 * (c + original_.points[v[i]]), v[i], v[i]});
+    for_each_face_sample(original_.points, v, n, [&](Vec3 p, int corner) {
+      if (corner < 0)
+        original_samples_.push_back({p, v[0], v[1]});
+      else
+        original_samples_.push_back({p, v[corner], v[corner]});
+    });
   }
   for (uint32_t j = 0; j < original_.num_nodes(); ++j)
     if (original_.node_elem_offsets[j + 1] > original_.node_elem_offsets[j])
@@ -313,14 +334,9 @@ void SurfaceSso::local_deviation(const Mesh& mesh, const std::vector<uint32_t>& 
   for (uint32_t e : elements) {
     const uint32_t* v = mesh.element(e);
     const int n = mesh.element_size(e);
-    Vec3 c{};
-    for (int i = 0; i < n; ++i) c += mesh.points[v[i]];
-    c = (1.0 / n) * c;
-    result_sample(c);
-    for (int i = 0; i < n; ++i) {
+    for_each_face_sample(mesh.points, v, n, [&](Vec3 p, int) { result_sample(p); });
+    for (int i = 0; i < n; ++i)
       result_sample(0.5 * (mesh.points[v[i]] + mesh.points[v[(i + 1) % n]]));
-      result_sample(0.5 * (mesh.points[v[i]] + c));
-    }
   }
   // Original side: the original nodes of the elements, the original midpoints of the edges at
   // them, the original elements' centroids and halfway points, against the current elements
@@ -363,11 +379,9 @@ void SurfaceSso::local_deviation(const Mesh& mesh, const std::vector<uint32_t>& 
   for (uint32_t e : elements) {
     const uint32_t* v = original_.element(e);
     const int n = original_.element_size(e);
-    Vec3 c{};
-    for (int i = 0; i < n; ++i) c += original_.points[v[i]];
-    c = (1.0 / n) * c;
-    original_sample(v[0], c);
-    for (int i = 0; i < n; ++i) original_sample(v[i], 0.5 * (c + original_.points[v[i]]));
+    for_each_face_sample(original_.points, v, n, [&](Vec3 p, int corner) {
+      original_sample(v[corner < 0 ? 0 : corner], p);
+    });
   }
   for (uint32_t j : nodes) original_sample(j, original_.points[j]);
   for (uint32_t e : elements) {
@@ -483,11 +497,8 @@ size_t SurfaceSso::mark_deviations(const Mesh& mesh, std::vector<uint8_t>& bad,
       slack = std::min(slack, deviation_limit_ - cp.distance);
       return false;
     };
-    Vec3 c{};
-    for (int i = 0; i < n; ++i) c += mesh.points[v[i]];
-    c = (1.0 / n) * c;
-    bool is_far = far(c);
-    for (int i = 0; i < n && !is_far; ++i) is_far = far(0.5 * (c + mesh.points[v[i]]));
+    bool is_far = false;
+    for_each_face_sample(mesh.points, v, n, [&](Vec3 p, int) { is_far = is_far || far(p); });
     for (int i = 0; i < n && !is_far; ++i) {
       // Each interior edge is checked from the element where it runs from the smaller node id.
       const uint32_t a = v[i], b = v[(i + 1) % n];

@@ -195,6 +195,28 @@ TEST(SurfaceTolerance, EndsAndReportsElementsItCannotFix) {
   EXPECT_LE(surface_distance(sphere, fixable).hausdorff_relative, 0.05);
 }
 
+// A quad-dominant CAD surface from Gmsh's recombination (tests/data/surface): its quads are
+// warped, so their own centroids lie off the fan triangles compare measures. The geometric guard
+// sampled those centroids, found every element too far before anything moved and reset 1,170 of
+// 1,194 nodes in every cycle. With the fan triangles' samples the cycles move the nodes.
+TEST(SurfaceQuads, WarpedGmshQuadsMove) {
+  const Mesh part = validated(
+      read_mesh(std::string(MESHSMOOTH_SOURCE_DIR) + "/tests/data/surface/gmsh-quad-part.obj"));
+  ASSERT_GT(part.num_elements(), 1000u);
+  SmoothOptions o;
+  o.stop.tol = 0;
+  Smoother smoother(part, o);
+  size_t reset = 0;
+  for (int c = 0; c < 3; ++c) reset += smoother.step().nodes_reset;
+  EXPECT_LT(reset, part.num_nodes() / 10);
+  Smoother full(part, SmoothOptions{});
+  const RunReport r = full.run();
+  EXPECT_GT(r.mean_after, r.mean_before + 0.01);
+  EXPECT_GT(r.min_after, r.min_before);
+  EXPECT_EQ(count_invalid_surface_elements(full.mesh()), 0u);
+  EXPECT_LE(surface_distance(part, full.mesh()).hausdorff_relative, 0.05);
+}
+
 TEST(SurfaceFeatures, NoisySpheresHaveNoFeatureLine) {
   for (const NamedMesh& s : surfaces()) {
     if (s.name.find("sphere") != std::string::npos) {
