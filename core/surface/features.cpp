@@ -18,13 +18,110 @@ Vec3 closest_point_on_segment(Vec3 p, Vec3 a, Vec3 b) {
 
 namespace {
 
-struct EdgeUse {
-  uint64_t key;  // (min << 32) | max
-  uint32_t element;
-};
-
 uint64_t edge_key(uint32_t a, uint32_t b) {
   return (uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+}
+
+// The mesh's edges: the elements using each, and each interior manifold edge's dihedral angle
+// between trusted side normals.
+class EdgeTable {
+ public:
+  EdgeTable(const Mesh& mesh, double min_quality) : mesh_(mesh) {
+    for (size_t e = 0; e < mesh.num_elements(); ++e) {
+      const uint32_t* v = mesh.element(e);
+      const int n = mesh.element_size(e);
+      for (int i = 0; i < n; ++i) uses_.push_back({edge_key(v[i], v[(i + 1) % n]), uint32_t(e)});
+    }
+    std::sort(uses_.begin(), uses_.end(), [](const Use& s, const Use& t) {
+      return s.key < t.key || (s.key == t.key && s.element < t.element);
+    });
+    for (size_t i = 0; i < uses_.size();) {
+      size_t j = i;
+      while (j < uses_.size() && uses_[j].key == uses_[i].key) ++j;
+      edges_.push_back({uses_[i].key, uint32_t(i), uint32_t(j - i), -1.0});
+      i = j;
+    }
+    area_normals_.resize(mesh.num_elements());
+    for (size_t e = 0; e < area_normals_.size(); ++e) area_normals_[e] = newell_normal(mesh, e);
+    // An element's normal is reliable when its shape is: a sliver's plane through three nearly
+    // collinear surface points is tilted by noise, so its dihedral angles say nothing.
+    reliable_.assign(mesh.num_elements(), 1);
+    if (min_quality > 0)
+      for (size_t e = 0; e < reliable_.size(); ++e)
+        reliable_[e] = element_quality(mesh, e, Metric::RadiusRatio) >= min_quality;
+    for (Edge& edge : edges_) {
+      if (edge.count != 2) continue;
+      const Vec3 left = side_normal(uses_[edge.first].element, edge.key);
+      const Vec3 right = side_normal(uses_[edge.first + 1].element, edge.key);
+      if (norm(left) > 0 && norm(right) > 0)
+        edge.degrees = std::acos(std::clamp(dot(left, right), -1.0, 1.0)) * 180.0 / kPi;
+    }
+  }
+
+  struct Edge {
+    uint64_t key;
+    uint32_t first, count;  ///< its uses: uses_[first, first + count)
+    double degrees;         ///< dihedral angle; -1: open, non-manifold or a side untrusted
+  };
+  const std::vector<Edge>& edges() const { return edges_; }
+  uint32_t element(const Edge& edge, int k) const { return uses_[edge.first + k].element; }
+  /// The edge (a, b), or null when no element has it.
+  const Edge* find(uint32_t a, uint32_t b) const {
+    const uint64_t key = edge_key(a, b);
+    auto it = std::lower_bound(edges_.begin(), edges_.end(), key,
+                               [](const Edge& x, uint64_t k) { return x.key < k; });
+    return it != edges_.end() && it->key == key ? &*it : nullptr;
+  }
+
+ private:
+  struct Use {
+    uint64_t key;
+    uint32_t element;
+  };
+  // The normal seen from edge `key` on element e's side: e's own when reliable, else the
+  // area-weighted normal of the reliable elements across e's other edges (the surface just
+  // behind the sliver); zero when there is none, and then the edge is not judged.
+  Vec3 side_normal(uint32_t e, uint64_t key) const {
+    if (reliable_[e]) return normalized(area_normals_[e]);
+    Vec3 sum{};
+    const uint32_t* v = mesh_.element(e);
+    const int n = mesh_.element_size(e);
+    for (int i = 0; i < n; ++i) {
+      const Edge* other = find(v[i], v[(i + 1) % n]);
+      if (other->key == key || other->count != 2) continue;
+      const uint32_t f = element(*other, 0) == e ? element(*other, 1) : element(*other, 0);
+      if (reliable_[f]) sum += area_normals_[f];
+    }
+    return norm(sum) > 0 ? normalized(sum) : Vec3{};
+  }
+
+  const Mesh& mesh_;
+  std::vector<Use> uses_;
+  std::vector<Edge> edges_;
+  std::vector<Vec3> area_normals_;
+  std::vector<uint8_t> reliable_;
+};
+
+// A feature edge is sharper than the threshold and than its surroundings: no edge of its two
+// elements that is not sharp itself may reach 1 / min_contrast of its angle. On a scan or a
+// coarse curved tessellation the dihedral angles are high all around (a rough patch, not a
+// crease); beside a machined edge the faces are flat or gently curved.
+bool is_crease(const Mesh& mesh, const EdgeTable& table, const EdgeTable::Edge& edge,
+               const FeatureOptions& options) {
+  if (edge.count != 2 || !(edge.degrees > options.feature_angle_deg)) return false;
+  for (int side = 0; side < 2; ++side) {
+    const uint32_t e = table.element(edge, side);
+    const uint32_t* v = mesh.element(e);
+    const int n = mesh.element_size(e);
+    for (int i = 0; i < n; ++i) {
+      const EdgeTable::Edge* other = table.find(v[i], v[(i + 1) % n]);
+      if (other->key == edge.key) continue;
+      if (other->degrees <= options.feature_angle_deg &&
+          other->degrees * options.min_contrast > edge.degrees)
+        return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -112,68 +209,12 @@ void drop_short_spurs(size_t num_nodes, std::vector<uint32_t>& edges,
 FeatureLines::FeatureLines(const Mesh& mesh, const FeatureOptions& options)
     : original_(mesh.points) {
   const size_t nn = mesh.num_nodes();
-  std::vector<EdgeUse> uses;
-  uses.reserve(mesh.elem_nodes.size());
-  for (size_t e = 0; e < mesh.num_elements(); ++e) {
-    const uint32_t* v = mesh.element(e);
-    const int n = mesh.element_size(e);
-    for (int i = 0; i < n; ++i) {
-      const uint32_t a = v[i], b = v[(i + 1) % n];
-      uses.push_back({edge_key(a, b), uint32_t(e)});
-    }
-  }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& s, const EdgeUse& t) {
-    return s.key < t.key || (s.key == t.key && s.element < t.element);
-  });
-  // The element across edge (a, b) from e, or e itself when the edge is open or non-manifold.
-  auto across = [&](uint32_t e, uint32_t a, uint32_t b) {
-    const uint64_t key = edge_key(a, b);
-    auto it = std::lower_bound(uses.begin(), uses.end(), key,
-                               [](const EdgeUse& u, uint64_t k) { return u.key < k; });
-    if (it + 1 >= uses.end() || (it + 1)->key != key ||
-        (it + 2 < uses.end() && (it + 2)->key == key))
-      return e;
-    return it->element == e ? (it + 1)->element : it->element;
-  };
-
-  std::vector<Vec3> area_normals(mesh.num_elements());
-  for (size_t e = 0; e < area_normals.size(); ++e) area_normals[e] = newell_normal(mesh, e);
-  // An element's normal is reliable when its shape is: a sliver's plane through three nearly
-  // collinear surface points is tilted by noise, so its dihedral angles say nothing.
-  std::vector<uint8_t> reliable(mesh.num_elements(), 1);
-  if (options.min_quality > 0)
-    for (size_t e = 0; e < reliable.size(); ++e)
-      reliable[e] = element_quality(mesh, e, Metric::RadiusRatio) >= options.min_quality;
-  // The normal seen from edge (a, b) on element e's side: e's own when reliable, else the
-  // area-weighted normal of the reliable elements across e's other edges (the surface just
-  // behind the sliver); zero when there is none, and then the edge is not judged.
-  auto side_normal = [&](uint32_t e, uint32_t a, uint32_t b) {
-    if (reliable[e]) return normalized(area_normals[e]);
-    Vec3 sum{};
-    const uint32_t* v = mesh.element(e);
-    const int n = mesh.element_size(e);
-    for (int i = 0; i < n; ++i) {
-      const uint32_t p = v[i], q = v[(i + 1) % n];
-      if (edge_key(p, q) == edge_key(a, b)) continue;
-      const uint32_t f = across(e, p, q);
-      if (f != e && reliable[f]) sum += area_normals[f];
-    }
-    return norm(sum) > 0 ? normalized(sum) : Vec3{};
-  };
-  // Every interior manifold edge's dihedral angle (degrees) between its side normals; -1 where
-  // it is not judged (open, non-manifold, or a side without a trusted normal).
-  struct EdgeAngle {
-    uint64_t key;
-    double degrees;
-  };
-  std::vector<EdgeAngle> angles;
+  const EdgeTable table(mesh, options.min_quality);
+  // Open edges: fixed, or feature lines of their own when the boundary slides; then creases.
   std::vector<uint8_t> fixed_boundary(nn, 0), on_boundary(nn, 0), keep;
-  for (size_t i = 0; i < uses.size();) {
-    size_t j = i;
-    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
-    const uint32_t a = uint32_t(uses[i].key >> 32), b = uint32_t(uses[i].key & 0xffffffffu);
-    double degrees = -1;
-    if (j - i == 1) {
+  for (const EdgeTable::Edge& edge : table.edges()) {
+    const uint32_t a = uint32_t(edge.key >> 32), b = uint32_t(edge.key & 0xffffffffu);
+    if (edge.count == 1) {
       on_boundary[a] = on_boundary[b] = 1;
       if (options.boundary_slides) {
         edges_.insert(edges_.end(), {a, b});
@@ -181,58 +222,19 @@ FeatureLines::FeatureLines(const Mesh& mesh, const FeatureOptions& options)
       } else {
         fixed_boundary[a] = fixed_boundary[b] = 1;
       }
-    } else if (j - i == 2) {
-      const Vec3 left = side_normal(uses[i].element, a, b);
-      const Vec3 right = side_normal(uses[i + 1].element, a, b);
-      if (norm(left) > 0 && norm(right) > 0)
-        degrees = std::acos(std::clamp(dot(left, right), -1.0, 1.0)) * 180.0 / kPi;
     }
-    angles.push_back({uses[i].key, degrees});
-    i = j;
   }
-  auto angle_of = [&](uint32_t a, uint32_t b) {
-    const uint64_t key = edge_key(a, b);
-    return std::lower_bound(angles.begin(), angles.end(), key,
-                            [](const EdgeAngle& x, uint64_t k) { return x.key < k; })
-        ->degrees;
-  };
-  // A feature edge is sharper than the threshold and than its surroundings: no edge of its two
-  // elements that is not sharp itself may reach 1 / min_contrast of its angle. On a scan or a
-  // coarse curved tessellation the dihedral angles are high all around (a rough patch, not a
-  // crease); beside a machined edge the faces are flat or gently curved.
-  auto contrast_ok = [&](uint32_t e, uint32_t a, uint32_t b, double degrees) {
-    const uint32_t* v = mesh.element(e);
-    const int n = mesh.element_size(e);
-    for (int i = 0; i < n; ++i) {
-      const uint32_t p = v[i], q = v[(i + 1) % n];
-      if (edge_key(p, q) == edge_key(a, b)) continue;
-      const double other = angle_of(p, q);
-      if (other <= options.feature_angle_deg && other * options.min_contrast > degrees)
-        return false;
-    }
-    return true;
-  };
   if (options.feature_angle_deg < 180.0)
-    for (size_t i = 0; i < uses.size();) {
-      size_t j = i;
-      while (j < uses.size() && uses[j].key == uses[i].key) ++j;
-      const uint32_t a = uint32_t(uses[i].key >> 32), b = uint32_t(uses[i].key & 0xffffffffu);
-      const double degrees = angle_of(a, b);
-      if (j - i == 2 && degrees > options.feature_angle_deg &&
-          contrast_ok(uses[i].element, a, b, degrees) &&
-          contrast_ok(uses[i + 1].element, a, b, degrees)) {
-        edges_.insert(edges_.end(), {a, b});
+    for (const EdgeTable::Edge& edge : table.edges())
+      if (is_crease(mesh, table, edge, options)) {
+        edges_.insert(edges_.end(), {uint32_t(edge.key >> 32), uint32_t(edge.key & 0xffffffffu)});
         keep.push_back(0);
       }
-      i = j;
-    }
   drop_short_spurs(nn, edges_, keep, on_boundary, options.min_chain_edges);
   drop_short_chains(nn, edges_, keep, on_boundary, options.min_chain_edges);
   for (size_t k = 0; k + 1 < options.user_edges.size(); k += 2) {
     const uint32_t a = options.user_edges[k], b = options.user_edges[k + 1];
-    const uint64_t key = edge_key(a, b);
-    if (!std::binary_search(uses.begin(), uses.end(), EdgeUse{key, 0},
-                            [](const EdgeUse& s, const EdgeUse& t) { return s.key < t.key; }))
+    if (!table.find(a, b))
       throw MeshError("feature edge " + std::to_string(k / 2 + 1) + " (" + std::to_string(a) +
                       ", " + std::to_string(b) + ") is not an edge of the mesh");
     edges_.insert(edges_.end(), {std::min(a, b), std::max(a, b)});
