@@ -6,6 +6,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -29,11 +30,13 @@ struct SmoothArgs {
   int threads = 0;
 };
 
-/// Node ids from a pin file: one 0-based id per line, `#` starts a comment, blank lines allowed.
-std::vector<uint32_t> read_pin_file(const std::string& path, size_t num_nodes) {
+/// The lines of a list file (pins, feature edges) that say something: `#` starts a comment,
+/// surrounding blanks are dropped, blank lines skipped. Each with its 1-based line number.
+std::vector<std::pair<long long, std::string>> read_list_lines(const std::string& path,
+                                                               const char* what) {
   std::ifstream f(path);
-  if (!f) throw file_error(path, 0, "cannot open pin file");
-  std::vector<uint32_t> ids;
+  if (!f) throw file_error(path, 0, std::string("cannot open ") + what);
+  std::vector<std::pair<long long, std::string>> lines;
   std::string line;
   long long lineno = 0;
   while (std::getline(f, line)) {
@@ -43,16 +46,30 @@ std::vector<uint32_t> read_pin_file(const std::string& path, size_t num_nodes) {
     const size_t a = line.find_first_not_of(" \t\r");
     if (a == std::string::npos) continue;
     const size_t b = line.find_last_not_of(" \t\r");
-    const std::string tok = line.substr(a, b - a + 1);
-    if (tok.find_first_not_of("0123456789") != std::string::npos || tok.size() > 12)
-      throw file_error(path, lineno, "not a node id (0-based, one per line): '" + tok + "'");
-    const unsigned long long id = std::stoull(tok);
-    if (id >= num_nodes)
-      throw file_error(
-          path, lineno,
-          "node id " + tok + " out of range (mesh has " + std::to_string(num_nodes) + " nodes)");
-    ids.push_back(uint32_t(id));
+    lines.emplace_back(lineno, line.substr(a, b - a + 1));
   }
+  return lines;
+}
+
+/// A 0-based node id below num_nodes, else an error naming the file and line; `form` says what
+/// the line should hold.
+uint32_t parse_node_id(const std::string& path, long long lineno, const std::string& tok,
+                       size_t num_nodes, const char* form) {
+  if (tok.find_first_not_of("0123456789") != std::string::npos || tok.size() > 12)
+    throw file_error(path, lineno, std::string("not a node id (") + form + "): '" + tok + "'");
+  const unsigned long long id = std::stoull(tok);
+  if (id >= num_nodes)
+    throw file_error(
+        path, lineno,
+        "node id " + tok + " out of range (mesh has " + std::to_string(num_nodes) + " nodes)");
+  return uint32_t(id);
+}
+
+/// Node ids from a pin file: one 0-based id per line.
+std::vector<uint32_t> read_pin_file(const std::string& path, size_t num_nodes) {
+  std::vector<uint32_t> ids;
+  for (const auto& [lineno, text] : read_list_lines(path, "pin file"))
+    ids.push_back(parse_node_id(path, lineno, text, num_nodes, "0-based, one per line"));
   return ids;
 }
 
@@ -68,39 +85,22 @@ bool is_mesh_edge(const Mesh& mesh, uint32_t a, uint32_t b) {
   return false;
 }
 
-/// Feature edges from a file: two 0-based node ids per line (an edge of the mesh), `#` starts a
-/// comment, blank lines allowed. Returned flattened, as SurfaceOptions::feature_edges.
+/// Feature edges from a file: two 0-based node ids per line (an edge of the mesh). Returned
+/// flattened, as SurfaceOptions::feature_edges.
 std::vector<uint32_t> read_feature_edges_file(const std::string& path, const Mesh& mesh) {
-  std::ifstream f(path);
-  if (!f) throw file_error(path, 0, "cannot open feature-edge file");
   std::vector<uint32_t> ids;
-  std::string line;
-  long long lineno = 0;
-  while (std::getline(f, line)) {
-    ++lineno;
-    const size_t hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
-    std::istringstream in(line);
+  for (const auto& [lineno, text] : read_list_lines(path, "feature-edge file")) {
+    std::istringstream in(text);
     std::string tok[3];
     int count = 0;
     while (count < 3 && in >> tok[count]) ++count;
-    if (count == 0) continue;
     if (count != 2) throw file_error(path, lineno, "expected two node ids (0-based) per line");
-    uint32_t edge[2];
-    for (int k = 0; k < 2; ++k) {
-      if (tok[k].find_first_not_of("0123456789") != std::string::npos || tok[k].size() > 12)
-        throw file_error(path, lineno, "not a node id (0-based): '" + tok[k] + "'");
-      const unsigned long long id = std::stoull(tok[k]);
-      if (id >= mesh.num_nodes())
-        throw file_error(path, lineno,
-                         "node id " + tok[k] + " out of range (mesh has " +
-                             std::to_string(mesh.num_nodes()) + " nodes)");
-      edge[k] = uint32_t(id);
-    }
-    if (!is_mesh_edge(mesh, edge[0], edge[1]))
+    const uint32_t a = parse_node_id(path, lineno, tok[0], mesh.num_nodes(), "0-based");
+    const uint32_t b = parse_node_id(path, lineno, tok[1], mesh.num_nodes(), "0-based");
+    if (!is_mesh_edge(mesh, a, b))
       throw file_error(path, lineno,
                        "nodes " + tok[0] + " and " + tok[1] + " are not joined by an edge");
-    ids.insert(ids.end(), {edge[0], edge[1]});
+    ids.insert(ids.end(), {a, b});
   }
   return ids;
 }

@@ -89,6 +89,37 @@ TriangleBvh::TriangleBvh(std::vector<Vec3> points, std::vector<uint32_t> triangl
   build(0, nt, centroids);
 }
 
+void ring_fan_triangles(const Mesh& mesh, uint32_t e, std::vector<uint32_t>& out) {
+  out.clear();
+  auto add = [&](uint32_t f) {
+    const uint32_t* v = mesh.element(f);
+    for (int i = 1; i + 1 < mesh.element_size(f); ++i)
+      out.insert(out.end(), {v[0], v[i], v[i + 1]});
+  };
+  add(e);
+  const uint32_t* v = mesh.element(e);
+  for (int i = 0; i < mesh.element_size(e); ++i)
+    for (uint32_t j = mesh.node_elem_offsets[v[i]]; j < mesh.node_elem_offsets[v[i] + 1]; ++j)
+      if (mesh.node_elems[j] != e) add(mesh.node_elems[j]);
+}
+
+bool any_triangle_below(Vec3 p, const std::vector<Vec3>& points,
+                        const std::vector<uint32_t>& corners, double limit2, size_t* first) {
+  const size_t nt = corners.size() / 3;
+  for (size_t k = 0; k < nt; ++k) {
+    const size_t t = (*first + k) % nt;
+    const Vec3 &a = points[corners[3 * t]], &b = points[corners[3 * t + 1]],
+               &c = points[corners[3 * t + 2]];
+    if (triangle_box_distance2(p, a, b, c) >= limit2) continue;
+    const Vec3 q = closest_point_on_triangle(p, a, b, c);
+    if (dot(q - p, q - p) < limit2) {
+      *first = t;
+      return true;
+    }
+  }
+  return false;
+}
+
 TriangleBvh TriangleBvh::from_mesh(const Mesh& mesh) {
   std::vector<uint32_t> tris;
   tris.reserve(3 * mesh.elem_nodes.size());

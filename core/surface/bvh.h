@@ -39,6 +39,18 @@ inline double triangle_box_distance2(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
   return dx * dx + dy * dy + dz * dz;
 }
 
+/// The fan triangles (corner triples (v0, vi, vi+1), as TriangleBvh::from_mesh takes them) of
+/// element e and of every other element around its nodes, into `out`: where a point near e,
+/// moved a fraction of an edge, finds a triangle of `mesh` close to it.
+void ring_fan_triangles(const Mesh& mesh, uint32_t e, std::vector<uint32_t>& out);
+
+/// True when one of the triangles `corners` (triples into `points`) lies closer than
+/// sqrt(limit2) to p, by the BVH's own test (the box bound, then the exact distance, strict), so
+/// a true answer is one closest_point_below would give. Triangle *first is tried first and set
+/// to the one found: neighbouring queries share it.
+bool any_triangle_below(Vec3 p, const std::vector<Vec3>& points,
+                        const std::vector<uint32_t>& corners, double limit2, size_t* first);
+
 struct ClosestPoint {
   Vec3 point;
   double distance = 0;    ///< |point - query|

@@ -330,32 +330,19 @@ void SurfaceSso::local_deviation(const Mesh& mesh, const std::vector<uint32_t>& 
   // every sample's witness), the fan triangles in the BVH's corner order and with its strict
   // test, so the answer is the BVH's; the BVH decides the rest.
   std::vector<uint32_t> near;
-  auto within_near = [&](Vec3 p) {
-    for (uint32_t f : near) {
-      const uint32_t* w = original_.element(f);
-      for (int i = 1; i + 1 < original_.element_size(f); ++i) {
-        const Vec3 &a = original_.points[w[0]], &b = original_.points[w[i]],
-                   &c = original_.points[w[i + 1]];
-        if (triangle_box_distance2(p, a, b, c) >= limit2) continue;
-        const Vec3 q = closest_point_on_triangle(p, a, b, c);
-        if (dot(q - p, q - p) < limit2) return true;
-      }
-    }
-    return false;
-  };
+  size_t last = 0;
   auto result_sample = [&](Vec3 p) {
     ClosestPoint cp;
-    excess->push_back(within_near(p) || bvh_.closest_point_below(p, limit, &cp)
+    excess->push_back(any_triangle_below(p, original_.points, near, limit2, &last) ||
+                              bvh_.closest_point_below(p, limit, &cp)
                           ? 0.0
                           : bvh_.closest_point(p).distance);
   };
   for (uint32_t e : elements) {
     const uint32_t* v = mesh.element(e);
     const int n = mesh.element_size(e);
-    near.assign(1, e);
-    for (int i = 0; i < n; ++i)
-      near.insert(near.end(), original_.node_elems.begin() + original_.node_elem_offsets[v[i]],
-                  original_.node_elems.begin() + original_.node_elem_offsets[v[i] + 1]);
+    ring_fan_triangles(original_, e, near);
+    last = 0;
     for_each_face_sample(mesh.points, v, n, [&](Vec3 p, int) { result_sample(p); });
     for (int i = 0; i < n; ++i)
       result_sample(0.5 * (mesh.points[v[i]] + mesh.points[v[(i + 1) % n]]));

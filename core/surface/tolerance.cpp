@@ -22,25 +22,10 @@ void fan_triangles(const Mesh& mesh, std::vector<uint32_t>& tris, std::vector<ui
   }
 }
 
-// The fan triangles (corner triples) of element e and of every element around its nodes.
-void near_triangles(const Mesh& mesh, uint32_t e, std::vector<uint32_t>& out) {
-  out.clear();
-  auto add = [&](uint32_t f) {
-    const uint32_t* v = mesh.element(f);
-    for (int i = 1; i + 1 < mesh.element_size(f); ++i)
-      out.insert(out.end(), {v[0], v[i], v[i + 1]});
-  };
-  add(e);
-  const uint32_t* v = mesh.element(e);
-  for (int i = 0; i < mesh.element_size(e); ++i)
-    for (uint32_t j = mesh.node_elem_offsets[v[i]]; j < mesh.node_elem_offsets[v[i] + 1]; ++j)
-      if (mesh.node_elems[j] != e) add(mesh.node_elems[j]);
-}
-
 // True when every sample of triangle (a, b, c) lies within `limit` of the surface `to` (whose
-// triangles' corners are `points`). The triangles `near` (the fan triangles of the elements
-// around the sampled element's nodes, in the other mesh) are tried first: they hold almost every
-// sample's witness, and a sample none of them holds goes to the BVH, so the answer is exact.
+// triangles' corners are `points`). The triangles `near` (ring_fan_triangles of the sampled
+// element, in the other mesh) are tried first: they hold almost every sample's witness, and a
+// sample none of them holds goes to the BVH, so the answer is exact.
 bool within(const TriangleBvh& to, const std::vector<Vec3>& points,
             const std::vector<uint32_t>& near, Vec3 a, Vec3 b, Vec3 c, double spacing,
             double limit) {
@@ -49,23 +34,8 @@ bool within(const TriangleBvh& to, const std::vector<Vec3>& points,
   ClosestPoint cp;
   size_t last = 0;  // the witness of the previous sample first: neighbouring samples share it
   for_each_triangle_sample(a, b, c, spacing, [&](Vec3 p) {
-    if (!ok) return;
-    for (size_t k = 0; k < near.size(); ++k) {
-      const size_t t = 3 * ((last + k) % (near.size() / 3 * 3 == 0 ? 1 : near.size() / 3));
-      (void)t;
-    }
-    for (size_t k = 0; k < near.size() / 3; ++k) {
-      const size_t t = (last + k) % (near.size() / 3);
-      const Vec3 &u = points[near[3 * t]], &v = points[near[3 * t + 1]],
-                 &w = points[near[3 * t + 2]];
-      if (triangle_box_distance2(p, u, v, w) > limit2) continue;
-      const Vec3 q = closest_point_on_triangle(p, u, v, w);
-      if (dot(q - p, q - p) < limit2) {
-        last = t;
-        return;
-      }
-    }
-    ok = to.closest_point_below(p, limit, &cp);
+    ok = ok && (any_triangle_below(p, points, near, limit2, &last) ||
+                to.closest_point_below(p, limit, &cp));
   });
   return ok;
 }
@@ -105,7 +75,7 @@ ToleranceReport enforce_tolerance(Mesh& mesh, const SurfaceSso& sso, Metric metr
 #pragma omp for schedule(dynamic, 64)
       for (long t = 0; t < nt; ++t) {
         const uint32_t* v = &tris[3 * size_t(t)];
-        near_triangles(original, tri_element[size_t(t)], near);
+        ring_fan_triangles(original, tri_element[size_t(t)], near);
         tri_over[size_t(t)] = !within(sso.surface(), original.points, near, mesh.points[v[0]],
                                       mesh.points[v[1]], mesh.points[v[2]], spacing, limit) ||
                               !within(result, mesh.points, near, original.points[v[0]],
