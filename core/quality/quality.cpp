@@ -163,14 +163,14 @@ bool project_to_own_plane(const Vec3* p, int n, Vec3 ref_normal, Vec2* out, doub
   for (int i = 0; i < n; ++i) c += p[i];
   c = (1.0 / n) * c;
   Vec3 nrm{};
-  for (int i = 0; i < n; ++i) nrm += cross(p[i] - c, p[(i + 1) % n] - c);
+  for (int i = 0; i < n; ++i) nrm += cross(p[i] - c, p[i + 1 < n ? i + 1 : 0] - c);
   double len = norm(nrm);
   *sign = 1.0;
   if (!(len > 0)) return false;
   nrm = (1.0 / len) * nrm;
   *sign = dot(nrm, ref_normal) < 0 ? -1.0 : 1.0;
   // An orthonormal frame (u, v, nrm); u along the first edge's projection.
-  Vec3 u = p[1 % n] - p[0];
+  Vec3 u = p[n > 1 ? 1 : 0] - p[0];
   u = u - dot(u, nrm) * nrm;
   if (!(norm(u) > 0)) {
     u = std::fabs(nrm.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};

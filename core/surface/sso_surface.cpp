@@ -5,6 +5,7 @@
 
 #include "core/detail/corner_scratch.h"
 #include "core/mesh/error.h"
+#include "core/passes/surface_node_search.h"
 
 namespace ms {
 
@@ -78,6 +79,29 @@ Vec3 newell_normal_of(const Mesh& mesh, size_t e, const std::vector<Vec3>& point
   for (int i = 0; i < n; ++i) s += cross(points[v[i]], points[v[(i + 1) % n]]);
   return s;
 }
+
+}  // namespace
+
+Vec3 tangential_neighbour_mean(const Mesh& mesh, uint32_t node, const std::vector<Vec3>& points,
+                               Vec3 unit_normal) {
+  Vec3 sum{};
+  int count = 0;
+  for (uint32_t j = mesh.node_elem_offsets[node]; j < mesh.node_elem_offsets[node + 1]; ++j) {
+    const uint32_t* v = mesh.element(mesh.node_elems[j]);
+    const int n = mesh.element_size(mesh.node_elems[j]);
+    for (int i = 0; i < n; ++i)
+      if (v[i] == node) {
+        sum += points[v[(i + 1) % n]] + points[v[(i + n - 1) % n]];
+        count += 2;
+      }
+  }
+  const Vec3 x = points[node];
+  if (count == 0) return x;
+  const Vec3 d = (1.0 / count) * sum - x;
+  return x + (d - dot(d, unit_normal) * unit_normal);
+}
+
+namespace {
 
 // The guard's test of one element with one projection into its plane: invalid (as
 // surface_element_is_valid) or valid with a quality (as element_quality) below `floor`.
@@ -529,11 +553,11 @@ size_t SurfaceSso::mark_deviations(const Mesh& mesh, std::vector<uint8_t>& bad,
 // guard's deviations as extra offenders, found afresh before each round.
 class SurfaceSso::CycleGuard final : public GuardedCycle<Vec3> {
  public:
-  CycleGuard(SurfaceSso& sso, Mesh& mesh, bool validity, double floor)
-      : sso_(sso), mesh_(mesh), validity_(validity), floor_(floor) {}
+  CycleGuard(SurfaceSso& sso, Mesh& mesh, bool validity, Metric metric, double floor)
+      : sso_(sso), mesh_(mesh), validity_(validity), metric_(metric), floor_(floor) {}
 
   bool accepts(size_t e) const override {
-    return !validity_ || !surface_element_rejected(mesh_, e, sso_.options_.cycle.metric, floor_);
+    return !validity_ || !surface_element_rejected(mesh_, e, metric_, floor_);
   }
   Vec3 constrain(size_t node, Vec3 x, Vec3 previous) const override {
     return sso_.project_node(node, x, previous);
@@ -559,6 +583,7 @@ class SurfaceSso::CycleGuard final : public GuardedCycle<Vec3> {
   SurfaceSso& sso_;
   Mesh& mesh_;
   const bool validity_;
+  const Metric metric_;
   const double floor_;
   bool first_ = true;
 };
@@ -570,17 +595,75 @@ SurfaceCycleReport SurfaceSso::cycle(Mesh& mesh) {
   r.flat_elements = deform_elements(mesh);
   previous_ = mesh.points;
   gather_nodes(mesh);
-  if (r.guarded || deviation_limit_ > 0) guard(mesh, r);
-  double move_sum = 0;
-  size_t moved = 0;
-  for (size_t i = 0; i < mesh.num_nodes(); ++i) {
-    if (!movable_[i]) continue;
-    const double d = norm(mesh.points[i] - previous_[i]);
-    move_sum += d;
-    r.max_move = std::max(r.max_move, d);
-    moved++;
+  const SsoCycleParams& params = options_.cycle;
+  const bool floor = r.guarded && options_.keep_min_quality;
+  if (floor && (!floor_known_ || floor_metric_ != params.metric)) {
+    quality_floor_ = 2;
+    for (size_t e = 0; e < original_.num_elements(); ++e)
+      quality_floor_ = std::min(quality_floor_, element_quality(original_, e, params.metric));
+    floor_metric_ = params.metric;
+    floor_known_ = true;
   }
-  r.mean_move = moved ? move_sum / double(moved) : 0.0;
+  if (r.guarded || deviation_limit_ > 0)
+    guard(mesh, r, params.metric, floor ? quality_floor_ : -2.0);
+  measure_moves(mesh, r);
+  return r;
+}
+
+SurfaceCycleReport SurfaceSso::laplace_cycle(Mesh& mesh, Metric metric, double floor,
+                                             double min_gain, std::vector<uint8_t>* held) {
+  SurfaceCycleReport r;
+  if (held) held->assign(mesh.num_nodes(), 0);
+  r.guarded = count_invalid_surface_elements(mesh) == 0;
+  if (!r.guarded) return r;
+  deviation_limit_ = options_.max_deviation * mean_edge_;
+  previous_ = mesh.points;
+  const long ne = long(mesh.num_elements()), nn = long(mesh.num_nodes());
+  element_normals_.resize(size_t(ne));
+#pragma omp parallel for schedule(static) if (ne > kParallelMin)
+  for (long e = 0; e < ne; ++e) element_normals_[size_t(e)] = newell_normal(mesh, size_t(e));
+  // Proposals first, all against the positions at the cycle's start (mesh.points is not written
+  // until every node has chosen), then placed.
+  proposal_.resize(size_t(nn));
+#pragma omp parallel for schedule(static) if (nn > kParallelMin)
+  for (long i = 0; i < nn; ++i) {
+    const uint32_t node = uint32_t(i);
+    const uint32_t begin = mesh.node_elem_offsets[node], end = mesh.node_elem_offsets[node + 1];
+    const Vec3 x = previous_[node];
+    proposal_[node] = x;
+    if (!movable_[node] || begin == end) continue;
+    Vec3 normal{};
+    double old_sum = 0;
+    for (uint32_t j = begin; j < end; ++j) {
+      normal += element_normals_[mesh.node_elems[j]];
+      old_sum += element_quality(mesh, mesh.node_elems[j], metric);
+    }
+    const Vec3 d = tangential_neighbour_mean(mesh, node, previous_, normalized(normal)) - x;
+    // The full step if it raises the summed quality of the node's elements (its neighbours where
+    // they were) by more than min_gain, else half of it if that does: a uniform mean alone lowers
+    // the quality of graded meshes.
+    for (double step : {1.0, 0.5}) {
+      const Vec3 trial = project_node(node, x + step * d, x);
+      double trial_sum = 0;
+      for (uint32_t j = begin; j < end; ++j)
+        trial_sum += surface_element_quality_with(mesh, mesh.node_elems[j], node, trial, metric);
+      if (trial_sum > old_sum + min_gain) {
+        proposal_[node] = trial;
+        break;
+      }
+    }
+  }
+#pragma omp parallel for schedule(static) if (nn > kParallelMin)
+  for (long i = 0; i < nn; ++i) mesh.points[size_t(i)] = proposal_[size_t(i)];
+  guard(mesh, r, metric, floor);
+  measure_moves(mesh, r);
+  if (held) {
+#pragma omp parallel for schedule(static) if (nn > kParallelMin)
+    for (long i = 0; i < nn; ++i) {
+      const Vec3 a = mesh.points[size_t(i)], b = proposal_[size_t(i)];
+      (*held)[size_t(i)] = a.x != b.x || a.y != b.y || a.z != b.z;
+    }
+  }
   return r;
 }
 
@@ -661,18 +744,9 @@ void SurfaceSso::gather_nodes(Mesh& mesh) {
   }
 }
 
-void SurfaceSso::guard(Mesh& mesh, SurfaceCycleReport& r) {
-  const SsoCycleParams& params = options_.cycle;
-  const bool floor = r.guarded && options_.keep_min_quality;
-  if (floor && (!floor_known_ || floor_metric_ != params.metric)) {
-    quality_floor_ = 2;
-    for (size_t e = 0; e < original_.num_elements(); ++e)
-      quality_floor_ = std::min(quality_floor_, element_quality(original_, e, params.metric));
-    floor_metric_ = params.metric;
-    floor_known_ = true;
-  }
+void SurfaceSso::guard(Mesh& mesh, SurfaceCycleReport& r, Metric metric, double floor) {
   // The proposal's verdicts (all accepted when only the geometric guard runs).
-  CycleGuard part(*this, mesh, r.guarded, floor ? quality_floor_ : -2.0);
+  CycleGuard part(*this, mesh, r.guarded, metric, floor);
   const long ne = long(mesh.num_elements());
   accepted_.resize(size_t(ne));
   size_t rejected = 0;
@@ -688,6 +762,19 @@ void SurfaceSso::guard(Mesh& mesh, SurfaceCycleReport& r) {
   r.guard_rounds = g.rounds;
   r.nodes_reset = g.nodes_reset;
   r.deviating = part.deviating_first;
+}
+
+void SurfaceSso::measure_moves(const Mesh& mesh, SurfaceCycleReport& r) const {
+  double move_sum = 0;
+  size_t moved = 0;
+  for (size_t i = 0; i < mesh.num_nodes(); ++i) {
+    if (!movable_[i]) continue;
+    const double d = norm(mesh.points[i] - previous_[i]);
+    move_sum += d;
+    r.max_move = std::max(r.max_move, d);
+    moved++;
+  }
+  r.mean_move = moved ? move_sum / double(moved) : 0.0;
 }
 
 }  // namespace ms

@@ -59,6 +59,13 @@ SsoFactors sso_surface_deform(const Vec3* p, int n, Vec3 ref_normal, const Quadr
                               const SsoCycleParams& params, double flat_tolerance, double k_range,
                               Vec3* shrunk, QemShrink* shrink = nullptr);
 
+/// The tangential neighbour mean of `node` at `points`: the mean of the node's two neighbours
+/// along each of its elements (on a closed ring every neighbour counts twice), less the part of
+/// the move along `unit_normal` (the node's normal). The step of the surface polish
+/// (core/surface/surface_polish.h); the node itself when it has no element.
+Vec3 tangential_neighbour_mean(const Mesh& mesh, uint32_t node, const std::vector<Vec3>& points,
+                               Vec3 unit_normal);
+
 /// A surface element is valid when it is not degenerate, its normal has not turned against its
 /// loaded normal (dot > 0), and it is strictly convex in its own plane seen from that side.
 bool surface_element_is_valid(const Mesh& mesh, size_t e);
@@ -129,6 +136,17 @@ class SurfaceSso {
   /// BVH query per moved node.
   SurfaceCycleReport cycle(Mesh& mesh);
 
+  /// One smart tangential Laplacian cycle on `mesh` through the same guards as cycle(): every
+  /// movable node tries its tangential neighbour mean at the cycle's start (put back on its
+  /// feature line or the surface) and takes it when that raises the summed `metric` quality of its
+  /// elements by more than `min_gain`, its neighbours held, else the point halfway to it on the
+  /// same terms, else stays; then no element may be invalid or below `floor` (-2: no floor), and
+  /// the geometric guard holds. Jacobi, so the same for any thread count: the polish's step
+  /// (core/surface/surface_polish.h). An invalid mesh is left as it is (guarded = false).
+  /// `held` (if given): 1 for each node the guard kept from its proposal, else 0.
+  SurfaceCycleReport laplace_cycle(Mesh& mesh, Metric metric, double floor, double min_gain,
+                                   std::vector<uint8_t>* held = nullptr);
+
   /// Where a moved node may go: along its feature line, else onto the original surface when
   /// projecting, else anywhere.
   Vec3 constrain(size_t node, Vec3 p) const;
@@ -179,7 +197,7 @@ class SurfaceSso {
   FeatureLines features_;
   std::vector<uint8_t> movable_;
   std::vector<uint32_t> slots_;
-  std::vector<Vec3> corners_, previous_;
+  std::vector<Vec3> corners_, previous_, proposal_;
   std::vector<double> weights_;
   std::vector<uint8_t> flat_;
   /// Each element's Newell normal at the cycle's start, for the nodes' tangent planes (computed
@@ -189,7 +207,8 @@ class SurfaceSso {
   // with the constraints, and the guards (core/passes/guard.h; CycleGuard is the surface's part).
   size_t deform_elements(const Mesh& mesh);
   void gather_nodes(Mesh& mesh);
-  void guard(Mesh& mesh, SurfaceCycleReport& r);
+  void guard(Mesh& mesh, SurfaceCycleReport& r, Metric metric, double floor);
+  void measure_moves(const Mesh& mesh, SurfaceCycleReport& r) const;
   class CycleGuard;
   std::vector<uint8_t> accepted_;      ///< the validity guard's verdict per element
   std::vector<uint8_t> far_elements_;  ///< elements the geometric guard found too far

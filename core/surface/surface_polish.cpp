@@ -1,6 +1,7 @@
 #include "core/surface/surface_polish.h"
 
 #include <chrono>
+#include <vector>
 
 #include "core/quality/stats.h"
 
@@ -8,50 +9,50 @@ namespace ms {
 
 namespace {
 
-// The tangential neighbour mean: the uniform average of the node's neighbours minus its component
-// along the area-weighted normal of the node's elements. Each element adds the node's two
-// neighbours along its boundary: on a closed ring every neighbour counts twice.
-Vec3 tangential_neighbour_mean(const Mesh& mesh, uint32_t node) {
-  Vec3 sum{}, normal{};
-  int count = 0;
-  for (uint32_t j = mesh.node_elem_offsets[node]; j < mesh.node_elem_offsets[node + 1]; ++j) {
-    const uint32_t e = mesh.node_elems[j];
-    normal += newell_normal(mesh, e);
-    const uint32_t* v = mesh.element(e);
-    const int n = mesh.element_size(e);
-    for (int i = 0; i < n; ++i)
-      if (v[i] == node) {
-        sum += mesh.points[v[(i + 1) % n]] + mesh.points[v[(i + n - 1) % n]];
-        count += 2;
-      }
-  }
-  const Vec3 x = mesh.points[node];
-  if (count == 0) return x;
-  const Vec3 d = (1.0 / count) * sum - x;
-  normal = normalized(normal);
-  return x + (d - dot(d, normal) * normal);
+constexpr long kParallelMin = 4096;  // as core/surface/sso_surface.cpp
+
+void measure(const Mesh& mesh, Metric metric, std::vector<double>& q, double* mean, double* min) {
+  const long ne = long(mesh.num_elements());
+  q.resize(size_t(ne));
+#pragma omp parallel for schedule(static) if (ne > kParallelMin)
+  for (long e = 0; e < ne; ++e) q[size_t(e)] = element_quality(mesh, size_t(e), metric);
+  mean_and_min(q, mean, min);
 }
 
-}  // namespace
-
-PolishReport surface_polish_mean(Mesh& mesh, const SurfaceSso& sso, Metric metric,
-                                 const SurfacePolishOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  PolishReport r;
-  const size_t ne = mesh.num_elements(), nn = mesh.num_nodes();
-  std::vector<double> q(ne);
-  bool valid = true;
-  for (size_t e = 0; e < ne; ++e) {
-    q[e] = element_quality(mesh, e, metric);
-    valid = valid && surface_element_is_valid(mesh, e);
+// Stage 1: Jacobi rounds through the cycle's guards. Marks in `held` the nodes the guard held
+// back from their proposal in the last round kept: where the sweeps start.
+void jacobi_rounds(Mesh& mesh, SurfaceSso& sso, Metric metric, double floor,
+                   const SurfacePolishOptions& options, std::vector<double>& q,
+                   std::vector<uint8_t>& held, PolishReport& r) {
+  std::vector<Vec3> kept;
+  std::vector<uint8_t> last_held;
+  for (int round = 0; round < options.max_rounds; ++round) {
+    kept = mesh.points;
+    sso.laplace_cycle(mesh, metric, floor, options.min_gain, &last_held);
+    double mean = 0, min = 0;
+    measure(mesh, metric, q, &mean, &min);
+    if (mean < r.mean_after) {  // the round lost more than it gained: keep the one before
+      mesh.points.swap(kept);
+      measure(mesh, metric, q, &mean, &min);
+      break;
+    }
+    r.sweeps++;
+    held.swap(last_held);
+    for (size_t i = 0; i < mesh.num_nodes(); ++i) r.moves += norm(mesh.points[i] - kept[i]) > 0;
+    const double gain = mean - r.mean_after;
+    r.mean_after = mean;
+    r.min_after = min;
+    if (gain < options.tol) break;
   }
-  mean_and_min(q, &r.mean_before, &r.min_before);
-  r.mean_after = r.mean_before;
-  r.min_after = r.min_before;
-  if (!valid || ne == 0) return r;
-  const double floor = r.min_before;
+}
+
+// Stage 2: Gauss-Seidel sweeps, one node at a time; q holds the element qualities on entry.
+// `dirty`: the nodes to try first (the rest only once a neighbour moves).
+void gauss_seidel_sweeps(Mesh& mesh, const SurfaceSso& sso, Metric metric, double floor,
+                         const SurfacePolishOptions& options, std::vector<double>& q,
+                         std::vector<uint8_t>& dirty, PolishReport& r) {
+  const size_t ne = mesh.num_elements();
   const std::vector<uint8_t>& movable = sso.movable();
-  std::vector<uint8_t> dirty(nn, 1);
   std::vector<uint32_t> star;
   std::vector<double> excess_before, excess_after;
   double sum = 0;
@@ -59,7 +60,7 @@ PolishReport surface_polish_mean(Mesh& mesh, const SurfaceSso& sso, Metric metri
   for (int sweep = 0; sweep < options.max_sweeps; ++sweep) {
     const double sum_before = sum;
     r.sweeps++;
-    for (uint32_t i = 0; i < nn; ++i) {
+    for (uint32_t i = 0; i < mesh.num_nodes(); ++i) {
       if (!movable[i] || !dirty[i]) continue;
       dirty[i] = 0;
       const uint32_t b = mesh.node_elem_offsets[i], end = mesh.node_elem_offsets[i + 1];
@@ -68,10 +69,12 @@ PolishReport surface_polish_mean(Mesh& mesh, const SurfaceSso& sso, Metric metri
       double old_sum = 0;
       for (uint32_t e : star) old_sum += q[e];
       const Vec3 x = mesh.points[i];
-      const Vec3 target = tangential_neighbour_mean(mesh, i);
+      Vec3 normal{};
+      for (uint32_t e : star) normal += newell_normal(mesh, e);
+      const Vec3 target = tangential_neighbour_mean(mesh, i, mesh.points, normalized(normal));
       Vec3 best = x;
       double best_sum = old_sum;
-      for (double s : options.steps) {
+      for (double s : {1.0, 0.5}) {
         const Vec3 trial = sso.constrain_from(i, x + s * (target - x), x);
         mesh.points[i] = trial;
         double trial_sum = 0;
@@ -118,6 +121,24 @@ PolishReport surface_polish_mean(Mesh& mesh, const SurfaceSso& sso, Metric metri
     }
     if ((sum - sum_before) / double(ne) < options.tol) break;
   }
+}
+
+}  // namespace
+
+PolishReport surface_polish_mean(Mesh& mesh, SurfaceSso& sso, Metric metric,
+                                 const SurfacePolishOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PolishReport r;
+  std::vector<double> q;
+  measure(mesh, metric, q, &r.mean_before, &r.min_before);
+  r.mean_after = r.mean_before;
+  r.min_after = r.min_before;
+  if (mesh.num_elements() == 0 || count_invalid_surface_elements(mesh) != 0) return r;
+  const double floor = r.min_before;
+  // Before any round every node is held (the sweeps alone try them all).
+  std::vector<uint8_t> held(mesh.num_nodes(), 1);
+  jacobi_rounds(mesh, sso, metric, floor, options, q, held, r);
+  gauss_seidel_sweeps(mesh, sso, metric, floor, options, q, held, r);
   mean_and_min(q, &r.mean_after, &r.min_after);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
