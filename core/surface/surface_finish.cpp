@@ -39,7 +39,8 @@ class SurfaceFinishPass {
       return done("mesh has invalid elements");
     }
     queue_.fill(q_);
-    const size_t max_attempts = size_t(options_.max_attempts_per_element * double(ne));
+    const size_t max_attempts = std::max(std::min(options_.min_attempts, size_t(0.5 * double(ne))),
+                                         size_t(options_.max_attempts_per_element * double(ne)));
     int failures = 0;
     uint32_t e = 0;
     for (;;) {

@@ -25,9 +25,16 @@ struct SurfaceFinishOptions {
   /// Stop after this many refused attempts in a row (100; a refused element waits until a
   /// neighbour moves): the pass ends in a few milliseconds on the assets' surfaces.
   int max_failures_in_row = 100;
-  /// Hard cap on attempts, as a multiple of the number of elements (0.5; keeps the pass O(E)):
-  /// the node searches lift slivers' neighbourhoods one node at a time.
-  double max_attempts_per_element = 0.5;
+  /// Hard cap on attempts: this multiple of the number of elements (0.1; keeps the pass O(E)),
+  /// but at least min(min_attempts, E / 2). The node searches lift slivers' neighbourhoods one
+  /// node at a time, and on a large mesh past the worst tenth each attempt lifts an element the
+  /// minimum no longer depends on: on an 82k-triangle noisy sphere 0.5 per element cost 4x the
+  /// time of 0.1 for a lower final minimum (0.9658 against 0.9666).
+  double max_attempts_per_element = 0.1;
+  /// ... while small meshes keep half an attempt per element up to this many (3,000): at 0.1 per
+  /// element the bunny's (3,674 triangles) minimum stopped at 0.166 instead of 0.202, the holed
+  /// block's at 0.564 instead of 0.574.
+  size_t min_attempts = 3000;
   /// A move counts only when the touched minimum rises by more than this.
   double min_gain = 1e-9;
   /// The single-node search tried when no blend helps (core/passes/surface_node_search.h): 30
