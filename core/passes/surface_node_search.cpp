@@ -14,6 +14,8 @@ double surface_element_quality_with(const Mesh& mesh, size_t e, uint32_t node, V
   Vec3 corners[kMaxElementSize];
   for (int i = 0; i < n; ++i) corners[i] = v[i] == node ? at : mesh.points[v[i]];
   const Vec3 ref = e < mesh.ref_normals.size() ? mesh.ref_normals[e] : Vec3{0, 0, 1};
+  if (n == 3 && (metric == Metric::Auto || metric == Metric::RadiusRatio))
+    return radius_ratio_3d(corners[0], corners[1], corners[2], ref);  // as element_quality
   CornerScratch local;
   double sign = 1.0;
   if (!project_to_own_plane(corners, n, ref, local, &sign)) return 0.0;

@@ -158,12 +158,28 @@ double polygon_quality(Metric metric, const Vec2* p, int n) {
   return 0.0;
 }
 
+double radius_ratio_3d(Vec3 a, Vec3 b, Vec3 c, Vec3 ref_normal) {
+  // As radius_ratio: the lengths are the same in the triangle's plane.
+  const double la = norm(c - b), lb = norm(a - c), lc = norm(b - a);
+  const double prod = la * lb * lc;
+  if (!(prod > 0)) return 0.0;
+  const Vec3 nrm = cross(b - a, c - a);
+  if (!(dot(nrm, nrm) > 0)) return 0.0;
+  const double q = std::max(0.0, (lb + lc - la)) * std::max(0.0, (lc + la - lb)) *
+                   std::max(0.0, (la + lb - lc)) / prod;
+  return clamp1(dot(nrm, ref_normal) < 0 ? -q : q);
+}
+
 bool project_to_own_plane(const Vec3* p, int n, Vec3 ref_normal, Vec2* out, double* sign) {
   Vec3 c{};
   for (int i = 0; i < n; ++i) c += p[i];
   c = (1.0 / n) * c;
   Vec3 nrm{};
-  for (int i = 0; i < n; ++i) nrm += cross(p[i] - c, p[i + 1 < n ? i + 1 : 0] - c);
+  if (n == 3) {
+    nrm = cross(p[1] - p[0], p[2] - p[0]);  // the Newell sum, for a triangle
+  } else {
+    for (int i = 0; i < n; ++i) nrm += cross(p[i] - c, p[i + 1 < n ? i + 1 : 0] - c);
+  }
   double len = norm(nrm);
   *sign = 1.0;
   if (!(len > 0)) return false;
@@ -197,6 +213,10 @@ double element_quality(const Mesh& mesh, size_t e, Metric metric) {
   for (int i = 0; i < n; ++i) corners[i] = mesh.points[v[i]];
   double sign = 1.0;
   Vec3 ref = e < mesh.ref_normals.size() ? mesh.ref_normals[e] : Vec3{0, 0, 1};
+  // A triangle's radius ratio needs only its edge lengths and the side it faces (the most common
+  // surface case, and a fifth of a surface cycle spent mapping elements into their planes).
+  if (n == 3 && (metric == Metric::Auto || metric == Metric::RadiusRatio))
+    return radius_ratio_3d(corners[0], corners[1], corners[2], ref);
   if (!project_to_own_plane(corners, n, ref, local, &sign)) return 0.0;
   // A flipped element is seen from the side of its loaded normal: mirrored, it runs clockwise, so
   // it scores exactly what the same clockwise polygon scores in a planar mesh (<= 0).

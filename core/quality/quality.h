@@ -53,6 +53,12 @@ double polygon_quality(Metric metric, const Vec2* p, int n);
 /// Newell normal) scores 0. Never NaN: a non-finite result (overflowed coordinates) scores -1.
 double element_quality(const Mesh& mesh, size_t e, Metric metric);
 
+/// Radius ratio of the surface triangle (a, b, c) straight from its edge lengths, signed by its
+/// normal (b - a) x (c - a) against `ref_normal`: what element_quality gives a surface triangle
+/// for Metric::RadiusRatio (and Auto) without mapping it into its plane (equal up to rounding).
+/// 0 when degenerate.
+double radius_ratio_3d(Vec3 a, Vec3 b, Vec3 c, Vec3 ref_normal);
+
 /// Maps the corners of a surface polygon into its own plane (a 2D frame whose +z is the polygon's
 /// Newell normal), returning false for a degenerate polygon (zero normal). `sign` is set to -1
 /// when the polygon's normal points against `ref_normal`.

@@ -111,6 +111,11 @@ uint8_t surface_element_rejected(const Mesh& mesh, size_t e, Metric metric, doub
   Vec3 p[kMaxElementSize];
   for (int i = 0; i < n; ++i) p[i] = mesh.points[v[i]];
   const Vec3 ref = e < mesh.ref_normals.size() ? mesh.ref_normals[e] : Vec3{0, 0, 1};
+  if (n == 3 && (metric == Metric::Auto || metric == Metric::RadiusRatio)) {
+    // Valid: facing its loaded side (a triangle is convex); then the floor.
+    if (!(dot(cross(p[1] - p[0], p[2] - p[0]), ref) > 0)) return 1;
+    return floor > -1 && radius_ratio_3d(p[0], p[1], p[2], ref) < floor ? 1 : 0;
+  }
   CornerScratch local;
   double sign = 1;
   if (!project_to_own_plane(p, n, ref, local, &sign) || sign < 0 || !polygon_is_valid(local, n))
@@ -195,6 +200,8 @@ bool surface_element_is_valid(const Mesh& mesh, size_t e) {
   Vec3 p[kMaxElementSize];
   for (int i = 0; i < n; ++i) p[i] = mesh.points[v[i]];
   const Vec3 ref = e < mesh.ref_normals.size() ? mesh.ref_normals[e] : Vec3{0, 0, 1};
+  // A triangle is convex: valid when it faces its loaded side.
+  if (n == 3) return dot(cross(p[1] - p[0], p[2] - p[0]), ref) > 0;
   CornerScratch local;
   double sign = 1;
   if (!project_to_own_plane(p, n, ref, local, &sign) || sign < 0) return false;

@@ -431,3 +431,31 @@ TEST(Quality, PlanarMeshUsesXY) {
   EXPECT_NEAR(element_quality(m, 0, Metric::Auto), 2 * (kSqrt2 - 1), 1e-14);
   EXPECT_NEAR(element_quality(m, 0, Metric::MeanRatio), kSqrt3 / 2, 1e-14);
 }
+
+TEST(Quality, RadiusRatio3dOfTrianglesInSpace) {
+  // A right isosceles triangle with legs 1, tilted out of every coordinate plane: r = (2 - sqrt2)
+  // / 2, R = sqrt2 / 2, so 2r/R = 2 sqrt2 - 2; signed by the side its normal faces.
+  const Vec3 u = normalized(Vec3{1, 2, 2}), w = normalized(cross(u, Vec3{0, 0, 1}));
+  const Vec3 o{3, -1, 7}, a = o, b = o + u, c = o + w;
+  const Vec3 n = cross(b - a, c - a);
+  EXPECT_NEAR(radius_ratio_3d(a, b, c, n), 2 * kSqrt2 - 2, 1e-14);
+  EXPECT_NEAR(radius_ratio_3d(a, b, c, -1.0 * n), -(2 * kSqrt2 - 2), 1e-14);
+  // Equilateral: 1. Collinear or repeated corners: 0.
+  const Vec3 v = normalized(cross(n, u));
+  const Vec3 e = o + 0.5 * u + (kSqrt3 / 2) * v;
+  EXPECT_NEAR(radius_ratio_3d(o, o + u, e, n), 1.0, 1e-14);
+  EXPECT_EQ(radius_ratio_3d(a, b, a + 2.0 * u, n), 0.0);
+  EXPECT_EQ(radius_ratio_3d(a, a, c, n), 0.0);
+  // element_quality of a surface triangle takes it; it agrees with the planar radius ratio of the
+  // same triangle laid in the xy plane.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> r(-1, 1);
+  for (int k = 0; k < 100; ++k) {
+    const Vec2 p[3] = {{r(rng), r(rng)}, {r(rng), r(rng)}, {r(rng), r(rng)}};
+    const Vec3 q[3] = {o + p[0].x * u + p[0].y * v, o + p[1].x * u + p[1].y * v,
+                       o + p[2].x * u + p[2].y * v};
+    // u x v = n / |n| up to sign: the planar orientation is the one seen from u x v.
+    EXPECT_NEAR(radius_ratio_3d(q[0], q[1], q[2], cross(u, v)), radius_ratio(p[0], p[1], p[2]),
+                1e-12);
+  }
+}
