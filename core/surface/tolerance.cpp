@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <vector>
 
 #include "core/surface/surface_distance.h"
@@ -22,20 +23,73 @@ void fan_triangles(const Mesh& mesh, std::vector<uint32_t>& tris, std::vector<ui
   }
 }
 
+// One triangle W of the other surface as a test that needs no closest-point search: a point x
+// whose orthogonal projection onto W's plane falls inside W lies |h(x)| from W, h the signed
+// distance from the plane; the barycentric coordinates of that projection and h are affine in x.
+// Where the test applies it bounds x's distance from the whole surface from above.
+struct PrismTest {
+  Vec3 g[3];
+  double g0[3] = {0, 0, 0};
+  Vec3 n;
+  double n0 = 0;
+  bool usable = false;  ///< false for a degenerate triangle
+
+  PrismTest() = default;
+  PrismTest(Vec3 u0, Vec3 u1, Vec3 u2) {
+    const Vec3 normal = cross(u1 - u0, u2 - u0);
+    const double area2 = dot(normal, normal);
+    if (!(area2 > 0)) return;
+    const Vec3 u[3] = {u0, u1, u2};
+    for (int i = 0; i < 3; ++i) {
+      // lambda_i(x) = ((x - u_{i+1}) . (N x (u_{i+2} - u_{i+1}))) / |N|^2: the share of corner i,
+      // blind to x's normal part since N x e is perpendicular to N.
+      const Vec3 a = u[(i + 1) % 3], b = u[(i + 2) % 3];
+      g[i] = (1.0 / area2) * cross(normal, b - a);
+      g0[i] = dot(g[i], a);
+    }
+    n = (1.0 / std::sqrt(area2)) * normal;
+    n0 = dot(n, u0);
+    usable = true;
+  }
+  /// x's squared distance from W when x lies over W, else a negative number.
+  double distance2_over(Vec3 x) const {
+    if (!(dot(g[0], x) >= g0[0] && dot(g[1], x) >= g0[1] && dot(g[2], x) >= g0[2])) return -1;
+    const double h = dot(n, x) - n0;
+    return h * h;
+  }
+};
+
 // True when every sample of triangle (a, b, c) lies within `limit` of the surface `to` (whose
-// triangles' corners are `points`). The triangles `near` (ring_fan_triangles of the sampled
-// element, in the other mesh) are tried first: they hold almost every sample's witness, and a
-// sample none of them holds goes to the BVH, so the answer is exact.
+// triangles' corners are `points`). Each sample first tries the prism tests of the triangles
+// `near` (ring_fan_triangles of the sampled element, in the other mesh; the last one that held
+// first, as neighbouring samples share it), with a margin of a billionth of the limit that keeps
+// the answer clear of their rounding; then, as where no prism holds it (over a convex edge, or
+// farther), the triangles' exact closest points, and the BVH for a sample none of them holds, so
+// the answer is exact.
 bool within(const TriangleBvh& to, const std::vector<Vec3>& points,
-            const std::vector<uint32_t>& near, Vec3 a, Vec3 b, Vec3 c, double spacing,
-            double limit) {
-  const double limit2 = limit * limit;
+            const std::vector<uint32_t>& near, std::vector<PrismTest>& prisms, Vec3 a, Vec3 b,
+            Vec3 c, double spacing, double limit) {
+  const double limit2 = limit * limit, safe2 = limit2 * (1 - 2e-9);
+  const size_t nt = near.size() / 3;
+  prisms.resize(nt);
+  for (size_t t = 0; t < nt; ++t)
+    prisms[t] = PrismTest(points[near[3 * t]], points[near[3 * t + 1]], points[near[3 * t + 2]]);
   bool ok = true;
   ClosestPoint cp;
-  size_t last = 0;  // the witness of the previous sample first: neighbouring samples share it
+  size_t last = 0, last_prism = 0;
   for_each_triangle_sample(a, b, c, spacing, [&](Vec3 p) {
-    ok = ok && (any_triangle_below(p, points, near, limit2, &last) ||
-                to.closest_point_below(p, limit, &cp));
+    if (!ok) return;
+    for (size_t k = 0; k < nt; ++k) {
+      const size_t t = (last_prism + k) % nt;
+      if (!prisms[t].usable) continue;
+      const double d2 = prisms[t].distance2_over(p);
+      if (d2 >= 0 && d2 < safe2) {
+        last_prism = t;
+        return;
+      }
+    }
+    ok =
+        any_triangle_below(p, points, near, limit2, &last) || to.closest_point_below(p, limit, &cp);
   });
   return ok;
 }
@@ -72,14 +126,16 @@ ToleranceReport enforce_tolerance(Mesh& mesh, const SurfaceSso& sso, Metric metr
 #pragma omp parallel
     {
       std::vector<uint32_t> near;
+      std::vector<PrismTest> prisms;
 #pragma omp for schedule(dynamic, 64)
       for (long t = 0; t < nt; ++t) {
         const uint32_t* v = &tris[3 * size_t(t)];
         ring_fan_triangles(original, tri_element[size_t(t)], near);
-        tri_over[size_t(t)] = !within(sso.surface(), original.points, near, mesh.points[v[0]],
-                                      mesh.points[v[1]], mesh.points[v[2]], spacing, limit) ||
-                              !within(result, mesh.points, near, original.points[v[0]],
-                                      original.points[v[1]], original.points[v[2]], spacing, limit);
+        tri_over[size_t(t)] =
+            !within(sso.surface(), original.points, near, prisms, mesh.points[v[0]],
+                    mesh.points[v[1]], mesh.points[v[2]], spacing, limit) ||
+            !within(result, mesh.points, near, prisms, original.points[v[0]], original.points[v[1]],
+                    original.points[v[2]], spacing, limit);
       }
     }
     std::fill(over.begin(), over.end(), 0);

@@ -195,6 +195,48 @@ TEST(SurfaceTolerance, EndsAndReportsElementsItCannotFix) {
   EXPECT_LE(surface_distance(sphere, fixable).hausdorff_relative, 0.05);
 }
 
+// Every node off the surface by up to 1.1 times the limit, in and out along its radius (the
+// sphere's normal), so that many samples lie near the limit on both sides. The elements the pass
+// finds over the limit are exactly those a brute-force measurement finds (every compare sample of
+// their fan triangles against the other surface's BVH), and after the pass compare measures
+// within the limit.
+TEST(SurfaceTolerance, FindsExactlyTheElementsOverTheLimit) {
+  NoisySphereOptions so;
+  so.subdivisions = 3;
+  const Mesh sphere = generate_noisy_sphere(so).mesh;
+  const SurfaceSso sso(sphere, SurfaceSsoOptions{});
+  const double edge = mean_edge_length(sphere), limit = 0.05 * edge;
+  Mesh moved = sphere;
+  for (size_t i = 0; i < moved.num_nodes(); ++i) {
+    const double off = 1.1 * limit * std::sin(double(i) * 2.39996);
+    moved.points[i] = moved.points[i] + off * normalized(moved.points[i]);
+  }
+  const TriangleBvh original_bvh = TriangleBvh::from_mesh(sphere);
+  const TriangleBvh moved_bvh = TriangleBvh::from_mesh(moved);
+  const double spacing = SurfaceDistanceOptions{}.spacing_fraction * edge;
+  size_t expected = 0;
+  for (size_t e = 0; e < moved.num_elements(); ++e) {
+    const uint32_t* v = moved.element(e);
+    bool over = false;
+    auto check = [&](const Mesh& from, const TriangleBvh& to) {
+      for_each_triangle_sample(
+          from.points[v[0]], from.points[v[1]], from.points[v[2]], spacing,
+          [&](Vec3 p) { over = over || to.closest_point(p).distance >= limit; });
+    };
+    check(moved, original_bvh);
+    check(sphere, moved_bvh);
+    expected += over ? 1 : 0;
+  }
+  ASSERT_GT(expected, moved.num_elements() / 10);
+  ASSERT_LT(expected, moved.num_elements() * 9 / 10);
+  ToleranceOptions o;
+  o.max_deviation = 0.05;
+  const ToleranceReport r = enforce_tolerance(moved, sso, Metric::Auto, o);
+  EXPECT_EQ(r.elements_over, expected);
+  EXPECT_EQ(r.elements_left, 0u);
+  EXPECT_LE(surface_distance(sphere, moved).hausdorff_relative, 0.05);
+}
+
 // A quad-dominant CAD surface from Gmsh's recombination (tests/data/surface): its quads are
 // warped, so their own centroids lie off the fan triangles compare measures. The geometric guard
 // sampled those centroids, found every element too far before anything moved and reset 1,170 of
