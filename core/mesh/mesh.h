@@ -27,6 +27,14 @@ struct Mesh {
   std::vector<int64_t> node_tags;
   std::vector<int64_t> elem_tags;
 
+  /// Per-node and per-element data from the file, carried unchanged to every writer whose format
+  /// can hold it (PLY, OFF, OBJ; docs/formats.md); each is empty or has one entry per node
+  /// (element). The engine never reads them: smoothing moves nodes, not their colours or UVs.
+  std::vector<uint8_t> node_colors;  ///< RGBA, 4 bytes per node
+  std::vector<Vec3> node_normals;    ///< as in the file (a writer after smoothing refreshes them)
+  std::vector<Vec2> node_uvs;        ///< texture coordinates (u, v)
+  std::vector<uint8_t> elem_colors;  ///< RGBA, 4 bytes per element
+
   /// Per-node flags, sized num_nodes() by build_topology().
   std::vector<uint8_t> pinned;
 
