@@ -27,7 +27,7 @@ std::string file_extension(const std::string& path) {
 }
 
 const std::vector<std::string>& supported_extensions() {
-  static const std::vector<std::string> exts = {"obj", "off", "ply", "msh", "vtk"};
+  static const std::vector<std::string> exts = {"obj", "off", "ply", "msh", "vtk", "stl"};
   return exts;
 }
 
@@ -108,11 +108,9 @@ struct Format {
 };
 
 const Format* find_format(const std::string& ext) {
-  static const Format formats[] = {{"obj", parse_obj, write_obj},
-                                   {"off", parse_off, write_off},
-                                   {"ply", parse_ply, write_ply},
-                                   {"msh", parse_msh, write_msh},
-                                   {"vtk", parse_vtk, write_vtk}};
+  static const Format formats[] = {{"obj", parse_obj, write_obj}, {"off", parse_off, write_off},
+                                   {"ply", parse_ply, write_ply}, {"msh", parse_msh, write_msh},
+                                   {"vtk", parse_vtk, write_vtk}, {"stl", parse_stl, write_stl}};
   for (const Format& f : formats)
     if (ext == f.ext) return &f;
   return nullptr;
@@ -147,6 +145,7 @@ void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& o
   const Format* format = find_format(ext);
   if (!format) throw file_error(path, 0, unknown_format_message(ext) + " for writing");
   check_quality_size(mesh, options);
+  check_attribute_sizes(mesh);
   write_file_atomically(path, [&](std::ostream& out) { format->write(mesh, out, options); });
 }
 

@@ -8,17 +8,19 @@
 namespace ms {
 
 struct ReadReport {
-  std::string format;           ///< "obj", "off", "ply", "msh", "vtk"
+  std::string format;           ///< "obj", "off", "ply", "msh", "vtk", "stl"
   size_t skipped_elements = 0;  ///< elements of types we do not smooth (lines, points, volumes)
   ValidationReport validation;  ///< what validate_mesh() found and did
+  /// PLY: the file was binary big-endian (WriteOptions::big_endian writes it back so).
+  bool big_endian = false;
   std::vector<std::string> messages;  ///< every warning, ready to print
 };
 
-/// Reads and validates a mesh, the format chosen by the extension (.obj .off .ply .msh .vtk, any
-/// case). Node and element order (and Gmsh tags, in node_tags/elem_tags) are kept as in the file.
-/// Throws MeshError with "FILE:LINE: what" (or "FILE: element E: what") for anything malformed,
-/// an unknown extension or a missing file; never returns a partial mesh. Memory is bounded by a
-/// small multiple of the file size, whatever its header claims.
+/// Reads and validates a mesh, the format chosen by the extension (.obj .off .ply .msh .vtk .stl,
+/// any case). Node and element order (and Gmsh tags, in node_tags/elem_tags) are kept as in the
+/// file. Throws MeshError with "FILE:LINE: what" (or "FILE: element E: what") for anything
+/// malformed, an unknown extension or a missing file; never returns a partial mesh. Memory is
+/// bounded by a small multiple of the file size, whatever its header claims.
 Mesh read_mesh(const std::string& path, ReadReport* report = nullptr);
 
 struct WriteOptions {
@@ -27,15 +29,18 @@ struct WriteOptions {
   std::vector<double> element_quality;
   /// Its name in the file (blanks become '_').
   std::string quality_name = "quality";
-  bool binary = false;  ///< PLY: binary little-endian instead of ASCII
+  bool binary = false;      ///< PLY: binary instead of ASCII
+  bool big_endian = false;  ///< PLY: binary big-endian (implies binary), as some tools want
+  bool ascii = false;       ///< STL: ASCII instead of binary (the default, a quarter the size)
   /// Gmsh .msh version written: 41 (MSH 4.1, the default) or 22 (MSH 2.2, for older tools).
   int msh_version = 41;
 };
 
 /// Writes through a temporary file in the target's folder, renamed into place, so an existing file
 /// is never half-overwritten. Throws MeshError when the extension is unknown, the format cannot
-/// store the mesh (MSH: elements over 4 nodes) or writing fails; std::invalid_argument when
-/// element_quality has the wrong size. Cost O(nodes + corners); memory O(1) beyond a 64 KiB buffer.
+/// store the mesh (MSH: elements over 4 nodes; STL: anything but triangles) or writing fails;
+/// std::invalid_argument when element_quality or a node or element attribute has the wrong size.
+/// Cost O(nodes + corners); memory O(1) beyond a 64 KiB buffer.
 void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& options = {});
 
 /// Lower-case extension without the dot ("mesh.OBJ" -> "obj").

@@ -4,7 +4,9 @@
 // numbers, no line numbers for most problems), so a strict check pass runs first and rejects, with
 // the line, everything it would silently misread: non-numeric, NaN or Inf coordinates, zero,
 // out-of-range or non-integer indices, faces with fewer than 3 or more than 64 nodes, repeated
-// nodes. Written: `v x y z` and `f i j k ...` (1-based), nothing else.
+// nodes. Texture coordinates and normals (`vt`, `vn`) are kept per node when the faces give each
+// node one of each (core/io/obj_attributes.cpp). Written: `v x y z`, one `vt u v` and one
+// `vn x y z` per node when the mesh has them, and `f i j k ...` (1-based, `i/i/i` with them).
 //
 // Large files are read in chunks of whole lines, one thread each (OpenMP): first every chunk's
 // control bytes and node lines are counted, so each chunk knows how many nodes come before it
@@ -41,7 +43,8 @@ struct ObjCounts {
   size_t vertices = 0;
   size_t faces = 0;
   size_t corners = 0;
-  size_t skipped = 0;  // 'l' (polyline) and 'p' (point) elements
+  size_t skipped = 0;          // 'l' (polyline) and 'p' (point) elements
+  size_t attribute_lines = 0;  // 'vt' and 'vn'
 };
 
 // Index token "v", "v/t", "v//n" or "v/t/n": checks every part is an integer and returns v.
@@ -128,6 +131,8 @@ ObjCounts check_obj(std::string_view data, const std::string& name, ObjCounts c 
       c.corners += size_t(n);
     } else if (kw == "l" || kw == "p") {
       ++c.skipped;
+    } else if (kw == "vt" || kw == "vn") {
+      ++c.attribute_lines;
     }
     sc.skip_line();
   }
@@ -311,12 +316,15 @@ bool parse_chunks(std::vector<ObjChunk>& chunks, const std::string& name, Mesh& 
     c.first.faces = total.faces;
     c.first.corners = total.corners;
     c.first.skipped = total.skipped;
+    c.first.attribute_lines = total.attribute_lines;
     total.faces += c.counts.faces;
     total.corners += c.counts.corners;
     total.skipped += c.counts.skipped;
+    total.attribute_lines += c.counts.attribute_lines;
     c.counts.faces += c.first.faces;  // check_obj() counted this chunk's faces from 0
     c.counts.corners += c.first.corners;
     c.counts.skipped += c.first.skipped;
+    c.counts.attribute_lines += c.first.attribute_lines;
   }
   total.vertices = vertices;
   if (total.corners > 0xffffffffu) return false;  // parse_whole() keeps its behaviour
@@ -370,6 +378,7 @@ Mesh parse_obj(std::string_view data, const std::string& name, ReadReport& repor
   } else {
     counts = parse_whole(data, body, name, mesh);
   }
+  if (counts.attribute_lines) read_obj_attributes(body, name, mesh, report);
   if (counts.skipped) {
     report.skipped_elements += counts.skipped;
     report.messages.push_back(name + ": skipped " + std::to_string(counts.skipped) +
@@ -383,10 +392,20 @@ void write_obj(const Mesh& mesh, std::ostream& out, const WriteOptions&) {
   w << "# meshsmooth: " << uint64_t(mesh.num_nodes()) << " nodes, " << uint64_t(mesh.num_elements())
     << " elements\n";
   for (const Vec3& p : mesh.points) w << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+  // Per-node UVs and normals: one `vt` / `vn` per node, so every corner uses its node's index.
+  const bool uvs = !mesh.node_uvs.empty(), normals = !mesh.node_normals.empty();
+  for (const Vec2& t : mesh.node_uvs) w << "vt " << t.x << ' ' << t.y << '\n';
+  for (const Vec3& n : mesh.node_normals) w << "vn " << n.x << ' ' << n.y << ' ' << n.z << '\n';
+  const std::string_view sep = uvs ? "/" : "//";
   for (size_t e = 0; e < mesh.num_elements(); ++e) {
     w << 'f';
     const uint32_t* v = mesh.element(e);
-    for (int i = 0; i < mesh.element_size(e); ++i) w << ' ' << uint64_t(v[i]) + 1;
+    for (int i = 0; i < mesh.element_size(e); ++i) {
+      const uint64_t id = uint64_t(v[i]) + 1;
+      w << ' ' << id;
+      if (uvs) w << '/' << id;
+      if (normals) w << sep << id;
+    }
     w << '\n';
   }
 }

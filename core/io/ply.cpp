@@ -1,8 +1,11 @@
-// PLY (Stanford), ASCII and binary little-endian. Read: element `vertex` (properties x, y and
-// optionally z, of any numeric type) and element `face` (list property `vertex_indices` or
-// `vertex_index`, any integer count and index type); every other property and element, list or
-// not, is skipped by its declared type. Written: double x y z, `list uchar int vertex_indices`,
-// and the element quality as a `double` face property when given.
+// PLY (Stanford), ASCII and binary (little- and big-endian). Read: element `vertex` (properties x,
+// y and optionally z, of any numeric type) and element `face` (list property `vertex_indices` or
+// `vertex_index`, any integer count and index type); kept as well: vertex normals (nx ny nz),
+// vertex and face colours (red green blue, optional alpha) and vertex texture coordinates (s t,
+// u v or texture_u texture_v). Every other property and element, list or not, is skipped by its
+// declared type. Written: double x y z, the kept attributes (double normals and UVs, uchar
+// colours), `list uchar int vertex_indices`, and the element quality as a `double` face property
+// when given.
 #include <cmath>
 #include <cstring>
 
@@ -68,11 +71,12 @@ struct PlyElement {
   std::vector<PlyProperty> props;
 };
 
-// Reads binary little-endian values from the body, with bounds checks naming the element.
+// Reads binary values from the body, in the file's byte order, with bounds checks naming the
+// element.
 class BinaryReader {
  public:
-  BinaryReader(std::string_view data, size_t pos, const std::string& name)
-      : data_(data), pos_(pos), name_(name) {}
+  BinaryReader(std::string_view data, size_t pos, const std::string& name, bool big_endian)
+      : data_(data), pos_(pos), name_(name), big_endian_(big_endian) {}
 
   double value(PlyType t, const char* element, size_t index) {
     const size_t n = type_size(t);
@@ -81,8 +85,10 @@ class BinaryReader {
                        std::string(element) + " element " + std::to_string(index) +
                            ": file ends inside it (truncated binary data)");
     uint64_t bits = 0;
-    for (size_t k = 0; k < n; ++k)
-      bits |= uint64_t(static_cast<unsigned char>(data_[pos_ + k])) << (8 * k);
+    for (size_t k = 0; k < n; ++k) {
+      const size_t shift = 8 * (big_endian_ ? n - 1 - k : k);
+      bits |= uint64_t(static_cast<unsigned char>(data_[pos_ + k])) << shift;
+    }
     pos_ += n;
     switch (t) {
       case PlyType::Int8:
@@ -117,6 +123,7 @@ class BinaryReader {
   std::string_view data_;
   size_t pos_;
   const std::string& name_;
+  bool big_endian_;
 };
 
 // One value from the body, binary or ASCII. Integers in ASCII must be integers.
@@ -144,6 +151,7 @@ MeshError element_error(const std::string& name, BodyReader& r, const char* elem
 
 struct PlyHeader {
   bool binary = false;
+  bool big_endian = false;
   std::vector<PlyElement> elements;
 };
 
@@ -177,10 +185,8 @@ PlyHeader parse_header(TextScanner& sc) {
       std::string_view f = sc.line_token();
       if (f == "ascii")
         header.binary = false;
-      else if (f == "binary_little_endian")
-        header.binary = true;
-      else if (f == "binary_big_endian")
-        throw sc.error("binary big-endian PLY is not supported");
+      else if (f == "binary_little_endian" || f == "binary_big_endian")
+        header.binary = true, header.big_endian = f == "binary_big_endian";
       else
         throw sc.error("unknown PLY format " + quote_token(f));
     } else if (kw == "element") {
@@ -228,8 +234,40 @@ const PlyElement& check_element_sizes(const PlyHeader& header, size_t body_bytes
   return *vertex_el;
 }
 
-// Reads the body of one element into `mesh`: the vertex element's x, y, z, the first face
-// element's index list, and every other property skipped by its type.
+// What a scalar property of the vertex or face element is kept as.
+enum class Role { Skip, X, Y, Z, NormalX, NormalY, NormalZ, Red, Green, Blue, Alpha, U, V };
+
+Role vertex_role(const std::string& n) {
+  static const std::pair<const char*, Role> names[] = {
+      {"x", Role::X},         {"y", Role::Y},         {"z", Role::Z},
+      {"nx", Role::NormalX},  {"ny", Role::NormalY},  {"nz", Role::NormalZ},
+      {"red", Role::Red},     {"green", Role::Green}, {"blue", Role::Blue},
+      {"alpha", Role::Alpha}, {"s", Role::U},         {"t", Role::V},
+      {"u", Role::U},         {"v", Role::V},         {"texture_u", Role::U},
+      {"texture_v", Role::V}};
+  for (const auto& [name, role] : names)
+    if (n == name) return role;
+  return Role::Skip;
+}
+
+Role face_role(const std::string& n) {
+  if (n == "red") return Role::Red;
+  if (n == "green") return Role::Green;
+  if (n == "blue") return Role::Blue;
+  if (n == "alpha") return Role::Alpha;
+  return Role::Skip;
+}
+
+// A colour component as a byte: integer types as they are (clamped to 0..255), float types as a
+// fraction of full intensity (0..1), the PLY conventions.
+uint8_t colour_byte(double v, PlyType t) {
+  const double byte = is_float(t) ? v * 255.0 : v;
+  if (!(byte > 0)) return 0;  // also NaN
+  return byte >= 255 ? uint8_t(255) : uint8_t(std::lround(byte));
+}
+
+// Reads the body of one element into `mesh`: the vertex element's x, y, z and attributes, the
+// first face element's index list and colours, and every other property skipped by its type.
 class ElementReader {
  public:
   ElementReader(BodyReader& r, const std::string& name, size_t nv, Mesh& mesh)
@@ -237,7 +275,15 @@ class ElementReader {
 
   void read(const PlyElement& el, bool is_vertex, bool is_face) {
     find_columns(el, is_vertex, is_face);
-    if (is_vertex) mesh_.points.resize(el.count);
+    if (is_vertex) {
+      mesh_.points.resize(el.count);
+      if (has_[int(Role::NormalX)] && has_[int(Role::NormalY)] && has_[int(Role::NormalZ)])
+        mesh_.node_normals.resize(el.count);
+      if (has_[int(Role::U)] && has_[int(Role::V)]) mesh_.node_uvs.resize(el.count);
+    }
+    colours_ = has_[int(Role::Red)] && has_[int(Role::Green)] && has_[int(Role::Blue)];
+    std::vector<uint8_t>* colours = is_vertex ? &mesh_.node_colors : &mesh_.elem_colors;
+    if (colours_) colours->assign(4 * el.count, 255);  // alpha 255 unless the file has one
     if (is_face) {
       mesh_.elem_offsets.reserve(el.count + 1);
       mesh_.elem_nodes.reserve(3 * el.count);  // a lower bound: every face has at least 3 nodes
@@ -250,7 +296,7 @@ class ElementReader {
         if (el.props[k].is_list)
           read_list(el.props[k], int(k), i);
         else
-          read_scalar(el.props[k], int(k), i, is_vertex);
+          read_scalar(el.props[k], roles_[k], i, colours);
       }
       if (is_face)
         add_checked_face(mesh_, face_, n_face_, nv_, name_, r_.text ? r_.text->line() : 0);
@@ -259,33 +305,64 @@ class ElementReader {
 
  private:
   void find_columns(const PlyElement& el, bool is_vertex, bool is_face) {
-    x_ = y_ = z_ = list_ = -1;
+    list_ = -1;
+    roles_.assign(el.props.size(), Role::Skip);
+    for (bool& h : has_) h = false;
     for (size_t k = 0; k < el.props.size(); ++k) {
       const PlyProperty& p = el.props[k];
-      if (is_vertex && !p.is_list) {
-        if (p.name == "x") x_ = int(k);
-        if (p.name == "y") y_ = int(k);
-        if (p.name == "z") z_ = int(k);
+      if (!p.is_list && (is_vertex || is_face)) {
+        Role role = is_vertex ? vertex_role(p.name) : face_role(p.name);
+        if (has_[int(role)]) role = Role::Skip;  // a repeated name: the first one counts
+        roles_[k] = role;
+        has_[int(role)] = true;
       }
       if (is_face && p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index")) {
         if (is_float(p.type)) throw file_error(name_, el.line, "face indices must be integers");
         list_ = int(k);
       }
     }
-    if (is_vertex && (x_ < 0 || y_ < 0))
+    if (is_vertex && (!has_[int(Role::X)] || !has_[int(Role::Y)]))
       throw file_error(name_, el.line, "vertex element has no x and y properties");
     if (is_face && list_ < 0)
       throw file_error(name_, el.line, "face element has no vertex_indices list");
   }
 
-  void read_scalar(const PlyProperty& p, int k, size_t i, bool is_vertex) {
-    double v = r_.value(p.type, what_, i);
-    if (!is_vertex || (k != x_ && k != y_ && k != z_)) return;
-    if (!std::isfinite(v))
-      throw element_error(name_, r_, what_, i, "non-finite coordinate " + p.name);
-    if (k == x_) mesh_.points[i].x = v;
-    if (k == y_) mesh_.points[i].y = v;
-    if (k == z_) mesh_.points[i].z = v;
+  void read_scalar(const PlyProperty& p, Role role, size_t i, std::vector<uint8_t>* colours) {
+    const double v = r_.value(p.type, what_, i);
+    switch (role) {
+      case Role::Skip:
+        return;
+      case Role::X:
+      case Role::Y:
+      case Role::Z:
+        if (!std::isfinite(v))
+          throw element_error(name_, r_, what_, i, "non-finite coordinate " + p.name);
+        (role == Role::X   ? mesh_.points[i].x
+         : role == Role::Y ? mesh_.points[i].y
+                           : mesh_.points[i].z) = v;
+        return;
+      case Role::NormalX:
+      case Role::NormalY:
+      case Role::NormalZ:
+        // Kept as read, NaN included (a normal is no coordinate; writers write it back).
+        if (mesh_.node_normals.empty()) return;
+        (role == Role::NormalX   ? mesh_.node_normals[i].x
+         : role == Role::NormalY ? mesh_.node_normals[i].y
+                                 : mesh_.node_normals[i].z) = v;
+        return;
+      case Role::U:
+      case Role::V:
+        if (mesh_.node_uvs.empty()) return;
+        (role == Role::U ? mesh_.node_uvs[i].x : mesh_.node_uvs[i].y) = v;
+        return;
+      case Role::Red:
+      case Role::Green:
+      case Role::Blue:
+      case Role::Alpha:
+        if (colours_)
+          (*colours)[4 * i + size_t(int(role) - int(Role::Red))] = colour_byte(v, p.type);
+        return;
+    }
   }
 
   void read_list(const PlyProperty& p, int k, size_t i) {
@@ -313,12 +390,17 @@ class ElementReader {
     }
   }
 
+  static constexpr int kRoles = int(Role::V) + 1;
+
   BodyReader& r_;
   const std::string& name_;
   size_t nv_;
   Mesh& mesh_;
   const char* what_ = "";
-  int x_ = -1, y_ = -1, z_ = -1, list_ = -1;
+  std::vector<Role> roles_;  // per property of the element being read
+  bool has_[kRoles] = {};
+  bool colours_ = false;  // the element has red, green and blue
+  int list_ = -1;
   int64_t n_face_ = 0;
   uint32_t face_[kMaxElementSize];
 };
@@ -341,7 +423,8 @@ Mesh parse_ply(std::string_view data, const std::string& name, ReadReport& repor
   const PlyElement& vertex_el = check_element_sizes(header, data.size() - body, name);
 
   TextScanner text(sc);  // ASCII: continues after the header, with its line numbers
-  BinaryReader bin(data, body, name);
+  BinaryReader bin(data, body, name, header.big_endian);
+  report.big_endian = header.big_endian;
   BodyReader r;
   if (header.binary) {
     r.binary = &bin;
@@ -368,59 +451,111 @@ Mesh parse_ply(std::string_view data, const std::string& name, ReadReport& repor
 
 namespace {
 
-void put_le(std::string& buf, uint64_t bits, int bytes) {
-  for (int k = 0; k < bytes; ++k) buf.push_back(char((bits >> (8 * k)) & 0xff));
-}
+// Appends binary values in the chosen byte order.
+struct BinaryOut {
+  std::string buf;
+  bool big_endian;
 
-void put_double(std::string& buf, double v) {
-  uint64_t bits;
-  std::memcpy(&bits, &v, 8);
-  put_le(buf, bits, 8);
-}
+  void put(uint64_t bits, int bytes) {
+    for (int k = 0; k < bytes; ++k)
+      buf.push_back(char((bits >> (8 * (big_endian ? bytes - 1 - k : k))) & 0xff));
+  }
+  void put_double(double v) {
+    uint64_t bits;
+    std::memcpy(&bits, &v, 8);
+    put(bits, 8);
+  }
+};
+
+// What a writer sends for each node and face beyond the geometry: the attributes the mesh has.
+struct PlyAttributes {
+  bool normals, uvs, node_colours, elem_colours, quality;
+};
 
 }  // namespace
 
 void write_ply(const Mesh& mesh, std::ostream& out, const WriteOptions& options) {
   check_quality_size(mesh, options);
-  const bool quality = !options.element_quality.empty();
+  const PlyAttributes a{!mesh.node_normals.empty(), !mesh.node_uvs.empty(),
+                        !mesh.node_colors.empty(), !mesh.elem_colors.empty(),
+                        !options.element_quality.empty()};
+  const bool binary = options.binary || options.big_endian;
   {
     TextWriter w(out);
-    w << "ply\nformat " << (options.binary ? "binary_little_endian" : "ascii")
+    w << "ply\nformat "
+      << (!binary              ? "ascii"
+          : options.big_endian ? "binary_big_endian"
+                               : "binary_little_endian")
       << " 1.0\ncomment meshsmooth\nelement vertex " << uint64_t(mesh.num_nodes())
-      << "\nproperty double x\nproperty double y\nproperty double z\nelement face "
-      << uint64_t(mesh.num_elements()) << "\nproperty list uchar int vertex_indices\n";
-    if (quality) w << "property double " << header_token(options.quality_name) << '\n';
+      << "\nproperty double x\nproperty double y\nproperty double z\n";
+    if (a.normals) w << "property double nx\nproperty double ny\nproperty double nz\n";
+    if (a.node_colours)
+      w << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n";
+    if (a.uvs) w << "property double s\nproperty double t\n";
+    w << "element face " << uint64_t(mesh.num_elements())
+      << "\nproperty list uchar int vertex_indices\n";
+    if (a.elem_colours)
+      w << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n";
+    if (a.quality) w << "property double " << header_token(options.quality_name) << '\n';
     w << "end_header\n";
-    if (!options.binary) {
-      for (const Vec3& p : mesh.points) w << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    if (!binary) {
+      for (size_t i = 0; i < mesh.num_nodes(); ++i) {
+        const Vec3& p = mesh.points[i];
+        w << p.x << ' ' << p.y << ' ' << p.z;
+        if (a.normals) {
+          const Vec3& n = mesh.node_normals[i];
+          w << ' ' << n.x << ' ' << n.y << ' ' << n.z;
+        }
+        if (a.node_colours)
+          for (int c = 0; c < 4; ++c) w << ' ' << int(mesh.node_colors[4 * i + size_t(c)]);
+        if (a.uvs) w << ' ' << mesh.node_uvs[i].x << ' ' << mesh.node_uvs[i].y;
+        w << '\n';
+      }
       for (size_t e = 0; e < mesh.num_elements(); ++e) {
         w << mesh.element_size(e);
         const uint32_t* v = mesh.element(e);
         for (int i = 0; i < mesh.element_size(e); ++i) w << ' ' << v[i];
-        if (quality) w << ' ' << options.element_quality[e];
+        if (a.elem_colours)
+          for (int c = 0; c < 4; ++c) w << ' ' << int(mesh.elem_colors[4 * e + size_t(c)]);
+        if (a.quality) w << ' ' << options.element_quality[e];
         w << '\n';
       }
       return;
     }
   }
-  std::string buf;
+  BinaryOut b{{}, options.big_endian};
   auto flush = [&](bool force) {
-    if (force || buf.size() > (1 << 16)) {
-      out.write(buf.data(), std::streamsize(buf.size()));
-      buf.clear();
+    if (force || b.buf.size() > (1 << 16)) {
+      out.write(b.buf.data(), std::streamsize(b.buf.size()));
+      b.buf.clear();
     }
   };
-  for (const Vec3& p : mesh.points) {
-    put_double(buf, p.x);
-    put_double(buf, p.y);
-    put_double(buf, p.z);
+  for (size_t i = 0; i < mesh.num_nodes(); ++i) {
+    const Vec3& p = mesh.points[i];
+    b.put_double(p.x);
+    b.put_double(p.y);
+    b.put_double(p.z);
+    if (a.normals) {
+      const Vec3& n = mesh.node_normals[i];
+      b.put_double(n.x);
+      b.put_double(n.y);
+      b.put_double(n.z);
+    }
+    if (a.node_colours)
+      for (int c = 0; c < 4; ++c) b.put(mesh.node_colors[4 * i + size_t(c)], 1);
+    if (a.uvs) {
+      b.put_double(mesh.node_uvs[i].x);
+      b.put_double(mesh.node_uvs[i].y);
+    }
     flush(false);
   }
   for (size_t e = 0; e < mesh.num_elements(); ++e) {
-    put_le(buf, uint64_t(mesh.element_size(e)), 1);
+    b.put(uint64_t(mesh.element_size(e)), 1);
     const uint32_t* v = mesh.element(e);
-    for (int i = 0; i < mesh.element_size(e); ++i) put_le(buf, v[i], 4);
-    if (quality) put_double(buf, options.element_quality[e]);
+    for (int i = 0; i < mesh.element_size(e); ++i) b.put(v[i], 4);
+    if (a.elem_colours)
+      for (int c = 0; c < 4; ++c) b.put(mesh.elem_colors[4 * e + size_t(c)], 1);
+    if (a.quality) b.put_double(options.element_quality[e]);
     flush(false);
   }
   flush(true);

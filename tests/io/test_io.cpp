@@ -37,9 +37,12 @@ struct Variant {
   std::string label;
 };
 
+// Every format that keeps the node numbering; STL, a triangle soup welded on reading, numbers
+// nodes by first use and has its own round trips (tests/io/test_io_stl.cpp).
 std::vector<Variant> write_variants() {
   std::vector<Variant> v;
-  for (const std::string& ext : supported_extensions()) v.push_back({ext, {}, ext});
+  for (const std::string& ext : supported_extensions())
+    if (ext != "stl") v.push_back({ext, {}, ext});
   for (const Variant& base : std::vector<Variant>(v)) {
     if (base.ext == "ply") {
       Variant b = base;
@@ -141,6 +144,7 @@ TEST(IoRoundTrip, QualityIsWrittenWhereTheFormatCarriesIt) {
   opt.element_quality = {0.25, -0.5};
   opt.quality_name = "mean ratio";
   for (const std::string& ext : supported_extensions()) {
+    if (ext == "stl") continue;  // triangles only, and no place for quality
     const std::string path = dir.file("q." + ext);
     write_mesh(m, path, opt);
     EXPECT_NO_THROW(read_mesh(path)) << ext;  // readers skip the extra data
@@ -189,12 +193,12 @@ TEST(IoFormats, ExtensionIsCaseInsensitiveAndUnknownIsRejected) {
   EXPECT_EQ(read_mesh(dir.file("UP.OBJ")).num_elements(), 2u);
   std::string msg;
   try {
-    write_mesh(triangle_grid(1, 1), dir.file("x.stl"));
+    write_mesh(triangle_grid(1, 1), dir.file("x.xyz"));
   } catch (const MeshError& e) {
     msg = e.what();
   }
-  EXPECT_NE(msg.find("x.stl"), std::string::npos);
-  EXPECT_NE(msg.find(".stl"), std::string::npos);
+  EXPECT_NE(msg.find("x.xyz"), std::string::npos);
+  EXPECT_NE(msg.find(".xyz"), std::string::npos);
 }
 
 // --- OBJ specifics -------------------------------------------------------------------------

@@ -4,6 +4,7 @@
 // format; tests/data/bad/ holds a few more, committed as found (also the fuzzers' seeds).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -232,9 +233,9 @@ TEST(IoBadInput, EmptyJunkAndMissingFiles) {
     expect_clean_error(dir.file("junk." + ext), true, "junk." + ext);
     expect_clean_error(dir.file("missing." + ext), false, "missing." + ext);
   }
-  write_text(dir.file("mesh.stl"), "solid x\n");
-  expect_clean_error(dir.file("mesh.stl"), false, "unknown extension");
-  EXPECT_NE(read_error(dir.file("mesh.stl")).find("unknown mesh format"), std::string::npos);
+  write_text(dir.file("mesh.xyz"), "solid x\n");
+  expect_clean_error(dir.file("mesh.xyz"), false, "unknown extension");
+  EXPECT_NE(read_error(dir.file("mesh.xyz")).find("unknown mesh format"), std::string::npos);
   EXPECT_NE(read_error(dir.file("noext")).find("no file extension"), std::string::npos);
   std::filesystem::create_directory(dir.file("folder.obj"));
   expect_clean_error(dir.file("folder.obj"), false, "a directory");
@@ -260,32 +261,41 @@ TEST(IoBadInput, MixedLineEndingsAndByteOrderMarkLoad) {
   }
 }
 
-TEST(IoBadInput, BinaryPlyDefects) {
+TEST(IoBadInput, BinaryPlyDefectsInBothByteOrders) {
   TempDir dir;
-  const std::string header =
-      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\n"
-      "property double y\nelement face FACES\nproperty list uchar int vertex_indices\n"
-      "end_header\n";
-  std::string body(48, '\0');  // three nodes at the origin
-  auto with_faces = [&](const std::string& n) {
-    return std::regex_replace(header, std::regex("FACES"), n) + body;
-  };
-  write_text(dir.file("huge.ply"), with_faces("1000000000000"));
-  expect_clean_error(dir.file("huge.ply"), true, "huge binary");
-  write_text(dir.file("truncated.ply"), with_faces("1") + std::string("\x03\x00\x00", 3));
-  expect_clean_error(dir.file("truncated.ply"), true, "truncated binary");
-  write_text(dir.file("bigface.ply"),
-             with_faces("1") + std::string(1, '\xff') + std::string(4 * 255, '\0'));
-  expect_clean_error(dir.file("bigface.ply"), true, "255-node face");
-  write_text(dir.file("bigendian.ply"),
-             std::regex_replace(with_faces("0"), std::regex("little"), "big"));
-  expect_clean_error(dir.file("bigendian.ply"), true, "big endian");
-  // NaN stored in binary.
-  std::string nan_body = body;
-  const double nan = std::nan("");
-  std::memcpy(nan_body.data() + 8, &nan, 8);
-  write_text(dir.file("nan.ply"), std::regex_replace(header, std::regex("FACES"), "0") + nan_body);
-  expect_clean_error(dir.file("nan.ply"), true, "binary NaN");
+  for (const std::string order : {"little", "big"}) {
+    SCOPED_TRACE(order);
+    const std::string header = "ply\nformat binary_" + order +
+                               "_endian 1.0\nelement vertex 3\nproperty double x\n"
+                               "property double y\nelement face FACES\n"
+                               "property list uchar int vertex_indices\nend_header\n";
+    std::string body(48, '\0');  // three nodes at the origin
+    auto with_faces = [&](const std::string& n) {
+      return std::regex_replace(header, std::regex("FACES"), n) + body;
+    };
+    write_text(dir.file("huge.ply"), with_faces("1000000000000"));
+    expect_clean_error(dir.file("huge.ply"), true, "huge binary");
+    write_text(dir.file("truncated.ply"), with_faces("1") + std::string("\x03\x00\x00", 3));
+    expect_clean_error(dir.file("truncated.ply"), true, "truncated binary");
+    write_text(dir.file("bigface.ply"),
+               with_faces("1") + std::string(1, '\xff') + std::string(4 * 255, '\0'));
+    expect_clean_error(dir.file("bigface.ply"), true, "255-node face");
+    // An index past the nodes: 7 in the file's byte order.
+    const std::string seven =
+        order == "big" ? std::string("\0\0\0\x07", 4) : std::string("\x07\0\0\0", 4);
+    write_text(dir.file("index.ply"), with_faces("1") + "\x03" + std::string(8, '\0') + seven);
+    EXPECT_NE(read_error(dir.file("index.ply")).find("node index 7 out of range"),
+              std::string::npos)
+        << read_error(dir.file("index.ply"));
+    // NaN stored in binary, in the file's byte order.
+    std::string nan_body = body;
+    const double nan = std::nan("");
+    std::memcpy(nan_body.data() + 8, &nan, 8);
+    if (order == "big") std::reverse(nan_body.begin() + 8, nan_body.begin() + 16);
+    write_text(dir.file("nan.ply"),
+               std::regex_replace(header, std::regex("FACES"), "0") + nan_body);
+    expect_clean_error(dir.file("nan.ply"), true, "binary NaN");
+  }
 }
 
 TEST(IoBadInput, CommittedCorpusFailsCleanlyAndGoodSeedsLoad) {

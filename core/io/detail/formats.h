@@ -25,16 +25,33 @@ struct ObjParseOptions {
 /// parse_obj() with the chunking chosen (tests compare chunk counts).
 Mesh parse_obj(std::string_view data, const std::string& name, ReadReport& report,
                const ObjParseOptions& options);
+/// OBJ `vt` / `vn` as Mesh::node_uvs / node_normals where each node has one value (else a
+/// message in `report` says why they are dropped); `body` is the text parse_obj() read.
+void read_obj_attributes(std::string_view body, const std::string& name, Mesh& mesh,
+                         ReadReport& report);
 Mesh parse_off(std::string_view data, const std::string& name, ReadReport& report);
 Mesh parse_ply(std::string_view data, const std::string& name, ReadReport& report);
 Mesh parse_msh(std::string_view data, const std::string& name, ReadReport& report);
 Mesh parse_vtk(std::string_view data, const std::string& name, ReadReport& report);
+Mesh parse_stl(std::string_view data, const std::string& name, ReadReport& report);
+
+struct StlReadOptions {
+  /// Corners closer than this fraction of the bounding box's longest side (in every coordinate)
+  /// weld into one node; 0 (or anything below 1e-12) welds only equal corners. 1e-7 is about one
+  /// float32 step of a coordinate as large as the box, so corners of one vertex rounded apart by an
+  /// exporter still weld, and far below any edge of a mesh worth smoothing.
+  double weld_tolerance = 1e-7;
+};
+/// parse_stl() with the weld tolerance chosen (tests weld exactly and with a tolerance).
+Mesh parse_stl(std::string_view data, const std::string& name, ReadReport& report,
+               const StlReadOptions& options);
 
 void write_obj(const Mesh& mesh, std::ostream& out, const WriteOptions& options);
 void write_off(const Mesh& mesh, std::ostream& out, const WriteOptions& options);
 void write_ply(const Mesh& mesh, std::ostream& out, const WriteOptions& options);
 void write_msh(const Mesh& mesh, std::ostream& out, const WriteOptions& options);
 void write_vtk(const Mesh& mesh, std::ostream& out, const WriteOptions& options);
+void write_stl(const Mesh& mesh, std::ostream& out, const WriteOptions& options);
 
 /// Checks one parsed face, number `element` (3..64 nodes, each index in [0, num_nodes) unless
 /// num_nodes is SIZE_MAX, no node repeated); throws "NAME:LINE: element E: what" otherwise.
@@ -51,5 +68,9 @@ std::string header_token(const std::string& name);
 
 /// Throws when `options.element_quality` is neither empty nor one value per element.
 void check_quality_size(const Mesh& mesh, const WriteOptions& options);
+
+/// Throws std::invalid_argument when a node or element attribute (colours, normals, UVs) is
+/// neither empty nor one entry per node or element.
+void check_attribute_sizes(const Mesh& mesh);
 
 }  // namespace ms
