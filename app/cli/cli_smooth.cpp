@@ -15,6 +15,7 @@
 #include "app/cli/json_report.h"
 #include "app/cli/option_flags.h"
 #include "app/cli/progress.h"
+#include "core/io/node_attributes.h"
 #include "core/mesh/error.h"
 #include "core/mesh/reorder.h"
 #include "core/quality/stats.h"
@@ -155,7 +156,11 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags) {
   if (a.threads > 0) omp_set_num_threads(a.threads);
 #endif
 
-  Mesh mesh = load_mesh_verbose(a.in);
+  ReadReport read;
+  Mesh mesh = load_mesh_verbose(a.in, &read);
+  // The file's normals stay right only where nodes did not move (core/io/node_attributes.h).
+  const std::vector<Vec3> loaded_points =
+      mesh.node_normals.empty() ? std::vector<Vec3>{} : mesh.points;
   for (uint32_t id : o.boundary.pins)  // --pins (a pin file's ids are checked as it is read)
     if (id >= mesh.num_nodes())
       throw MeshError("--pins: node " + std::to_string(id) + " out of range (mesh has " +
@@ -203,10 +208,18 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags) {
   progress.finish();
 
   if (reorder) restore_positions(smoother.mesh(), order, user_mesh);
-  const Mesh& result = reorder ? user_mesh : smoother.mesh();
+  Mesh with_normals;  // a copy only for a file with normals, whose moved nodes get new ones
+  if (!loaded_points.empty()) {
+    with_normals = reorder ? std::move(user_mesh) : smoother.mesh();
+    refresh_moved_normals(with_normals, loaded_points);
+  }
+  const Mesh& result = !loaded_points.empty() ? with_normals
+                       : reorder              ? user_mesh
+                                              : smoother.mesh();
   WriteOptions wo;
   wo.element_quality =
       reorder ? elements_to_user(smoother.qualities(), order) : smoother.qualities();
+  wo.big_endian = read.big_endian;  // a big-endian PLY comes back big-endian
   write_mesh(result, a.out, wo);
 
   const QualityStats after = compute_quality_stats(result, metric);
