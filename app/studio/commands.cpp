@@ -9,6 +9,7 @@
 #include "app/studio/picking.h"
 #include "core/io/atomic_file.h"
 #include "core/io/io.h"
+#include "core/io/node_attributes.h"
 #include "core/mesh/error.h"
 #include "core/smoother/option_table.h"
 
@@ -62,7 +63,13 @@ CommandResult export_mesh(Document& doc, const Command& cmd) {
   options.element_quality = doc.quality();
   const std::string pins = pins_path_for(path);
   try {
-    write_mesh(doc.mesh(), path, options);
+    if (doc.mesh().node_normals.empty()) {
+      write_mesh(doc.mesh(), path, options);
+    } else {  // the file's normals are stale where nodes moved (core/io/node_attributes.h)
+      Mesh with_normals = doc.mesh();
+      refresh_moved_normals(with_normals, doc.original_points());
+      write_mesh(with_normals, path, options);
+    }
     write_pins(doc.mesh(), pins);
   } catch (const MeshError& e) {
     return fail(doc, std::string("cannot export: ") + e.what());

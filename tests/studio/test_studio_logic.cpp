@@ -562,6 +562,32 @@ TEST(StudioDocument, FailedOpenKeepsThePreviousMesh) {
   EXPECT_EQ(doc.mesh().num_elements(), 4u);
 }
 
+TEST(StudioDocument, ExportKeepsColoursAndRefreshesTheNormalsOfMovedNodes) {
+  Mesh m = perturbed_grid(6);
+  for (size_t i = 0; i < m.num_nodes(); ++i) {
+    m.node_normals.push_back({0.5, 0.0, 1.0});  // tilted: a refreshed one is +z exactly
+    for (int c = 0; c < 4; ++c) m.node_colors.push_back(uint8_t(7 * i + size_t(c)));
+  }
+  Document doc;
+  doc.load(std::move(m), "grid");
+  ASSERT_TRUE(apply(doc, command(CommandKind::Step, 3)).ok) << doc.log_lines().back().text;
+  Command exp;
+  exp.kind = CommandKind::Export;
+  exp.text = ::testing::TempDir() + "export_normals.ply";
+  ASSERT_TRUE(apply(doc, exp).ok) << doc.log_lines().back().text;
+  const Mesh back = read_mesh(exp.text);
+  EXPECT_EQ(back.node_colors, doc.mesh().node_colors);
+  ASSERT_EQ(back.node_normals.size(), back.num_nodes());
+  size_t moved = 0;
+  for (size_t i = 0; i < back.num_nodes(); ++i) {
+    const Vec3 p = back.points[i], q = doc.original_points()[i], n = back.node_normals[i];
+    const bool still = p.x == q.x && p.y == q.y && p.z == q.z;
+    moved += !still;
+    EXPECT_TRUE(still ? n.x == 0.5 && n.z == 1.0 : n.x == 0 && n.y == 0 && n.z == 1.0) << i;
+  }
+  EXPECT_GT(moved, 0u);
+}
+
 TEST(StudioDocument, BackgroundCyclesMatchSynchronousOnesAndBlockEdits) {
   Document sync, async;
   sync.load(perturbed_grid(8), "grid");
