@@ -2,8 +2,10 @@
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  // Written back in binary when the input's last byte is odd, so both writers are exercised.
+  // The input's last byte picks the writer (ASCII, binary little- or big-endian), so all three
+  // are exercised.
   ms::WriteOptions options;
   options.binary = size > 0 && (data[size - 1] & 1);
+  options.big_endian = size > 0 && (data[size - 1] & 2);
   return ms::fuzz::run_one(data, size, ms::parse_ply, ms::write_ply, "fuzz.ply", options);
 }
