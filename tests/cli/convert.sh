@@ -38,9 +38,9 @@ done
 "$bin" convert "$tmp/missing.obj" "$tmp/x.obj" 2>"$tmp/err"
 [ $? -eq 2 ] || fail "missing input: expected exit 2"
 grep -qF "missing.obj" "$tmp/err" || fail "missing input not named"
-"$bin" convert "$in" "$tmp/x.stl" 2>"$tmp/err"
+"$bin" convert "$in" "$tmp/x.xyz" 2>"$tmp/err"
 [ $? -eq 2 ] || fail "unknown output extension: expected exit 2"
-grep -qF "x.stl" "$tmp/err" || fail "unknown output not named"
+grep -qF "x.xyz" "$tmp/err" || fail "unknown output not named"
 "$bin" convert "$in" 2>/dev/null
 [ $? -eq 2 ] || fail "missing argument: expected exit 2"
 # --binary writes binary PLY, --msh-version 22 writes MSH 2.2; both read back with the same counts.
@@ -52,6 +52,26 @@ grep -q "^2.2 0 8" "$tmp/v22.msh" || fail "--msh-version 22 did not write MSH 2.
 count_nodes() { "$bin" stats "$1" --json 2>/dev/null | python3 -c 'import json,sys; print(json.load(sys.stdin)["nodes"])'; }
 [ "$(count_nodes "$tmp/b.ply")" = "$(count_nodes "$in")" ] || fail "binary PLY lost nodes"
 [ "$(count_nodes "$tmp/v22.msh")" = "$(count_nodes "$msh_in")" ] || fail "MSH 2.2 lost nodes"
+# STL: binary by default (84 + 50 bytes per facet, a header not starting with "solid"), ASCII
+# with --ascii; both weld back to the plate's nodes. A polygon mesh cannot go to STL (exit 2).
+"$bin" generate plate --size 200 -o "$tmp/tri.obj" 2>/dev/null || fail "generate plate failed"
+"$bin" convert "$tmp/tri.obj" "$tmp/p.stl" 2>/dev/null || fail "convert to STL failed"
+elements=$("$bin" stats "$tmp/tri.obj" --json 2>/dev/null |
+  python3 -c 'import json,sys; print(json.load(sys.stdin)["elements"])')
+[ "$(stat -c %s "$tmp/p.stl")" -eq $((84 + 50 * elements)) ] || fail "binary STL has the wrong size"
+head -c 5 "$tmp/p.stl" | grep -q solid && fail "binary STL header starts with solid"
+"$bin" convert "$tmp/tri.obj" "$tmp/pa.stl" --ascii 2>/dev/null || fail "convert --ascii failed"
+head -1 "$tmp/pa.stl" | grep -q "^solid" || fail "--ascii did not write ASCII STL"
+[ "$(count_nodes "$tmp/p.stl")" = "$(count_nodes "$tmp/tri.obj")" ] || fail "binary STL lost nodes"
+[ "$(count_nodes "$tmp/pa.stl")" = "$(count_nodes "$tmp/tri.obj")" ] || fail "ASCII STL lost nodes"
+"$bin" convert "$in" "$tmp/poly.stl" 2>"$tmp/err"
+[ $? -eq 2 ] || fail "polygons to STL: expected exit 2"
+# --big-endian writes big-endian PLY, and a big-endian input stays big-endian.
+"$bin" convert "$in" "$tmp/be.ply" --big-endian 2>/dev/null || fail "convert --big-endian failed"
+grep -aq "format binary_big_endian" "$tmp/be.ply" || fail "--big-endian did not write it"
+"$bin" convert "$tmp/be.ply" "$tmp/be2.ply" 2>/dev/null || fail "convert big-endian PLY failed"
+grep -aq "format binary_big_endian" "$tmp/be2.ply" || fail "big-endian input came back otherwise"
+[ "$(count_nodes "$tmp/be2.ply")" = "$(count_nodes "$in")" ] || fail "big-endian PLY lost nodes"
 "$bin" convert "$in" "$tmp/v.msh" --msh-version 30 2>/dev/null
 [ $? -eq 2 ] || fail "bad --msh-version: expected exit 2"
 echo "convert: ok"

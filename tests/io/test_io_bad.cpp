@@ -241,6 +241,28 @@ TEST(IoBadInput, EmptyJunkAndMissingFiles) {
   expect_clean_error(dir.file("folder.obj"), false, "a directory");
 }
 
+TEST(IoBadInput, StlEmptyJunkAndMissingFiles) {
+  // Binary STL has no lines: its errors name the facet, or the sizes that disagree.
+  TempDir dir;
+  std::string junk;
+  for (int i = 0; i < 4096; ++i) junk += char((i * 7919 + 13) % 256);
+  write_text(dir.file("empty.stl"), "");
+  expect_clean_error(dir.file("empty.stl"), false, "empty.stl");
+  write_text(dir.file("blank.stl"), "\n\n  \r\n");
+  expect_clean_error(dir.file("blank.stl"), false, "blank.stl");
+  write_text(dir.file("junk.stl"), junk);
+  expect_clean_error(dir.file("junk.stl"), false, "junk.stl");
+  EXPECT_NE(read_error(dir.file("junk.stl")).find("but the file has 4096 bytes"),
+            std::string::npos);
+  write_text(dir.file("solid-junk.stl"), "solid " + junk);
+  expect_clean_error(dir.file("solid-junk.stl"), false, "solid-junk.stl");
+  expect_clean_error(dir.file("missing.stl"), false, "missing.stl");
+  // A header whose count claims 2^32 - 1 facets of a short file: refused by the size check.
+  write_text(dir.file("huge.stl"),
+             std::string(80, ' ') + "\xff\xff\xff\xff" + std::string(50, '\0'));
+  expect_clean_error(dir.file("huge.stl"), false, "huge.stl");
+}
+
 TEST(IoBadInput, MixedLineEndingsAndByteOrderMarkLoad) {
   TempDir dir;
   for (const std::string& ext : kFormats) {
