@@ -120,7 +120,7 @@ void read_face_colour(TextScanner& sc, size_t f, size_t nf, Mesh& mesh) {
   if (n == 0 || n == 1) return;  // no colour, or a colour-map index: nothing to keep
   const std::string what = "element " + std::to_string(f);
   if (n != 3 && n != 4)
-    throw sc.error(what + ": " + std::to_string(n) +
+    throw sc.error(what + ": " + (n == 5 ? std::string("more than 4") : std::to_string(n)) +
                    " values after the node indices (a colour has 3 or 4)");
   if (mesh.elem_colors.empty()) {
     mesh.elem_colors.resize(4 * nf);

@@ -12,6 +12,7 @@
 // counted. Written: binary by default (WriteOptions::ascii for ASCII), triangles only, the facet
 // normal from the corners. Binary stores float32, about 7 significant digits; ASCII writes the
 // shortest decimal of each double, so an ASCII round trip is exact.
+#include <cctype>
 #include <cfloat>
 #include <cmath>
 #include <cstring>
