@@ -1,10 +1,15 @@
 // Legacy VTK, ASCII. Read: DATASET POLYDATA (POLYGONS; VERTICES, LINES and TRIANGLE_STRIPS are
 // skipped and counted) and DATASET UNSTRUCTURED_GRID (cell types 5 triangle, 9 quad, 7 polygon;
 // every other type is skipped and counted), in the classic cell layout ("n i0 i1 ...") and in the
-// 5.1 layout (OFFSETS + CONNECTIVITY). POINT_DATA / CELL_DATA and everything after are ignored.
-// Written: version 3.0 POLYDATA with POLYGONS (readable by every VTK and ParaView), and the
-// element quality as CELL_DATA SCALARS <name> double with LOOKUP_TABLE default so ParaView can
-// colour by it.
+// 5.1 layout (OFFSETS + CONNECTIVITY). Attributes kept from POINT_DATA: NORMALS,
+// TEXTURE_COORDINATES and COLOR_SCALARS (node normals, UVs, colours); from CELL_DATA:
+// COLOR_SCALARS (element colours, when every cell of the file is an element of the mesh);
+// SCALARS, VECTORS, TENSORS and FIELD arrays are skipped by their counts; reading stops quietly
+// at anything else (METADATA, LOOKUP_TABLE data, ...). Written: version 3.0 POLYDATA with
+// POLYGONS (readable by every VTK and ParaView), the element quality as CELL_DATA SCALARS <name>
+// double with LOOKUP_TABLE default so ParaView can colour by it, and the kept attributes.
+#include <cmath>
+
 #include "core/io/detail/formats.h"
 #include "core/io/detail/text_scanner.h"
 #include "core/io/detail/text_writer.h"
@@ -97,6 +102,131 @@ void add_cell(Mesh& mesh, const VtkCells& c, size_t i, const std::string& name) 
                    i < c.lines.size() ? c.lines[i] : 0);
 }
 
+// A value of an attribute array: any number, NaN included (a normal is no coordinate).
+double attribute_value(TextScanner& sc, const char* what) {
+  const std::string_view tok = sc.next_token();
+  double v;
+  if (tok.empty()) throw sc.error(std::string("file ends inside ") + what);
+  if (!parse_double(tok, v))
+    throw sc.error(std::string("expected a number in ") + what + ", found " + quote_token(tok));
+  return v;
+}
+
+// Skips `count` values of an attribute array, after checking the file could hold them.
+void skip_values(TextScanner& sc, uint64_t count, const char* what) {
+  if (count > sc.bytes_left() / 2)
+    throw sc.error(std::string(what) + " claims " + std::to_string(count) +
+                   " values, more than the " + std::to_string(sc.bytes_left()) +
+                   " bytes left can hold");
+  for (uint64_t k = 0; k < count; ++k) attribute_value(sc, what);
+}
+
+// RGBA bytes from `n` (3 or 4) COLOR_SCALARS values in 0..1 per item.
+void read_colours(TextScanner& sc, size_t items, int64_t n, std::vector<uint8_t>& out) {
+  if (n != 3 && n != 4)
+    throw sc.error("COLOR_SCALARS with " + std::to_string(n) +
+                   " values per item (3 or 4 are kept)");
+  if (uint64_t(items) * uint64_t(n) > sc.bytes_left() / 2)
+    throw sc.error("COLOR_SCALARS claims more values than the file holds");
+  out.assign(4 * items, 255);
+  for (size_t i = 0; i < items; ++i)
+    for (int64_t c = 0; c < n; ++c) {
+      const std::string_view tok = sc.next_token();
+      double v;
+      if (!parse_double(tok, v) || !(v >= 0 && v <= 1))
+        throw sc.error("COLOR_SCALARS value " + quote_token(tok) + " is not a number in 0..1");
+      out[4 * i + size_t(c)] = uint8_t(std::lround(v * 255));
+    }
+}
+
+// The POINT_DATA / CELL_DATA sections from the one just named by `kw` to the end: the kept
+// attributes into `mesh`, the others skipped. Cell attributes are kept only when
+// `cells_are_elements` (no skipped cells, so cell i is element i).
+void read_attributes(TextScanner& sc, std::string_view kw, bool cells_are_elements, Mesh& mesh) {
+  bool point_data = true;
+  uint64_t items = 0;
+  for (; !kw.empty(); kw = sc.next_token()) {
+    if (kw == "POINT_DATA" || kw == "CELL_DATA") {
+      point_data = kw == "POINT_DATA";
+      items = sc.count("attribute count", 2);  // bounded: no product below can overflow
+      continue;
+    }
+    const bool for_nodes = point_data && items == mesh.num_nodes();
+    const bool for_elements = !point_data && cells_are_elements && items == mesh.num_elements();
+    if (kw == "NORMALS" || kw == "VECTORS") {
+      sc.next_token(), sc.next_token();  // name, type
+      if (kw == "NORMALS" && for_nodes) {
+        mesh.node_normals.resize(items);
+        if (3 * items > sc.bytes_left() / 2)
+          throw sc.error("NORMALS claims more than the file holds");
+        for (Vec3& n : mesh.node_normals) {
+          n.x = attribute_value(sc, "NORMALS");
+          n.y = attribute_value(sc, "NORMALS");
+          n.z = attribute_value(sc, "NORMALS");
+        }
+      } else {
+        skip_values(sc, 3 * items, "VECTORS");
+      }
+    } else if (kw == "TEXTURE_COORDINATES") {
+      sc.next_token();  // name
+      const int64_t dim = sc.integer("texture coordinate dimension");
+      sc.next_token();  // type
+      if (dim < 1 || dim > 3)
+        throw sc.error("TEXTURE_COORDINATES of dimension " + std::to_string(dim));
+      if (!for_nodes) {
+        skip_values(sc, uint64_t(dim) * items, "TEXTURE_COORDINATES");
+        continue;
+      }
+      if (uint64_t(dim) * items > sc.bytes_left() / 2)
+        throw sc.error("TEXTURE_COORDINATES claims more than the file holds");
+      mesh.node_uvs.resize(items);
+      for (Vec2& t : mesh.node_uvs) {
+        t.x = attribute_value(sc, "TEXTURE_COORDINATES");
+        t.y = dim > 1 ? attribute_value(sc, "TEXTURE_COORDINATES") : 0.0;
+        if (dim > 2) attribute_value(sc, "TEXTURE_COORDINATES");
+      }
+    } else if (kw == "COLOR_SCALARS") {
+      sc.next_token();  // name
+      const int64_t n = sc.integer("colour component count");
+      if (for_nodes || for_elements)
+        read_colours(sc, size_t(items), n, for_nodes ? mesh.node_colors : mesh.elem_colors);
+      else if (n < 1 || n > 16)
+        throw sc.error("COLOR_SCALARS with " + std::to_string(n) + " values per item");
+      else
+        skip_values(sc, uint64_t(n) * items, "COLOR_SCALARS");
+    } else if (kw == "SCALARS") {
+      sc.next_token(), sc.next_token();  // name, type
+      // An optional component count, then LOOKUP_TABLE <name>.
+      std::string_view next = sc.next_token();
+      int64_t components = 1;
+      if (next != "LOOKUP_TABLE") {
+        if (!parse_int64(next, components) || components < 1 || components > 16)
+          throw sc.error("SCALARS: bad component count " + quote_token(next));
+        next = sc.next_token();
+      }
+      if (next != "LOOKUP_TABLE") throw sc.error("SCALARS without LOOKUP_TABLE");
+      sc.next_token();  // table name
+      skip_values(sc, uint64_t(components) * items, "SCALARS");
+    } else if (kw == "TENSORS") {
+      sc.next_token(), sc.next_token();
+      skip_values(sc, 9 * items, "TENSORS");
+    } else if (kw == "FIELD") {
+      sc.next_token();  // name
+      const int64_t arrays = sc.integer("field array count");
+      for (int64_t a = 0; a < arrays; ++a) {
+        sc.next_token();  // array name
+        const int64_t components = sc.integer("field components");
+        const size_t tuples = sc.count("field tuples", 2);
+        sc.next_token();  // type
+        if (components < 0 || components > 1024) throw sc.error("FIELD array with a bad size");
+        skip_values(sc, uint64_t(components) * uint64_t(tuples), "FIELD");
+      }
+    } else {
+      return;  // METADATA, a LOOKUP_TABLE's own data, ...: nothing more is read
+    }
+  }
+}
+
 }  // namespace
 
 Mesh parse_vtk(std::string_view data, const std::string& name, ReadReport& report) {
@@ -171,8 +301,12 @@ Mesh parse_vtk(std::string_view data, const std::string& name, ReadReport& repor
         }
       }
       grid_cells = VtkCells();
-    } else if (kw == "POINT_DATA" || kw == "CELL_DATA" || kw == "FIELD" || kw == "METADATA") {
-      break;  // attributes: not part of the mesh
+    } else if (kw == "POINT_DATA" || kw == "CELL_DATA") {
+      if (!have_points) throw sc.error(std::string(kw) + " before POINTS");
+      read_attributes(sc, kw, skipped == 0 && grid_cells.offsets.size() == 1, mesh);
+      break;
+    } else if (kw == "FIELD" || kw == "METADATA") {
+      break;  // dataset-level data: not part of the mesh
     } else {
       throw sc.error("unknown keyword " + quote_token(kw));
     }
@@ -202,11 +336,31 @@ void write_vtk(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
     for (int k = 0; k < mesh.element_size(e); ++k) w << ' ' << v[k];
     w << '\n';
   }
-  if (!options.element_quality.empty()) {
-    w << "CELL_DATA " << ne << "\nSCALARS " << header_token(options.quality_name)
-      << " double 1\nLOOKUP_TABLE default\n";
+  const bool quality = !options.element_quality.empty(), elem_colours = !mesh.elem_colors.empty();
+  if (quality || elem_colours) w << "CELL_DATA " << ne << '\n';
+  if (quality) {
+    w << "SCALARS " << header_token(options.quality_name) << " double 1\nLOOKUP_TABLE default\n";
     for (double q : options.element_quality) w << q << '\n';
   }
+  // Colours as fractions of 255: c / 255 read back times 255 rounds to c.
+  auto colours = [&](const char* name, const std::vector<uint8_t>& rgba) {
+    w << "COLOR_SCALARS " << name << " 4\n";
+    for (size_t i = 0; i < rgba.size(); i += 4)
+      w << rgba[i] / 255.0 << ' ' << rgba[i + 1] / 255.0 << ' ' << rgba[i + 2] / 255.0 << ' '
+        << rgba[i + 3] / 255.0 << '\n';
+  };
+  if (elem_colours) colours("face_colors", mesh.elem_colors);
+  if (mesh.node_normals.empty() && mesh.node_uvs.empty() && mesh.node_colors.empty()) return;
+  w << "POINT_DATA " << uint64_t(mesh.num_nodes()) << '\n';
+  if (!mesh.node_normals.empty()) {
+    w << "NORMALS normals double\n";
+    for (const Vec3& n : mesh.node_normals) w << n.x << ' ' << n.y << ' ' << n.z << '\n';
+  }
+  if (!mesh.node_uvs.empty()) {
+    w << "TEXTURE_COORDINATES uv 2 double\n";
+    for (const Vec2& t : mesh.node_uvs) w << t.x << ' ' << t.y << '\n';
+  }
+  if (!mesh.node_colors.empty()) colours("colors", mesh.node_colors);
 }
 
 }  // namespace ms

@@ -28,7 +28,7 @@ struct Mesh {
   std::vector<int64_t> elem_tags;
 
   /// Per-node and per-element data from the file, carried unchanged to every writer whose format
-  /// can hold it (PLY, OFF, OBJ; docs/formats.md); each is empty or has one entry per node
+  /// can hold it (PLY, OFF, OBJ, VTK; docs/formats.md); each is empty or has one entry per node
   /// (element). The engine never reads them: smoothing moves nodes, not their colours or UVs.
   std::vector<uint8_t> node_colors;  ///< RGBA, 4 bytes per node
   std::vector<Vec3> node_normals;    ///< as in the file (a writer after smoothing refreshes them)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <regex>
 
 #include "core/io/detail/formats.h"
 #include "core/io/node_attributes.h"
@@ -68,11 +69,9 @@ TEST(IoAttributes, EachFormatKeepsWhatItCanCarryExactly) {
   WriteOptions binary, big;
   binary.binary = true;
   big.big_endian = true;
-  const std::vector<Variant> variants = {{"a.ply", {}, true},
-                                         {"b.ply", binary, true},
-                                         {"c.ply", big, true},
-                                         {"d.off", {}, true},
-                                         {"e.obj", {}, false}};
+  const std::vector<Variant> variants = {{"a.ply", {}, true},  {"b.ply", binary, true},
+                                         {"c.ply", big, true}, {"d.off", {}, true},
+                                         {"e.obj", {}, false}, {"g.vtk", {}, true}};
   for (const Variant& v : variants) {
     SCOPED_TRACE(v.file);
     write_mesh(m, dir.file(v.file), v.options);
@@ -83,11 +82,51 @@ TEST(IoAttributes, EachFormatKeepsWhatItCanCarryExactly) {
     EXPECT_EQ(back.node_colors, v.colours ? m.node_colors : std::vector<uint8_t>{});
     EXPECT_EQ(back.elem_colors, v.colours ? m.elem_colors : std::vector<uint8_t>{});
   }
-  // The formats that cannot carry them still write the mesh.
-  for (const std::string ext : {"msh", "vtk"}) {
-    write_mesh(m, dir.file("f." + ext));
-    EXPECT_TRUE(read_mesh(dir.file("f." + ext)).node_colors.empty()) << ext;
-  }
+  // MSH cannot carry them (here) and still writes the mesh.
+  write_mesh(m, dir.file("f.msh"));
+  EXPECT_TRUE(read_mesh(dir.file("f.msh")).node_colors.empty());
+}
+
+TEST(IoVtk, PointDataAfterOtherArraysIsFoundAndCellColoursNeedOneCellPerElement) {
+  TempDir dir;
+  const std::string head =
+      "# vtk DataFile Version 3.0\nparaview\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
+      "0 0 0 1 0 0 1 1 0 0 1 0\n";
+  const std::string data =
+      "CELL_DATA CELLS\nSCALARS id int 1\nLOOKUP_TABLE default\nIDS\n"
+      "COLOR_SCALARS rgb 3\nCOLOURS\n"
+      "POINT_DATA 4\nFIELD FieldData 1\ntemperature 2 4 double\n1 2 3 4 5 6 7 8\n"
+      "VECTORS velocity float\n0 0 0 0 0 0 0 0 0 0 0 0\n"
+      "NORMALS n float\n0 0 1 0 0 1 0 0 1 0 0 -1\n"
+      "TEXTURE_COORDINATES tc 3 float\n0 0 9 1 0 9 1 1 9 0 1 9\n";
+  auto with = [&](std::string text, const std::string& cells, const std::string& ids,
+                  const std::string& colours) {
+    text = std::regex_replace(text, std::regex("CELLS"), cells);
+    text = std::regex_replace(text, std::regex("IDS"), ids);
+    return std::regex_replace(text, std::regex("COLOURS"), colours);
+  };
+  write_text(dir.file("a.vtk"),
+             head + "POLYGONS 2 8\n3 0 1 2\n3 0 2 3\n" + with(data, "2", "7 8", "1 0 0 0 0.5 1"));
+  const Mesh a = read_mesh(dir.file("a.vtk"));
+  EXPECT_EQ(a.elem_colors, (std::vector<uint8_t>{255, 0, 0, 255, 0, 128, 255, 255}));
+  ASSERT_EQ(a.node_normals.size(), 4u);
+  EXPECT_EQ(a.node_normals[3].z, -1.0);
+  ASSERT_EQ(a.node_uvs.size(), 4u);
+  EXPECT_EQ(a.node_uvs[2].x, 1.0);
+  EXPECT_EQ(a.node_uvs[2].y, 1.0);
+  // With a line among the cells, cell i is no longer element i: the cell colours are dropped.
+  write_text(dir.file("b.vtk"), head + "LINES 1 3\n2 0 1\nPOLYGONS 2 8\n3 0 1 2\n3 0 2 3\n" +
+                                    with(data, "3", "6 7 8", "0 0 0 1 0 0 0 0.5 1"));
+  const Mesh b = read_mesh(dir.file("b.vtk"));
+  EXPECT_TRUE(b.elem_colors.empty());
+  EXPECT_EQ(b.node_normals.size(), 4u);
+  // Broken attribute data is a located error.
+  write_text(dir.file("c.vtk"),
+             head + "POLYGONS 2 8\n3 0 1 2\n3 0 2 3\n" + with(data, "2", "7 8", "1 0 0 0 2 1"));
+  EXPECT_NE(read_error(dir.file("c.vtk"))
+                .find("c.vtk:15: COLOR_SCALARS value '2' is not a number in 0..1"),
+            std::string::npos)
+      << read_error(dir.file("c.vtk"));
 }
 
 TEST(IoAttributes, WrongSizedAttributesAreRefusedBeforeWriting) {
