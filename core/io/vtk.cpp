@@ -1,7 +1,8 @@
 // Legacy VTK, ASCII. Read: DATASET POLYDATA (POLYGONS; VERTICES, LINES and TRIANGLE_STRIPS are
 // skipped and counted) and DATASET UNSTRUCTURED_GRID (cell types 5 triangle, 9 quad, 7 polygon;
-// every other type is skipped and counted), in the classic cell layout ("n i0 i1 ...") and in the
-// 5.1 layout (OFFSETS + CONNECTIVITY). POINT_DATA / CELL_DATA and everything after are ignored.
+// points and lines are skipped and counted; a grid with 3-D cells is refused, as smoothing its skin
+// would silently drop its volume), in the classic cell layout ("n i0 i1 ...") and in the 5.1 layout
+// (OFFSETS + CONNECTIVITY). POINT_DATA / CELL_DATA and everything after are ignored.
 // Written: version 3.0 POLYDATA with POLYGONS (readable by every VTK and ParaView), and the
 // element quality as CELL_DATA SCALARS <name> double with LOOKUP_TABLE default so ParaView can
 // colour by it.
@@ -12,6 +13,12 @@
 namespace ms {
 
 namespace {
+
+// VTK's 3-D cell types (vtkCellType.h): linear, quadratic, Lagrange and Bezier volumes.
+bool is_volume_cell(int64_t type) {
+  return (type >= 10 && type <= 16) || (type >= 24 && type <= 27) || type == 29 || type == 32 ||
+         type == 33 || type == 42 || (type >= 71 && type <= 74) || (type >= 78 && type <= 81);
+}
 
 // Cells as CSR (offsets + connectivity), however the file lays them out.
 struct VtkCells {
@@ -120,7 +127,7 @@ Mesh parse_vtk(std::string_view data, const std::string& name, ReadReport& repor
   Mesh mesh;
   bool have_points = false, have_cells = false;
   VtkCells grid_cells;  // UNSTRUCTURED_GRID cells wait for CELL_TYPES
-  size_t skipped = 0;
+  size_t skipped = 0, volumes = 0;
   for (std::string_view kw = sc.next_token(); !kw.empty(); kw = sc.next_token()) {
     if (kw == "POINTS") {
       if (have_points) throw sc.error("second POINTS section");
@@ -167,7 +174,7 @@ Mesh parse_vtk(std::string_view data, const std::string& name, ReadReport& repor
                            " has " + std::to_string(k) + " nodes");
           add_cell(mesh, grid_cells, i, name);
         } else {
-          ++skipped;
+          ++(is_volume_cell(type) ? volumes : skipped);
         }
       }
       grid_cells = VtkCells();
@@ -180,6 +187,11 @@ Mesh parse_vtk(std::string_view data, const std::string& name, ReadReport& repor
   if (!have_points) throw file_error(name, 0, "no POINTS section");
   if (!polydata && grid_cells.offsets.size() > 1)
     throw file_error(name, 0, "CELLS without CELL_TYPES");
+  if (volumes)
+    throw file_error(name, 0,
+                     "has " + std::to_string(volumes) +
+                         " 3-D cells: volume meshes are not supported yet (issue 19), and "
+                         "smoothing only their surface would drop them");
   if (skipped) {
     report.skipped_elements += skipped;
     report.messages.push_back(name + ": skipped " + std::to_string(skipped) +
