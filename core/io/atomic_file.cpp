@@ -1,5 +1,6 @@
 #include "core/io/atomic_file.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -33,6 +34,23 @@ void write_file_atomically(const std::string& path,
     std::remove(tmp.c_str());
     throw file_error(path, 0, std::string("cannot replace: ") + std::strerror(err));
   }
+}
+
+void check_writable_target(const std::string& path) {
+  if (path.empty()) throw MeshError("empty output file name");
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw file_error(path, 0, "is a folder, not a file name");
+  const size_t slash = path.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? "."
+                             : slash == 0               ? "/"
+                                                        : path.substr(0, slash);
+  if (::stat(folder.c_str(), &st) != 0)
+    throw file_error(path, 0, "cannot write: folder '" + folder + "': " + std::strerror(errno));
+  if (!S_ISDIR(st.st_mode))
+    throw file_error(path, 0, "cannot write: '" + folder + "' is not a folder");
+  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    throw file_error(path, 0, "cannot write in folder '" + folder + "': " + std::strerror(errno));
 }
 
 }  // namespace ms

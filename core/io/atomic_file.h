@@ -12,4 +12,9 @@ namespace ms {
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write);
 
+/// Throws MeshError naming `path` when write_file_atomically() could not write it: its folder
+/// missing, not a folder or not writable (the temporary file goes there), or `path` itself a
+/// folder. Run before any long work, so a typo in an output name fails at once, not after it.
+void check_writable_target(const std::string& path);
+
 }  // namespace ms

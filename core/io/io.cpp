@@ -31,6 +31,10 @@ const std::vector<std::string>& supported_extensions() {
   return exts;
 }
 
+bool has_binary_encoding(const std::string& ext) {
+  return ext == "ply" || ext == "msh";
+}
+
 void check_face(const uint32_t* nodes, int64_t n, size_t num_nodes, const std::string& name,
                 long long line, size_t element) {
   // Messages are built only on failure: this runs once per face of million-element files.
@@ -148,6 +152,12 @@ void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& o
   if (!format) throw file_error(path, 0, unknown_format_message(ext) + " for writing");
   check_quality_size(mesh, options);
   write_file_atomically(path, [&](std::ostream& out) { format->write(mesh, out, options); });
+}
+
+void check_output_path(const std::string& path) {
+  check_writable_target(path);
+  const std::string ext = file_extension(path);
+  if (!find_format(ext)) throw file_error(path, 0, unknown_format_message(ext) + " for writing");
 }
 
 }  // namespace ms

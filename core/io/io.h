@@ -12,6 +12,10 @@ struct ReadReport {
   size_t skipped_elements = 0;  ///< elements of types we do not smooth (lines, points, volumes)
   ValidationReport validation;  ///< what validate_mesh() found and did
   std::vector<std::string> messages;  ///< every warning, ready to print
+  /// MSH only: the version read (22 for 2.x, 41 for 4.1; 0 for other formats) and whether the
+  /// file was binary, so that a smoothed mesh can be written back the way it came.
+  int msh_version = 0;
+  bool msh_binary = false;
 };
 
 /// Reads and validates a mesh, the format chosen by the extension (.obj .off .ply .msh .vtk, any
@@ -27,7 +31,9 @@ struct WriteOptions {
   std::vector<double> element_quality;
   /// Its name in the file (blanks become '_').
   std::string quality_name = "quality";
-  bool binary = false;  ///< PLY: binary little-endian instead of ASCII
+  /// Binary instead of ASCII: PLY binary little-endian, MSH binary in this machine's byte order
+  /// (as Gmsh writes it; readers honour the file's endianness marker).
+  bool binary = false;
   /// Gmsh .msh version written: 41 (MSH 4.1, the default) or 22 (MSH 2.2, for older tools).
   int msh_version = 41;
 };
@@ -38,8 +44,15 @@ struct WriteOptions {
 /// element_quality has the wrong size. Cost O(nodes + corners); memory O(1) beyond a 64 KiB buffer.
 void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& options = {});
 
+/// Throws MeshError naming `path` when write_mesh() would refuse it whatever the mesh: an
+/// extension no writer has, or a folder that is missing or not writable. Touches no file.
+void check_output_path(const std::string& path);
+
 /// Lower-case extension without the dot ("mesh.OBJ" -> "obj").
 std::string file_extension(const std::string& path);
+
+/// Whether write_mesh() has a binary form for this extension (WriteOptions::binary).
+bool has_binary_encoding(const std::string& ext);
 
 /// Extensions read_mesh()/write_mesh() accept.
 const std::vector<std::string>& supported_extensions();

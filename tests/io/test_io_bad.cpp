@@ -200,11 +200,6 @@ TEST(IoBadInput, HugeCountsFailOnTheSizeCheckBeforeAllocating) {
 
 TEST(IoBadInput, BinaryVariantsOfTextFormatsSaySo) {
   TempDir dir;
-  write_text(dir.file("b.msh"),
-             std::string("$MeshFormat\n4.1 1 8\n\x01\0\0\0\n$EndMeshFormat\n", 40));
-  EXPECT_NE(read_error(dir.file("b.msh")).find("b.msh:2: binary MSH is not supported"),
-            std::string::npos)
-      << read_error(dir.file("b.msh"));
   write_text(dir.file("b.vtk"), std::string("# vtk DataFile Version 3.0\nx\nBINARY\n\0\x01", 38));
   EXPECT_NE(read_error(dir.file("b.vtk")).find("b.vtk:3: binary legacy VTK is not supported"),
             std::string::npos)

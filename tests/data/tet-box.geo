@@ -1,0 +1,5 @@
+// A coarse tetrahedral box, the volume mesh every reader must refuse (issue 19 adds volumes).
+SetFactory("OpenCASCADE");
+lc = 0.6;
+Box(1) = {0, 0, 0, 1, 1, 1};
+MeshSize{PointsOf{Volume{1};}} = lc;
