@@ -1,5 +1,6 @@
 // meshsmooth convert IN OUT: read any supported format, write another (numbering kept).
 #include "app/cli/commands.h"
+#include "app/cli/output_flags.h"
 #include "app/cli/progress.h"
 
 namespace ms::cli {
@@ -7,8 +8,6 @@ namespace {
 
 struct ConvertArgs {
   std::string in, out;
-  bool binary = false;
-  int msh_version = 41;
 };
 
 void setup(CLI::App& app) {
@@ -16,16 +15,16 @@ void setup(CLI::App& app) {
   auto args = std::make_shared<ConvertArgs>();
   cmd->add_option("IN", args->in, "input mesh")->required();
   cmd->add_option("OUT", args->out, "output mesh")->required();
-  cmd->add_flag("--binary", args->binary, "PLY output: binary little-endian instead of ASCII");
-  cmd->add_option("--msh-version", args->msh_version, "Gmsh output: 41 (default) or 22")
-      ->check(CLI::IsMember({41, 22}));
-  cmd->callback([args] {
+  auto output = std::make_shared<OutputFlags>(cmd);
+  cmd->callback([args, output] {
+    check_output_path(args->out);  // before the read: a bad output name fails at once
+    output->check(args->out);
     StageProgress progress("convert", {"reading " + args->in, "writing " + args->out});
-    Mesh mesh = load_mesh_verbose(args->in);
+    ReadReport read;
+    Mesh mesh = load_mesh_verbose(args->in, &read);
     progress.begin(1);
     WriteOptions options;
-    options.binary = args->binary;
-    options.msh_version = args->msh_version;
+    output->apply(read, options);
     write_mesh(mesh, args->out, options);
   });
 }

@@ -202,6 +202,7 @@ void setup(CLI::App& app) {
   cmd->add_option("--inverted-fraction", a->inverted_fraction,
                   "fraction of elements to invert (tangled)");
   cmd->callback([a] {
+    check_output_path(a->out);  // before generating: a bad output name fails at once
     GeneratedMesh g;
     double seconds = 0;
     {  // the progress line ends before the summary line

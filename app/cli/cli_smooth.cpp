@@ -14,7 +14,9 @@
 #include "app/cli/commands.h"
 #include "app/cli/json_report.h"
 #include "app/cli/option_flags.h"
+#include "app/cli/output_flags.h"
 #include "app/cli/progress.h"
+#include "core/io/atomic_file.h"
 #include "core/mesh/error.h"
 #include "core/mesh/reorder.h"
 #include "core/quality/stats.h"
@@ -65,10 +67,13 @@ uint32_t parse_node_id(const std::string& path, long long lineno, const std::str
   return uint32_t(id);
 }
 
-/// Node ids from a pin file: one 0-based id per line.
-std::vector<uint32_t> read_pin_file(const std::string& path, size_t num_nodes) {
+using ListLines = std::vector<std::pair<long long, std::string>>;
+
+/// Node ids from the lines of a pin file: one 0-based id per line.
+std::vector<uint32_t> pin_file_ids(const std::string& path, const ListLines& lines,
+                                   size_t num_nodes) {
   std::vector<uint32_t> ids;
-  for (const auto& [lineno, text] : read_list_lines(path, "pin file"))
+  for (const auto& [lineno, text] : lines)
     ids.push_back(parse_node_id(path, lineno, text, num_nodes, "0-based, one per line"));
   return ids;
 }
@@ -85,11 +90,12 @@ bool is_mesh_edge(const Mesh& mesh, uint32_t a, uint32_t b) {
   return false;
 }
 
-/// Feature edges from a file: two 0-based node ids per line (an edge of the mesh). Returned
-/// flattened, as SurfaceOptions::feature_edges.
-std::vector<uint32_t> read_feature_edges_file(const std::string& path, const Mesh& mesh) {
+/// Feature edges from the lines of a file: two 0-based node ids per line (an edge of the mesh).
+/// Returned flattened, as SurfaceOptions::feature_edges.
+std::vector<uint32_t> feature_edge_ids(const std::string& path, const ListLines& lines,
+                                       const Mesh& mesh) {
   std::vector<uint32_t> ids;
-  for (const auto& [lineno, text] : read_list_lines(path, "feature-edge file")) {
+  for (const auto& [lineno, text] : lines) {
     std::istringstream in(text);
     std::string tok[3];
     int count = 0;
@@ -147,23 +153,46 @@ void print_summary(const SmoothOptions& o, const QualitySummary& before,
                  t.elements_left);
 }
 
-void run_smooth(const SmoothArgs& a, const OptionFlags& flags) {
+/// The report as JSON, to stdout for "-" (a failed write is an error), else to the file.
+void write_report(const std::string& path, const nlohmann::json& json) {
+  if (path == "-") {
+    std::cout << json.dump(2) << "\n";
+    std::cout.flush();
+    if (!std::cout) throw MeshError("--report -: cannot write to stdout");
+    return;
+  }
+  write_file_atomically(path, [&](std::ostream& out) { out << json.dump(2) << "\n"; });
+}
+
+void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags& output) {
+  // Everything that does not need the mesh is checked before it is read: a typo in an output
+  // name or an option must not cost a whole read and smoothing run.
   SmoothOptions o;
   o.keep_history = false;
   flags.apply(o);
+  if (const std::string error = validate(o); !error.empty()) throw MeshError(error);
+  check_output_path(a.out);
+  output.check(a.out);
+  if (!a.report.empty() && a.report != "-") check_writable_target(a.report);
+  const ListLines pin_lines =
+      a.pin_file.empty() ? ListLines{} : read_list_lines(a.pin_file, "pin file");
+  const ListLines feature_lines = a.feature_edges_file.empty()
+                                      ? ListLines{}
+                                      : read_list_lines(a.feature_edges_file, "feature-edge file");
 #ifdef _OPENMP
   if (a.threads > 0) omp_set_num_threads(a.threads);
 #endif
 
-  Mesh mesh = load_mesh_verbose(a.in);
+  ReadReport read;
+  Mesh mesh = load_mesh_verbose(a.in, &read);
   for (uint32_t id : o.boundary.pins)  // --pins (a pin file's ids are checked as it is read)
     if (id >= mesh.num_nodes())
       throw MeshError("--pins: node " + std::to_string(id) + " out of range (mesh has " +
                       std::to_string(mesh.num_nodes()) + " nodes)");
-  if (!a.pin_file.empty())
-    for (uint32_t id : read_pin_file(a.pin_file, mesh.num_nodes())) o.boundary.pins.push_back(id);
+  for (uint32_t id : pin_file_ids(a.pin_file, pin_lines, mesh.num_nodes()))
+    o.boundary.pins.push_back(id);
   if (!a.feature_edges_file.empty())
-    o.surface.feature_edges = read_feature_edges_file(a.feature_edges_file, mesh);
+    o.surface.feature_edges = feature_edge_ids(a.feature_edges_file, feature_lines, mesh);
   const Metric metric = o.metric;
   const QualityStats before = compute_quality_stats(mesh, metric);
   SmoothReport report;
@@ -205,6 +234,7 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags) {
   if (reorder) restore_positions(smoother.mesh(), order, user_mesh);
   const Mesh& result = reorder ? user_mesh : smoother.mesh();
   WriteOptions wo;
+  output.apply(read, wo);
   wo.element_quality =
       reorder ? elements_to_user(smoother.qualities(), order) : smoother.qualities();
   write_mesh(result, a.out, wo);
@@ -223,9 +253,7 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags) {
     report.worst = reorder
                        ? explain_worst_elements(result, movable_in_file(smoother, order), metric, 5)
                        : smoother.explain_worst(5);
-    std::ofstream f(a.report);
-    if (!f) throw MeshError(a.report + ": cannot write report");
-    f << smooth_report_json(report).dump(2) << "\n";
+    write_report(a.report, smooth_report_json(report));
   }
 
   print_summary(o, before.total, after.total, rep, smoother);
@@ -242,13 +270,14 @@ void setup(CLI::App& app) {
                   "file of 0-based node ids to keep fixed, one per line (added to --pins)");
   cmd->add_option("--feature-edges", a->feature_edges_file,
                   "surfaces: file of feature edges kept as lines, two 0-based node ids per line");
-  cmd->add_option("--report", a->report, "write a JSON report here");
+  cmd->add_option("--report", a->report, "write a JSON report here (- for stdout)");
   cmd->add_option("--threads", a->threads, "OpenMP threads (default: all; results identical)");
   cmd->add_option("--reorder", a->reorder,
                   "auto | on | off: smooth in a space-filling-curve numbering, output in the "
                   "file's (auto: from 100000 elements)")
       ->check(CLI::IsMember({"auto", "on", "off"}));
-  cmd->callback([a, flags] { run_smooth(*a, *flags); });
+  auto output = std::make_shared<OutputFlags>(cmd);
+  cmd->callback([a, flags, output] { run_smooth(*a, *flags, *output); });
 }
 
 RegisterCommand reg(setup);

@@ -1,0 +1,35 @@
+#include "app/cli/output_flags.h"
+
+#include "core/mesh/error.h"
+
+namespace ms::cli {
+
+OutputFlags::OutputFlags(CLI::App* cmd) {
+  auto* binary = cmd->add_flag("--binary", binary_,
+                               "binary output (PLY: little-endian; MSH: as Gmsh writes it); "
+                               "default: MSH as the input was, else ASCII");
+  cmd->add_flag("--ascii", ascii_, "text output, even when the MSH input was binary")
+      ->excludes(binary);
+  cmd->add_option("--msh-version", msh_version_,
+                  "MSH output version: 2.2 or 4.1 (default: the input's when it is MSH, else 4.1)")
+      ->check(CLI::IsMember({"2.2", "4.1", "22", "41"}));
+}
+
+void OutputFlags::check(const std::string& out) const {
+  const std::string ext = file_extension(out);
+  if (binary_ && !has_binary_encoding(ext))
+    throw MeshError("--binary: " + out + ": ." + ext + " has no binary form (.ply and .msh do)");
+  if (!msh_version_.empty() && ext != "msh")
+    throw MeshError("--msh-version: " + out + " is not an .msh file");
+}
+
+void OutputFlags::apply(const ReadReport& input, WriteOptions& options) const {
+  const bool from_msh = input.msh_version != 0;
+  options.binary = binary_ || (!ascii_ && from_msh && input.msh_binary);
+  if (!msh_version_.empty())
+    options.msh_version = msh_version_ == "2.2" || msh_version_ == "22" ? 22 : 41;
+  else if (from_msh)
+    options.msh_version = input.msh_version;
+}
+
+}  // namespace ms::cli

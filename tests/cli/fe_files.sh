@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# Finite-element files (issue 14): every output, extension, report path and option is checked
+# before the input is read; --report - is stdout; volume meshes are refused with exit 2; an MSH
+# comes back in its own version and encoding unless told otherwise, and the gmsh binary (when
+# installed) reads every one. Args: BIN_DIR SOURCE_DIR.
+set -euo pipefail
+BIN=$(cd "$1" && pwd)/meshsmooth
+DATA=$2/tests/data
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# A command that must exit 2 with one line on stderr matching a pattern.
+refused() {
+  local pattern=$1; shift
+  set +e
+  "$@" >"$T/out" 2>"$T/err"; local rc=$?
+  set -e
+  [ $rc -eq 2 ] && [ "$(wc -l < "$T/err")" -eq 1 ] && grep -q -- "$pattern" "$T/err" \
+    || fail "$*: exit $rc: $(cat "$T/err")"
+}
+
+# Fail fast: the input would fail to parse, yet each error names the output, report or option.
+printf 'this is not a mesh\n' > "$T/bad.obj"
+refused "^meshsmooth: /nonexistent/x.obj: cannot write: folder '/nonexistent'" \
+  "$BIN" smooth "$T/bad.obj" -o /nonexistent/x.obj
+refused "^meshsmooth: $T/x.xyz: unknown mesh format '.xyz'" "$BIN" smooth "$T/bad.obj" -o "$T/x.xyz"
+refused "^meshsmooth: $T: is a folder" "$BIN" smooth "$T/bad.obj" -o "$T"
+refused "^meshsmooth: /nonexistent/r.json: cannot write" \
+  "$BIN" smooth "$T/bad.obj" -o "$T/x.obj" --report /nonexistent/r.json
+refused "^meshsmooth: --binary: .*\.obj has no binary form" \
+  "$BIN" smooth "$T/bad.obj" -o "$T/x.obj" --binary
+refused "^meshsmooth: --msh-version: .*x.ply is not an .msh file" \
+  "$BIN" smooth "$T/bad.obj" -o "$T/x.ply" --msh-version 2.2
+refused "^meshsmooth: --cycles: " "$BIN" smooth "$T/bad.obj" -o "$T/x.obj" --cycles -1
+refused "^meshsmooth: $T/nopins.txt: cannot open pin file" \
+  "$BIN" smooth "$T/bad.obj" -o "$T/x.obj" --pin-file "$T/nopins.txt"
+refused "^meshsmooth: /nonexistent/x.ply: cannot write" "$BIN" convert "$T/bad.obj" /nonexistent/x.ply
+refused "^meshsmooth: /nonexistent/g.obj: cannot write" "$BIN" generate quad-grid -o /nonexistent/g.obj
+[ ! -e "$T/x.obj" ] || fail "an output was written by a refused run"
+# The input is still read, and named, once the outputs are fine.
+refused "^meshsmooth: $T/bad.obj" "$BIN" smooth "$T/bad.obj" -o "$T/x.obj"
+
+# --report - writes the JSON to stdout (and no file named '-'); the summary stays on stderr.
+"$BIN" generate quad-grid --size 64 -o "$T/g.obj" 2>/dev/null
+(cd "$T" && "$BIN" smooth g.obj -o s.obj --report - >"$T/report.json" 2>"$T/err") \
+  || fail "smooth --report -: $(cat "$T/err")"
+[ ! -e "$T/-" ] || fail "--report - wrote a file named -"
+python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert j["output"] == "s.obj", j["output"]' \
+  "$T/report.json" || fail "--report - did not print the report"
+grep -q "^meshsmooth: smooth" "$T/err" || fail "no summary on stderr"
+
+# Volume meshes: refused by smooth, stats and convert, naming the file and the count.
+for f in tet-box-gmsh22.msh tet-box-gmsh41-binary.msh tet-box.vtk; do
+  for cmd in "smooth $DATA/bad/$f -o $T/x.obj" "stats $DATA/bad/$f" "convert $DATA/bad/$f $T/x.obj"; do
+    refused "$f: has 100 3-D .*volume meshes are not supported yet (issue 19)" "$BIN" $cmd
+  done
+done
+
+# MSH version and encoding kept by smooth and convert, or chosen; gmsh reads each back.
+header() { sed -n 2p "$1" | tr -d '\r'; }
+for f in plate-gmsh22 plate-gmsh41 plate-gmsh22-binary plate-gmsh41-binary; do
+  want=$(header "$DATA/good/$f.msh")
+  "$BIN" smooth "$DATA/good/$f.msh" -o "$T/s.msh" 2>/dev/null || fail "smooth $f"
+  [ "$(header "$T/s.msh")" = "$want" ] || fail "smooth $f wrote '$(header "$T/s.msh")', not '$want'"
+  "$BIN" convert "$DATA/good/$f.msh" "$T/c.msh" 2>/dev/null || fail "convert $f"
+  [ "$(header "$T/c.msh")" = "$want" ] || fail "convert $f wrote '$(header "$T/c.msh")'"
+  for v in 2.2 4.1; do
+    for e in ascii binary; do
+      "$BIN" smooth "$DATA/good/$f.msh" -o "$T/o.msh" --msh-version $v --$e 2>/dev/null \
+        || fail "smooth $f --msh-version $v --$e"
+      want_e=$([ $e = binary ] && echo 1 || echo 0)
+      [ "$(header "$T/o.msh")" = "$v $want_e 8" ] || fail "$f $v $e: '$(header "$T/o.msh")'"
+      if command -v gmsh >/dev/null; then
+        gmsh "$T/o.msh" -save -format msh41 -o "$T/back.msh" -v 1 >/dev/null 2>&1 \
+          || fail "gmsh cannot read $f written as $v $e"
+        n=$("$BIN" stats "$T/back.msh" 2>/dev/null | head -1)
+        m=$("$BIN" stats "$T/o.msh" 2>/dev/null | head -1)
+        [ "${n#*: }" = "${m#*: }" ] || fail "$f $v $e through gmsh: $n vs $m"
+      fi
+    done
+  done
+done
+# From a non-MSH input: MSH 4.1 ASCII.
+"$BIN" convert "$T/g.obj" "$T/g.msh" 2>/dev/null
+[ "$(header "$T/g.msh")" = "4.1 0 8" ] || fail "obj -> msh: $(header "$T/g.msh")"
+echo "fe_files: ok"
