@@ -151,6 +151,12 @@ void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& o
   const Format* format = find_format(ext);
   if (!format) throw file_error(path, 0, unknown_format_message(ext) + " for writing");
   check_quality_size(mesh, options);
+  if (mesh.plane.rotated) {  // a planar mesh held in its plane's frame goes back where it was
+    Mesh world = mesh;
+    move_to_frame(world, MeshPlane{});
+    write_file_atomically(path, [&](std::ostream& out) { format->write(world, out, options); });
+    return;
+  }
   write_file_atomically(path, [&](std::ostream& out) { format->write(mesh, out, options); });
 }
 

@@ -173,6 +173,22 @@ void build_topology(Mesh& mesh) {
   if (mesh.pinned.size() != mesh.num_nodes()) mesh.pinned.assign(mesh.num_nodes(), 0);
 }
 
+std::vector<Vec3> world_points(const Mesh& mesh) {
+  if (!mesh.plane.rotated) return mesh.points;
+  std::vector<Vec3> world(mesh.points.size());
+  for (size_t i = 0; i < world.size(); ++i) world[i] = to_world(mesh.plane, mesh.points[i]);
+  return world;
+}
+
+void move_to_frame(Mesh& mesh, const MeshPlane& frame) {
+  const MeshPlane from = mesh.plane;
+  for (Vec3& p : mesh.points) {
+    const Vec3 world = from.rotated ? to_world(from, p) : p;
+    p = frame.rotated ? to_frame(frame, world) : world;
+  }
+  mesh.plane = frame;
+}
+
 double signed_area2(const Mesh& mesh, size_t e) {
   const uint32_t* v = mesh.element(e);
   int n = mesh.element_size(e);
@@ -259,9 +275,30 @@ ValidationReport validate_mesh(Mesh& mesh, const std::string& source) {
                          " in the same direction");
   }
 
-  // Planar when every z is equal: such a mesh is handled in 2D and oriented counter-clockwise.
+  // Planar when every node lies on one plane: such a mesh is handled in 2D and oriented
+  // counter-clockwise. All z equal is the common case and keeps the points as loaded, as does a
+  // mesh within the tolerance of a plane z = const (one node at z = 1e-12): the engine ignores z.
+  // Within the tolerance of a plane x or y = const the axes are only renamed (origin 0, unit axis
+  // vectors: exact both ways, so the mesh smooths bit for bit as in xy). Any other plane is
+  // moved into its own frame. A mesh validated again is first moved back.
+  if (mesh.plane.rotated) move_to_frame(mesh, MeshPlane{});
   bool planar = true;
   for (size_t i = 1; i < nn && planar; ++i) planar = mesh.points[i].z == mesh.points[0].z;
+  if (!planar) {
+    const PlaneFit fit = fit_plane(mesh.points);
+    planar = fit.planar;
+    if (fit.planar && fit.axis != 2) {
+      // The normal the elements face (their Newell normals, each relative to its own centroid,
+      // summed in element order), so that the mesh is counter-clockwise in the frame and no
+      // element is reversed; a mesh whose areas cancel keeps the fit's sign and is oriented below.
+      Vec3 facing{0, 0, 0};
+      for (size_t e = 0; e < ne; ++e) facing += newell_normal(mesh, e);
+      const Vec3 axis{fit.axis == 0 ? 1.0 : 0.0, fit.axis == 1 ? 1.0 : 0.0, 0.0};
+      const Vec3 normal = fit.axis >= 0 ? axis : fit.normal;
+      const Vec3 origin = fit.axis >= 0 ? Vec3{0, 0, 0} : fit.centroid;
+      move_to_frame(mesh, frame_of_plane(origin, dot(facing, normal) < 0 ? -normal : normal));
+    }
+  }
   mesh.dim = planar ? 2 : 3;
   if (planar) {
     // Areas in parallel, their total summed in element order, so that the orientation decision

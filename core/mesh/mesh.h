@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/mesh/geometry.h"
+#include "core/mesh/plane_fit.h"
 
 namespace ms {
 
@@ -16,6 +17,9 @@ constexpr int kMaxElementSize = 64;
 struct Mesh {
   /// 2 for a planar mesh (z is ignored and kept at its loaded value), 3 for a surface in space.
   int dim = 2;
+  /// A planar mesh off the xy plane holds its points in this frame of its plane (x, y along it, z
+  /// the distance off it, about 0); write_mesh() maps them back. Identity otherwise.
+  MeshPlane plane;
   std::vector<Vec3> points;
   /// Element e has nodes elem_nodes[elem_offsets[e] .. elem_offsets[e+1]), counter-clockwise for
   /// planar meshes after validation. elem_offsets always starts with 0.
@@ -64,10 +68,24 @@ void build_topology(Mesh& mesh);
 /// Checks a freshly read mesh and makes it ready for use: throws MeshError naming `source` and the
 /// element or node for index out of range, fewer than 3 or more than 64 nodes, repeated nodes,
 /// non-finite coordinates, non-manifold edges (used by more than two elements) and inconsistent
-/// orientation between neighbours. Detects planar meshes (all z equal), orients them
-/// counter-clockwise (flipping a consistently clockwise mesh), computes reference normals for
-/// surfaces, builds the topology, and reports unreferenced nodes.
+/// orientation between neighbours. Detects planar meshes (every node on one plane within
+/// PlaneFitOptions' tolerance, whatever the plane: a plane other than z = const is moved into
+/// its frame, mesh.plane, facing the elements so that they are counter-clockwise in it), orients
+/// them counter-clockwise (flipping a consistently clockwise mesh), computes reference normals
+/// for surfaces, builds the topology, and reports unreferenced nodes.
 ValidationReport validate_mesh(Mesh& mesh, const std::string& source);
+
+/// The points of `mesh` where they lie in space (mesh.plane undone): a copy, O(nodes).
+std::vector<Vec3> world_points(const Mesh& mesh);
+
+/// Holds the points of `mesh` in `frame` instead of mesh.plane (e.g. a result in the frame of the
+/// mesh it is compared with, whose centroid differs). O(nodes).
+void move_to_frame(Mesh& mesh, const MeshPlane& frame);
+
+/// The normal of the plane a planar mesh lies in, in world coordinates ((0, 0, 1) in xy).
+inline Vec3 plane_normal(const Mesh& mesh) {
+  return mesh.plane.normal;
+}
 
 /// Twice the signed area of a planar element (shoelace formula, xy only).
 double signed_area2(const Mesh& mesh, size_t e);

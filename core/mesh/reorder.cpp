@@ -90,6 +90,7 @@ Mesh apply_order(const Mesh& mesh, const Reordering& order) {
   const std::vector<uint32_t> node_new = renumbered_nodes(order);
   Mesh out;
   out.dim = mesh.dim;
+  out.plane = mesh.plane;
   out.points.resize(nn);
   for (size_t k = 0; k < nn; ++k) out.points[k] = mesh.points[order.node_user[k]];
   if (!mesh.node_tags.empty()) {

@@ -10,6 +10,7 @@
 
 #include "core/mesh/mesh.h"
 #include "core/quality/quality.h"
+#include "tests/support/test_meshes.h"
 
 using namespace ms;
 
@@ -360,7 +361,7 @@ Mesh lifted(const std::vector<Vec2>& p, double tilt, double spin, Vec3 offset) {
     ids.push_back(uint32_t(ids.size()));
   }
   m.add_element(ids.data(), int(ids.size()));
-  validate_mesh(m, "lifted");
+  ms::testing::validate_as_surface(m, "lifted");
   return m;
 }
 
@@ -415,7 +416,7 @@ TEST(Quality, DegenerateSurfaceElementIsZero) {
   Mesh m;
   m.points = {{0, 0, 0}, {1, 1, 1}, {3, 1, 2}};
   m.add_element({0, 1, 2});
-  validate_mesh(m, "t");
+  ms::testing::validate_as_surface(m, "t");
   m.points[2] = {2, 2, 2};
   for (Metric mt : kAllMetrics) EXPECT_EQ(element_quality(m, 0, mt), 0.0);
 }

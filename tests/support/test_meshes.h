@@ -10,6 +10,7 @@
 #include <map>
 #include <numeric>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -18,6 +19,23 @@
 #include "generate/generate.h"
 
 namespace ms::testing {
+
+/// validate_mesh(), keeping a flat mesh off the xy plane a surface in space (points where they
+/// are, reference normals from the elements): the surface engine's tests on flat meshes, which
+/// validation alone would make planar.
+inline ValidationReport validate_as_surface(Mesh& m, const std::string& source) {
+  const std::vector<Vec3> loaded = m.points;
+  const ValidationReport report = validate_mesh(m, source);
+  if (m.dim == 2) {
+    m.points = loaded;  // bit for bit: the frame's round trip rounds
+    m.plane = MeshPlane{};
+    m.dim = 3;
+    m.ref_normals.resize(m.num_elements());
+    for (size_t e = 0; e < m.num_elements(); ++e)
+      m.ref_normals[e] = normalized(newell_normal(m, e));
+  }
+  return report;
+}
 
 /// Which cells of a grid are cut into two triangles. The values are the `kind` indices the
 /// baseline tests loop over (GridCells(kind)).

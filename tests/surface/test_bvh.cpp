@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/surface/bvh.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms {
 namespace {
@@ -89,7 +90,7 @@ TEST(Bvh, FromMeshFansPolygons) {
   Mesh m;
   m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0.5}, {0, 1, 0.5}};
   m.add_element({0, 1, 2, 3});
-  validate_mesh(m, "quad");
+  testing::validate_as_surface(m, "quad");
   const TriangleBvh bvh = TriangleBvh::from_mesh(m);
   EXPECT_EQ(bvh.num_triangles(), 2u);
   EXPECT_NEAR(bvh.closest_point({0, 1, 0.5}).distance, 0.0, 1e-15);

@@ -6,6 +6,7 @@
 #include "core/mesh/error.h"
 #include "core/surface/surface_distance.h"
 #include "generate/generate_surface.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms {
 namespace {
@@ -23,7 +24,7 @@ Mesh tilted_square_grid(int n) {
       m.add_element({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
       m.add_element({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
     }
-  validate_mesh(m, "grid");
+  testing::validate_as_surface(m, "grid");
   return m;
 }
 

@@ -52,7 +52,7 @@ Mesh embedded(const Mesh& planar, const Rigid& g) {
   for (const Vec3& p : planar.points) m.points.push_back(g.apply(p));
   m.elem_offsets = planar.elem_offsets;
   m.elem_nodes = planar.elem_nodes;
-  validate_mesh(m, "embedded");
+  testing::validate_as_surface(m, "embedded");
   return m;
 }
 

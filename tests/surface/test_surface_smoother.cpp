@@ -35,7 +35,7 @@ TEST(SurfaceSmoother, PlanarMeshInSpaceMatchesPlanarSmoother) {
     for (const Vec3& p : planar.points) surface.points.push_back(place(p));
     surface.elem_offsets = planar.elem_offsets;
     surface.elem_nodes = planar.elem_nodes;
-    validate_mesh(surface, "placed");
+    testing::validate_as_surface(surface, "placed");
     ASSERT_EQ(surface.dim, 3);
     SmoothOptions o;
     o.passes.finish = o.passes.polish = false;  // planar-only passes

@@ -16,6 +16,7 @@
 #include "core/surface/sso_surface.h"
 #include "core/surface/tangential_laplace.h"
 #include "generate/generate_surface.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms {
 namespace {
@@ -172,7 +173,7 @@ TEST(TangentialLaplace, FreeNodeOfASymmetricFlatFanGoesToItsCentre) {
     fan.elem_nodes.insert(fan.elem_nodes.end(), {0, 1 + k, 1 + (k + 1) % 6});
     fan.elem_offsets.push_back(uint32_t(fan.elem_nodes.size()));
   }
-  validate_mesh(fan, "fan");
+  testing::validate_as_surface(fan, "fan");
   ASSERT_EQ(fan.dim, 3);
   Smoother smoother(fan, laplace_options());
   smoother.step();
@@ -193,7 +194,7 @@ TEST(TangentialLaplace, GuardKeepsTheMeanOfADartFanFromFlipping) {
     fan.elem_nodes.insert(fan.elem_nodes.end(), {0, 1 + k, 1 + (k + 1) % 8});
     fan.elem_offsets.push_back(uint32_t(fan.elem_nodes.size()));
   }
-  validate_mesh(fan, "dart");
+  testing::validate_as_surface(fan, "dart");
   ASSERT_EQ(count_invalid_surface_elements(fan), 0u);
   for (bool guard : {false, true}) {
     SmoothOptions o = laplace_options();
