@@ -39,7 +39,10 @@ void setup(CLI::App& app) {
       ->check(CLI::Range(1e-4, 10.0));
   cmd->callback([args] {
     const Mesh original = load_mesh_verbose(args->original);
-    const Mesh result = load_mesh_verbose(args->result);
+    Mesh result = load_mesh_verbose(args->result);
+    // A planar mesh off the xy plane is held in its plane's frame, centred on its own nodes:
+    // the result is measured in the original's frame.
+    move_to_frame(result, original.plane);
     SurfaceDistanceOptions options;
     options.spacing_fraction = args->spacing;
     const SurfaceDistance d = surface_distance(original, result, options);

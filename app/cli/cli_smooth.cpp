@@ -119,7 +119,19 @@ std::vector<uint8_t> movable_in_file(const Smoother& smoother, const Reordering&
   return movable;
 }
 
-/// The summary line on stderr: before -> after, cycles, time, untangling, where the cycles ran.
+/// Which path the mesh took: "planar (plane normal NX NY NZ)" or "surface".
+std::string path_label(const Mesh& mesh) {
+  if (mesh.dim == 3) return "surface";
+  const Vec3 n = plane_normal(mesh);
+  char text[96];
+  // + 0.0 prints -0 as 0.
+  std::snprintf(text, sizeof text, "planar (plane normal %.6g %.6g %.6g)", n.x + 0.0, n.y + 0.0,
+                n.z + 0.0);
+  return text;
+}
+
+/// The summary line on stderr: before -> after, cycles, time, untangling, where the cycles ran,
+/// the path taken.
 void print_summary(const SmoothOptions& o, const QualitySummary& before,
                    const QualitySummary& after, const RunReport& rep, const Smoother& smoother) {
   std::string tangle;
@@ -136,10 +148,10 @@ void print_summary(const SmoothOptions& o, const QualitySummary& before,
       o.method == SmoothMethod::Sso ? std::string(", ") + variant_name(o.sso.variant) : "";
   std::fprintf(stderr,
                "meshsmooth: smooth (%s%s): mean %.4f -> %.4f, min %.4f -> %.4f, invalid %zu -> "
-               "%zu, %zu cycles%s, %.2f s%s\n",
+               "%zu, %zu cycles%s, %.2f s%s, %s\n",
                method_name(o.method), variant.c_str(), before.mean, after.mean, before.min,
                after.min, rep.initial_invalid, rep.invalid_after, rep.cycles.size(), where.c_str(),
-               rep.seconds, tangle.c_str());
+               rep.seconds, tangle.c_str(), path_label(smoother.mesh()).c_str());
   const ToleranceReport& t = rep.tolerance;
   if (t.ran && t.elements_over > 0)
     std::fprintf(stderr,
@@ -250,6 +262,8 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
     report.device_kind = cycle_device_name(o.device);
     if (o.device != CycleDevice::Cpu) report.device = &smoother.device_status();
     report.reordered = reorder;
+    report.planar = result.dim == 2;
+    report.plane_normal = plane_normal(result);
     report.worst = reorder
                        ? explain_worst_elements(result, movable_in_file(smoother, order), metric, 5)
                        : smoother.explain_worst(5);

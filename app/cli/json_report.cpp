@@ -142,6 +142,9 @@ nlohmann::json smooth_report_json(const SmoothReport& r) {
   j["cycles"] = cycles;
   j["device"] = {{"kind", r.device_kind}};
   j["reordered"] = r.reordered;
+  j["path"] = r.planar ? "planar" : "surface";
+  if (r.planar)  // + 0.0 writes -0 as 0
+    j["plane_normal"] = {r.plane_normal.x + 0.0, r.plane_normal.y + 0.0, r.plane_normal.z + 0.0};
   if (r.device) {
     const DeviceStatus& d = *r.device;
     j["device"].update({{"name", d.backend},

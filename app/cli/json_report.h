@@ -40,11 +40,13 @@ struct SmoothReport {
   const DeviceStatus* device = nullptr;  ///< where the cycles ran; null for device cpu
   bool reordered = false;
   std::vector<WorstElement> worst;  ///< explained, in the file's numbering
+  bool planar = true;               ///< the path taken: planar SSO or the surface's
+  Vec3 plane_normal{0, 0, 1};       ///< planar: the normal of the mesh's plane, in space
 };
 
 /// {"input", "output", "options", "before", "after", "before_both_metrics",
-///  "after_both_metrics", "cycles": [...], "device", "reordered", "run", "finish", "polish",
-///  "worst": [...]}.
+///  "after_both_metrics", "cycles": [...], "device", "reordered", "path" ("planar" or "surface"),
+///  "plane_normal" ([x, y, z], planar only), "run", "finish", "polish", "worst": [...]}.
 nlohmann::json smooth_report_json(const SmoothReport& report);
 
 }  // namespace ms::cli

@@ -2,7 +2,7 @@
 # Finite-element files (issue 14): every output, extension, report path and option is checked
 # before the input is read; --report - is stdout; volume meshes are refused with exit 2; an MSH
 # comes back in its own version and encoding unless told otherwise, and the gmsh binary (when
-# installed) reads every one. Args: BIN_DIR SOURCE_DIR.
+# installed) reads every one; a planar mesh in any plane is planar. Args: BIN_DIR SOURCE_DIR.
 set -euo pipefail
 BIN=$(cd "$1" && pwd)/meshsmooth
 DATA=$2/tests/data
@@ -84,4 +84,65 @@ done
 # From a non-MSH input: MSH 4.1 ASCII.
 "$BIN" convert "$T/g.obj" "$T/g.msh" 2>/dev/null
 [ "$(header "$T/g.msh")" = "4.1 0 8" ] || fail "obj -> msh: $(header "$T/g.msh")"
+# Planar by the best-fit plane: the plate in the xz plane, with one node at z = 1e-12 and in a
+# general plane smooths as in xy (rotated back), and the summary and report say which path.
+"$BIN" generate plate --size 600 -o "$T/p.off" 2>/dev/null
+python3 - "$T" <<'PY'
+import math, sys
+t = sys.argv[1]
+lines = open(t + "/p.off").read().split("\n")
+nv = int(lines[1].split()[0])
+axis = [1 / math.sqrt(14), 2 / math.sqrt(14), 3 / math.sqrt(14)]
+def general(p):  # 0.7 rad about (1, 2, 3), then a shift
+    c, s = math.cos(0.7), math.sin(0.7)
+    d = sum(a * v for a, v in zip(axis, p))
+    cr = (axis[1] * p[2] - axis[2] * p[1], axis[2] * p[0] - axis[0] * p[2], axis[0] * p[1] - axis[1] * p[0])
+    return [p[i] * c + cr[i] * s + axis[i] * d * (1 - c) + (3, -2, 5)[i] for i in range(3)]
+moves = {"xz": lambda p, i: (p[0], 0.0, p[1]),
+         "eps": lambda p, i: (p[0], p[1], 1e-12 if i == 7 else p[2]),
+         "gen": lambda p, i: general(p),
+         "bent": lambda p, i: (p[0], p[1], 0.01 * p[0] * p[0])}
+for name, move in moves.items():
+    out = lines[:2]
+    for i in range(nv):
+        out.append(" ".join(repr(v) for v in move(tuple(map(float, lines[2 + i].split())), i)))
+    open("%s/p-%s.off" % (t, name), "w").write("\n".join(out + lines[2 + nv:]))
+PY
+check_plane() {  # NAME OPTIONS...: smooth p.off and p-NAME.off, compare the nodes
+  local name=$1; shift
+  "$BIN" smooth "$T/p.off" -o "$T/s.off" "$@" 2>/dev/null
+  "$BIN" smooth "$T/p-$name.off" -o "$T/s-$name.off" --report "$T/r-$name.json" "$@" 2>"$T/err" \
+    || fail "smooth p-$name: $(cat "$T/err")"
+  python3 - "$T" "$name" <<'PY' || fail "plane $name: $(cat "$T/err")"
+import json, math, re, sys
+t, name = sys.argv[1], sys.argv[2]
+def nodes(f):
+    lines = open(f).read().split("\n")
+    return [tuple(map(float, lines[2 + i].split())) for i in range(int(lines[1].split()[0]))]
+err = open(t + "/err").read()
+report = json.load(open("%s/r-%s.json" % (t, name)))
+if name == "bent":
+    assert re.search(r", surface\n", err) and report["path"] == "surface", (err, report["path"])
+    sys.exit(0)
+assert report["path"] == "planar", report["path"]
+n = report["plane_normal"]
+assert re.search(r"planar \(plane normal %.6g %.6g %.6g\)" % tuple(n), err), (err, n)
+xy, got = nodes(t + "/s.off"), nodes("%s/s-%s.off" % (t, name))
+axis = [1 / math.sqrt(14), 2 / math.sqrt(14), 3 / math.sqrt(14)]
+def general(p):
+    c, s = math.cos(0.7), math.sin(0.7)
+    d = sum(a * v for a, v in zip(axis, p))
+    cr = (axis[1] * p[2] - axis[2] * p[1], axis[2] * p[0] - axis[0] * p[2], axis[0] * p[1] - axis[1] * p[0])
+    return [p[i] * c + cr[i] * s + axis[i] * d * (1 - c) + (3, -2, 5)[i] for i in range(3)]
+want = {"xz": lambda p, i: (p[0], 0.0, p[1]), "eps": lambda p, i: (p[0], p[1], 1e-12 if i == 7 else p[2]),
+        "gen": lambda p, i: general(p)}[name]
+worst = max(max(abs(a - b) for a, b in zip(want(p, i), q)) for i, (p, q) in enumerate(zip(xy, got)))
+assert worst <= 1e-9, worst
+PY
+}
+check_plane xz
+check_plane eps
+# The finish pass searches along the plane's axes: a general plane matches with the cycles only.
+check_plane gen --no-finish --no-polish
+check_plane bent
 echo "fe_files: ok"
