@@ -14,8 +14,10 @@
 #include "app/cli/commands.h"
 #include "app/cli/json_report.h"
 #include "app/cli/option_flags.h"
+#include "app/cli/output_flags.h"
 #include "app/cli/progress.h"
 #include "core/io/node_attributes.h"
+#include "core/io/atomic_file.h"
 #include "core/mesh/error.h"
 #include "core/mesh/reorder.h"
 #include "core/quality/stats.h"
@@ -66,10 +68,13 @@ uint32_t parse_node_id(const std::string& path, long long lineno, const std::str
   return uint32_t(id);
 }
 
-/// Node ids from a pin file: one 0-based id per line.
-std::vector<uint32_t> read_pin_file(const std::string& path, size_t num_nodes) {
+using ListLines = std::vector<std::pair<long long, std::string>>;
+
+/// Node ids from the lines of a pin file: one 0-based id per line.
+std::vector<uint32_t> pin_file_ids(const std::string& path, const ListLines& lines,
+                                   size_t num_nodes) {
   std::vector<uint32_t> ids;
-  for (const auto& [lineno, text] : read_list_lines(path, "pin file"))
+  for (const auto& [lineno, text] : lines)
     ids.push_back(parse_node_id(path, lineno, text, num_nodes, "0-based, one per line"));
   return ids;
 }
@@ -86,11 +91,12 @@ bool is_mesh_edge(const Mesh& mesh, uint32_t a, uint32_t b) {
   return false;
 }
 
-/// Feature edges from a file: two 0-based node ids per line (an edge of the mesh). Returned
-/// flattened, as SurfaceOptions::feature_edges.
-std::vector<uint32_t> read_feature_edges_file(const std::string& path, const Mesh& mesh) {
+/// Feature edges from the lines of a file: two 0-based node ids per line (an edge of the mesh).
+/// Returned flattened, as SurfaceOptions::feature_edges.
+std::vector<uint32_t> feature_edge_ids(const std::string& path, const ListLines& lines,
+                                       const Mesh& mesh) {
   std::vector<uint32_t> ids;
-  for (const auto& [lineno, text] : read_list_lines(path, "feature-edge file")) {
+  for (const auto& [lineno, text] : lines) {
     std::istringstream in(text);
     std::string tok[3];
     int count = 0;
@@ -114,7 +120,19 @@ std::vector<uint8_t> movable_in_file(const Smoother& smoother, const Reordering&
   return movable;
 }
 
-/// The summary line on stderr: before -> after, cycles, time, untangling, where the cycles ran.
+/// Which path the mesh took: "planar (plane normal NX NY NZ)" or "surface".
+std::string path_label(const Mesh& mesh) {
+  if (mesh.dim == 3) return "surface";
+  const Vec3 n = plane_normal(mesh);
+  char text[96];
+  // + 0.0 prints -0 as 0.
+  std::snprintf(text, sizeof text, "planar (plane normal %.6g %.6g %.6g)", n.x + 0.0, n.y + 0.0,
+                n.z + 0.0);
+  return text;
+}
+
+/// The summary line on stderr: before -> after, cycles, time, untangling, where the cycles ran,
+/// the path taken.
 void print_summary(const SmoothOptions& o, const QualitySummary& before,
                    const QualitySummary& after, const RunReport& rep, const Smoother& smoother) {
   std::string tangle;
@@ -131,10 +149,10 @@ void print_summary(const SmoothOptions& o, const QualitySummary& before,
       o.method == SmoothMethod::Sso ? std::string(", ") + variant_name(o.sso.variant) : "";
   std::fprintf(stderr,
                "meshsmooth: smooth (%s%s): mean %.4f -> %.4f, min %.4f -> %.4f, invalid %zu -> "
-               "%zu, %zu cycles%s, %.2f s%s\n",
+               "%zu, %zu cycles%s, %.2f s%s, %s\n",
                method_name(o.method), variant.c_str(), before.mean, after.mean, before.min,
                after.min, rep.initial_invalid, rep.invalid_after, rep.cycles.size(), where.c_str(),
-               rep.seconds, tangle.c_str());
+               rep.seconds, tangle.c_str(), path_label(smoother.mesh()).c_str());
   const ToleranceReport& t = rep.tolerance;
   if (t.ran && t.elements_over > 0)
     std::fprintf(stderr,
@@ -148,10 +166,32 @@ void print_summary(const SmoothOptions& o, const QualitySummary& before,
                  t.elements_left);
 }
 
-void run_smooth(const SmoothArgs& a, const OptionFlags& flags) {
+/// The report as JSON, to stdout for "-" (a failed write is an error), else to the file.
+void write_report(const std::string& path, const nlohmann::json& json) {
+  if (path == "-") {
+    std::cout << json.dump(2) << "\n";
+    std::cout.flush();
+    if (!std::cout) throw MeshError("--report -: cannot write to stdout");
+    return;
+  }
+  write_file_atomically(path, [&](std::ostream& out) { out << json.dump(2) << "\n"; });
+}
+
+void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags& output) {
+  // Everything that does not need the mesh is checked before it is read: a typo in an output
+  // name or an option must not cost a whole read and smoothing run.
   SmoothOptions o;
   o.keep_history = false;
   flags.apply(o);
+  if (const std::string error = validate(o); !error.empty()) throw MeshError(error);
+  check_output_path(a.out);
+  output.check(a.out);
+  if (!a.report.empty() && a.report != "-") check_writable_target(a.report);
+  const ListLines pin_lines =
+      a.pin_file.empty() ? ListLines{} : read_list_lines(a.pin_file, "pin file");
+  const ListLines feature_lines = a.feature_edges_file.empty()
+                                      ? ListLines{}
+                                      : read_list_lines(a.feature_edges_file, "feature-edge file");
 #ifdef _OPENMP
   if (a.threads > 0) omp_set_num_threads(a.threads);
 #endif
@@ -165,10 +205,10 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags) {
     if (id >= mesh.num_nodes())
       throw MeshError("--pins: node " + std::to_string(id) + " out of range (mesh has " +
                       std::to_string(mesh.num_nodes()) + " nodes)");
-  if (!a.pin_file.empty())
-    for (uint32_t id : read_pin_file(a.pin_file, mesh.num_nodes())) o.boundary.pins.push_back(id);
+  for (uint32_t id : pin_file_ids(a.pin_file, pin_lines, mesh.num_nodes()))
+    o.boundary.pins.push_back(id);
   if (!a.feature_edges_file.empty())
-    o.surface.feature_edges = read_feature_edges_file(a.feature_edges_file, mesh);
+    o.surface.feature_edges = feature_edge_ids(a.feature_edges_file, feature_lines, mesh);
   const Metric metric = o.metric;
   const QualityStats before = compute_quality_stats(mesh, metric);
   SmoothReport report;
@@ -217,9 +257,9 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags) {
                        : reorder              ? user_mesh
                                               : smoother.mesh();
   WriteOptions wo;
+  output.apply(read, wo);
   wo.element_quality =
       reorder ? elements_to_user(smoother.qualities(), order) : smoother.qualities();
-  wo.big_endian = read.big_endian;  // a big-endian PLY comes back big-endian
   write_mesh(result, a.out, wo);
 
   const QualityStats after = compute_quality_stats(result, metric);
@@ -233,12 +273,12 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags) {
     report.device_kind = cycle_device_name(o.device);
     if (o.device != CycleDevice::Cpu) report.device = &smoother.device_status();
     report.reordered = reorder;
+    report.planar = result.dim == 2;
+    report.plane_normal = plane_normal(result);
     report.worst = reorder
                        ? explain_worst_elements(result, movable_in_file(smoother, order), metric, 5)
                        : smoother.explain_worst(5);
-    std::ofstream f(a.report);
-    if (!f) throw MeshError(a.report + ": cannot write report");
-    f << smooth_report_json(report).dump(2) << "\n";
+    write_report(a.report, smooth_report_json(report));
   }
 
   print_summary(o, before.total, after.total, rep, smoother);
@@ -255,13 +295,14 @@ void setup(CLI::App& app) {
                   "file of 0-based node ids to keep fixed, one per line (added to --pins)");
   cmd->add_option("--feature-edges", a->feature_edges_file,
                   "surfaces: file of feature edges kept as lines, two 0-based node ids per line");
-  cmd->add_option("--report", a->report, "write a JSON report here");
+  cmd->add_option("--report", a->report, "write a JSON report here (- for stdout)");
   cmd->add_option("--threads", a->threads, "OpenMP threads (default: all; results identical)");
   cmd->add_option("--reorder", a->reorder,
                   "auto | on | off: smooth in a space-filling-curve numbering, output in the "
                   "file's (auto: from 100000 elements)")
       ->check(CLI::IsMember({"auto", "on", "off"}));
-  cmd->callback([a, flags] { run_smooth(*a, *flags); });
+  auto output = std::make_shared<OutputFlags>(cmd);
+  cmd->callback([a, flags, output] { run_smooth(*a, *flags, *output); });
 }
 
 RegisterCommand reg(setup);
