@@ -304,3 +304,32 @@ TEST(IoAttributes, MovedNodesGetFreshNormalsAndOthersKeepTheFilesBitForBit) {
   EXPECT_NEAR(std::fabs(dot(n, sum)) / norm(sum), 1.0, 1e-15);  // along the fresh normal
   EXPECT_GT(dot(n, file_normals[moved]), 0.0);                  // in the file's sense
 }
+
+// A planar mesh in a tilted plane is held in its plane's frame: its file normals turn with it and
+// come back, written, as they were loaded (up to the rotation's rounding).
+TEST(IoAttributes, NormalsOfAPlanarMeshInATiltedPlaneComeBackAsLoaded) {
+  Mesh m;
+  const Vec3 u = normalized(Vec3{1, 2, 2}), w = normalized(cross(u, Vec3{0, 0, 1}));
+  const Vec3 n = normalized(cross(u, w));
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) m.points.push_back(Vec3{5, 1, -2} + double(i) * u + double(j) * w);
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const uint32_t a = uint32_t(3 * j + i);
+      m.elem_nodes.insert(m.elem_nodes.end(), {a, a + 1, a + 4, a + 3});
+      m.elem_offsets.push_back(uint32_t(m.elem_nodes.size()));
+    }
+  for (size_t i = 0; i < m.num_nodes(); ++i)
+    m.node_normals.push_back(normalized(n + 0.1 * double(i) * u));  // distinct, off the normal
+  const std::vector<Vec3> loaded = m.node_normals;
+  validate_mesh(m, "tilted");
+  ASSERT_TRUE(m.plane.rotated);
+  EXPECT_NEAR(std::fabs(m.node_normals[0].z), 1.0, 1e-12);  // the plane's normal, in its frame
+  const std::string path = ::testing::TempDir() + "/tilted.ply";
+  write_mesh(m, path);
+  Mesh back = read_mesh(path);  // validated, so held in its frame again: back to the world
+  move_to_frame(back, MeshPlane{});
+  ASSERT_EQ(back.node_normals.size(), loaded.size());
+  for (size_t i = 0; i < loaded.size(); ++i)
+    EXPECT_LT(norm(back.node_normals[i] - loaded[i]), 1e-14) << i;
+}
