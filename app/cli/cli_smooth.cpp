@@ -1,11 +1,14 @@
 // meshsmooth smooth IN -o OUT: smooth a planar mesh with SSO (default) or a baseline, optionally
 // writing a JSON report (options, before/after statistics in the `stats` schema, one entry per
 // cycle, the finish pass, the worst elements explained).
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <thread>
 #include <utility>
 #ifdef _OPENMP
 #include <omp.h>
@@ -187,6 +190,13 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
   check_output_path(a.out);
   output.check(a.out);
   if (!a.report.empty() && a.report != "-") check_writable_target(a.report);
+  // More threads than this only oversubscribe the cores, and OpenMP crashes or runs out of memory
+  // making millions of them.
+  const int max_threads = 4 * int(std::max(1u, std::thread::hardware_concurrency()));
+  if (a.threads < 0 || a.threads > max_threads)
+    throw MeshError("--threads: " + std::to_string(a.threads) + " is outside [0, " +
+                    std::to_string(max_threads) + "] (0: all; at most 4 x the " +
+                    std::to_string(max_threads / 4) + " hardware threads)");
   const ListLines pin_lines =
       a.pin_file.empty() ? ListLines{} : read_list_lines(a.pin_file, "pin file");
   const ListLines feature_lines = a.feature_edges_file.empty()

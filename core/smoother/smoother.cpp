@@ -269,7 +269,9 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
   rep.initial_invalid = count_invalid_elements(mesh_);
   rep.was_tangled = rep.initial_invalid > 0;
   run_cycles(eff, rep, progress, cancel);
-  run_passes(eff, rep);
+  // No cycles asked for, none run: the mesh stays as it is (the passes would move it, and a user
+  // who says --cycles 0 measures the input).
+  if (eff.stop.cycles > 0) run_passes(eff, rep);
   {
     positions_changed();
     SmootherState s = state(eff);

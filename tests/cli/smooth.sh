@@ -46,7 +46,8 @@ set +e
 set -e
 [ $rc -eq 2 ] || fail "bad method: exit $rc"
 # A value outside an option's bounds: exit 2, one line naming the flag and the bounds.
-for bad in "--cycles -3" "--stretch nan" "--max-deviation 11" "--relax-rho 0.03,2"; do
+for bad in "--cycles -3" "--stretch nan" "--max-deviation 11" "--relax-rho 0.03,2" \
+  "--threads 100000" "--threads 2147483647" "--threads -1"; do
   set +e
   "$BIN" smooth "$T/in.off" -o "$T/x.off" $bad 2>"$T/err"; rc=$?
   set -e

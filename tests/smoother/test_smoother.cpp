@@ -61,6 +61,24 @@ bool same_bits(const Vec3& a, const Vec3& b) {
   return std::memcmp(&a, &b, sizeof(Vec3)) == 0;
 }
 
+// --cycles 0 measures the input: no cycle, no pass, every position bit-identical, planar and
+// surface alike (the passes used to run and move most nodes).
+TEST(SmootherSso, ZeroCyclesLeaveEveryNodeWhereItWas) {
+  std::vector<Mesh> meshes = property_meshes();
+  meshes.push_back(
+      read_mesh(std::string(MESHSMOOTH_SOURCE_DIR) + "/assets/bunny.obj"));  // a surface
+  for (const Mesh& m : meshes) {
+    SmoothOptions o;
+    o.stop.cycles = 0;
+    Smoother smoother(m, o);
+    const RunReport r = smoother.run();
+    EXPECT_TRUE(r.cycles.empty());
+    ASSERT_EQ(smoother.mesh().points.size(), m.points.size());
+    for (size_t i = 0; i < m.points.size(); ++i)
+      ASSERT_TRUE(same_bits(smoother.mesh().points[i], m.points[i])) << "node " << i;
+  }
+}
+
 TEST(SmootherSso, FixedBoundaryAndPinnedNodesAreBitIdentical) {
   std::mt19937 rng(5);
   for (const Mesh& m : property_meshes())
