@@ -12,6 +12,7 @@
 #include <utility>
 #ifdef _OPENMP
 #include <omp.h>
+#include <sys/stat.h>
 #endif
 
 #include "app/cli/commands.h"
@@ -40,6 +41,9 @@ struct SmoothArgs {
 /// surrounding blanks are dropped, blank lines skipped. Each with its 1-based line number.
 std::vector<std::pair<long long, std::string>> read_list_lines(const std::string& path,
                                                                const char* what) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw file_error(path, 0, std::string("is not a regular file, so not a ") + what);
   std::ifstream f(path);
   if (!f) throw file_error(path, 0, std::string("cannot open ") + what);
   std::vector<std::pair<long long, std::string>> lines;

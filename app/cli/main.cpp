@@ -47,5 +47,12 @@ int main(int argc, char** argv) {
     std::cerr << "meshsmooth: internal error: " << e.what() << "\n";
     return 1;
   }
+  // What went to standard output (stats --json, --report -) must have arrived: a full disk or a
+  // closed pipe is an error, not a success.
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::cerr << "meshsmooth: writing to standard output failed\n";
+    return 1;
+  }
   return 0;
 }

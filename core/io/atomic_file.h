@@ -8,7 +8,10 @@ namespace ms {
 
 /// Calls `write` on a stream to a temporary file next to `path`, flushes and closes it, then
 /// renames it over `path`. On any failure (exception from `write`, I/O error) the temporary file is
-/// removed, `path` is untouched, and MeshError is thrown naming the path.
+/// removed, `path` is untouched, and MeshError is thrown naming the path. A symbolic link is
+/// written through (its target replaced, the link kept); an existing file keeps its permissions;
+/// a device, pipe or socket (/dev/null, /dev/stdout, a fifo) is written into in place, never
+/// replaced.
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write);
 

@@ -82,6 +82,8 @@ std::string read_whole_file(const std::string& path) {
   if (::stat(path.c_str(), &st) != 0)
     throw file_error(path, 0, std::string("cannot open file: ") + std::strerror(errno));
   if (S_ISDIR(st.st_mode)) throw file_error(path, 0, "is a directory, not a mesh file");
+  // A device or pipe has no size to cap the read by (/dev/zero would fill the memory).
+  if (!S_ISREG(st.st_mode)) throw file_error(path, 0, "is not a regular file (a device or pipe?)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw file_error(path, 0, std::string("cannot open file: ") + std::strerror(errno));
   std::string data;
@@ -95,7 +97,7 @@ std::string read_whole_file(const std::string& path) {
     in.read(data.data(), size);
     if (in.gcount() != size) throw file_error(path, 0, "read error");
   } else {
-    // Not seekable (a pipe): read until the end.
+    // Empty, or a size the system does not report (as files in /proc): read to the end.
     in.clear();
     data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }

@@ -125,6 +125,21 @@ expect_exit2 "zero bins" "--bins" stats "$tmp/mesh.off" --bins 0
 expect_exit2 "non-numeric bins" "--bins" stats "$tmp/mesh.off" --bins many
 expect_exit2 "unknown option" "--colour" stats "$tmp/mesh.off" --colour
 
+# Output that cannot be written is an error, not a success: stdout on a full device (a redirect,
+# so the device itself is never at risk), and a device, pipe or folder is not read as a mesh.
+if [ -w /dev/full ]; then
+  "$cli" stats "$tmp/mesh.off" --json > /dev/full 2> "$tmp/err"; rc=$?
+  [ $rc -ne 0 ] && grep -q "standard output" "$tmp/err" || fail "stats > /dev/full: exit $rc"
+fi
+ln -s /dev/zero "$tmp/zero.obj"
+timeout 20 "$cli" stats "$tmp/zero.obj" 2> "$tmp/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "zero.obj: is not a regular file" "$tmp/err" || fail "/dev/zero: exit $rc"
+mkdir "$tmp/folder.obj"
+"$cli" stats "$tmp/folder.obj" 2> "$tmp/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "folder.obj" "$tmp/err" || fail "folder: exit $rc"
+"$cli" smooth "$tmp/mesh.off" -o "$tmp/o.off" --pin-file "$tmp/folder.obj" 2> "$tmp/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "not a pin file" "$tmp/err" || fail "folder as pin file: exit $rc"
+
 if [ "$failures" -ne 0 ]; then
   echo "stats.sh: $failures failure(s)" >&2
   exit 1

@@ -1,7 +1,9 @@
 // Round trips through every format: read(write(m)) keeps connectivity, tags and coordinates.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
+#include <thread>
 
 #include "core/io/atomic_file.h"
 #include "core/io/detail/formats.h"
@@ -185,6 +187,41 @@ TEST(IoAtomicWrite, FailingWriteLeavesTargetIntact) {
     ++files;
   }
   EXPECT_EQ(files, 2u);  // keep.obj and keep.msh
+}
+
+// Writing never replaces what the target stands for: a symbolic link keeps being a link (its
+// target, existing or not, gets the file), an existing file keeps its permissions, a device or
+// pipe is written into (renaming over /dev/full replaced the device node), and reading a device,
+// a pipe or a folder is refused by name.
+TEST(IoAtomicWrite, LinksModesAndDevicesAreKept) {
+  TempDir dir;
+  const std::string target = dir.file("target.obj"), link = dir.file("link.obj");
+  std::filesystem::create_symlink("target.obj", link);  // dangling, relative
+  write_mesh(quad_grid(1, 1), link);
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_TRUE(std::filesystem::is_regular_file(target));
+  std::filesystem::permissions(target, std::filesystem::perms(0640));
+  write_mesh(quad_grid(2, 1), link);
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_EQ(std::filesystem::status(target).permissions(), std::filesystem::perms(0640));
+  EXPECT_EQ(read_mesh(target).num_elements(), 2u);
+  // A pipe stands for a device here (a test must not risk /dev itself): written into, kept.
+  const std::string fifo = dir.file("pipe.obj");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string drained;
+  std::thread reader([&] { drained = read_text(fifo); });
+  write_file_atomically(fifo, [](std::ostream& out) { out << "through the pipe"; });
+  reader.join();
+  EXPECT_EQ(drained, "through the pipe");
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+  EXPECT_THROW(read_mesh(fifo), MeshError);  // no size to cap the read by
+  EXPECT_THROW(read_mesh(dir.path()), MeshError);
+  size_t files = 0;  // no temporary file left: target.obj, link.obj, pipe.obj
+  for (auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    (void)entry;
+    ++files;
+  }
+  EXPECT_LE(files, 3u);
 }
 
 TEST(IoFormats, ExtensionIsCaseInsensitiveAndUnknownIsRejected) {
