@@ -1,10 +1,12 @@
 // meshsmooth: the command-line tool. Exit codes: 0 success, 2 bad input (the message names the
 // file and line or element), 1 internal error.
 
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
 #include "app/cli/commands.h"
+#include "core/io/atomic_file.h"
 #include "core/mesh/error.h"
 
 namespace ms::cli {
@@ -22,9 +24,19 @@ Mesh load_mesh_verbose(const std::string& path, ReadReport* report) {
   return mesh;
 }
 
+// An interrupted write leaves no temporary file behind; then the signal ends the process as it
+// would have.
+void on_interrupt(int sig) {
+  remove_pending_temporary();
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
 }  // namespace ms::cli
 
 int main(int argc, char** argv) {
+  std::signal(SIGINT, ms::cli::on_interrupt);
+  std::signal(SIGTERM, ms::cli::on_interrupt);
   CLI::App app{"meshsmooth: mesh quality statistics and SSO smoothing"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "meshsmooth 0.1.0");

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -48,7 +49,21 @@ void write_stream(std::ofstream& out, const std::string& path,
   if (!out) throw file_error(path, 0, "write failed on close");
 }
 
+// The temporary file being written, for remove_pending_temporary() from a signal handler
+// (a fixed buffer: a handler may not touch std::string). Empty when none.
+char pending_temporary[4096] = {0};
+
+void set_pending(const std::string& tmp) {
+  const size_t n = std::min(tmp.size(), sizeof pending_temporary - 1);
+  std::memcpy(pending_temporary, tmp.data(), n);
+  pending_temporary[n] = '\0';
+}
+
 }  // namespace
+
+void remove_pending_temporary() {
+  if (pending_temporary[0] != '\0') ::unlink(pending_temporary);
+}
 
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write) {
@@ -67,6 +82,7 @@ void write_file_atomically(const std::string& path,
   static int counter = 0;
   const std::string tmp = folder_of(target) + "/.meshsmooth-" + std::to_string(::getpid()) + "-" +
                           std::to_string(counter++) + ".tmp";
+  set_pending(tmp);
   try {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     write_stream(out, path, write);
@@ -74,13 +90,14 @@ void write_file_atomically(const std::string& path,
     if (exists) ::chmod(tmp.c_str(), st.st_mode & 07777);
   } catch (...) {
     std::remove(tmp.c_str());
+    pending_temporary[0] = '\0';
     throw;
   }
-  if (std::rename(tmp.c_str(), target.c_str()) != 0) {
-    int err = errno;
-    std::remove(tmp.c_str());
-    throw file_error(path, 0, std::string("cannot replace: ") + std::strerror(err));
-  }
+  const bool renamed = std::rename(tmp.c_str(), target.c_str()) == 0;
+  const int err = errno;
+  if (!renamed) std::remove(tmp.c_str());
+  pending_temporary[0] = '\0';
+  if (!renamed) throw file_error(path, 0, std::string("cannot replace: ") + std::strerror(err));
 }
 
 void check_writable_target(const std::string& path) {

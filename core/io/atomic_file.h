@@ -15,6 +15,10 @@ namespace ms {
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write);
 
+/// Removes the temporary file of a write in progress, if any. Async-signal-safe: for a SIGINT or
+/// SIGTERM handler, so that an interrupted write leaves nothing behind (the target is untouched).
+void remove_pending_temporary();
+
 /// Throws MeshError naming `path` when write_file_atomically() could not write it: its folder
 /// missing, not a folder or not writable (the temporary file goes there), or `path` itself a
 /// folder. Run before any long work, so a typo in an output name fails at once, not after it.

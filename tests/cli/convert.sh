@@ -74,4 +74,25 @@ grep -aq "format binary_big_endian" "$tmp/be2.ply" || fail "big-endian input cam
 [ "$(count_nodes "$tmp/be2.ply")" = "$(count_nodes "$in")" ] || fail "big-endian PLY lost nodes"
 "$bin" convert "$in" "$tmp/v.msh" --msh-version 30 2>/dev/null
 [ $? -eq 2 ] || fail "bad --msh-version: expected exit 2"
+# A write interrupted by SIGTERM leaves no temporary file behind and the target untouched: the
+# signal comes once the temporary file exists (a 3M-quad OBJ takes over a second to write).
+mkdir "$tmp/sig"
+echo "old" > "$tmp/sig/big.obj"
+"$bin" generate quad-grid --size 3000000 -o "$tmp/sig/big.obj" 2>/dev/null &
+pid=$!
+for _ in $(seq 1 2000); do
+  compgen -G "$tmp/sig/.meshsmooth-*" >/dev/null && break
+  sleep 0.01
+done
+if compgen -G "$tmp/sig/.meshsmooth-*" >/dev/null; then
+  kill -TERM $pid
+  wait $pid
+  rc=$?
+  [ $rc -eq 143 ] || fail "interrupted write: exit $rc, expected 143 (SIGTERM)"
+  [ "$(ls -A "$tmp/sig")" = "big.obj" ] || fail "interrupted write left: $(ls -A "$tmp/sig")"
+  [ "$(cat "$tmp/sig/big.obj")" = "old" ] || fail "interrupted write touched the target"
+else
+  wait $pid
+  echo "convert: the write ended before its temporary file was seen; interrupt not tried"
+fi
 echo "convert: ok"
