@@ -1,12 +1,18 @@
 // Gmsh MSH, versions 2.2 (also 2.0/2.1) and 4.1, ASCII and binary (either byte order, told by the
-// integer 1 after the header). Read: $Nodes and $Elements; triangles (type 2) and quads (type 3)
-// are kept, points, lines and second-order surface elements are skipped and counted, and a file
-// with 3-D elements (tetrahedra, hexahedra, prisms, pyramids) is refused: smoothing its skin
-// would silently drop its volume. Other sections are skipped. Node and element tags are kept in
-// mesh.node_tags / mesh.elem_tags (they may be sparse) and written back, so a user's ids still
-// match after export; the version and encoding read go to the ReadReport. Written: MSH 4.1 by
-// default (WriteOptions::msh_version 22 for 2.2), ASCII or binary (WriteOptions::binary), one
-// surface entity, element blocks in element order, and the element quality as $ElementData.
+// integer 1 after the header). Read: $PhysicalNames, $Entities (4.1), $Nodes and $Elements;
+// triangles (type 2) and quads (type 3) are smoothed, every other 0-, 1- and 2-D element (points,
+// lines, second-order faces) is kept in mesh.msh with its nodes and written back unchanged, and a
+// file with 3-D elements (tetrahedra, hexahedra, prisms, pyramids) is refused: smoothing its skin
+// would silently drop its volume. Elements of types Gmsh does not list are skipped and counted;
+// other sections are skipped. Node and element tags are kept in mesh.node_tags / mesh.elem_tags
+// (they may be sparse), each element's physical and entity tags in mesh.elem_physical /
+// elem_entity (4.1: the entity's first physical tag), and written back, so a user's ids and
+// boundary conditions still match after export; the version and encoding read go to the
+// ReadReport. Written: MSH 4.1 by default (WriteOptions::msh_version 22 for 2.2), ASCII or binary
+// (WriteOptions::binary): $PhysicalNames, the entities read (and any an element needs that the
+// file did not list, from its nodes' bounding box), the unsmoothed elements, then the smoothed
+// ones in element order, and the element quality as $ElementData. 2.2 tags beyond the physical
+// and elementary ones (mesh partitions) are not kept.
 #include <algorithm>
 #include <cstring>
 #include <limits>
@@ -105,9 +111,12 @@ const GmshType* gmsh_type(int64_t type) {
   return nullptr;
 }
 
+// Triangles and quads: the elements the engine smooths.
 bool is_kept_type(int64_t type) {
   return type == 2 || type == 3;
 }
+
+constexpr int kMaxGmshNodes = 125;  // the largest type listed above
 
 // What both encodings fill: the mesh, the node tag index and the count of skipped element types.
 struct MshMesh {
@@ -115,11 +124,11 @@ struct MshMesh {
   Mesh mesh;
   TagIndex index;
   bool have_nodes = false, have_elements = false;
-  std::map<int64_t, size_t> skipped;  // element type -> count
+  std::map<int64_t, size_t> skipped;                               // element type -> count
+  std::map<std::pair<int64_t, int64_t>, int64_t> entity_physical;  // (dim, tag) -> physical tag
 
-  // One kept element from its node tags; `line` names it in messages (0 in a binary file).
-  void face(int64_t tag, const int64_t* node_tags, int n, long long line) {
-    uint32_t nodes[4];
+  // An element's node indices from its node tags; `line` names it in messages (0 in binary).
+  void find_nodes(int64_t tag, const int64_t* node_tags, int n, uint32_t* nodes, long long line) {
     for (int k = 0; k < n; ++k) {
       nodes[k] = index.find(node_tags[k]);
       if (nodes[k] == TagIndex::kNone)
@@ -127,8 +136,42 @@ struct MshMesh {
                          "element tag " + std::to_string(tag) + ": node tag " +
                              std::to_string(node_tags[k]) + " is not in $Nodes");
     }
+  }
+
+  // One smoothed element (triangle or quad) and its groups.
+  void face(int64_t tag, const int64_t* node_tags, int n, int64_t physical, int64_t entity,
+            long long line) {
+    uint32_t nodes[4];
+    find_nodes(tag, node_tags, n, nodes, line);
     add_checked_face(mesh, nodes, n, mesh.num_nodes(), name, line);
     mesh.elem_tags.push_back(tag);
+    mesh.elem_physical.push_back(physical);
+    mesh.elem_entity.push_back(entity);
+  }
+
+  // One element kept unsmoothed (a 0-, 1- or 2-D type other than triangles and quads).
+  void other(const GmshType& type, int64_t tag, const int64_t* node_tags, int64_t physical,
+             int64_t entity, long long line) {
+    MshGroups& g = mesh.msh;
+    const size_t at = g.other_nodes.size();
+    g.other_nodes.resize(at + size_t(type.nodes));
+    find_nodes(tag, node_tags, type.nodes, g.other_nodes.data() + at, line);
+    g.other_offsets.push_back(uint32_t(g.other_nodes.size()));
+    g.other_types.push_back(int32_t(type.type));
+    g.other_tags.push_back(tag);
+    g.other_physical.push_back(physical);
+    g.other_entity.push_back(entity);
+  }
+
+  // A 4.1 element's physical tag: its entity's first one (0 when none or not listed).
+  int64_t physical_of(int64_t dim, int64_t entity) const {
+    auto it = entity_physical.find({dim, entity});
+    return it == entity_physical.end() ? 0 : it->second;
+  }
+
+  void add_entity(MshEntity e) {
+    if (!e.physical.empty()) entity_physical[{e.dim, e.tag}] = e.physical[0];
+    mesh.msh.entities.push_back(std::move(e));
   }
 
   void count_skipped(int64_t type, size_t n) { skipped[type] += n; }
@@ -165,9 +208,23 @@ struct MshMesh {
     }
     if (count_all) {
       report.skipped_elements += count_all;
-      report.messages.push_back(
-          name + ": skipped " + std::to_string(count_all) +
-          " elements that are not triangles (Gmsh type 2) or quads (3): " + types);
+      report.messages.push_back(name + ": skipped " + std::to_string(count_all) +
+                                " elements of types Gmsh does not list: " + types);
+    }
+    // Kept, not smoothed: counted with the skipped ones (ReadReport::skipped_elements), and said,
+    // since only an MSH output carries them.
+    const size_t kept = mesh.msh.num_other();
+    if (kept) {
+      std::map<int32_t, size_t> by_type;
+      for (int32_t t : mesh.msh.other_types) ++by_type[t];
+      std::string kinds;
+      for (const auto& [type, count] : by_type)
+        kinds += (kinds.empty() ? "" : ", ") + std::to_string(count) + " of type " +
+                 std::to_string(type);
+      report.skipped_elements += kept;
+      report.messages.push_back(name + ": " + std::to_string(kept) +
+                                " elements are not smoothed (" + kinds +
+                                "): kept unchanged for an MSH output, dropped by other formats");
     }
   }
 
@@ -182,9 +239,56 @@ struct MshMesh {
   }
 };
 
+// $PhysicalNames, text in every encoding: a count, then "dim tag "name"" lines.
+void read_physical_names(TextScanner& sc, MshGroups& g) {
+  const size_t n = sc.count("physical name count", 6);
+  for (size_t k = 0; k < n; ++k) {
+    MshPhysicalName p;
+    const int64_t dim = sc.integer("physical group dimension");
+    if (dim < 0 || dim > 3) throw sc.error("physical group dimension " + std::to_string(dim));
+    p.dim = int(dim);
+    p.tag = sc.integer("physical tag");
+    std::string_view rest = sc.rest_of_line();
+    while (!rest.empty() && (rest.front() == ' ' || rest.front() == '\t')) rest.remove_prefix(1);
+    while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\t')) rest.remove_suffix(1);
+    if (rest.size() < 2 || rest.front() != '"' || rest.back() != '"')
+      throw sc.error("physical name of tag " + std::to_string(p.tag) + " is not in quotes");
+    p.name = std::string(rest.substr(1, rest.size() - 2));
+    g.physical_names.push_back(std::move(p));
+  }
+  std::string_view tok = sc.next_token();
+  if (tok != "$EndPhysicalNames")
+    throw sc.error("expected $EndPhysicalNames, found " +
+                   (tok.empty() ? std::string("end of file") : quote_token(tok)));
+}
+
 struct MshReader {
   TextScanner& sc;
   MshMesh& m;
+
+  // MSH 4.1 $Entities: counts of points, curves, surfaces, volumes, then one line each.
+  void entities_v4() {
+    size_t counts[4];
+    for (size_t& c : counts) c = sc.count("entity count", 8);
+    for (int dim = 0; dim < 4; ++dim) {
+      for (size_t k = 0; k < counts[dim]; ++k) {
+        MshEntity e;
+        e.dim = dim;
+        e.tag = sc.integer("entity tag");
+        for (int j = 0; j < (dim == 0 ? 3 : 6); ++j) e.box[j] = sc.real("entity bounding box");
+        read_tags(e.physical, "physical tag");
+        if (dim > 0) read_tags(e.bounding, "bounding entity tag");
+        m.add_entity(std::move(e));
+      }
+    }
+    expect_end("$EndEntities");
+  }
+
+  void read_tags(std::vector<int64_t>& tags, const char* what) {
+    const size_t n = sc.count(what, 2);
+    tags.resize(n);
+    for (int64_t& t : tags) t = sc.integer(what);
+  }
 
   int64_t node_tag() {
     int64_t t = sc.integer("node tag");
@@ -213,11 +317,17 @@ struct MshReader {
                      (tok.empty() ? std::string("end of file") : quote_token(tok)));
   }
 
-  // One kept element: `n` node tags on the current line; `tag` already read.
-  void element(int64_t tag, int n) {
-    int64_t tags[4];
-    for (int k = 0; k < n; ++k) tags[k] = sc.line_integer("element node tag");
-    m.face(tag, tags, n, sc.line());
+  // One element of `type` whose node tags follow on the current line; `tag` already read. 3-D
+  // and unlisted types are counted (the first refused, the second skipped).
+  void element(int64_t type, int64_t tag, int64_t physical, int64_t entity) {
+    const GmshType* t = gmsh_type(type);
+    if (!t || t->dim == 3) return m.count_skipped(type, 1);
+    int64_t tags[kMaxGmshNodes];
+    for (int k = 0; k < t->nodes; ++k) tags[k] = sc.line_integer("element node tag");
+    if (is_kept_type(type))
+      m.face(tag, tags, t->nodes, physical, entity, sc.line());
+    else
+      m.other(*t, tag, tags, physical, entity, sc.line());
   }
 
   void check_elements_after_nodes() {
@@ -247,12 +357,13 @@ struct MshReader {
       int64_t type = sc.line_integer("element type");
       int64_t ntags = sc.line_integer("number of element tags");
       if (ntags < 0 || ntags > 1000) throw sc.error("bad number of element tags");
-      for (int64_t k = 0; k < ntags; ++k) sc.line_integer("element tag");
-      if (is_kept_type(type)) {
-        element(tag, type == 2 ? 3 : 4);
-      } else {
-        m.count_skipped(type, 1);
+      int64_t physical = 0, entity = 0;  // the first two tags; partitions follow
+      for (int64_t k = 0; k < ntags; ++k) {
+        const int64_t t = sc.line_integer("element tag");
+        if (k == 0) physical = t;
+        if (k == 1) entity = t;
       }
+      element(type, tag, physical, entity);
       sc.skip_line();
     }
     expect_end("$EndElements");
@@ -298,8 +409,9 @@ struct MshReader {
     sc.integer("maximum element tag");
     size_t done = 0;
     for (size_t b = 0; b < blocks; ++b) {
-      sc.integer("entity dimension");
-      sc.integer("entity tag");
+      const int64_t dim = sc.integer("entity dimension");
+      const int64_t entity = sc.integer("entity tag");
+      const int64_t physical = m.physical_of(dim, entity);
       int64_t type = sc.integer("element type");
       int64_t in_block = sc.integer("elements in block");
       if (in_block < 0 || uint64_t(in_block) > n - done)
@@ -309,10 +421,9 @@ struct MshReader {
       for (int64_t k = 0; k < in_block; ++k) {
         if (!sc.skip_blank_lines()) throw sc.error("file ends inside $Elements");
         int64_t tag = sc.line_integer("element tag");
-        if (is_kept_type(type)) element(tag, type == 2 ? 3 : 4);
+        element(type, tag, physical, entity);
         sc.skip_line();
       }
-      if (!is_kept_type(type)) m.count_skipped(type, size_t(in_block));
       done += size_t(in_block);
     }
     if (done != n)
@@ -338,6 +449,10 @@ struct MshReader {
         major == 4 ? nodes_v4() : nodes_v2();
       } else if (tok == "$Elements") {
         major == 4 ? elements_v4() : elements_v2();
+      } else if (tok == "$PhysicalNames") {
+        read_physical_names(sc, m.mesh.msh);
+      } else if (tok == "$Entities" && major == 4) {
+        entities_v4();
       } else {
         skip_section(tok);
       }
@@ -367,6 +482,12 @@ class BinaryMshReader {
         line_end("$Elements");
         major == 4 ? elements_v4() : elements_v2();
         expect("$EndElements");
+      } else if (tok == "$PhysicalNames") {
+        physical_names();
+      } else if (tok == "$Entities" && major == 4) {
+        line_end("$Entities");
+        entities_v4();
+        expect("$EndEntities");
       } else {
         skip_section(tok);
       }
@@ -436,6 +557,38 @@ class BinaryMshReader {
     pos_ = at + end.size();
   }
 
+  // Text even in a binary file: read by the text scanner over the section.
+  void physical_names() {
+    const std::string_view end = "$EndPhysicalNames";
+    const size_t at = data_.find(end, pos_);
+    if (at == std::string_view::npos) throw error("section $PhysicalNames is not closed");
+    const std::string_view text = data_.substr(pos_, at + end.size() - pos_);
+    check_text_bytes(text, m_.name);
+    TextScanner sc(text, m_.name);
+    read_physical_names(sc, m_.mesh.msh);
+    pos_ = at + end.size();
+  }
+
+  void entities_v4() {
+    size_t counts[4];
+    for (size_t& c : counts) c = bounded(u64("entity count"), "entity count", 36);
+    for (int dim = 0; dim < 4; ++dim) {
+      for (size_t k = 0; k < counts[dim]; ++k) {
+        MshEntity e;
+        e.dim = dim;
+        e.tag = i32("entity tag");
+        for (int j = 0; j < (dim == 0 ? 3 : 6); ++j) e.box[j] = real("entity bounding box");
+        tags(e.physical, "physical tag");
+        if (dim > 0) tags(e.bounding, "bounding entity tag");
+        m_.add_entity(std::move(e));
+      }
+    }
+  }
+  void tags(std::vector<int64_t>& out, const char* what) {
+    out.resize(bounded(u64(what), what, 4));
+    for (int64_t& t : out) t = i32(what);
+  }
+
   int64_t node_tag(uint64_t t) {
     if (t == 0 || t > uint64_t(std::numeric_limits<int64_t>::max()))
       throw error("node tag " + std::to_string(t) + " (tags are positive)");
@@ -462,7 +615,7 @@ class BinaryMshReader {
   void elements_v2() {
     const size_t n = bounded(text_count("element count"), "element count", 12);
     m_.mesh.elem_offsets.reserve(n + 1);
-    int64_t tags[4];
+    int64_t tags[kMaxGmshNodes];
     for (size_t done = 0; done < n;) {
       const int32_t type = i32("element type"), follow = i32("element count of the block"),
                     ntags = i32("number of element tags");
@@ -474,15 +627,15 @@ class BinaryMshReader {
       if (ntags < 0 || ntags > 1000) throw error("bad number of element tags");
       for (int32_t k = 0; k < follow; ++k) {
         const int64_t tag = i32("element tag");
-        for (int32_t j = 0; j < ntags; ++j) i32("element tag");
-        if (is_kept_type(type)) {
-          for (int j = 0; j < t->nodes; ++j) tags[j] = i32("element node tag");
-          m_.face(tag, tags, t->nodes, 0);
-        } else {
-          for (int j = 0; j < t->nodes; ++j) i32("element node tag");
+        int64_t physical = 0, entity = 0;  // the first two tags; partitions follow
+        for (int32_t j = 0; j < ntags; ++j) {
+          const int32_t v = i32("element tag");
+          if (j == 0) physical = v;
+          if (j == 1) entity = v;
         }
+        for (int j = 0; j < t->nodes; ++j) tags[j] = i32("element node tag");
+        element(*t, tag, tags, physical, entity);
       }
-      if (!is_kept_type(type)) m_.count_skipped(type, size_t(follow));
       done += size_t(follow);
     }
   }
@@ -523,11 +676,12 @@ class BinaryMshReader {
     m_.mesh.elem_offsets.reserve(n + 1);
     u64("minimum element tag");
     u64("maximum element tag");
-    int64_t tags[4];
+    int64_t tags[kMaxGmshNodes];
     size_t done = 0;
     for (size_t b = 0; b < blocks; ++b) {
-      i32("entity dimension");
-      i32("entity tag");
+      const int32_t dim = i32("entity dimension");
+      const int32_t entity = i32("entity tag");
+      const int64_t physical = m_.physical_of(dim, entity);
       const int32_t type = i32("element type");
       const uint64_t in_block = u64("elements in block");
       const GmshType* t = gmsh_type(type);
@@ -538,20 +692,26 @@ class BinaryMshReader {
       for (uint64_t k = 0; k < in_block; ++k) {
         const uint64_t tag = u64("element tag");
         if (tag > uint64_t(std::numeric_limits<int64_t>::max())) throw error("bad element tag");
-        if (is_kept_type(type)) {
-          // A tag past int64 becomes negative, which no node has: "not in $Nodes".
-          for (int j = 0; j < t->nodes; ++j) tags[j] = int64_t(u64("element node tag"));
-          m_.face(int64_t(tag), tags, t->nodes, 0);
-        } else {
-          for (int j = 0; j < t->nodes; ++j) u64("element node tag");
-        }
+        // A tag past int64 becomes negative, which no node has: "not in $Nodes".
+        for (int j = 0; j < t->nodes; ++j) tags[j] = int64_t(u64("element node tag"));
+        element(*t, int64_t(tag), tags, physical, entity);
       }
-      if (!is_kept_type(type)) m_.count_skipped(type, size_t(in_block));
       done += size_t(in_block);
     }
     if (done != n)
       throw error("element blocks hold " + std::to_string(done) + " elements, header says " +
                   std::to_string(n));
+  }
+
+  // One element read whole: smoothed, kept, or (3-D) counted for refusal.
+  void element(const GmshType& t, int64_t tag, const int64_t* node_tags, int64_t physical,
+               int64_t entity) {
+    if (is_kept_type(t.type))
+      m_.face(tag, node_tags, t.nodes, physical, entity, 0);
+    else if (t.dim == 3)
+      m_.count_skipped(t.type, 1);
+    else
+      m_.other(t, tag, node_tags, physical, entity, 0);
   }
 
   std::string_view data_;
@@ -607,7 +767,7 @@ Mesh parse_msh(std::string_view data, const std::string& name, ReadReport& repor
   }
   if (file_type != 0 && file_type != 1)
     throw sc.error("file type " + std::to_string(file_type) + " (0 ASCII or 1 binary)");
-  MshMesh m{name, {}, {}, false, false, {}};
+  MshMesh m{name, {}, {}, false, false, {}, {}};
   if (file_type == 0) {
     check_text_bytes(data, name);
     MshReader r{sc, m};
@@ -637,8 +797,113 @@ Mesh parse_msh(std::string_view data, const std::string& name, ReadReport& repor
   return std::move(m.mesh);
 }
 
+namespace {
+
+// The elements as written: the unsmoothed ones first (Gmsh writes lower dimensions first), in
+// file order, then the smoothed ones in element order; each with its Gmsh type, tags and nodes.
+class MshElements {
+ public:
+  explicit MshElements(const Mesh& mesh)
+      : mesh_(mesh), g_(mesh.msh), others_(mesh.msh.num_other()) {}
+  size_t size() const { return others_ + mesh_.num_elements(); }
+  bool is_face(size_t i) const { return i >= others_; }
+  int type(size_t i) const {
+    return is_face(i) ? (mesh_.element_size(i - others_) == 3 ? 2 : 3) : g_.other_types[i];
+  }
+  int dim(size_t i) const { return is_face(i) ? 2 : gmsh_type(type(i))->dim; }
+  int64_t tag(size_t i) const {
+    if (!is_face(i)) return g_.other_tags[i];
+    const size_t e = i - others_;
+    return mesh_.elem_tags.size() == mesh_.num_elements() ? mesh_.elem_tags[e] : int64_t(e) + 1;
+  }
+  int64_t physical(size_t i) const {
+    if (!is_face(i)) return g_.other_physical[i];
+    return mesh_.elem_physical.empty() ? 0 : mesh_.elem_physical[i - others_];
+  }
+  /// Entity 0 (a 2.2 file without elementary tags) is written as entity 1.
+  int64_t entity(size_t i) const {
+    const int64_t v = is_face(i) ? (mesh_.elem_entity.empty() ? 1 : mesh_.elem_entity[i - others_])
+                                 : g_.other_entity[i];
+    return v ? v : 1;
+  }
+  int num_nodes(size_t i) const {
+    return is_face(i) ? mesh_.element_size(i - others_)
+                      : int(g_.other_offsets[i + 1] - g_.other_offsets[i]);
+  }
+  const uint32_t* nodes(size_t i) const {
+    return is_face(i) ? mesh_.element(i - others_) : g_.other_nodes.data() + g_.other_offsets[i];
+  }
+
+ private:
+  const Mesh& mesh_;
+  const MshGroups& g_;
+  size_t others_;
+};
+
+// The unsmoothed elements must be what the reader makes: listed Gmsh types of dimension 0 to 2
+// with their node count, nodes in range, one entry per element in every array.
+void check_other_elements(const Mesh& mesh) {
+  const MshGroups& g = mesh.msh;
+  const size_t n = g.num_other();
+  if (g.other_tags.size() != n || g.other_physical.size() != n || g.other_entity.size() != n ||
+      g.other_offsets.size() != n + 1 || g.other_offsets[0] != 0 ||
+      g.other_offsets[n] != g.other_nodes.size())
+    throw std::invalid_argument("msh: the arrays of unsmoothed elements differ in size");
+  for (size_t k = 0; k < n; ++k) {
+    const GmshType* t = gmsh_type(g.other_types[k]);
+    if (!t || t->dim == 3 || int64_t(g.other_offsets[k + 1]) - g.other_offsets[k] != t->nodes)
+      throw std::invalid_argument("msh: unsmoothed element " + std::to_string(k) +
+                                  " has a bad type or node count");
+  }
+  for (uint32_t v : g.other_nodes)
+    if (v >= mesh.num_nodes())
+      throw std::invalid_argument("msh: unsmoothed element node " + std::to_string(v) +
+                                  " out of range");
+}
+
+// The entities written: the ones read, then one for each (dimension, tag) an element uses that
+// the file did not list, its box from its elements' nodes and its physical tags theirs. By
+// dimension, each in its first order.
+std::vector<MshEntity> entities_to_write(const Mesh& mesh, const MshElements& el) {
+  std::vector<MshEntity> entities = mesh.msh.entities;
+  std::map<std::pair<int, int64_t>, size_t> index;  // (dim, tag) -> position in `entities`
+  for (size_t k = 0; k < entities.size(); ++k) index[{entities[k].dim, entities[k].tag}] = k;
+  std::vector<uint8_t> derived(entities.size(), 0);
+  for (size_t i = 0; i < el.size(); ++i) {
+    auto [it, added] = index.try_emplace({el.dim(i), el.entity(i)}, entities.size());
+    if (added) {
+      MshEntity e;
+      e.dim = el.dim(i);
+      e.tag = el.entity(i);
+      const Vec3& p = mesh.points[el.nodes(i)[0]];
+      e.box[0] = e.box[3] = p.x;
+      e.box[1] = e.box[4] = p.y;
+      e.box[2] = e.box[5] = p.z;
+      entities.push_back(std::move(e));
+      derived.push_back(1);
+    }
+    if (!derived[it->second]) continue;
+    MshEntity& e = entities[it->second];
+    for (int k = 0; k < el.num_nodes(i); ++k) {
+      const Vec3& p = mesh.points[el.nodes(i)[k]];
+      e.box[0] = std::min(e.box[0], p.x), e.box[3] = std::max(e.box[3], p.x);
+      e.box[1] = std::min(e.box[1], p.y), e.box[4] = std::max(e.box[4], p.y);
+      e.box[2] = std::min(e.box[2], p.z), e.box[5] = std::max(e.box[5], p.z);
+    }
+    const int64_t phys = el.physical(i);
+    if (phys && std::find(e.physical.begin(), e.physical.end(), phys) == e.physical.end())
+      e.physical.push_back(phys);
+  }
+  std::stable_sort(entities.begin(), entities.end(),
+                   [](const MshEntity& a, const MshEntity& b) { return a.dim < b.dim; });
+  return entities;
+}
+
+}  // namespace
+
 void write_msh(const Mesh& mesh, std::ostream& out, const WriteOptions& options) {
   check_quality_size(mesh, options);
+  check_other_elements(mesh);
   if (options.msh_version != 41 && options.msh_version != 22)
     throw std::invalid_argument("msh_version must be 41 or 22");
   for (size_t e = 0; e < mesh.num_elements(); ++e)
@@ -648,29 +913,44 @@ void write_msh(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
                       " nodes: Gmsh MSH stores only triangles and quads (use .vtk, .obj, .ply "
                       "or .off for polygons)");
   const size_t nn = mesh.num_nodes(), ne = mesh.num_elements();
+  const MshElements el(mesh);
+  const size_t na = el.size();
   const bool own_node_tags = mesh.node_tags.size() == nn;
-  const bool own_elem_tags = mesh.elem_tags.size() == ne;
   auto node_tag = [&](size_t i) { return own_node_tags ? mesh.node_tags[i] : int64_t(i) + 1; };
-  auto elem_tag = [&](size_t e) { return own_elem_tags ? mesh.elem_tags[e] : int64_t(e) + 1; };
-  auto gmsh_type = [&](size_t e) { return mesh.element_size(e) == 3 ? 2 : 3; };
-  if (options.binary && options.msh_version == 22) {
-    // MSH 2.2 binary stores tags as 4-byte int.
-    for (size_t i = 0; i < nn; ++i)
-      if (node_tag(i) > std::numeric_limits<int32_t>::max())
-        throw MeshError("node tag " + std::to_string(node_tag(i)) +
-                        " does not fit binary MSH 2.2 (write 4.1 or ASCII)");
-    for (size_t e = 0; e < ne; ++e)
-      if (elem_tag(e) > std::numeric_limits<int32_t>::max())
-        throw MeshError("element tag " + std::to_string(elem_tag(e)) +
-                        " does not fit binary MSH 2.2 (write 4.1 or ASCII)");
+  if (options.binary) {
+    // Binary MSH stores physical and entity tags (and in 2.2 every tag) as 4-byte int.
+    auto fits = [](int64_t v, const char* what) {
+      if (v < std::numeric_limits<int32_t>::min() || v > std::numeric_limits<int32_t>::max())
+        throw MeshError(std::string(what) + " " + std::to_string(v) +
+                        " does not fit binary MSH (write ASCII)");
+    };
+    for (size_t i = 0; i < na; ++i) {
+      fits(el.physical(i), "physical tag");
+      fits(el.entity(i), "entity tag");
+    }
+    if (options.msh_version == 22) {
+      for (size_t i = 0; i < nn; ++i)
+        if (node_tag(i) > std::numeric_limits<int32_t>::max())
+          throw MeshError("node tag " + std::to_string(node_tag(i)) +
+                          " does not fit binary MSH 2.2 (write 4.1 or ASCII)");
+      for (size_t i = 0; i < na; ++i)
+        if (el.tag(i) > std::numeric_limits<int32_t>::max())
+          throw MeshError("element tag " + std::to_string(el.tag(i)) +
+                          " does not fit binary MSH 2.2 (write 4.1 or ASCII)");
+    }
   }
-  // Runs of equal element type, in element order: MSH 4.1 blocks and binary 2.2 headers.
+  // Runs of equal element type (and in 4.1 entity), in written order: MSH 4.1 blocks and binary
+  // 2.2 headers.
+  auto same_run = [&](size_t a, size_t b) {
+    return el.type(a) == el.type(b) &&
+           (options.msh_version == 22 || (el.dim(a) == el.dim(b) && el.entity(a) == el.entity(b)));
+  };
   std::vector<std::pair<size_t, size_t>> runs;
-  for (size_t e = 0; e < ne;) {
-    size_t end = e;
-    while (end < ne && gmsh_type(end) == gmsh_type(e)) ++end;
-    runs.emplace_back(e, end);
-    e = end;
+  for (size_t i = 0; i < na;) {
+    size_t end = i;
+    while (end < na && same_run(end, i)) ++end;
+    runs.emplace_back(i, end);
+    i = end;
   }
 
   TextWriter w(out);
@@ -682,6 +962,13 @@ void write_msh(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
     w << '\n';
   }
   w << "$EndMeshFormat\n";
+  if (!mesh.msh.physical_names.empty()) {
+    // Text in both encodings, as Gmsh writes it.
+    w << "$PhysicalNames\n" << uint64_t(mesh.msh.physical_names.size()) << '\n';
+    for (const MshPhysicalName& p : mesh.msh.physical_names)
+      w << p.dim << ' ' << p.tag << " \"" << p.name << "\"\n";
+    w << "$EndPhysicalNames\n";
+  }
   if (options.msh_version == 22) {
     w << "$Nodes\n" << uint64_t(nn) << '\n';
     for (size_t i = 0; i < nn; ++i) {
@@ -692,59 +979,60 @@ void write_msh(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
       f.real(p.z, '\n');
     }
     f.end("$EndNodes");
-    w << "$Elements\n" << uint64_t(ne) << '\n';
+    w << "$Elements\n" << uint64_t(na) << '\n';
     for (const auto& [begin, end] : runs) {
       if (options.binary) {
-        f.i32(gmsh_type(begin), ' ');
+        f.i32(el.type(begin), ' ');
         f.i32(int64_t(end - begin), ' ');
         f.i32(2, ' ');
       }
-      for (size_t e = begin; e < end; ++e) {
-        f.i32(elem_tag(e), ' ');
-        if (!options.binary) w << gmsh_type(e) << " 2 ";
-        f.i32(0, ' ');  // physical tag 0, elementary tag 1
-        f.i32(1, ' ');
-        const uint32_t* v = mesh.element(e);
-        for (int k = 0; k < mesh.element_size(e); ++k)
-          f.i32(node_tag(v[k]), k + 1 < mesh.element_size(e) ? ' ' : '\n');
+      for (size_t i = begin; i < end; ++i) {
+        f.i32(el.tag(i), ' ');
+        if (!options.binary) w << el.type(i) << " 2 ";
+        f.i32(el.physical(i), ' ');
+        f.i32(el.entity(i), ' ');
+        const uint32_t* v = el.nodes(i);
+        for (int k = 0; k < el.num_nodes(i); ++k)
+          f.i32(node_tag(v[k]), k + 1 < el.num_nodes(i) ? ' ' : '\n');
       }
     }
     f.end("$EndElements");
   } else {
-    Vec3 lo{0, 0, 0}, hi{0, 0, 0};
-    for (size_t i = 0; i < nn; ++i) {
-      const Vec3& p = mesh.points[i];
-      if (i == 0) lo = hi = p;
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
     int64_t min_node = 0, max_node = 0, min_elem = 0, max_elem = 0;
     for (size_t i = 0; i < nn; ++i) {
       min_node = i ? std::min(min_node, node_tag(i)) : node_tag(i);
       max_node = i ? std::max(max_node, node_tag(i)) : node_tag(i);
     }
-    for (size_t e = 0; e < ne; ++e) {
-      min_elem = e ? std::min(min_elem, elem_tag(e)) : elem_tag(e);
-      max_elem = e ? std::max(max_elem, elem_tag(e)) : elem_tag(e);
+    for (size_t i = 0; i < na; ++i) {
+      min_elem = i ? std::min(min_elem, el.tag(i)) : el.tag(i);
+      max_elem = i ? std::max(max_elem, el.tag(i)) : el.tag(i);
     }
-    // One surface entity (tag 1) holding every node and element.
+    const std::vector<MshEntity> entities = entities_to_write(mesh, el);
     w << "$Entities\n";
-    f.size(0, ' ');
-    f.size(0, ' ');
-    f.size(1, ' ');
-    f.size(0, '\n');
-    f.i32(1, ' ');
-    for (double v : {lo.x, lo.y, lo.z, hi.x, hi.y, hi.z}) f.real(v, ' ');
-    f.size(0, ' ');  // no physical tags, no bounding curves
-    f.size(0, '\n');
+    for (int dim = 0; dim < 4; ++dim)
+      f.size(uint64_t(std::count_if(entities.begin(), entities.end(),
+                                    [dim](const MshEntity& e) { return e.dim == dim; })),
+             dim < 3 ? ' ' : '\n');
+    for (const MshEntity& e : entities) {
+      f.i32(e.tag, ' ');
+      for (int j = 0; j < (e.dim == 0 ? 3 : 6); ++j) f.real(e.box[j], ' ');
+      f.size(e.physical.size(), ' ');
+      for (int64_t t : e.physical) f.i32(t, ' ');
+      if (e.dim > 0) {
+        f.size(e.bounding.size(), ' ');
+        for (int64_t t : e.bounding) f.i32(t, ' ');
+      }
+      f.text_end();
+    }
     f.end("$EndEntities");
+    // Every node in one block, on the surface entity of the first smoothed element.
     w << "$Nodes\n";
     f.size(1, ' ');
     f.size(nn, ' ');
     f.size(uint64_t(min_node), ' ');
     f.size(uint64_t(max_node), '\n');
     f.i32(2, ' ');
-    f.i32(1, ' ');
+    f.i32(ne ? el.entity(na - ne) : 1, ' ');
     f.i32(0, ' ');
     f.size(nn, '\n');
     for (size_t i = 0; i < nn; ++i) f.size(uint64_t(node_tag(i)), '\n');
@@ -756,19 +1044,19 @@ void write_msh(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
     f.end("$EndNodes");
     w << "$Elements\n";
     f.size(runs.size(), ' ');
-    f.size(ne, ' ');
+    f.size(na, ' ');
     f.size(uint64_t(min_elem), ' ');
     f.size(uint64_t(max_elem), '\n');
     for (const auto& [begin, end] : runs) {
-      f.i32(2, ' ');
-      f.i32(1, ' ');
-      f.i32(gmsh_type(begin), ' ');
+      f.i32(el.dim(begin), ' ');
+      f.i32(el.entity(begin), ' ');
+      f.i32(el.type(begin), ' ');
       f.size(end - begin, '\n');
-      for (size_t e = begin; e < end; ++e) {
-        f.size(uint64_t(elem_tag(e)), ' ');
-        const uint32_t* v = mesh.element(e);
-        for (int k = 0; k < mesh.element_size(e); ++k)
-          f.size(uint64_t(node_tag(v[k])), k + 1 < mesh.element_size(e) ? ' ' : '\n');
+      for (size_t i = begin; i < end; ++i) {
+        f.size(uint64_t(el.tag(i)), ' ');
+        const uint32_t* v = el.nodes(i);
+        for (int k = 0; k < el.num_nodes(i); ++k)
+          f.size(uint64_t(node_tag(v[k])), k + 1 < el.num_nodes(i) ? ' ' : '\n');
       }
     }
     f.end("$EndElements");
@@ -780,7 +1068,7 @@ void write_msh(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
     w << "$ElementData\n1\n\"" << header_token(options.quality_name) << "\"\n1\n0\n3\n0\n1\n"
       << uint64_t(ne) << '\n';
     for (size_t e = 0; e < ne; ++e) {
-      f.i32(elem_tag(e), ' ');
+      f.i32(el.tag(na - ne + e), ' ');
       f.real(options.element_quality[e], '\n');
     }
     f.end("$EndElementData");

@@ -35,6 +35,8 @@ void check_attribute_sizes(const Mesh& mesh) {
   check(mesh.node_normals.size(), 1, mesh.num_nodes(), "node_normals");
   check(mesh.node_uvs.size(), 1, mesh.num_nodes(), "node_uvs");
   check(mesh.elem_colors.size(), 4, mesh.num_elements(), "elem_colors");
+  check(mesh.elem_physical.size(), 1, mesh.num_elements(), "elem_physical");
+  check(mesh.elem_entity.size(), 1, mesh.num_elements(), "elem_entity");
 }
 
 }  // namespace ms

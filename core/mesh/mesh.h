@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/mesh/geometry.h"
+#include "core/mesh/msh_groups.h"
 #include "core/mesh/plane_fit.h"
 
 namespace ms {
@@ -38,6 +39,14 @@ struct Mesh {
   std::vector<Vec3> node_normals;    ///< as in the file (a writer after smoothing refreshes them)
   std::vector<Vec2> node_uvs;        ///< texture coordinates (u, v)
   std::vector<uint8_t> elem_colors;  ///< RGBA, 4 bytes per element
+
+  /// Gmsh groups of each element (empty, or one entry per element): its physical tag (0: none)
+  /// and its elementary entity tag. Where elements of different physical tags meet is a material
+  /// interface, held by the Smoother like a boundary (material_interface.h).
+  std::vector<int64_t> elem_physical;
+  std::vector<int64_t> elem_entity;
+  /// The rest of an MSH file (names, entities, unsmoothed elements), for the MSH writer only.
+  MshGroups msh;
 
   /// Per-node flags, sized num_nodes() by build_topology().
   std::vector<uint8_t> pinned;
