@@ -110,6 +110,10 @@ Mesh apply_order(const Mesh& mesh, const Reordering& order) {
     out.elem_tags.resize(ne);
     for (size_t k = 0; k < ne; ++k) out.elem_tags[k] = mesh.elem_tags[order.elem_user[k]];
   }
+  if (!mesh.elem_physical.empty()) {  // material interfaces hold their nodes (Smoother)
+    out.elem_physical.resize(ne);
+    for (size_t k = 0; k < ne; ++k) out.elem_physical[k] = mesh.elem_physical[order.elem_user[k]];
+  }
   if (!mesh.ref_normals.empty()) {
     out.ref_normals.resize(ne);
     for (size_t k = 0; k < ne; ++k) out.ref_normals[k] = mesh.ref_normals[order.elem_user[k]];

@@ -259,6 +259,9 @@ std::vector<OptionInfo> build_table() {
       rebuilding(node_list_row(
           "pins", "pinned nodes, 0-based ids (besides the mesh's own)",
           [](auto& o) -> auto& { return o.boundary.pins; })),
+      rebuilding(flag_row(
+          "hold-interfaces", "nodes between different physical groups (materials) stay fixed",
+          [](auto& o) -> auto& { return o.boundary.hold_interfaces; })),
       flag_row(
           "project", "surfaces: project moved nodes onto the input surface",
           [](auto& o) -> auto& { return o.surface.project; }),

@@ -68,6 +68,9 @@ struct BoundaryOptions {
   /// so CAD corners stay and a polyline sampling a curve (turns of a few degrees) slides.
   double corner_angle_deg = 20.0;
   std::vector<uint32_t> pins;  ///< pinned nodes (0-based ids) in addition to mesh.pinned
+  /// Nodes between elements of different physical groups (material interfaces) are held fixed,
+  /// like boundary nodes, also when the boundary slides (on; core/mesh/material_interface.h).
+  bool hold_interfaces = true;
 };
 
 /// Surface meshes (dim 3; core/surface/sso_surface.h).

@@ -7,6 +7,7 @@
 
 #include "core/detail/corner_scratch.h"
 #include "core/mesh/error.h"
+#include "core/mesh/material_interface.h"
 #include "core/planar/detail/sso_element_pass.h"
 #include "core/quality/stats.h"
 #include "core/smoother/cycle_method.h"
@@ -137,11 +138,15 @@ void Smoother::refresh_constraints() {
   } else {
     slide_ = BoundarySlide();
   }
+  // A material interface is an internal boundary: held fixed (sliding along it is not offered).
+  const std::vector<uint8_t> interface = options_.boundary.hold_interfaces
+                                             ? material_interface_nodes(mesh_)
+                                             : std::vector<uint8_t>(nn, 0);
   movable_.assign(nn, 0);
   for (size_t i = 0; i < nn; ++i) {
     const bool used = mesh_.node_elem_offsets[i + 1] > mesh_.node_elem_offsets[i];
     const bool boundary_ok = !mesh_.boundary[i] || slide_.slides(i);
-    movable_[i] = used && !mesh_.pinned[i] && boundary_ok ? 1 : 0;
+    movable_[i] = used && !mesh_.pinned[i] && boundary_ok && !interface[i] ? 1 : 0;
   }
   for (std::unique_ptr<CycleMethod>& m : methods_)
     if (m) m->constraints_changed(options_, mesh_, movable_);  // surfaces: feature lines

@@ -2,7 +2,7 @@
 # MSH physical groups (issue 14): `smooth` of the Gmsh plate in each version and encoding, into
 # each version and encoding, writes back its $PhysicalNames and its "wall" line elements (the
 # same tags on the same node tags); gmsh, when installed, reads each result and saves the same
-# groups and line elements as its own file.
+# groups and line elements as its own file. The two-material plate keeps its interface nodes.
 # Args: BIN_DIR SOURCE_DIR.
 set -euo pipefail
 BIN=$(cd "$1" && pwd)/meshsmooth
@@ -57,4 +57,21 @@ for f in plate-gmsh22 plate-gmsh41 plate-gmsh22-binary plate-gmsh41-binary; do
     done
   done
 done
+
+# Two materials: the inclusion circle's nodes do not move in a default smooth; other nodes do.
+"$BIN" smooth "$DATA/good/two-material-gmsh22.msh" -o "$T/m.msh" 2>/dev/null || fail "smooth two-material"
+python3 - "$DATA/good/two-material-gmsh22.msh" "$T/m.msh" <<'PY' || fail "interface nodes moved"
+import math, sys
+def nodes(path):
+    lines = open(path).read().split("\n")
+    i = lines.index("$Nodes")
+    return {int(l.split()[0]): tuple(map(float, l.split()[1:3]))
+            for l in lines[i + 2:i + 2 + int(lines[i + 1])]}
+a, b = nodes(sys.argv[1]), nodes(sys.argv[2])
+ring = [t for t, p in a.items() if abs(math.hypot(p[0] - 0.5, p[1] - 0.5) - 0.3) < 1e-9]
+assert len(ring) > 8, len(ring)
+worst = max(math.dist(a[t], b[t]) for t in ring)
+assert worst <= 1e-12, worst
+assert max(math.dist(a[t], b[t]) for t in a) > 1e-3  # the rest was smoothed
+PY
 
