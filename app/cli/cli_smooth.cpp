@@ -19,6 +19,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/node_attributes.h"
 #include "core/mesh/error.h"
+#include "core/mesh/physical_group.h"
 #include "core/mesh/reorder.h"
 #include "core/quality/stats.h"
 #include "core/smoother/smoother.h"
@@ -30,6 +31,7 @@ namespace {
 struct SmoothArgs {
   std::string in, out, report, pin_file, feature_edges_file;
   std::string reorder = "auto";
+  std::vector<std::string> pin_groups;  ///< Gmsh physical groups, by name or tag
   int threads = 0;
 };
 
@@ -207,6 +209,8 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
                       std::to_string(mesh.num_nodes()) + " nodes)");
   for (uint32_t id : pin_file_ids(a.pin_file, pin_lines, mesh.num_nodes()))
     o.boundary.pins.push_back(id);
+  for (const std::string& group : a.pin_groups)
+    for (uint32_t id : physical_group_nodes(mesh, group)) o.boundary.pins.push_back(id);
   if (!a.feature_edges_file.empty())
     o.surface.feature_edges = feature_edge_ids(a.feature_edges_file, feature_lines, mesh);
   const Metric metric = o.metric;
@@ -293,6 +297,10 @@ void setup(CLI::App& app) {
   auto flags = std::make_shared<OptionFlags>(cmd);
   cmd->add_option("--pin-file", a->pin_file,
                   "file of 0-based node ids to keep fixed, one per line (added to --pins)");
+  cmd->add_option("--pin-group", a->pin_groups,
+                  "MSH: keep every node of this physical group fixed (its name or tag; "
+                  "repeatable)")
+      ->allow_extra_args(false);  // one group per flag: never the input name after it
   cmd->add_option("--feature-edges", a->feature_edges_file,
                   "surfaces: file of feature edges kept as lines, two 0-based node ids per line");
   cmd->add_option("--report", a->report, "write a JSON report here (- for stdout)");

@@ -75,3 +75,30 @@ assert worst <= 1e-12, worst
 assert max(math.dist(a[t], b[t]) for t in a) > 1e-3  # the rest was smoothed
 PY
 
+# --pin-group: by name, every node of the matrix stays, the inclusion's inside moves; an unknown
+# group is refused (exit 2) with a line naming it after the read's warnings.
+"$BIN" smooth "$DATA/good/two-material-gmsh41.msh" -o "$T/p.msh" --pin-group matrix 2>/dev/null \
+  || fail "smooth --pin-group matrix"
+python3 - "$DATA/good/two-material-gmsh41.msh" "$T/p.msh" <<'PY' || fail "--pin-group matrix moved it"
+import math, sys
+def nodes(path):
+    lines = [l.strip() for l in open(path)]
+    i, pts = lines.index("$Nodes"), {}
+    blocks = int(lines[i + 1].split()[0]); i += 2
+    for _ in range(blocks):
+        n = int(lines[i].split()[3]); tags = lines[i + 1:i + 1 + n]
+        for t, l in zip(tags, lines[i + 1 + n:i + 1 + 2 * n]):
+            pts[int(t)] = tuple(map(float, l.split()[:2]))
+        i += 1 + 2 * n
+    return pts
+a, b = nodes(sys.argv[1]), nodes(sys.argv[2])
+r = lambda p: math.hypot(p[0] - 0.5, p[1] - 0.5)
+assert max(math.dist(a[t], b[t]) for t in a if r(a[t]) > 0.3 - 1e-9) == 0.0
+assert max(math.dist(a[t], b[t]) for t in a if r(a[t]) < 0.3 - 1e-9) > 1e-3
+PY
+set +e
+"$BIN" smooth "$DATA/good/two-material-gmsh41.msh" -o "$T/p.msh" --pin-group roof 2>"$T/err"
+rc=$?
+set -e
+[ $rc -eq 2 ] && tail -1 "$T/err" | grep -q "^meshsmooth: --pin-group: no physical group 'roof'" \
+  || fail "--pin-group roof: exit $rc: $(cat "$T/err")"

@@ -2,9 +2,12 @@
 // each element's physical and entity tags, and the elements the engine does not smooth. Checked
 // on the plate Gmsh wrote from tests/data/plate.geo in every version and encoding, whose groups
 // are known from the .geo: Physical Curve "wall" (tag 1) = the edge x = 0, Physical Surface
-// "plate" (tag 2) = surfaces 1 and 2.
+// "plate" (tag 2) = surfaces 1 and 2. Also the nodes of a physical group (--pin-group).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "core/mesh/physical_group.h"
 #include "tests/support/test_io_util.h"
 
 using namespace ms;
@@ -154,4 +157,24 @@ TEST(IoMshGroups, WriterRefusesUnsmoothedElementsItCannotWrite) {
   Mesh bad_size = m;
   bad_size.elem_physical.pop_back();
   EXPECT_THROW(write_mesh(bad_size, dir.file("x.msh")), std::invalid_argument);
+}
+
+TEST(IoMshGroups, PhysicalGroupNodesByNameOrTag) {
+  for (const char* name : kPlateFiles) {
+    SCOPED_TRACE(name);
+    const Mesh m = read_mesh(kGood + name);
+    // "wall" is the edge x = 0 from (0, 0) to (0, 1): its three line elements' four nodes.
+    const std::vector<uint32_t> wall = physical_group_nodes(m, "wall");
+    ASSERT_EQ(wall.size(), 4u);
+    for (uint32_t v : wall) EXPECT_EQ(m.points[v].x, 0.0);
+    EXPECT_EQ(physical_group_nodes(m, "1"), wall);
+    // "plate" holds every face: every node a face uses.
+    std::vector<uint32_t> used;
+    for (uint32_t v : m.elem_nodes) used.push_back(v);
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
+    EXPECT_EQ(physical_group_nodes(m, "plate"), used);
+    EXPECT_THROW(physical_group_nodes(m, "roof"), MeshError);
+    EXPECT_THROW(physical_group_nodes(m, "7"), MeshError);  // no element has tag 7
+  }
 }
