@@ -14,6 +14,7 @@
 // ones in element order, and the element quality as $ElementData. 2.2 tags beyond the physical
 // and elementary ones (mesh partitions) are not kept.
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -239,6 +240,15 @@ struct MshMesh {
   }
 };
 
+// A physical or entity tag from a text file: Gmsh holds them as int (and binary files as 4 bytes),
+// so a larger one could not be written back.
+int64_t int_tag(TextScanner& sc, int64_t t, const char* what) {
+  if (t < std::numeric_limits<int32_t>::min() || t > std::numeric_limits<int32_t>::max())
+    throw sc.error(std::string(what) + " " + std::to_string(t) +
+                   " is out of range (Gmsh tags are int)");
+  return t;
+}
+
 // $PhysicalNames, text in every encoding: a count, then "dim tag "name"" lines.
 void read_physical_names(TextScanner& sc, MshGroups& g) {
   const size_t n = sc.count("physical name count", 6);
@@ -247,7 +257,7 @@ void read_physical_names(TextScanner& sc, MshGroups& g) {
     const int64_t dim = sc.integer("physical group dimension");
     if (dim < 0 || dim > 3) throw sc.error("physical group dimension " + std::to_string(dim));
     p.dim = int(dim);
-    p.tag = sc.integer("physical tag");
+    p.tag = int_tag(sc, sc.integer("physical tag"), "physical tag");
     std::string_view rest = sc.rest_of_line();
     while (!rest.empty() && (rest.front() == ' ' || rest.front() == '\t')) rest.remove_prefix(1);
     while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\t')) rest.remove_suffix(1);
@@ -274,7 +284,7 @@ struct MshReader {
       for (size_t k = 0; k < counts[dim]; ++k) {
         MshEntity e;
         e.dim = dim;
-        e.tag = sc.integer("entity tag");
+        e.tag = int_tag(sc, sc.integer("entity tag"), "entity tag");
         for (int j = 0; j < (dim == 0 ? 3 : 6); ++j) e.box[j] = sc.real("entity bounding box");
         read_tags(e.physical, "physical tag");
         if (dim > 0) read_tags(e.bounding, "bounding entity tag");
@@ -287,7 +297,7 @@ struct MshReader {
   void read_tags(std::vector<int64_t>& tags, const char* what) {
     const size_t n = sc.count(what, 2);
     tags.resize(n);
-    for (int64_t& t : tags) t = sc.integer(what);
+    for (int64_t& t : tags) t = int_tag(sc, sc.integer(what), what);
   }
 
   int64_t node_tag() {
@@ -360,8 +370,8 @@ struct MshReader {
       int64_t physical = 0, entity = 0;  // the first two tags; partitions follow
       for (int64_t k = 0; k < ntags; ++k) {
         const int64_t t = sc.line_integer("element tag");
-        if (k == 0) physical = t;
-        if (k == 1) entity = t;
+        if (k == 0) physical = int_tag(sc, t, "physical tag");
+        if (k == 1) entity = int_tag(sc, t, "elementary tag");
       }
       element(type, tag, physical, entity);
       sc.skip_line();
@@ -410,7 +420,7 @@ struct MshReader {
     size_t done = 0;
     for (size_t b = 0; b < blocks; ++b) {
       const int64_t dim = sc.integer("entity dimension");
-      const int64_t entity = sc.integer("entity tag");
+      const int64_t entity = int_tag(sc, sc.integer("entity tag"), "entity tag");
       const int64_t physical = m.physical_of(dim, entity);
       int64_t type = sc.integer("element type");
       int64_t in_block = sc.integer("elements in block");
@@ -577,7 +587,10 @@ class BinaryMshReader {
         MshEntity e;
         e.dim = dim;
         e.tag = i32("entity tag");
-        for (int j = 0; j < (dim == 0 ? 3 : 6); ++j) e.box[j] = real("entity bounding box");
+        for (int j = 0; j < (dim == 0 ? 3 : 6); ++j) {
+          e.box[j] = real("entity bounding box");
+          if (!std::isfinite(e.box[j])) throw error("entity bounding box is not finite");
+        }
         tags(e.physical, "physical tag");
         if (dim > 0) tags(e.bounding, "bounding entity tag");
         m_.add_entity(std::move(e));
