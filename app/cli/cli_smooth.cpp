@@ -63,12 +63,31 @@ std::vector<std::pair<long long, std::string>> read_list_lines(const std::string
   return lines;
 }
 
+/// `text` as an error message may show it: at most 40 characters, anything but printable ASCII
+/// as \xHH (a pin file may hold a 10 MB line of junk).
+std::string quoted_excerpt(const std::string& text) {
+  std::string out;
+  for (size_t i = 0; i < text.size() && i < 40; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += char(c);
+    } else {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  if (text.size() > 40) out += "... (" + std::to_string(text.size()) + " characters)";
+  return "'" + out + "'";
+}
+
 /// A 0-based node id below num_nodes, else an error naming the file and line; `form` says what
 /// the line should hold.
 uint32_t parse_node_id(const std::string& path, long long lineno, const std::string& tok,
                        size_t num_nodes, const char* form) {
   if (tok.find_first_not_of("0123456789") != std::string::npos || tok.size() > 12)
-    throw file_error(path, lineno, std::string("not a node id (") + form + "): '" + tok + "'");
+    throw file_error(path, lineno,
+                     std::string("not a node id (") + form + "): " + quoted_excerpt(tok));
   const unsigned long long id = std::stoull(tok);
   if (id >= num_nodes)
     throw file_error(

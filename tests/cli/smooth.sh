@@ -36,6 +36,14 @@ set +e
 set -e
 [ $rc -eq 2 ] || fail "bad pin file: exit $rc"
 grep -q "bad.txt:2:" "$T/err" || fail "bad pin file message: $(cat "$T/err")"
+# A huge junk line: the message is one short line, the junk cut and its bytes escaped.
+{ printf '\001\377'; head -c 100000 /dev/zero | tr '\0' 'x'; printf '\n'; } > "$T/junk.txt"
+set +e
+"$BIN" smooth "$T/in.off" -o "$T/x.off" --pin-file "$T/junk.txt" 2>"$T/err"; rc=$?
+set -e
+[ $rc -eq 2 ] && [ "$(wc -l < "$T/err")" -eq 1 ] && [ "$(wc -c < "$T/err")" -lt 300 ] \
+  && grep -q 'junk.txt:1:.*\\x01\\xffxxx.*(100002 characters)' "$T/err" \
+  || fail "junk pin line: exit $rc: $(head -c 300 "$T/err")"
 printf '999999\n' > "$T/range.txt"
 set +e
 "$BIN" smooth "$T/in.off" -o "$T/x.off" --pin-file "$T/range.txt" 2>"$T/err"; rc=$?
