@@ -124,12 +124,53 @@ EdgeProblem scan_edges(Mesh& mesh) {
   return problem;
 }
 
-void reverse_elements(Mesh& mesh) {
-  for (size_t e = 0; e < mesh.num_elements(); ++e) {
-    // Keep the first node, reverse the rest: (a b c d) -> (a d c b).
-    std::reverse(mesh.elem_nodes.begin() + mesh.elem_offsets[e] + 1,
-                 mesh.elem_nodes.begin() + mesh.elem_offsets[e + 1]);
+void reverse_element(Mesh& mesh, size_t e) {
+  // Keep the first node, reverse the rest: (a b c d) -> (a d c b).
+  std::reverse(mesh.elem_nodes.begin() + mesh.elem_offsets[e] + 1,
+               mesh.elem_nodes.begin() + mesh.elem_offsets[e + 1]);
+}
+
+// The element across edge (a, b) of element e, or e itself on the boundary (the mesh is manifold
+// here: at most one other element holds both nodes next to each other).
+uint32_t element_across(const Mesh& mesh, uint32_t e, uint32_t a, uint32_t b) {
+  for (uint32_t j = mesh.node_elem_offsets[a]; j < mesh.node_elem_offsets[a + 1]; ++j) {
+    const uint32_t f = mesh.node_elems[j];
+    if (f == e) continue;
+    const uint32_t* v = mesh.element(f);
+    const int n = mesh.element_size(f);
+    for (int i = 0; i < n; ++i)
+      if (v[i] == b && (v[(i + 1) % n] == a || v[(i + n - 1) % n] == a)) return f;
   }
+  return e;
+}
+
+// Element components joined through shared edges, numbered in order of their first element:
+// the parts whose orientation the edge scan ties together (elements that share only a node may
+// run either way). One breadth-first pass, O(corners x node degree). Returns the count.
+uint32_t edge_components(const Mesh& mesh, std::vector<uint32_t>& component) {
+  const uint32_t ne = uint32_t(mesh.num_elements()), none = ~0u;
+  component.assign(ne, none);
+  std::vector<uint32_t> queue;
+  uint32_t count = 0;
+  for (uint32_t seed = 0; seed < ne; ++seed) {
+    if (component[seed] != none) continue;
+    component[seed] = count;
+    queue.assign(1, seed);
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const uint32_t e = queue[q];
+      const uint32_t* v = mesh.element(e);
+      const int n = mesh.element_size(e);
+      for (int i = 0; i < n; ++i) {
+        const uint32_t f = element_across(mesh, e, v[i], v[(i + 1) % n]);
+        if (component[f] == none) {
+          component[f] = count;
+          queue.push_back(f);
+        }
+      }
+    }
+    ++count;
+  }
+  return count;
 }
 
 // 3..64 nodes, each index in range, no node repeated: what element_error() reports otherwise.
@@ -196,14 +237,16 @@ void move_to_frame(Mesh& mesh, const MeshPlane& frame) {
 }
 
 double signed_area2(const Mesh& mesh, size_t e) {
+  // The shoelace sum relative to the first corner: on absolute coordinates its products grow with
+  // the distance from the origin and cancel (a unit square at 1e9 has terms of 1e18, whose
+  // rounding is 128), so a valid element far away could come out inverted. The terms of the
+  // first and last edge are zero relative to it and are left out.
   const uint32_t* v = mesh.element(e);
-  int n = mesh.element_size(e);
+  const int n = mesh.element_size(e);
+  const Vec2 o = xy(mesh.points[v[0]]);
   double s = 0;
-  for (int i = 0; i < n; ++i) {
-    const Vec3& a = mesh.points[v[i]];
-    const Vec3& b = mesh.points[v[(i + 1) % n]];
-    s += a.x * b.y - a.y * b.x;
-  }
+  for (int i = 1; i + 1 < n; ++i)
+    s += cross(xy(mesh.points[v[i]]) - o, xy(mesh.points[v[i + 1]]) - o);
   return s;
 }
 
@@ -315,12 +358,34 @@ ValidationReport validate_mesh(Mesh& mesh, const std::string& source) {
 #pragma omp parallel for schedule(static) if (elements >= kParallelElements)
     for (long long e = 0; e < elements; ++e) area2[size_t(e)] = signed_area2(mesh, size_t(e));
     double total = 0;
-    for (double a : area2) total += a;
-    if (total < 0) {
-      reverse_elements(mesh);
+    bool positive = false, negative = false;
+    for (double a : area2) {
+      total += a;
+      positive |= a > 0;
+      negative |= a < 0;
+    }
+    // Each part joined through edges is oriented on its own: a smaller part that runs the other
+    // way is reversed too, not called inverted. Only a mesh with areas of both signs can hold such
+    // parts (or be tangled); otherwise the total decides for all of it, as for one part.
+    std::vector<uint32_t> component;
+    std::vector<double> component_total(1, total);
+    if (positive && negative) {
+      component_total.assign(edge_components(mesh, component), 0.0);
+      for (size_t e = 0; e < ne; ++e) component_total[component[e]] += area2[e];
+    }
+    size_t clockwise = 0;
+    for (double t : component_total) clockwise += t < 0;
+    if (clockwise) {
+      for (size_t e = 0; e < ne; ++e)
+        if (component_total[component.empty() ? 0 : component[e]] < 0) reverse_element(mesh, e);
       report.flipped = true;
-      report.messages.push_back(source +
-                                ": mesh was oriented clockwise; reversed to counter-clockwise");
+      report.messages.push_back(
+          source + (clockwise == component_total.size()
+                        ? ": mesh was oriented clockwise; reversed to counter-clockwise"
+                        : ": " + std::to_string(clockwise) + " of " +
+                              std::to_string(component_total.size()) +
+                              " connected parts were oriented clockwise; reversed to "
+                              "counter-clockwise"));
     }
     size_t inverted = 0;
 #pragma omp parallel for schedule(static) reduction(+ : inverted) if (elements >= kParallelElements)

@@ -63,7 +63,7 @@ struct Mesh {
 
 /// What validation found and did: warnings a user should see, none of them fatal.
 struct ValidationReport {
-  bool flipped = false;  ///< planar mesh was clockwise and has been reversed
+  bool flipped = false;  ///< planar mesh, or some of its parts, was clockwise and has been reversed
   size_t unreferenced_nodes = 0;
   size_t inverted_elements = 0;  ///< planar: elements with negative signed area after orienting
   std::vector<std::string> messages;
@@ -79,8 +79,9 @@ void build_topology(Mesh& mesh);
 /// orientation between neighbours. Detects planar meshes (every node on one plane within
 /// PlaneFitOptions' tolerance, whatever the plane: a plane other than z = const is moved into
 /// its frame, mesh.plane, facing the elements so that they are counter-clockwise in it), orients
-/// them counter-clockwise (flipping a consistently clockwise mesh), computes reference normals
-/// for surfaces, builds the topology, and reports unreferenced nodes.
+/// them counter-clockwise (flipping each part joined through edges whose total area is
+/// clockwise), computes reference normals for surfaces, builds the topology, and reports
+/// unreferenced nodes.
 ValidationReport validate_mesh(Mesh& mesh, const std::string& source);
 
 /// The points of `mesh` where they lie in space (mesh.plane undone): a copy, O(nodes).
@@ -95,7 +96,8 @@ inline Vec3 plane_normal(const Mesh& mesh) {
   return mesh.plane.normal;
 }
 
-/// Twice the signed area of a planar element (shoelace formula, xy only).
+/// Twice the signed area of a planar element (shoelace formula, xy only, relative to the
+/// element's first corner so that it does not depend on where the mesh lies).
 double signed_area2(const Mesh& mesh, size_t e);
 
 /// Newell normal of an element in space (not normalised; length is twice the area when planar).
