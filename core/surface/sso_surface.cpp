@@ -71,12 +71,15 @@ bool element_frame(const Vec3* p, int n, Vec3 ref_normal, PlaneFrame* f) {
 }
 
 // Newell normal of element e with the given positions (unnormalised: its length is twice the
-// area, so sums of them are area-weighted).
+// area, so sums of them are area-weighted). Relative to the first corner: on absolute points the
+// products grow with the distance from the origin and cancel (at 1e9 a unit element's normal is
+// lost in their rounding); the first and last edge add nothing relative to it.
 Vec3 newell_normal_of(const Mesh& mesh, size_t e, const std::vector<Vec3>& points) {
   const uint32_t* v = mesh.element(e);
   const int n = mesh.element_size(e);
+  const Vec3 o = points[v[0]];
   Vec3 s{};
-  for (int i = 0; i < n; ++i) s += cross(points[v[i]], points[v[(i + 1) % n]]);
+  for (int i = 1; i + 1 < n; ++i) s += cross(points[v[i]] - o, points[v[i + 1]] - o);
   return s;
 }
 

@@ -12,13 +12,16 @@ constexpr long kParallelMin = 4096;
 
 // The node's vertex normal at `points`: the sum of its elements' Newell normals, each as long as
 // twice the element's area, so larger elements weigh more. Unit length, or zero when degenerate.
+// Each Newell sum is taken relative to the element's first corner (on absolute points its
+// products cancel far from the origin); the first and last edge add nothing relative to it.
 Vec3 vertex_normal(const Mesh& mesh, size_t node, const std::vector<Vec3>& points) {
   Vec3 sum{};
   for (uint32_t j = mesh.node_elem_offsets[node]; j < mesh.node_elem_offsets[node + 1]; ++j) {
     const size_t e = mesh.node_elems[j];
     const uint32_t* v = mesh.element(e);
     const int n = mesh.element_size(e);
-    for (int c = 0; c < n; ++c) sum += cross(points[v[c]], points[v[(c + 1) % n]]);
+    const Vec3 o = points[v[0]];
+    for (int c = 1; c + 1 < n; ++c) sum += cross(points[v[c]] - o, points[v[c + 1]] - o);
   }
   const double len = norm(sum);
   return len > 0 ? (1.0 / len) * sum : Vec3{};
