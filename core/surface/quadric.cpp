@@ -2,9 +2,10 @@
 
 namespace ms {
 
-Quadric Quadric::plane(Vec3 n, Vec3 point) {
-  const double d = -dot(n, point);
+Quadric Quadric::plane(Vec3 n, Vec3 point, Vec3 origin) {
+  const double d = -dot(n, point - origin);
   Quadric q;
+  q.origin = origin;
   q.a00 = n.x * n.x;
   q.a01 = n.x * n.y;
   q.a02 = n.x * n.z;
@@ -38,26 +39,31 @@ Vec3 Quadric::apply_a(Vec3 x) const {
 }
 
 double Quadric::evaluate(Vec3 x) const {
-  return dot(x, apply_a(x)) + 2.0 * dot(linear(), x) + c;
+  const Vec3 y = x - origin;
+  return dot(y, apply_a(y)) + 2.0 * dot(linear(), y) + c;
 }
 
 std::vector<Quadric> node_quadrics(const Mesh& mesh) {
+  // Each element's plane (centroid, unit normal); a degenerate element (zero normal) has none
+  // and contributes nothing.
   const size_t ne = mesh.num_elements();
-  std::vector<Quadric> planes(ne);
+  std::vector<Vec3> centroids(ne), normals(ne);
   for (size_t e = 0; e < ne; ++e) {
     const uint32_t* v = mesh.element(e);
     const int n = mesh.element_size(e);
     Vec3 c{};
     for (int i = 0; i < n; ++i) c += mesh.points[v[i]];
-    c = (1.0 / n) * c;
-    // A degenerate element (zero normal) has no plane; it contributes nothing.
-    const Vec3 normal = normalized(newell_normal(mesh, e));
-    planes[e] = norm(normal) > 0 ? Quadric::plane(normal, c) : Quadric{};
+    centroids[e] = (1.0 / n) * c;
+    normals[e] = normalized(newell_normal(mesh, e));
   }
   std::vector<Quadric> q(mesh.num_nodes());
-  for (size_t i = 0; i < q.size(); ++i)
-    for (uint32_t j = mesh.node_elem_offsets[i]; j < mesh.node_elem_offsets[i + 1]; ++j)
-      q[i] += planes[mesh.node_elems[j]];
+  for (size_t i = 0; i < q.size(); ++i) {
+    q[i].origin = mesh.points[i];
+    for (uint32_t j = mesh.node_elem_offsets[i]; j < mesh.node_elem_offsets[i + 1]; ++j) {
+      const uint32_t e = mesh.node_elems[j];
+      if (norm(normals[e]) > 0) q[i] += Quadric::plane(normals[e], centroids[e], q[i].origin);
+    }
+  }
   return q;
 }
 

@@ -11,19 +11,27 @@
 namespace ms {
 
 /// A symmetric 4x4 quadric [[A, b], [b^T, c]] with A 3x3 symmetric, stored as its 10 distinct
-/// entries. Q(x) = x^T A x + 2 b.x + c.
+/// entries, in coordinates relative to `origin`: Q(x) = y^T A y + 2 b.y + c with y = x - origin.
+/// The origin keeps the terms small: on absolute coordinates b and c grow with the distance from
+/// the origin (c = d^2 is 1e18 at 1e9) and Q(x) cancels to noise, so a node's quadric is held
+/// relative to the node.
 struct Quadric {
   double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0;  ///< A
   double b0 = 0, b1 = 0, b2 = 0;                                ///< b
   double c = 0;
+  Vec3 origin{0, 0, 0};
 
-  /// K_p of eq. 8 for the plane through `point` with unit normal `unit_normal`: d = -n.point.
-  static Quadric plane(Vec3 unit_normal, Vec3 point);
+  /// K_p of eq. 8 for the plane through `point` with unit normal `unit_normal`, relative to
+  /// `origin`: d = -n.(point - origin).
+  static Quadric plane(Vec3 unit_normal, Vec3 point, Vec3 origin = {0, 0, 0});
+  /// Adds the entries of `o`, which must have the same origin (kept).
   Quadric& operator+=(const Quadric& o);
   /// [x 1] Q [x 1]^T (eq. 8's Delta); >= 0 up to rounding, for a sum of plane quadrics.
   double evaluate(Vec3 x) const;
-  /// A x.
+  /// A x (a direction: no origin).
   Vec3 apply_a(Vec3 x) const;
+  /// Half the gradient of Q at x: A (x - origin) + b.
+  Vec3 half_gradient(Vec3 x) const { return apply_a(x - origin) + linear(); }
   /// b.
   Vec3 linear() const { return {b0, b1, b2}; }
   /// trace(A): the number of planes summed (each unit normal adds 1), weights included.
@@ -32,7 +40,8 @@ struct Quadric {
 
 /// Algorithm 2 steps 1-2: the quadric of every node, the sum of the plane quadrics of its incident
 /// elements (each element's plane through its vertex centroid with its unit Newell normal, so a
-/// non-planar polygon gets its best-fit plane). Nodes used by no element get the zero quadric.
+/// non-planar polygon gets its best-fit plane), relative to the node's position in `mesh`. Nodes
+/// used by no element get the zero quadric.
 /// Needs the topology (build_topology). Cost O(corners), memory 10 doubles per node.
 std::vector<Quadric> node_quadrics(const Mesh& mesh);
 

@@ -136,7 +136,7 @@ QemShrink qem_shrink_factor(Vec3 c, const Vec3* d, const Quadric* const* quadric
   for (int i = 0; i < n; ++i) {
     const Quadric& q = *quadrics[i];
     s.alpha += dot(d[i], q.apply_a(d[i]));
-    s.beta += dot(d[i], q.apply_a(c) + q.linear());
+    s.beta += dot(d[i], q.half_gradient(c));
     s.gamma += q.evaluate(c);
     scale += dot(d[i], d[i]) * q.trace_a();
   }

@@ -10,13 +10,13 @@
 // centroid and Q_i = [[A_i, b_i], [b_i^T, c_i]] the node quadrics (eq. 8), the shrunk corner is
 // c + k d_i and
 //     E(k) = sum_i Q_i(c + k d_i) = alpha k^2 + 2 beta k + gamma,
-//     alpha = sum_i d_i^T A_i d_i,  beta = sum_i d_i^T (A_i c + b_i),
-// so E is a parabola in k with its minimum at k* = -beta / alpha (alpha >= 0, A_i being sums of
-// n n^T). Shrinking is a similarity, so k changes the element's size, never its shape or quality.
-// Where every plane of the neighbourhood contains the move directions (a flat neighbourhood) E is
-// constant in k and the planar k (mean edge length kept, eq. 5) is used; see
-// SurfaceSsoOptions::flat_tolerance. Measurements behind the defaults: docs/tuning.md, section
-// Surface.
+//     alpha = sum_i d_i^T A_i d_i,  beta = sum_i d_i^T (A_i (c - o_i) + b_i),
+// (Q_i held relative to o_i, node i as loaded: core/surface/quadric.h), so E is a parabola in k
+// with its minimum at k* = -beta / alpha (alpha >= 0, A_i being sums of n n^T). Shrinking is a
+// similarity, so k changes the element's size, never its shape or quality. Where every plane of the
+// neighbourhood contains the move directions (a flat neighbourhood) E is constant in k and the
+// planar k (mean edge length kept, eq. 5) is used; see SurfaceSsoOptions::flat_tolerance.
+// Measurements behind the defaults: docs/tuning.md, section Surface.
 #pragma once
 #include <cstdint>
 #include <vector>

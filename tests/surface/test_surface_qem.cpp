@@ -96,6 +96,40 @@ TEST(SurfaceQem, ClosedFormKMatchesGoldenSection) {
   }
 }
 
+TEST(SurfaceQem, KDoesNotDependOnWhereTheElementLies) {
+  // Quadrics held relative to their nodes: the same element and planes at the origin and at 1e9
+  // (every point first snapped to the doubles at 1e9, so that the shift is exact) give the same
+  // terms. On absolute coordinates c = d^2 ~ 1e18 there, and Q(x) cancels to noise.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Vec3 shift{1e9, -2e9, 1e9};
+  auto snap = [&](Vec3 p) { return (p + shift) - shift; };
+  for (int trial = 0; trial < 50; ++trial) {
+    const int n = 3 + trial % 3;
+    std::vector<Quadric> near(n), far(n);
+    std::vector<const Quadric*> near_p(n), far_p(n);
+    std::vector<Vec3> d(n);
+    const Vec3 c = snap({u(rng), u(rng), u(rng)});
+    for (int i = 0; i < n; ++i) {
+      const Vec3 node = snap(c + Vec3{u(rng), u(rng), u(rng)});
+      near[i].origin = node;
+      far[i].origin = node + shift;
+      for (int plane = 0; plane < 4; ++plane) {
+        const Vec3 normal = random_unit(rng), point = snap(node + 0.1 * random_unit(rng));
+        near[i] += Quadric::plane(normal, point, node);
+        far[i] += Quadric::plane(normal, point + shift, node + shift);
+      }
+      near_p[i] = &near[i];
+      far_p[i] = &far[i];
+      d[i] = Vec3{u(rng), u(rng), u(rng)};
+    }
+    const QemShrink a = qem_shrink_factor(c, d.data(), near_p.data(), n, 1.0, 0.0, 1e300);
+    const QemShrink b = qem_shrink_factor(c + shift, d.data(), far_p.data(), n, 1.0, 0.0, 1e300);
+    EXPECT_EQ(a.k_qem, b.k_qem) << "trial " << trial;
+    EXPECT_EQ(a.gamma, b.gamma) << "trial " << trial;
+  }
+}
+
 TEST(SurfaceQem, DeformedElementMinimisesItsQuadricError) {
   // A bent patch: corners on a paraboloid, the quadric of each corner made of planes through it.
   std::mt19937 rng(3);
