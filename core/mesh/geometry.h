@@ -81,12 +81,24 @@ inline double dot(Vec3 a, Vec3 b) {
 inline Vec3 cross(Vec3 a, Vec3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
+/// True when a squared length lies far inside the range of normal doubles, so that its square
+/// root is as exact as the components: the common case, whose bits norm() and normalized() keep.
+inline bool squared_length_in_range(double a2) {
+  return a2 >= 0x1p-1000 && a2 <= 0x1p1000;
+}
+/// norm() and normalized() where the squared length is out of range (an area normal at 1e100 or
+/// 1e-100 scale, whose square overflows or underflows): `a` is first scaled by the power of two
+/// that brings its largest component near 1 (exact). Zero, infinite and NaN vectors give what the
+/// plain formulas give. Out of line: the rare path stays out of the callers' inner loops.
+double norm_rescaled(Vec3 a);
+Vec3 normalized_rescaled(Vec3 a);
 inline double norm(Vec3 a) {
-  return std::sqrt(dot(a, a));
+  const double a2 = dot(a, a);
+  return squared_length_in_range(a2) ? std::sqrt(a2) : norm_rescaled(a);
 }
 inline Vec3 normalized(Vec3 a) {
-  double n = norm(a);
-  return n > 0 ? (1.0 / n) * a : Vec3{};
+  const double a2 = dot(a, a);
+  return squared_length_in_range(a2) ? (1.0 / std::sqrt(a2)) * a : normalized_rescaled(a);
 }
 inline Vec2 xy(Vec3 a) {
   return {a.x, a.y};

@@ -164,7 +164,8 @@ double radius_ratio_3d(Vec3 a, Vec3 b, Vec3 c, Vec3 ref_normal) {
   const double prod = la * lb * lc;
   if (!(prod > 0)) return 0.0;
   const Vec3 nrm = cross(b - a, c - a);
-  if (!(dot(nrm, nrm) > 0)) return 0.0;
+  // Zero (or NaN) exactly when the squared length is, except that this does not underflow.
+  if (!(std::fabs(nrm.x) + std::fabs(nrm.y) + std::fabs(nrm.z) > 0)) return 0.0;
   const double q = std::max(0.0, (lb + lc - la)) * std::max(0.0, (lc + la - lb)) *
                    std::max(0.0, (la + lb - lc)) / prod;
   return clamp1(dot(nrm, ref_normal) < 0 ? -q : q);

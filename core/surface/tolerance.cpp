@@ -31,30 +31,33 @@ struct PrismTest {
   Vec3 g[3];
   double g0[3] = {0, 0, 0};
   Vec3 n;
-  double n0 = 0;
+  /// W's first corner: x is taken relative to it, since on absolute coordinates the affine terms
+  /// cancel far from the origin (h = n.x - n.u0 subtracts two numbers of 1e9 at 1e9).
+  Vec3 origin;
   bool usable = false;  ///< false for a degenerate triangle
 
   PrismTest() = default;
-  PrismTest(Vec3 u0, Vec3 u1, Vec3 u2) {
-    const Vec3 normal = cross(u1 - u0, u2 - u0);
-    const double area2 = dot(normal, normal);
-    if (!(area2 > 0)) return;
-    const Vec3 u[3] = {u0, u1, u2};
+  PrismTest(Vec3 u0, Vec3 u1, Vec3 u2) : origin(u0) {
+    const Vec3 u[3] = {Vec3{0, 0, 0}, u1 - u0, u2 - u0};
+    const Vec3 normal = cross(u[1], u[2]);
+    // |N| rather than |N|^2, which over- or underflows at 1e+-77 scale (N is an area).
+    const double length = norm(normal);
+    if (!(length > 0)) return;
+    n = (1.0 / length) * normal;
     for (int i = 0; i < 3; ++i) {
       // lambda_i(x) = ((x - u_{i+1}) . (N x (u_{i+2} - u_{i+1}))) / |N|^2: the share of corner i,
       // blind to x's normal part since N x e is perpendicular to N.
       const Vec3 a = u[(i + 1) % 3], b = u[(i + 2) % 3];
-      g[i] = (1.0 / area2) * cross(normal, b - a);
+      g[i] = (1.0 / length) * cross(n, b - a);
       g0[i] = dot(g[i], a);
     }
-    n = (1.0 / std::sqrt(area2)) * normal;
-    n0 = dot(n, u0);
     usable = true;
   }
   /// x's squared distance from W when x lies over W, else a negative number.
   double distance2_over(Vec3 x) const {
-    if (!(dot(g[0], x) >= g0[0] && dot(g[1], x) >= g0[1] && dot(g[2], x) >= g0[2])) return -1;
-    const double h = dot(n, x) - n0;
+    const Vec3 y = x - origin;
+    if (!(dot(g[0], y) >= g0[0] && dot(g[1], y) >= g0[1] && dot(g[2], y) >= g0[2])) return -1;
+    const double h = dot(n, y);
     return h * h;
   }
 };
