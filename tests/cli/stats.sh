@@ -77,25 +77,27 @@ assert j["histogram"]["counts"] == [0, 0, 0, 3]
 assert j["worst"] == [2]
 '
 
-# One inverted element: a big counter-clockwise triangle and a small disjoint clockwise one
-# (total area positive, so the mesh is not flipped as a whole). Radius ratio of the clockwise
-# equilateral-ish one is negative: one invalid element, outside the histogram.
+# One inverted element: a square fanned into four triangles about a node moved below the square,
+# so that the bottom triangle (element 1) folds over: clockwise inside a part whose total area is
+# counter-clockwise, so nothing is flipped. (A separate clockwise part would be oriented on its
+# own and reversed.) One invalid element, outside the histogram.
 cat > "$tmp/inverted.off" <<'MESH'
 OFF
-6 2 0
+5 4 0
 0 0 0
 4 0 0
+4 4 0
 0 4 0
-10 0 0
-10 1 0
-11 0 0
-3 0 1 2
-3 3 4 5
+2 -1 0
+3 1 2 4
+3 0 1 4
+3 2 3 4
+3 3 0 4
 MESH
 "$cli" stats "$tmp/inverted.off" --json > "$tmp/inv.json" 2> "$tmp/err" || fail "inverted mesh exited $?"
 expect_json "$tmp/inv.json" '
 assert j["quality"]["invalid"] == 1 and j["histogram"]["invalid"] == 1
-assert sum(j["histogram"]["counts"]) == 1
+assert sum(j["histogram"]["counts"]) == 3
 assert j["quality"]["min"] < 0 and j["worst"][0] == 1
 '
 
