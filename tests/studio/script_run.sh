@@ -21,9 +21,12 @@ run_studio() {  # run_studio SCRIPT [MESH]
 python3 - <<'PY'
 # A 2:1 strip: unit square (mean ratio 1), 2x1 rectangle (mean ratio: W = I for a square, so at
 # every corner S = diag(2, 1) up to rotation and q = 2 det S / |S|_F^2 = 2*2/(4+1) = 0.8), and a
-# separate clockwise triangle (inverted: quality < 0), all crossing the line y = 0.5.
+# separate quad with a straight corner at (3.5, 0.5) (a triangle's outline; that corner's
+# Jacobian is 0, so its mean ratio is 0 and it is drawn as invalid), all crossing the line
+# y = 0.5. (A separate clockwise triangle no longer serves: each part of a mesh is oriented on its
+# own, so it is reversed on loading.)
 open("strip.off", "w").write("""OFF
-9 3 0
+10 3 0
 0 0 0
 1 0 0
 3 0 0
@@ -31,11 +34,12 @@ open("strip.off", "w").write("""OFF
 1 1 0
 0 1 0
 3.5 0 0
-3.5 1 0
 4.5 0.5 0
+3.5 1 0
+3.5 0.5 0
 4 0 1 4 5
 4 1 2 3 4
-3 6 7 8
+4 6 7 8 9
 """)
 # A 6x6-node quad grid with its 16 interior nodes displaced by a fixed pattern (no element
 # inverted): smoothing must improve it. Node 14 = (2, 2) is interior.
@@ -107,7 +111,7 @@ def check(path, expected):
     found = [r for r in runs(path) if max(abs(a - b) for a, b in zip(r[2], BACKGROUND)) > 3]
     colours = [r[2] for r in found]
     assert len(found) == 3, "%s: expected 3 element runs on the middle row, got %s" % (path, found)
-    for got, want, what in zip(colours, expected, ["square q=1", "rectangle q=0.8", "inverted"]):
+    for got, want, what in zip(colours, expected, ["square q=1", "rectangle q=0.8", "invalid"]):
         assert max(abs(a - b) for a, b in zip(got, want)) <= 3, \
             "%s: %s drawn %s, expected %s" % (path, what, got, want)
     # Geometry: the rectangle is twice as wide as the square, the triangle as wide as the square
