@@ -2,7 +2,8 @@
 // MeshError is a bug. A mesh that parses and validates is written back as ASCII STL (binary
 // rounds to float32, which may weld two nodes) and read again: STL numbers nodes by first use, and
 // validation may have reversed the elements, so the check is on geometry: the same node count and
-// every element's corners at the same positions, in the same order.
+// every element's corners at the same positions, in the same order. (Crash corpus: a 1e27-sized
+// triangle welded differently in its plane's frame.)
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -15,6 +16,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const ms::MeshError&) {
     return 0;
   }
+  // As write_mesh does: a planar mesh held in its plane's frame is written in the world frame,
+  // where it was welded (the frame's bounding box, and so the weld tolerance, differ).
+  ms::move_to_frame(mesh, ms::MeshPlane{});
   std::ostringstream out;
   ms::WriteOptions ascii;
   ascii.ascii = true;
