@@ -616,7 +616,7 @@ SurfaceCycleReport SurfaceSso::cycle(Mesh& mesh) {
   }
   if (r.guarded || deviation_limit_ > 0)
     guard(mesh, r, params.metric, floor ? quality_floor_ : -2.0);
-  measure_moves(mesh, r);
+  movable_moves(movable_, previous_, mesh.points, &r.max_move, &r.mean_move);
   return r;
 }
 
@@ -666,7 +666,7 @@ SurfaceCycleReport SurfaceSso::laplace_cycle(Mesh& mesh, Metric metric, double f
 #pragma omp parallel for schedule(static) if (nn > kParallelMin)
   for (long i = 0; i < nn; ++i) mesh.points[size_t(i)] = proposal_[size_t(i)];
   guard(mesh, r, metric, floor);
-  measure_moves(mesh, r);
+  movable_moves(movable_, previous_, mesh.points, &r.max_move, &r.mean_move);
   if (held) {
 #pragma omp parallel for schedule(static) if (nn > kParallelMin)
     for (long i = 0; i < nn; ++i) {
@@ -774,17 +774,19 @@ void SurfaceSso::guard(Mesh& mesh, SurfaceCycleReport& r, Metric metric, double 
   r.deviating = part.deviating_first;
 }
 
-void SurfaceSso::measure_moves(const Mesh& mesh, SurfaceCycleReport& r) const {
-  double move_sum = 0;
+void movable_moves(const std::vector<uint8_t>& movable, const std::vector<Vec3>& previous,
+                   const std::vector<Vec3>& current, double* max_move, double* mean_move) {
+  double move_sum = 0, max = 0;
   size_t moved = 0;
-  for (size_t i = 0; i < mesh.num_nodes(); ++i) {
-    if (!movable_[i]) continue;
-    const double d = norm(mesh.points[i] - previous_[i]);
+  for (size_t i = 0; i < current.size(); ++i) {
+    if (!movable[i]) continue;
+    const double d = norm(current[i] - previous[i]);
     move_sum += d;
-    r.max_move = std::max(r.max_move, d);
+    max = std::max(max, d);
     moved++;
   }
-  r.mean_move = moved ? move_sum / double(moved) : 0.0;
+  *max_move = max;
+  *mean_move = moved ? move_sum / double(moved) : 0.0;
 }
 
 }  // namespace ms

@@ -66,6 +66,11 @@ SsoFactors sso_surface_deform(const Vec3* p, int n, Vec3 ref_normal, const Quadr
 Vec3 tangential_neighbour_mean(const Mesh& mesh, uint32_t node, const std::vector<Vec3>& points,
                                Vec3 unit_normal);
 
+/// The largest and the mean distance from `previous` to `current` over the nodes with
+/// movable[i] != 0 (0 when there are none): a cycle's move summary.
+void movable_moves(const std::vector<uint8_t>& movable, const std::vector<Vec3>& previous,
+                   const std::vector<Vec3>& current, double* max_move, double* mean_move);
+
 /// A surface element is valid when it is not degenerate, its normal has not turned against its
 /// loaded normal (dot > 0), and it is strictly convex in its own plane seen from that side.
 bool surface_element_is_valid(const Mesh& mesh, size_t e);
@@ -208,7 +213,6 @@ class SurfaceSso {
   size_t deform_elements(const Mesh& mesh);
   void gather_nodes(Mesh& mesh);
   void guard(Mesh& mesh, SurfaceCycleReport& r, Metric metric, double floor);
-  void measure_moves(const Mesh& mesh, SurfaceCycleReport& r) const;
   class CycleGuard;
   std::vector<uint8_t> accepted_;      ///< the validity guard's verdict per element
   std::vector<uint8_t> far_elements_;  ///< elements the geometric guard found too far

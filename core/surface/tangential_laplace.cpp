@@ -82,16 +82,7 @@ TangentialLaplaceReport tangential_laplace_cycle(Mesh& mesh, const std::vector<u
     r.guard_rounds = g.rounds;
     r.nodes_reset = g.nodes_reset;
   }
-  double move_sum = 0;
-  size_t moved = 0;
-  for (size_t i = 0; i < mesh.num_nodes(); ++i) {
-    if (!movable[i]) continue;
-    const double d = norm(mesh.points[i] - previous[i]);
-    move_sum += d;
-    r.max_move = std::max(r.max_move, d);
-    moved++;
-  }
-  r.mean_move = moved ? move_sum / double(moved) : 0.0;
+  movable_moves(movable, previous, mesh.points, &r.max_move, &r.mean_move);
   return r;
 }
 

@@ -16,6 +16,7 @@
 
 #include "core/mesh/mesh.h"
 #include "core/mesh/reorder.h"
+#include "core/surface/bvh.h"
 #include "generate/generate.h"
 
 namespace ms::testing {
@@ -73,6 +74,19 @@ struct GridOptions {
   GridLayout layout = GridLayout::UnitSquare;
   double split_fraction = 0.5;  ///< MixedRandom: the probability that a cell is cut
 };
+
+/// Distance from p to the nearest triangle of the triangle mesh m, by brute force (the reference
+/// the BVH and projection tests compare against).
+inline double distance_to_triangles(const Mesh& m, Vec3 p) {
+  double best = 1e300;
+  for (size_t e = 0; e < m.num_elements(); ++e) {
+    const uint32_t* v = m.element(e);
+    best = std::min(
+        best,
+        norm(closest_point_on_triangle(p, m.points[v[0]], m.points[v[1]], m.points[v[2]]) - p));
+  }
+  return best;
+}
 
 inline Mesh grid_mesh(const GridOptions& o) {
   Mesh m;

@@ -265,16 +265,8 @@ TEST(SurfaceSso, GeometricGuardBoundsOriginalNodeDeviation) {
   for (int cycle = 0; cycle < 15; ++cycle) sso.cycle(m);
   const double limit = o.max_deviation * mean_edge_length(original);
   double worst = 0;
-  for (const Vec3& p : original.points) {
-    double best = 1e300;
-    for (size_t e = 0; e < m.num_elements(); ++e) {
-      const uint32_t* v = m.element(e);
-      best = std::min(
-          best,
-          norm(closest_point_on_triangle(p, m.points[v[0]], m.points[v[1]], m.points[v[2]]) - p));
-    }
-    worst = std::max(worst, best);
-  }
+  for (const Vec3& p : original.points)
+    worst = std::max(worst, testing::distance_to_triangles(m, p));
   EXPECT_LE(worst, limit * (1 + 1e-12));
 }
 

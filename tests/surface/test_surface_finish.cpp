@@ -8,6 +8,7 @@
 
 #include "core/surface/surface_finish.h"
 #include "generate/generate_surface.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms {
 namespace {
@@ -17,18 +18,6 @@ double min_quality(const Mesh& m) {
   for (size_t e = 0; e < m.num_elements(); ++e)
     q = std::min(q, element_quality(m, e, Metric::Auto));
   return q;
-}
-
-// Distance from p to the nearest triangle of m, by brute force.
-double distance_to(const Mesh& m, Vec3 p) {
-  double best = 1e300;
-  for (size_t e = 0; e < m.num_elements(); ++e) {
-    const uint32_t* v = m.element(e);
-    best = std::min(
-        best,
-        norm(closest_point_on_triangle(p, m.points[v[0]], m.points[v[1]], m.points[v[2]]) - p));
-  }
-  return best;
 }
 
 std::vector<Mesh> test_surfaces() {
@@ -62,7 +51,7 @@ TEST(SurfaceFinish, RaisesTheMinimumWithoutFlipsOrLeavingTheSurface) {
       } else if (sso.features().kind(i) == FeatureNodeKind::Line) {
         EXPECT_LT(norm(sso.features().project(i, p) - p), 1e-12) << "line node " << i;
       } else {
-        EXPECT_LT(distance_to(original, p), 1e-9) << "node " << i;
+        EXPECT_LT(testing::distance_to_triangles(original, p), 1e-9) << "node " << i;
       }
     }
     for (uint32_t i : pins) EXPECT_FALSE(sso.movable()[i]);
@@ -80,16 +69,19 @@ TEST(SurfaceFinish, KeepsTheGeometricGuardsSamplesWithinTheLimit) {
     for (size_t e = 0; e < m.num_elements(); ++e) {
       const uint32_t* v = m.element(e);
       const uint32_t* w = original.element(e);
-      EXPECT_LE(
-          distance_to(original, (1.0 / 3) * (m.points[v[0]] + m.points[v[1]] + m.points[v[2]])),
-          limit);
+      EXPECT_LE(testing::distance_to_triangles(
+                    original, (1.0 / 3) * (m.points[v[0]] + m.points[v[1]] + m.points[v[2]])),
+                limit);
       for (int i = 0; i < 3; ++i) {
-        EXPECT_LE(distance_to(original, 0.5 * (m.points[v[i]] + m.points[v[(i + 1) % 3]])), limit);
-        EXPECT_LE(distance_to(m, 0.5 * (original.points[w[i]] + original.points[w[(i + 1) % 3]])),
+        EXPECT_LE(testing::distance_to_triangles(original,
+                                                 0.5 * (m.points[v[i]] + m.points[v[(i + 1) % 3]])),
+                  limit);
+        EXPECT_LE(testing::distance_to_triangles(
+                      m, 0.5 * (original.points[w[i]] + original.points[w[(i + 1) % 3]])),
                   limit);
       }
     }
-    for (const Vec3& p : original.points) EXPECT_LE(distance_to(m, p), limit);
+    for (const Vec3& p : original.points) EXPECT_LE(testing::distance_to_triangles(m, p), limit);
   }
 }
 

@@ -11,6 +11,7 @@
 #include "core/quality/stats.h"
 #include "core/surface/surface_polish.h"
 #include "generate/generate_surface.h"
+#include "tests/support/test_meshes.h"
 
 namespace ms {
 namespace {
@@ -19,17 +20,6 @@ void mean_min(const Mesh& m, double* mean, double* min) {
   std::vector<double> q(m.num_elements());
   for (size_t e = 0; e < q.size(); ++e) q[e] = element_quality(m, e, Metric::Auto);
   mean_and_min(q, mean, min);
-}
-
-double distance_to(const Mesh& m, Vec3 p) {
-  double best = 1e300;
-  for (size_t e = 0; e < m.num_elements(); ++e) {
-    const uint32_t* v = m.element(e);
-    best = std::min(
-        best,
-        norm(closest_point_on_triangle(p, m.points[v[0]], m.points[v[1]], m.points[v[2]]) - p));
-  }
-  return best;
 }
 
 // Above the engine's one-thread size (4,096 items), so the polish's loops split.
@@ -73,7 +63,7 @@ TEST(SurfacePolish, RaisesTheMeanKeepsTheMinimumAndStaysOnTheSurface) {
       } else if (sso.features().kind(i) == FeatureNodeKind::Line) {
         EXPECT_LT(norm(sso.features().project(i, p) - p), 1e-12) << "line node " << i;
       } else {
-        EXPECT_LT(distance_to(original, p), 1e-9) << "node " << i;
+        EXPECT_LT(testing::distance_to_triangles(original, p), 1e-9) << "node " << i;
       }
     }
   }
