@@ -165,21 +165,14 @@ nlohmann::json smooth_report_json(const SmoothReport& r) {
               {"finish_rounds", run.finish_rounds},
               {"seconds", run.seconds}};
   const FinishReport& f = run.finish;
-  j["finish"] = {{"ran", run.finished},
-                 {"skipped", f.skipped},
-                 {"attempts", f.attempts},
-                 {"accepted", f.accepted},
-                 {"sso_moves", f.sso_moves},
-                 {"node_moves", f.node_moves},
-                 {"min_after_climb", f.min_after_climb},
-                 {"relax_steps", f.relax_steps},
-                 {"relax_accepted", f.relax_accepted},
-                 {"mean_before", f.mean_before},
-                 {"mean_after", f.mean_after},
-                 {"min_before", f.min_before},
-                 {"min_after", f.min_after},
-                 {"seconds", f.seconds},
-                 {"stop_reason", f.stop_reason}};
+  j["finish"] = {{"ran", run.finished},          {"skipped", f.skipped},
+                 {"attempts", f.attempts},       {"evaluations", f.evaluations},
+                 {"accepted", f.accepted},       {"sso_moves", f.sso_moves},
+                 {"node_moves", f.node_moves},   {"min_after_climb", f.min_after_climb},
+                 {"relax_steps", f.relax_steps}, {"relax_accepted", f.relax_accepted},
+                 {"mean_before", f.mean_before}, {"mean_after", f.mean_after},
+                 {"min_before", f.min_before},   {"min_after", f.min_after},
+                 {"seconds", f.seconds},         {"stop_reason", f.stop_reason}};
   const PolishReport& p = run.polish;
   j["polish"] = {{"sweeps", p.sweeps},           {"moves", p.moves},
                  {"mean_before", p.mean_before}, {"mean_after", p.mean_after},

@@ -21,6 +21,42 @@ bool element_valid(const Mesh& mesh, size_t e) {
   return polygon_is_valid(p, n);
 }
 
+// The positions a phase moved since its best state, so that state comes back in O(moved) rather
+// than by copying every point at each new best (a copy per round of 100 steps cost 10 s of the
+// relaxation's 12 on a 10^5-quad grid).
+class UndoLog {
+ public:
+  void begin(size_t nodes) {
+    mark_.assign(nodes, 0);
+    epoch_ = 1;
+    nodes_.clear();
+    positions_.clear();
+  }
+  /// Node `node`, about to move from `at`: remembered if it has not moved since the best state.
+  void record(uint32_t node, Vec3 at) {
+    if (mark_[node] == epoch_) return;
+    mark_[node] = epoch_;
+    nodes_.push_back(node);
+    positions_.push_back(at);
+  }
+  /// The current state is the new best.
+  void keep() {
+    ++epoch_;
+    nodes_.clear();
+    positions_.clear();
+  }
+  /// Back to the best state.
+  void restore(std::vector<Vec3>& points) const {
+    for (size_t k = 0; k < nodes_.size(); ++k) points[nodes_[k]] = positions_[k];
+  }
+
+ private:
+  std::vector<uint32_t> mark_;
+  uint32_t epoch_ = 1;
+  std::vector<uint32_t> nodes_;
+  std::vector<Vec3> positions_;
+};
+
 // The pass, step by step: climb() tries the worst element's candidate moves (try_sso_blends,
 // try_node_search) and accept()s the best; relax() then moves whole plateaus in small steps, and
 // a second climb takes back what the relaxation gave away.
@@ -43,8 +79,6 @@ class FinishPass {
     if (options_.relax && !options_.relax_rhos.empty()) {
       for (const double rho : options_.relax_rhos)
         if (rho > 0) relax(rho);
-      // The relaxation lets elements above the minimum get worse; a second climb takes them back
-      // up.
       climb();
     }
     mean_and_min(q_, &report_.mean_after, &report_.min_after);
@@ -83,19 +117,15 @@ class FinishPass {
 
   // The climb: worst element first, keep a move only when the touched qualities rise (leximin).
   void climb() {
+    budget_ = report_.evaluations + work_for(options_.max_evaluations_per_element);
     std::fill(set_aside_.begin(), set_aside_.end(), 0);
     queue_.fill(q_);
     global_min_ = lowest_.min();
-    const size_t max_attempts =
-        report_.attempts + size_t(options_.max_attempts_per_element * double(q_.size())) + 1;
     int failures_in_row = 0;
     report_.stop_reason = "no element left that can improve";
     uint32_t e = 0;
     for (;;) {
-      if (report_.attempts >= max_attempts) {
-        report_.stop_reason = "attempt limit";
-        break;
-      }
+      if (out_of_work()) break;
       if (failures_in_row >= options_.max_failures_in_row) {
         report_.stop_reason = "attempts without gain";
         break;
@@ -120,10 +150,20 @@ class FinishPass {
     queue_.clear();
   }
 
+  // A phase's evaluations: `per_element` for each element of the mesh.
+  size_t work_for(double per_element) const { return size_t(per_element * double(q_.size())) + 1; }
+
+  // True once the phase has spent its evaluations (the stop reason says so).
+  bool out_of_work() {
+    if (report_.evaluations < budget_) return false;
+    report_.stop_reason = "work limit";
+    return true;
+  }
+
   // The worst element that is current and not set aside; false when none is left.
   bool pick_worst(uint32_t* e) {
     while (!queue_.empty())
-      if (queue_.pop(e) && !set_aside_[*e]) return true;
+      if (!set_aside_[*e = queue_.pop()]) return true;
     return false;
   }
 
@@ -169,6 +209,10 @@ class FinishPass {
   bool trial_wins() {
     trial_sorted_.clear();
     const double reject_below = best_sorted_.front() - options_.min_gain;
+    // Work counted as if every touched element were evaluated: the early rejection's savings
+    // depend on the order of the elements, and the bound must not (a renumbered mesh gives the
+    // same result).
+    report_.evaluations += touched_.size();
     for (uint32_t t : touched_) {
       const double qt = element_quality(mesh_, t, metric_);
       if (!(qt >= reject_below)) return false;
@@ -225,6 +269,8 @@ class FinishPass {
       const uint32_t node = moving_[m];
       if (slide_ && slide_->slides(node)) continue;
       const NodeSearchResult r = best_position_for_node(mesh_, node, metric_, options_.search);
+      report_.evaluations += size_t(r.evaluations) *
+                             (mesh_.node_elem_offsets[node + 1] - mesh_.node_elem_offsets[node]);
       if (r.min_quality < best_sorted_.front()) continue;
       mesh_.points[node].x = r.position.x;
       mesh_.points[node].y = r.position.y;
@@ -290,18 +336,17 @@ class FinishPass {
   // plateau of equally bad elements, these small steps move the whole plateau up together.
   void relax(double rho) {
     const size_t ne = q_.size();
-    std::vector<Vec3> best_points = mesh_.points;
+    budget_ = report_.evaluations + work_for(options_.relax_max_evaluations_per_element);
     double best_global = lowest_.min();
+    undo_.begin(mesh_.num_nodes());
     std::fill(set_aside_.begin(), set_aside_.end(), 0);
     queue_.fill(q_);
     int rounds_without_gain = 0;
     size_t steps_in_round = 0;
-    const size_t max_steps = size_t(options_.relax_max_steps_per_element * double(ne)) + 1;
-    size_t steps = 0;
     uint32_t e = 0;
     while (!queue_.empty() && rounds_without_gain < options_.relax_rounds_without_gain &&
-           steps++ < max_steps) {
-      if (!queue_.pop(&e) || set_aside_[e]) continue;
+           !out_of_work()) {
+      if (set_aside_[e = queue_.pop()]) continue;
       report_.relax_steps++;
       relax_step(e, rho);
       if (++steps_in_round == size_t(options_.relax_steps_per_round)) {
@@ -314,12 +359,11 @@ class FinishPass {
           rounds_without_gain++;
         if (now > best_global) {
           best_global = now;
-          best_points = mesh_.points;
+          undo_.keep();
         }
       }
     }
-    if (lowest_.min() > best_global) best_points = mesh_.points;
-    mesh_.points = best_points;
+    if (!(lowest_.min() > best_global)) undo_.restore(mesh_.points);
     for (size_t t = 0; t < ne; ++t) q_[t] = element_quality(mesh_, t, metric_);
     lowest_ = detail::MinTree(q_);
   }
@@ -336,6 +380,7 @@ class FinishPass {
     deform(e);
     for (int i = 0, m = 0; i < n; ++i) {
       if (!movable_[v[i]]) continue;
+      undo_.record(v[i], mesh_.points[v[i]]);
       Vec2 x = (1.0 - rho) * xy(saved_[size_t(m)]) + rho * shrunk_[i];
       if (slide_ && slide_->slides(v[i])) x = slide_->project(v[i], x);
       mesh_.points[v[i]].x = x.x;
@@ -352,6 +397,7 @@ class FinishPass {
         touched_mark_[t] = mark_;
         touched_.push_back(t);
         ok = ok && element_valid(mesh_, t);
+        report_.evaluations += 2;  // its validity now, its quality when kept
       }
     if (!ok) {
       restore();
@@ -378,11 +424,13 @@ class FinishPass {
   detail::WorstFirstQueue queue_;
   detail::MinTree lowest_;
   double global_min_ = 0;           ///< the mesh's minimum at the last progress (the climb's rule)
+  size_t budget_ = 0;               ///< the count of evaluations at which this phase stops
   std::vector<uint8_t> set_aside_;  ///< refused: not tried again until a neighbour moves
   // The attempt on one element: its free nodes and their positions, the elements around them.
   std::vector<uint32_t> moving_, touched_;
   std::vector<Vec3> saved_;
   std::vector<uint32_t> touched_mark_, pushed_mark_;
+  UndoLog undo_;  ///< the relaxation's way back to its best state
   uint32_t mark_ = 0;
   CornerScratch corners_, shrunk_;
   std::vector<Vec2> target_;

@@ -29,8 +29,12 @@ struct FinishOptions {
   /// Stop after this many attempts in a row without a rise of the mesh's minimum (1000: a higher
   /// minimum than 200, at well under a second more). A refused element waits for a neighbour.
   int max_failures_in_row = 1000;
-  /// Hard cap on attempts, as a multiple of the number of elements (keeps the pass O(E)).
-  double max_attempts_per_element = 6.0;
+  /// Work bound of each climb: element evaluations (FinishReport::evaluations), as a multiple of
+  /// the number of elements (150). Counting evaluations rather than attempts bounds the time
+  /// whatever the valence: a node search around a node of 8,000 triangles evaluates all of them a
+  /// hundred times. Values between 150 and 400 gave the same results within noise; an attempt cap
+  /// of 6 per element spent up to 20 times the work (docs/tuning.md).
+  double max_evaluations_per_element = 150.0;
   /// Least rise (1e-9) of the touched minimum, or with search.leximin of the sorted touched
   /// qualities at their first difference, that makes a move a gain.
   double min_gain = 1e-9;
@@ -45,13 +49,18 @@ struct FinishOptions {
   /// Least rise of the mesh's minimum (1e-6) the stopping rules count as progress: smaller rises
   /// do not show in the reported fourth decimal, and went on for 10^5 steps and more.
   double progress_gain = 1e-6;
-  /// Hard cap on relaxation steps per element (100), a safety bound: the rounds-without-gain rule
-  /// stops the relaxation; a cap of 20 was binding and cost minimum quality.
-  double relax_max_steps_per_element = 100.0;
+  /// Work bound of each relaxation phase, in element evaluations per element (600; two per
+  /// element a step touches): a safety bound, since the rounds-without-gain rule stops the
+  /// relaxation first on every results mesh.
+  double relax_max_evaluations_per_element = 600.0;
 };
 
 struct FinishReport {
   size_t attempts = 0;
+  /// Element evaluations (quality or validity of one element at trial positions): the pass's
+  /// work, whatever the valence. Counted as if no trial stopped early, so the count, and where the
+  /// bounds stop the pass, do not depend on the order of a node's elements.
+  size_t evaluations = 0;
   size_t accepted = 0;
   size_t sso_moves = 0;        ///< accepted moves that were SSO blends
   size_t node_moves = 0;       ///< accepted moves that were single-node searches
@@ -68,8 +77,10 @@ struct FinishReport {
 /// triangles, mean ratio otherwise); `stretch` is the single-element SSO's sigma (eq. 4). Nodes
 /// with movable[i] == 0 never move; nodes for which `slide` (may be null) says slides() move only
 /// along the original boundary (projected). Never lowers the minimum quality over any set of
-/// elements a move touches, never makes a valid element invalid. Cost O(attempts * elements in a
-/// two-ring); memory O(E).
+/// elements a move touches, never makes a valid element invalid. Cost O(E): at most
+/// max_evaluations_per_element evaluations per element in each climb and
+/// relax_max_evaluations_per_element in each relaxation phase; memory O(E), 16 bytes per element
+/// for the worst-first queue.
 FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movable,
                                    const BoundarySlide* slide, Metric metric, double stretch,
                                    const FinishOptions& options = {});

@@ -351,6 +351,7 @@ void Smoother::run_passes(const SmoothOptions& eff, RunReport& rep) {
         rep.finish = f;
       } else {
         rep.finish.attempts += f.attempts;
+        rep.finish.evaluations += f.evaluations;
         rep.finish.accepted += f.accepted;
         rep.finish.sso_moves += f.sso_moves;
         rep.finish.node_moves += f.node_moves;

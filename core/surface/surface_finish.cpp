@@ -77,11 +77,11 @@ class SurfaceFinishPass {
     return report_;
   }
 
-  // The worst element whose entry is current (stale entries: the element moved since).
+  // The worst element still queued; false when none is left.
   bool pick_worst(uint32_t* e) {
-    while (!queue_.empty())
-      if (queue_.pop(e)) return true;
-    return false;
+    if (queue_.empty()) return false;
+    *e = queue_.pop();
+    return true;
   }
 
   // The element's SSO in its own plane (eq. 3-6) into shrunk_, from its corners p_; a flat
