@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <chrono>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "core/detail/corner_scratch.h"
+#include "core/mesh/node_colouring.h"
 #include "core/passes/node_search.h"
 #include "core/planar/detail/sso_triangle.h"
 #include "core/planar/sso.h"
@@ -35,16 +40,37 @@ void mean_min(const Mesh& mesh, Metric metric, double* mean, double* mn, bool* v
   *mn = m;
 }
 
-// The polish as a Gauss-Seidel sweep over the free nodes: each node tries six candidates (its
-// eq. 7 update with equal weights, its edge-neighbour mean, each halfway and three times as far)
-// and keeps the one that raises the sum of its elements' qualities most without pushing an
-// element below the floor or out of validity.
+int thread_index() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
+int max_threads() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+// Below this many nodes in a class, the class runs on one thread (the team costs more).
+constexpr size_t kParallelMin = 2048;
+
+// The polish as Gauss-Seidel sweeps over the free nodes, one class of the node colouring
+// (core/mesh/node_colouring.h) at a time and the nodes of a class in parallel: each node tries
+// six candidates (its eq. 7 update with equal weights, its edge-neighbour mean, each halfway and
+// three times as far) and keeps the one that raises the sum of its elements' qualities most
+// without pushing an element below the floor or out of validity. Nodes of one class share no
+// element, so a node's candidates, its scores and what it writes (its position, its elements'
+// qualities) are the same whichever thread runs it and whenever.
 class Polish {
  public:
   Polish(Mesh& mesh, const std::vector<uint8_t>& movable, const BoundarySlide* slide, Metric metric,
          double stretch, const PolishOptions& options, double min_before)
       : mesh_(mesh),
-        movable_(movable),
         slide_(slide),
         metric_(metric),
         stretch_(stretch),
@@ -52,37 +78,69 @@ class Polish {
         protect_(min_before + options.protect_band),
         triangle_kernel_(metric == Metric::Auto || metric == Metric::RadiusRatio),
         q_(mesh.num_elements()),
-        changed_(mesh.num_nodes(), 1),
-        tried_(mesh.num_nodes(), 0) {
+        moved_at_(mesh.num_nodes(), 1),
+        tried_at_(mesh.num_nodes(), 0),
+        scratch_(size_t(max_threads())) {
     // Current quality of every element, updated when a node moves: a candidate is compared
     // against these instead of re-evaluating the node's elements at the old position.
     for (size_t e = 0; e < q_.size(); ++e) q_[e] = element_quality(mesh, e, metric);
+    std::vector<uint8_t> active(mesh.num_nodes(), 0);
+    for (uint32_t i = 0; i < mesh.num_nodes(); ++i)
+      active[i] = movable[i] && mesh.node_elem_offsets[i + 1] > mesh.node_elem_offsets[i];
+    classes_ = colour_nodes(mesh, active);
   }
 
-  // One sweep over the nodes; returns the moves made.
+  // One sweep over the nodes, class by class; returns the moves made.
   size_t sweep() {
     size_t moves = 0;
-    for (uint32_t i = 0; i < mesh_.num_nodes(); ++i) {
-      // A node's candidates and their scores depend only on the corners of its elements. A node
-      // that found no better candidate, and none of whose element corners moved since, finds none
-      // again: skip it (changed_[i]: stamp of the last move in i's elements; tried_[i]: when i
-      // was last tried). Identical results, most nodes skipped in later sweeps.
-      if (!movable_[i] || changed_[i] <= tried_[i]) continue;
-      const uint32_t begin = mesh_.node_elem_offsets[i], end = mesh_.node_elem_offsets[i + 1];
-      if (begin == end) continue;
-      tried_[i] = stamp_;
-      Vec2 best_x;
-      if (best_candidate(i, begin, end, &best_x)) {
-        move(i, begin, end, best_x);
-        ++moves;
-      }
+    for (size_t c = 0; c < classes_.num_classes(); ++c) {
+      // Stamps: a class's tries get an even stamp, its moves the odd one after it, so a node's
+      // own move and every move around it after its try are newer than the try.
+      stamp_ += 2;
+      const long begin = long(classes_.offsets[c]), end = long(classes_.offsets[c + 1]);
+#pragma omp parallel for schedule(dynamic, 512) reduction(+ : moves) if (end - begin >= long(kParallelMin))
+      for (long k = begin; k < end; ++k) moves += try_node(classes_.nodes[size_t(k)]);
     }
     return moves;
   }
 
+  // Every element's current quality.
+  const std::vector<double>& qualities() const {
+    return q_;
+  }
+
  private:
+  struct Scratch {
+    CornerScratch corners, shrunk;
+    std::vector<double> trial, best_q;
+  };
+
+  // Tries node i; 1 when it moved. A node none of whose element corners moved since it last found
+  // no better candidate finds none again: skipped (identical results, most nodes skipped in
+  // later sweeps).
+  size_t try_node(uint32_t i) {
+    const uint32_t begin = mesh_.node_elem_offsets[i], end = mesh_.node_elem_offsets[i + 1];
+    if (!changed_since_tried(i, begin, end)) return 0;
+    tried_at_[i] = stamp_;
+    Scratch& s = scratch_[size_t(thread_index())];
+    Vec2 best_x;
+    if (!best_candidate(i, begin, end, s, &best_x)) return 0;
+    move(i, begin, end, best_x, s);
+    return 1;
+  }
+
+  bool changed_since_tried(uint32_t i, uint32_t begin, uint32_t end) const {
+    for (uint32_t j = begin; j < end; ++j) {
+      const uint32_t e = mesh_.node_elems[j];
+      const uint32_t* v = mesh_.element(e);
+      for (int k = 0; k < mesh_.element_size(e); ++k)
+        if (moved_at_[v[k]] > tried_at_[i]) return true;
+    }
+    return false;
+  }
+
   // The node's eq. 7 update with equal weights (sso) and its edge-neighbour mean (ring).
-  void targets(uint32_t i, uint32_t begin, uint32_t end, Vec2* sso, Vec2* ring) {
+  void targets(uint32_t i, uint32_t begin, uint32_t end, Scratch& s, Vec2* sso, Vec2* ring) const {
     *sso = Vec2{};
     *ring = Vec2{};
     int ring_count = 0;
@@ -92,18 +150,18 @@ class Polish {
       const int n = mesh_.element_size(e);
       int local = 0;
       for (int k = 0; k < n; ++k) {
-        corners_[k] = xy(mesh_.points[v[k]]);
+        s.corners[k] = xy(mesh_.points[v[k]]);
         if (v[k] == i) local = k;
       }
       if (n == 3 && triangle_kernel_) {  // bit-identical to sso_deform, a third of its cost
         double q_before = 0;
-        sso_deform_triangle(corners_, stretch_, shrunk_, &q_before, nullptr);
+        sso_deform_triangle(s.corners, stretch_, s.shrunk, &q_before, nullptr);
       } else {
-        sso_deform(corners_, n, metric_, metric_, stretch_, shrunk_);
+        sso_deform(s.corners, n, metric_, metric_, stretch_, s.shrunk);
       }
-      *sso += shrunk_[local];
-      *ring += corners_[(local + 1) % n];
-      *ring += corners_[(local + n - 1) % n];
+      *sso += s.shrunk[local];
+      *ring += s.corners[(local + 1) % n];
+      *ring += s.corners[(local + n - 1) % n];
       ring_count += 2;
     }
     *sso = (1.0 / double(end - begin)) * *sso;
@@ -111,10 +169,10 @@ class Polish {
   }
 
   // The winning candidate of node i, if one raises its elements' quality sum.
-  bool best_candidate(uint32_t i, uint32_t begin, uint32_t end, Vec2* best_x) {
+  bool best_candidate(uint32_t i, uint32_t begin, uint32_t end, Scratch& s, Vec2* best_x) const {
     const Vec2 x = xy(mesh_.points[i]);
     Vec2 sso, ring;
-    targets(i, begin, end, &sso, &ring);
+    targets(i, begin, end, s, &sso, &ring);
     // Also three times as far (over-relaxation, as in SOR): a Gauss-Seidel node update creeps
     // towards the optimum in ever smaller steps (docs/tuning.md, Polish).
     const Vec2 candidates[6] = {
@@ -126,21 +184,21 @@ class Polish {
     for (Vec2 c : candidates) {
       if (slide_ && slide_->slides(i)) c = slide_->project(i, c);
       double sum = 0;
-      if (scores(i, begin, end, c, &sum) && sum > best && wins(i, begin, end, c)) {
+      if (scores(i, begin, end, c, s, &sum) && sum > best && wins(i, begin, end, c)) {
         best = sum;
         *best_x = c;
-        best_q_ = trial_;
+        s.best_q = s.trial;
       }
     }
     return best > base;
   }
 
-  // The node's elements with node i at c into trial_ and their sum; false when an element would
+  // The node's elements with node i at c into s.trial and their sum; false when an element would
   // fall below the floor or out of validity. Validity is tested last, and only for a candidate
   // that could win: most lose on the sum, and the validity test costs as much as the quality.
-  bool scores(uint32_t i, uint32_t begin, uint32_t end, Vec2 c, double* sum) {
+  bool scores(uint32_t i, uint32_t begin, uint32_t end, Vec2 c, Scratch& s, double* sum) const {
     bool ok = true;
-    trial_.clear();
+    s.trial.clear();
     for (uint32_t j = begin; j < end && ok; ++j) {
       const uint32_t e = mesh_.node_elems[j];
       const double qe = element_quality_with(mesh_, e, i, c, metric_);
@@ -148,7 +206,7 @@ class Polish {
       // A floor at the mesh minimum alone let the sum trade elements just above it away.
       ok = qe >= floor_ && qe >= std::min(q_[e], protect_);
       *sum += qe;
-      trial_.push_back(qe);
+      s.trial.push_back(qe);
     }
     return ok;
   }
@@ -160,30 +218,26 @@ class Polish {
     return true;
   }
 
-  void move(uint32_t i, uint32_t begin, uint32_t end, Vec2 to) {
+  void move(uint32_t i, uint32_t begin, uint32_t end, Vec2 to, const Scratch& s) {
     mesh_.points[i].x = to.x;
     mesh_.points[i].y = to.y;
-    ++stamp_;
-    for (uint32_t j = begin; j < end; ++j) {
-      const uint32_t e = mesh_.node_elems[j];
-      q_[e] = best_q_[j - begin];
-      const uint32_t* v = mesh_.element(e);
-      for (int k = 0; k < mesh_.element_size(e); ++k) changed_[v[k]] = stamp_;
-    }
+    moved_at_[i] = stamp_ + 1;
+    for (uint32_t j = begin; j < end; ++j) q_[mesh_.node_elems[j]] = s.best_q[j - begin];
   }
 
   Mesh& mesh_;
-  const std::vector<uint8_t>& movable_;
   const BoundarySlide* slide_;
   Metric metric_;
   double stretch_;
   double floor_, protect_;
   bool triangle_kernel_;
   std::vector<double> q_;
-  std::vector<uint64_t> changed_, tried_;
-  uint64_t stamp_ = 1;
-  CornerScratch corners_, shrunk_;
-  std::vector<double> trial_, best_q_;
+  NodeColouring classes_;
+  // moved_at_[i]: stamp of node i's last move; tried_at_[i]: of its last try. Each written only
+  // by the thread that runs node i.
+  std::vector<uint64_t> moved_at_, tried_at_;
+  uint64_t stamp_ = 2;
+  std::vector<Scratch> scratch_;  ///< one per thread
 };
 
 }  // namespace
@@ -203,8 +257,8 @@ PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable,
   for (int sweep = 0; sweep < options.max_sweeps; ++sweep) {
     r.sweeps++;
     r.moves += polish.sweep();
-    // Every move kept every element valid: only the mean and minimum need measuring.
-    mean_and_min(element_qualities(mesh, metric), &r.mean_after, &r.min_after);
+    // Every move kept every element valid, and the polish keeps every element's quality.
+    mean_and_min(polish.qualities(), &r.mean_after, &r.min_after);
     if (r.mean_after - previous_mean < options.tol) break;
     previous_mean = r.mean_after;
   }

@@ -1,11 +1,12 @@
-// A mean-raising polish after the SSO cycles: Gauss-Seidel sweeps over the free nodes in index
-// order; each node tries a few candidate positions (the mean of its SSO-deformed copies, eq. 3-7
+// A mean-raising polish after the SSO cycles: Gauss-Seidel sweeps over the free nodes; each node
+// tries a few candidate positions (the mean of its SSO-deformed copies, eq. 3-7
 // for that node alone; the mean of its edge neighbours; halfway to each, three times as far) and
 // takes the one that most raises the summed quality of its elements, provided every one of them
 // stays valid and at or above the mesh's minimum quality at the start of the polish, and
 // (optionally) no element within `protect_band` of that minimum gets worse. So the mean rises and
-// the minimum never falls. Sequential by design (deterministic, independent of thread count). A
-// node none of whose element corners moved since it last found nothing better is skipped (same
+// the minimum never falls. The sweep goes class by class of a node colouring, the nodes of a class
+// (which share no element) in parallel: deterministic and the same for any thread count. A node
+// none of whose element corners moved since it last found nothing better is skipped (same
 // result, less work). Measurements behind the defaults: docs/tuning.md, section Polish.
 #pragma once
 #include <cstdint>

@@ -1,7 +1,13 @@
 // The finish pass and the polish of the default pipeline (core/passes/finish.h,
 // core/passes/polish.h).
 #include <gtest/gtest.h>
+#include <omp.h>
 
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "core/passes/detail/worst_first.h"
 #include "core/passes/finish.h"
 #include "core/passes/polish.h"
 #include "core/smoother/smoother.h"
@@ -26,7 +32,77 @@ std::vector<uint8_t> interior_nodes(const Mesh& m) {
   return movable;
 }
 
+// A fan of n triangles around one free centre node, its rim jittered in radius: every element
+// touches the one free node, so each attempt of the finish pass evaluates all n.
+Mesh jittered_fan(uint32_t n) {
+  Mesh m;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(0.0, 0.05);
+  m.points.push_back({0.01, 0.02, 0});
+  for (uint32_t k = 0; k < n; ++k) {
+    const double a = 2 * M_PI * k / n, r = 1 + jitter(rng);
+    m.points.push_back({r * std::cos(a), r * std::sin(a), 0});
+  }
+  for (uint32_t k = 0; k < n; ++k) m.add_element({0, 1 + k, 1 + (k + 1) % n});
+  validate_mesh(m, "jittered_fan");
+  return m;
+}
+
 }  // namespace
+
+// The worst-first queue against an ordered set of (quality, element) under random pushes (new
+// elements and moves of queued ones, up and down) and pops: the same element comes out each time.
+TEST(WorstFirstQueue, PopsInTheOrderOfAnOrderedSet) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> q(0.0, 1.0);
+  const uint32_t n = 500;
+  std::vector<double> start(n);
+  for (double& x : start) x = std::round(q(rng) * 50) / 50;  // ties, broken by element
+  detail::WorstFirstQueue queue;
+  queue.fill(start);
+  std::set<std::pair<double, uint32_t>> reference;
+  std::vector<double> key = start;
+  for (uint32_t e = 0; e < n; ++e) reference.insert({start[e], e});
+  std::vector<uint8_t> in(n, 1);
+  for (int step = 0; step < 20000; ++step) {
+    if (rng() % 3 == 0 && !reference.empty()) {
+      ASSERT_FALSE(queue.empty());
+      const uint32_t e = queue.pop();
+      ASSERT_EQ(e, reference.begin()->second);
+      reference.erase(reference.begin());
+      in[e] = 0;
+    } else {
+      const uint32_t e = uint32_t(rng() % n);
+      const double v = std::round(q(rng) * 50) / 50;
+      if (in[e]) reference.erase({key[e], e});
+      reference.insert({v, e});
+      key[e] = v;
+      in[e] = 1;
+      queue.push(e, v);
+    }
+    ASSERT_EQ(queue.empty(), reference.empty());
+  }
+}
+
+// The finish pass's work is bounded by the mesh, not by the valence: on a fan of 3,000 triangles
+// around one free node every attempt evaluates all 3,000 elements (a hundred positions in its
+// node search), and an attempt cap let 2,000 of them run (10 s on 8,000). The evaluations stay
+// within the two climbs' and two relaxation phases' budgets plus one attempt's overshoot each,
+// and the minimum does not fall.
+TEST(FinishPass, WorkOnAHighValenceFanIsBoundedByTheBudget) {
+  const uint32_t n = 3000;
+  Mesh m = jittered_fan(n);
+  const std::vector<uint8_t> movable = interior_nodes(m);
+  FinishOptions o;
+  const FinishReport r = finish_worst_elements(m, movable, nullptr, Metric::Auto, 1.2, o);
+  const double one_attempt =
+      double(o.blends.size() + size_t(o.search.max_evaluations) + 1) * n;  // blends, search
+  const double bound = 2 * o.max_evaluations_per_element * n +
+                       2 * o.relax_max_evaluations_per_element * n + 4 * one_attempt;
+  EXPECT_GT(r.evaluations, 0u);
+  EXPECT_LE(double(r.evaluations), bound);
+  EXPECT_GE(r.min_after, r.min_before);
+}
 
 // The curved quad mesh of docs/results.md (the analogue of the paper's Table 2), seed 1: the one
 // mesh where the default pipeline's minimum once fell short of GETMe's (0.5731 against 0.5753,
@@ -81,4 +157,32 @@ TEST(FinishPass, FinishAndPolishNeverLowerMinimumNorInvalidate) {
       EXPECT_NEAR(p.mean_after, mean2, 1e-12);
     }
   }
+}
+
+// The polish moves the nodes of one colour class in parallel: the same bytes for 1, 2 and 4
+// threads, on a plate large enough (about 10^4 nodes per class) that the classes do run in
+// parallel. And it raises the mean without lowering the minimum.
+TEST(Polish, SameBytesForOneTwoAndFourThreads) {
+  GearPlateOptions g;
+  g.target_elements = 120000;
+  const Mesh start = generate_plate_unstructured(g).mesh;
+  const std::vector<uint8_t> movable = interior_nodes(start);
+  const int saved = omp_get_max_threads();
+  std::vector<Mesh> out;
+  std::vector<PolishReport> reports;
+  for (int threads : {1, 2, 4}) {
+    omp_set_num_threads(threads);
+    Mesh m = start;
+    reports.push_back(polish_mean(m, movable, nullptr, Metric::Auto, 1.2));
+    out.push_back(std::move(m));
+  }
+  omp_set_num_threads(saved);
+  EXPECT_GT(reports[0].moves, start.num_nodes() / 2);
+  EXPECT_GT(reports[0].mean_after, reports[0].mean_before);
+  EXPECT_GE(reports[0].min_after, reports[0].min_before);
+  for (size_t k = 1; k < out.size(); ++k)
+    for (size_t i = 0; i < start.num_nodes(); ++i) {
+      ASSERT_EQ(out[k].points[i].x, out[0].points[i].x) << "node " << i << ", run " << k;
+      ASSERT_EQ(out[k].points[i].y, out[0].points[i].y) << "node " << i << ", run " << k;
+    }
 }
