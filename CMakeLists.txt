@@ -8,10 +8,19 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(MESHSMOOTH_STUDIO "Build the editor (needs GLFW, Dear ImGui, GLM, libepoxy)" ON)
-option(MESHSMOOTH_TESTS "Build the tests" ON)
+# Built inside another project (add_subdirectory, FetchContent), the engine brings no tests and
+# no -Werror: a newer compiler's warning must not break someone else's build.
+string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" MESHSMOOTH_TOP_LEVEL)
+option(MESHSMOOTH_BUILD_CLI "Build the command-line tool meshsmooth" ON)
+option(MESHSMOOTH_BUILD_STUDIO "Build the editor (needs GLFW, Dear ImGui, GLM, libepoxy)" ON)
+option(MESHSMOOTH_BUILD_TESTS "Build the tests (they need the command-line tool)"
+       ${MESHSMOOTH_TOP_LEVEL})
+option(MESHSMOOTH_BUILD_PYTHON "Build the Python module (needs pybind11, NumPy)" ON)
 option(MESHSMOOTH_BENCH "Build the benchmarks" OFF)
-option(MESHSMOOTH_WERROR "Treat warnings as errors" ON)
+option(MESHSMOOTH_WERROR "Treat warnings as errors" ${MESHSMOOTH_TOP_LEVEL})
+if(MESHSMOOTH_BUILD_TESTS AND NOT MESHSMOOTH_BUILD_CLI)
+  message(FATAL_ERROR "MESHSMOOTH_BUILD_TESTS needs MESHSMOOTH_BUILD_CLI (the tests run the tool)")
+endif()
 # Off until the one reformat commit is in (.git-blame-ignore-revs); then on, so CI keeps the format.
 option(MESHSMOOTH_FORMAT_CHECK "Run the ctest test 'format' (scripts/format --check)" ON)
 # AddressSanitizer and UBSan on every C++ target, any undefined behaviour fatal (make check).
@@ -62,11 +71,16 @@ enable_testing()
 
 add_subdirectory(core)
 add_subdirectory(generate)
-if(MESHSMOOTH_STUDIO)
+if(MESHSMOOTH_BUILD_STUDIO)
   add_subdirectory(render)
 endif()
 add_subdirectory(app)
-if(MESHSMOOTH_TESTS)
+# libmeshsmooth, its headers, the CMake package and pkg-config file (make install).
+include(${PROJECT_SOURCE_DIR}/cmake/package.cmake)
+if(MESHSMOOTH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+if(MESHSMOOTH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(MESHSMOOTH_BENCH)

@@ -1,22 +1,25 @@
-# meshsmooth: the command-line tool; links core only.
-find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-# The parts of the CLI that tests exercise directly (progress line, JSON report).
-add_library(meshsmooth_cli_support STATIC cli/progress.cpp cli/json_report.cpp)
-target_include_directories(meshsmooth_cli_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(meshsmooth_cli_support PUBLIC meshsmooth_core nlohmann_json::nlohmann_json
-                                             PRIVATE meshsmooth_warnings)
+# meshsmooth: the command-line tool; links core only.
+if(MESHSMOOTH_BUILD_CLI)
+  find_package(CLI11 CONFIG REQUIRED)
 
-file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-list(REMOVE_ITEM cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/cli/json_report.cpp)
-add_executable(meshsmooth ${cli_sources})
-target_link_libraries(meshsmooth PRIVATE meshsmooth_cli_support meshsmooth_generate meshsmooth_core CLI11::CLI11
-                                         nlohmann_json::nlohmann_json meshsmooth_warnings)
-set_target_properties(meshsmooth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  # The parts of the CLI that tests exercise directly (progress line, JSON report).
+  add_library(meshsmooth_cli_support STATIC cli/progress.cpp cli/json_report.cpp)
+  target_include_directories(meshsmooth_cli_support PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(meshsmooth_cli_support PUBLIC meshsmooth_core nlohmann_json::nlohmann_json
+                                               PRIVATE meshsmooth_warnings)
 
-if(MESHSMOOTH_STUDIO AND TARGET meshsmooth_render)
+  file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+  list(REMOVE_ITEM cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/cli/json_report.cpp)
+  add_executable(meshsmooth ${cli_sources})
+  target_link_libraries(meshsmooth PRIVATE meshsmooth_cli_support meshsmooth_generate meshsmooth_core CLI11::CLI11
+                                           nlohmann_json::nlohmann_json meshsmooth_warnings)
+  set_target_properties(meshsmooth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
+
+if(MESHSMOOTH_BUILD_STUDIO AND TARGET meshsmooth_render)
   # The editor's state and command path: no GL, so tests drive it without a window.
   set(studio_logic_sources
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/commands.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/document.cpp
