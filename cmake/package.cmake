@@ -72,3 +72,8 @@ file(RELATIVE_PATH meshsmooth_pc_includedir ${CMAKE_INSTALL_PREFIX}
 configure_file(${PROJECT_SOURCE_DIR}/cmake/meshsmooth.pc.in ${PROJECT_BINARY_DIR}/meshsmooth.pc
                @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/meshsmooth.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# The command-line tool beside the library.
+if(TARGET meshsmooth)
+  install(TARGETS meshsmooth RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

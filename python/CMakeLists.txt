@@ -41,3 +41,5 @@ foreach(source ${python_sources})
 endforeach()
 install(TARGETS meshsmooth_python LIBRARY DESTINATION ${MESHSMOOTH_PYTHON_INSTALL_DIR}/meshsmooth)
 install(FILES ${python_sources} DESTINATION ${MESHSMOOTH_PYTHON_INSTALL_DIR}/meshsmooth)
+# The interpreter the tests run the module with (tests/python, tests/install).
+set(MESHSMOOTH_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "")

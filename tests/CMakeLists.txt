@@ -65,6 +65,10 @@ foreach(t ${shell_tests})
   set_tests_properties(sh_${name} PROPERTIES LABELS slow)
 endforeach()
 
+# The library as installed (CMake package, pkg-config, Python) and the Python module.
+add_subdirectory(install)
+add_subdirectory(python)
+
 # The source files as clang-format 14 lays them out (scripts/format --check lists those that differ).
 # ctest lists it as disabled until MESHSMOOTH_FORMAT_CHECK is on.
 add_test(NAME format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format --check)
