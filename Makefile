@@ -2,8 +2,9 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 DEFAULT_MESH ?= assets/default.obj
+PREFIX ?= /usr/local
 
-.PHONY: setup build test check run bench fuzz results format format-check clean
+.PHONY: setup build test check run bench fuzz results format format-check clean install
 
 setup:
 	@bash scripts/setup
@@ -26,6 +27,11 @@ check:
 	@cmake --build $(BUILD)-check -j $(JOBS) --target meshsmooth_tests studio_logic_tests meshsmooth
 	cd $(BUILD)-check && ctest --output-on-failure -j $(JOBS) -LE slow
 	@bash scripts/fuzz --smoke
+
+# The library, its headers, CMake package, pkg-config file, the Python module and the CLI under
+# PREFIX (README, "Use it from your code").
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 run: build
 	@bash scripts/run-studio $(BUILD)/bin/meshsmooth-studio $(DEFAULT_MESH)

@@ -1,7 +1,8 @@
 // A mesh from plain arrays: a 3 x 3 grid of unit quads whose four inner nodes were pushed off
 // their places, smoothed with the inner nodes free and the boundary fixed. Usage: from_arrays OUT
-#include <cstdio>
 #include <meshsmooth/meshsmooth.h>
+
+#include <cstdio>
 #include <vector>
 
 int main(int argc, char** argv) {

@@ -1,7 +1,8 @@
 // meshsmooth in ten lines: read a mesh, measure it, smooth it (one cycle, then to the stopping
 // rule), read the report, save. Usage: smooth_file IN OUT (any format meshsmooth reads).
-#include <cstdio>
 #include <meshsmooth/meshsmooth.h>
+
+#include <cstdio>
 #include <utility>
 
 int main(int argc, char** argv) {
@@ -13,7 +14,7 @@ int main(int argc, char** argv) {
     options.stop.cycles = 30;
     ms::Smoother smoother(std::move(mesh), options);
     const ms::CycleReport first = smoother.step();  // one cycle, as an editor steps
-    const ms::RunReport report = smoother.run();     // on to the stopping rule, then the passes
+    const ms::RunReport report = smoother.run();    // on to the stopping rule, then the passes
     std::printf("min %.4f -> %.4f (first cycle %.4f), mean %.4f -> %.4f, %d cycles\n",
                 before.total.min, report.min_after, first.min_quality, before.total.mean,
                 report.mean_after, smoother.cycles_done());
