@@ -8,3 +8,4 @@ add_test(NAME install_consume
                  ${PROJECT_SOURCE_DIR} "${python_for_test}")
 set_tests_properties(install_consume PROPERTIES LABELS slow)
 add_test(NAME subproject COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/subproject.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(subproject PROPERTIES LABELS slow)
