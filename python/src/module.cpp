@@ -139,13 +139,8 @@ std::pair<py::array, std::string> smooth(const PointArray& points, const IndexAr
     }
     Smoother smoother(std::move(mesh), engine_options);
     const RunReport run = smoother.run();
-    Mesh result;
-    if (reorder) {
-      restore_positions(smoother.mesh(), order, user_mesh);
-      result = std::move(user_mesh);
-    } else {
-      result = smoother.mesh();
-    }
+    if (reorder) restore_positions(smoother.mesh(), order, user_mesh);
+    const Mesh& result = reorder ? user_mesh : smoother.mesh();
     report.effective = effective_options(o);
     report.after = cli::stats_to_json(compute_quality_stats(result, metric), result, metric);
     report.after_both = cli::both_metrics_json(result);
@@ -164,7 +159,14 @@ std::pair<py::array, std::string> smooth(const PointArray& points, const IndexAr
       report.worst = smoother.explain_worst(5);
     }
     report_json = cli::smooth_report_json(report).dump();
-    result_points = result.plane.rotated ? world_points(result) : std::move(result.points);
+    // The caller's numbering is already a mesh of our own after a reorder: its points go out as
+    // they are; otherwise they are the Smoother's, copied once.
+    if (result.plane.rotated)
+      result_points = world_points(result);
+    else if (reorder)
+      result_points = std::move(user_mesh.points);
+    else
+      result_points = result.points;
   }
   return {points_array(std::move(result_points)), std::move(report_json)};
 }
