@@ -20,13 +20,17 @@ if(MESHSMOOTH_STUDIO AND TARGET meshsmooth_render)
   # The editor's state and command path: no GL, so tests drive it without a window.
   set(studio_logic_sources
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/commands.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/document.cpp
-      ${CMAKE_CURRENT_SOURCE_DIR}/studio/history.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/job_runner.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/studio/histogram.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/history.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/studio/inspector.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/studio/job_runner.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/picking.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/script.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/settings.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/camera3d.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/geometric_error.cpp)
   add_library(meshsmooth_studio_logic STATIC ${studio_logic_sources})
   target_include_directories(meshsmooth_studio_logic PUBLIC ${PROJECT_SOURCE_DIR})
+  # meshsmooth_cli_support: `print stats` writes the statistics in the schema of `stats --json`.
   target_link_libraries(meshsmooth_studio_logic PUBLIC meshsmooth_render_cpu meshsmooth_core
+                                                       meshsmooth_cli_support
                                                        nlohmann_json::nlohmann_json
                                                 PRIVATE meshsmooth_warnings)
 

@@ -29,8 +29,10 @@ Rgb colormap_at(ColorMapId id, double t, bool reversed = false);
 
 /// How quality values are mapped to t = (q - lo) / (hi - lo).
 struct ColorRange {
-  enum class Mode { Auto, Unit, Fixed } mode = Mode::Auto;  ///< Auto: robust min-max of the data
-  double lo = 0, hi = 1;                                    ///< used by Fixed (and filled by Auto)
+  /// Unit by default: a fixed scale reads the same on every mesh (a percentile range painted a
+  /// good mesh's q = 0.83 as a defect). Auto: the robust range of the data.
+  enum class Mode { Auto, Unit, Fixed } mode = Mode::Unit;
+  double lo = 0, hi = 1;  ///< used by Fixed (and filled by Auto)
 };
 
 /// Robust range of the valid (> 0, finite) values: the 1st and 99th percentiles, so that a few

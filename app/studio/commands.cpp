@@ -6,11 +6,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/cli/json_report.h"
+#include "app/studio/inspector.h"
 #include "app/studio/picking.h"
 #include "core/io/atomic_file.h"
 #include "core/io/io.h"
 #include "core/io/node_attributes.h"
 #include "core/mesh/error.h"
+#include "core/quality/stats.h"
 #include "core/smoother/option_table.h"
 
 namespace ms::studio {
@@ -19,7 +22,7 @@ namespace {
 
 CommandResult fail(Document& doc, std::string message) {
   doc.log(LogLine::Level::Error, message);
-  return {false, std::move(message)};
+  return {false, std::move(message), {}};
 }
 
 CommandResult busy(Document& doc) {
@@ -28,7 +31,7 @@ CommandResult busy(Document& doc) {
 
 CommandResult done(Document& doc, std::string message) {
   doc.log(LogLine::Level::Info, message);
-  return {true, std::move(message)};
+  return {true, std::move(message), {}};
 }
 
 bool valid_node(const Document& doc, long n) {
@@ -79,7 +82,7 @@ CommandResult export_mesh(Document& doc, const Command& cmd) {
 }
 
 CommandResult no_message() {
-  return {true, ""};
+  return {true, "", {}};
 }
 
 CommandResult open_mesh(Document& doc, const Command& cmd) {
@@ -97,7 +100,7 @@ CommandResult screenshot(Document& doc, const Command& cmd) {
 
 CommandResult quit(Document& doc, const Command&) {
   doc.quit_requested = true;
-  return {true, "quit"};
+  return {true, "quit", {}};
 }
 
 // --- view ---
@@ -112,6 +115,18 @@ CommandResult set_colormap(Document& doc, const Command& cmd) {
 
 CommandResult set_reversed(Document& doc, const Command& cmd) {
   doc.view.reversed = cmd.n != 0;
+  return no_message();
+}
+
+CommandResult set_histogram_range(Document& doc, const Command& cmd) {
+  if (cmd.text != "data" && cmd.text != "unit")
+    return fail(doc, "histogram-range: expected data or unit, got '" + cmd.text + "'");
+  doc.view.histogram_fit_to_data = cmd.text == "data";
+  return no_message();
+}
+
+CommandResult set_histogram_log(Document& doc, const Command& cmd) {
+  doc.view.histogram_log = cmd.n != 0;
   return no_message();
 }
 
@@ -268,7 +283,7 @@ CommandResult select_box(Document& doc, const Command& cmd) {
       if (p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1) doc.set_selected(i, cmd.n != 2);
     }
   }
-  return {true, std::to_string(doc.num_selected()) + " nodes selected"};
+  return {true, std::to_string(doc.num_selected()) + " nodes selected", {}};
 }
 
 CommandResult select_range(Document& doc, const Command& cmd) {
@@ -307,6 +322,37 @@ CommandResult inspect(Document& doc, const Command& cmd) {
   doc.view.inspected = size_t(cmd.n);
   const std::string& why = doc.update_inspection();
   return why.empty() ? no_message() : done(doc, why);
+}
+
+// --- print: one JSON line for scripts and tests ---
+
+std::vector<size_t> flagged_nodes(const std::vector<uint8_t>& flags) {
+  std::vector<size_t> ids;
+  for (size_t i = 0; i < flags.size(); ++i)
+    if (flags[i]) ids.push_back(i);
+  return ids;
+}
+
+CommandResult print(Document& doc, const Command& cmd) {
+  nlohmann::json j;
+  if (cmd.text == "stats") {
+    // What the statistics panel shows, in the schema and with the defaults of `stats --json`.
+    j = cli::stats_to_json(quality_stats(doc.mesh(), doc.quality()), doc.mesh(), doc.metric());
+  } else if (cmd.text == "inspector") {
+    if (!doc.view.inspected)
+      return fail(doc, "print inspector: no element is inspected (inspect ELEMENT first)");
+    return {true, "", inspected_json(doc, inspect_element(doc, *doc.view.inspected))};
+  } else if (cmd.text == "selection") {
+    const std::vector<size_t> ids = flagged_nodes(doc.selected());
+    j = {{"selected", ids}, {"count", ids.size()}, {"range", nullptr}};
+    if (const auto& hl = doc.view.highlight) j["range"] = {(*hl)[0], (*hl)[1]};
+  } else if (cmd.text == "pins") {
+    const std::vector<size_t> ids = flagged_nodes(doc.mesh().pinned);
+    j = {{"pinned", ids}, {"count", ids.size()}};
+  } else {
+    return fail(doc, "print: expected stats, inspector, selection or pins, got '" + cmd.text + "'");
+  }
+  return {true, "", j.dump()};
 }
 
 // --- history ---
@@ -417,6 +463,9 @@ const std::vector<CommandInfo> kCommands = {
     {K::SetColormap, "colormap", "NAME", A::Word, kNoMesh, kAnyTime, set_colormap},
     {K::SetReversed, "reverse", "on|off", A::OnOff, kNoMesh, kAnyTime, set_reversed},
     {K::SetRange, "range", "auto|unit|LO HI", A::ColourRange, kNoMesh, kAnyTime, set_range},
+    {K::HistogramRange, "histogram-range", "data|unit", A::Word, kNoMesh, kAnyTime,
+     set_histogram_range},
+    {K::HistogramLog, "histogram-log", "on|off", A::OnOff, kNoMesh, kAnyTime, set_histogram_log},
     {K::ShowPanels, "panels", "on|off", A::OnOff, kNoMesh, kAnyTime, show_panels},
     {K::ShowEdges, "edges", "on|off", A::OnOff, kNoMesh, kAnyTime, show_edges},
     {K::ShowGhost, "ghost", "on|off", A::OnOff, kNoMesh, kAnyTime, show_ghost},
@@ -438,6 +487,7 @@ const std::vector<CommandInfo> kCommands = {
     {K::SelectRange, "select-range", "A B", A::Interval, kMesh, kAnyTime, select_range},
     {K::ClearSelection, "clear-selection", "", A::None, kMesh, kAnyTime, clear_selection},
     {K::Inspect, "inspect", "ELEMENT", A::Integer, kMesh, kAnyTime, inspect},
+    {K::Print, "print", "stats|inspector|selection|pins", A::Word, kMesh, kAnyTime, print},
     {K::SetOption, nullptr, "KEY VALUE", A::None, kMesh, kAnyTime, set_smoothing_option},
     {K::Step, "step", "[N]", A::Cycles, kMesh, kIdle, step},
     {K::Finish, "finish", "", A::None, kMesh, kIdle, finish},

@@ -50,6 +50,9 @@ enum class CommandKind {
   TogglePlay,
   Reset,   ///< back to the positions as loaded (undoable)
   Cancel,  ///< stops the running background cycles after the current one
+  Print,   ///< text: stats | inspector | selection | pins; one JSON line in the result's output
+  HistogramRange,  ///< text: "data" (bins over the data's span) | "unit" (over [0, 1])
+  HistogramLog,    ///< n: 0/1 bar heights by log(1 + count)
 };
 
 struct Command {
@@ -63,6 +66,9 @@ struct Command {
 struct CommandResult {
   bool ok = true;
   std::string message;  ///< what happened, or what went wrong (one line)
+  /// Print: one JSON line for stdout, so that a script's figures can be compared with the
+  /// command line's (the statistics in the `meshsmooth stats --json` schema).
+  std::string output;
 };
 
 /// How the script parser (script.cpp) reads a command's arguments into the Command.

@@ -5,10 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
+#include "app/studio/inspector.h"
 #include "app/studio/ui_state.h"
-#include "core/planar/sso.h"
 #include "core/smoother/option_table.h"
 
 namespace ms::studio {
@@ -106,20 +107,14 @@ void cycle_controls(const Document& doc, std::vector<Command>& out) {
 
 void refresh_quality_views(const Document& doc, UiState& ui) {
   if (!doc.has_mesh()) return;
-  if (ui.cached_quality_rev == doc.revisions().quality && ui.cached_mesh == &doc.mesh()) return;
+  if (ui.cached_quality_rev == doc.revisions().quality && ui.cached_mesh == &doc.mesh() &&
+      ui.cached_fit_to_data == doc.view.histogram_fit_to_data)
+    return;
   ui.cached_quality_rev = doc.revisions().quality;
   ui.cached_mesh = &doc.mesh();
+  ui.cached_fit_to_data = doc.view.histogram_fit_to_data;
   ui.stats = quality_stats(doc.mesh(), doc.quality());
-  ui.histogram.assign(kHistogramBins, 0);
-  ui.histogram_invalid = 0;
-  for (double q : doc.quality()) {
-    if (!(q > 0)) {
-      ++ui.histogram_invalid;
-      continue;
-    }
-    int b = std::min(kHistogramBins - 1, int(q * kHistogramBins));
-    ++ui.histogram[size_t(b)];
-  }
+  ui.histogram = bin_quality(doc.quality(), doc.view.histogram_fit_to_data, kHistogramBins);
 }
 
 void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
@@ -147,74 +142,122 @@ void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
 
 namespace {
 
-// The histogram's rectangle: the invalid elements' bar at the left, then kHistogramBins bins over
-// [0, 1].
+// The histogram's rectangle: the invalid elements' bar at the left, then the bins over the
+// histogram's span [lo, hi], with the quality axis (ticks and labels) below them.
 struct HistogramArea {
   ImVec2 p;
-  float w, h;
-  static constexpr float kInvalidWidth = 12, kGap = 4;
+  float w, h;  ///< the bars' area (the axis is drawn below it)
+  double lo = 0, hi = 1;
+  static constexpr float kInvalidWidth = 12, kGap = 6, kAxisHeight = 30;
   float x0() const { return p.x + kInvalidWidth + kGap; }
   float bins_width() const { return w - kInvalidWidth - kGap; }
-  double q_at(float x) const { return std::clamp(double(x - x0()) / bins_width(), 0.0, 1.0); }
+  float x_at(double q) const { return x0() + float((q - lo) / (hi - lo)) * bins_width(); }
+  double q_at(float x) const {
+    return std::clamp(lo + double(x - x0()) / bins_width() * (hi - lo), lo, hi);
+  }
 };
 
 void draw_histogram_bars(const Document& doc, const UiState& ui, const HistogramArea& area) {
+  const QualityHistogram& hist = ui.histogram;
   const ImVec2 p = area.p;
-  const float w = area.w, h = area.h, x0 = area.x0(), bw = area.bins_width() / kHistogramBins;
+  const float w = area.w, h = area.h, x0 = area.x0();
+  const float bw = area.bins_width() / float(hist.counts.size());
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(p, ImVec2(p.x + w, p.y + h), IM_COL32(25, 25, 28, 255));
-  size_t peak = std::max<size_t>(1, ui.histogram_invalid);
-  for (size_t c : ui.histogram) peak = std::max(peak, c);
+  size_t peak = std::max<size_t>(1, hist.invalid);
+  for (size_t c : hist.counts) peak = std::max(peak, c);
   auto height = [&](size_t c) {
     if (c == 0) return 0.0f;
-    double f = ui.histogram_log ? std::log1p(double(c)) / std::log1p(double(peak))
-                                : double(c) / double(peak);
+    double f = doc.view.histogram_log ? std::log1p(double(c)) / std::log1p(double(peak))
+                                      : double(c) / double(peak);
     return float(f * (h - 4));
   };
   const auto range = doc.color_range();
   const auto& hl = doc.view.highlight;
-  for (int b = 0; b < kHistogramBins; ++b) {
-    const double lo = double(b) / kHistogramBins, hi = double(b + 1) / kHistogramBins;
+  for (size_t b = 0; b < hist.counts.size(); ++b) {
+    const double lo = hist.lo + double(b) * hist.bin_width(), hi = lo + hist.bin_width();
     const bool lit = !hl || (hi > (*hl)[0] && lo < (*hl)[1]);
     render::Rgb c =
         render::quality_color(doc.view.colormap, doc.view.reversed, range, 0.5 * (lo + hi));
-    float bh = height(ui.histogram[size_t(b)]);
-    dl->AddRectFilled(ImVec2(x0 + b * bw, p.y + h - bh), ImVec2(x0 + (b + 1) * bw - 1, p.y + h),
-                      to_imgui(c, lit ? 255 : 70));
+    float bh = height(hist.counts[b]);
+    dl->AddRectFilled(ImVec2(x0 + float(b) * bw, p.y + h - bh),
+                      ImVec2(x0 + float(b + 1) * bw - 1, p.y + h), to_imgui(c, lit ? 255 : 70));
   }
-  dl->AddRectFilled(ImVec2(p.x, p.y + h - height(ui.histogram_invalid)),
+  dl->AddRectFilled(ImVec2(p.x, p.y + h - height(hist.invalid)),
                     ImVec2(p.x + HistogramArea::kInvalidWidth, p.y + h),
                     to_imgui(render::kInvalidColor));
+  // The count scale: the peak at the top left.
+  char peak_text[32];
+  std::snprintf(peak_text, sizeof peak_text, "%zu%s", peak, doc.view.histogram_log ? " (log)" : "");
+  dl->AddText(ImVec2(x0 + 2, p.y + 1), IM_COL32(170, 170, 170, 255), peak_text);
+}
+
+// Below the bars: the colour range as a strip of the colour map between its ends (where it
+// falls inside the span), then the quality axis with its ticks and labels.
+void draw_histogram_axis(const Document& doc, const HistogramArea& area) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float y = area.p.y + area.h, right = area.x0() + area.bins_width();
+  const auto range = doc.color_range();
+  const float ra = std::clamp(area.x_at(range[0]), area.x0(), right);
+  const float rb = std::clamp(area.x_at(range[1]), area.x0(), right);
+  constexpr int kStrip = 32;
+  for (int i = 0; i < kStrip && rb > ra; ++i) {
+    const float xa = ra + (rb - ra) * float(i) / kStrip,
+                xb = ra + (rb - ra) * float(i + 1) / kStrip;
+    const double q = area.q_at(0.5f * (xa + xb));
+    dl->AddRectFilled(ImVec2(xa, y + 2), ImVec2(xb, y + 6),
+                      to_imgui(render::quality_color(doc.view.colormap, doc.view.reversed, range,
+                                                     std::max(q, 1e-12))));
+  }
+  for (double end : {range[0], range[1]}) {
+    const float x = area.x_at(end);
+    if (x >= area.x0() - 0.5f && x <= right + 0.5f)
+      dl->AddLine(ImVec2(x, area.p.y), ImVec2(x, y + 6), IM_COL32(255, 255, 255, 150), 1.0f);
+  }
+  const ImU32 axis = IM_COL32(200, 200, 200, 255);
+  dl->AddLine(ImVec2(area.x0(), y + 8), ImVec2(right, y + 8), axis);
+  const double step = tick_step(area.lo, area.hi, 5);
+  const int digits = std::clamp(int(std::ceil(-std::log10(step) - 1e-9)), 0, 6);
+  for (double t : axis_ticks(area.lo, area.hi, 5)) {
+    const float x = area.x_at(t);
+    dl->AddLine(ImVec2(x, y + 8), ImVec2(x, y + 12), axis);
+    char label[16];
+    std::snprintf(label, sizeof label, "%.*f", digits, t);
+    const float tw = ImGui::CalcTextSize(label).x;
+    dl->AddText(ImVec2(std::clamp(x - tw / 2, area.p.x, right - tw), y + 13), axis, label);
+  }
 }
 
 // A drag across the histogram selects a quality range (snapped to whole bins, so that the
 // selection is what the bars show); hovering shows a bin's range and count.
-void histogram_drag(UiState& ui, const HistogramArea& area, bool hovered,
-                    std::vector<Command>& out) {
+void histogram_drag(const UiState& ui, std::optional<double>& drag_start, const HistogramArea& area,
+                    bool hovered, std::vector<Command>& out) {
+  const QualityHistogram& hist = ui.histogram;
   const ImVec2 m = ImGui::GetIO().MousePos;
-  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left))
-    ui.histogram_drag_start = area.q_at(m.x);
-  if (ui.histogram_drag_start) {
-    double a = *ui.histogram_drag_start, b = area.q_at(m.x);
-    float xa = area.x0() + float(std::min(a, b)) * area.bins_width();
-    float xb = area.x0() + float(std::max(a, b)) * area.bins_width();
-    ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(xa, area.p.y), ImVec2(xb, area.p.y + area.h),
+  const double width = hist.bin_width();
+  const long last = long(hist.counts.size()) - 1;
+  auto bin_at = [&](double q) { return std::clamp(long((q - hist.lo) / width), 0L, last); };
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) drag_start = area.q_at(m.x);
+  if (drag_start) {
+    double a = *drag_start, b = area.q_at(m.x);
+    ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(area.x_at(std::min(a, b)), area.p.y),
+                                              ImVec2(area.x_at(std::max(a, b)), area.p.y + area.h),
                                               IM_COL32(255, 255, 255, 50));
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
       Command c = cmd(CommandKind::SelectRange);
-      c.a = std::floor(std::min(a, b) * kHistogramBins) / kHistogramBins;
-      c.b = std::ceil(std::max(a, b) * kHistogramBins) / kHistogramBins;
-      if (c.b <= c.a) c.b = c.a + 1.0 / kHistogramBins;
+      c.a = hist.lo + double(bin_at(std::min(a, b))) * width;
+      c.b = hist.lo + double(bin_at(std::max(a, b)) + 1) * width;
       out.push_back(c);
-      ui.histogram_drag_start.reset();
+      drag_start.reset();
     }
   } else if (hovered) {
     if (m.x < area.x0()) {
-      ImGui::SetTooltip("invalid (q <= 0): %zu elements", ui.histogram_invalid);
+      ImGui::SetTooltip("invalid (q <= 0): %zu elements", hist.invalid);
     } else {
-      int b = std::min(kHistogramBins - 1, int(area.q_at(m.x) * kHistogramBins));
-      ImGui::SetTooltip("quality [%.3f, %.3f): %zu elements", double(b) / kHistogramBins,
-                        double(b + 1) / kHistogramBins, ui.histogram[size_t(b)]);
+      const long b = bin_at(area.q_at(m.x));
+      const double lo = hist.lo + double(b) * width;
+      ImGui::SetTooltip("quality [%.3f, %.3f%c: %zu elements", lo, lo + width,
+                        b == last ? ']' : ')', hist.counts[size_t(b)]);
     }
   }
 }
@@ -222,7 +265,12 @@ void histogram_drag(UiState& ui, const HistogramArea& area, bool hovered,
 void stats_table(const QualityStats& s) {
   if (!ImGui::BeginTable("stats", 6, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg))
     return;
-  for (const char* h : {"n", "count", "mean", "min", "max", "invalid"}) ImGui::TableSetupColumn(h);
+  // Weights given, not measured: a proportional table measures its contents on its first frame
+  // and draws that frame with every column one character wide ("n c m m m i").
+  const char* headers[] = {"n", "count", "mean", "min", "max", "invalid"};
+  const float weights[] = {0.7f, 1.2f, 1.0f, 1.0f, 1.0f, 1.1f};
+  for (int i = 0; i < 6; ++i)
+    ImGui::TableSetupColumn(headers[i], ImGuiTableColumnFlags_WidthStretch, weights[i]);
   ImGui::TableHeadersRow();
   auto row = [](const char* name, const QualitySummary& q) {
     ImGui::TableNextRow();
@@ -358,14 +406,28 @@ void convergence_plot(const Document& doc, std::vector<Command>& out) {
 
 void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
   if (!ImGui::CollapsingHeader("Histogram", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::Checkbox("log counts", &ui.histogram_log);
+  bool log_counts = doc.view.histogram_log, fit = doc.view.histogram_fit_to_data;
+  if (ImGui::Checkbox("log counts", &log_counts)) {
+    Command c = cmd(CommandKind::HistogramLog);
+    c.n = log_counts;
+    out.push_back(c);
+  }
   ImGui::SameLine();
-  ImGui::TextDisabled("drag to select a quality range");
-  const HistogramArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 110};
-  ImGui::InvisibleButton("hist", ImVec2(area.w, area.h));
+  if (ImGui::Checkbox("fit to data", &fit))
+    out.push_back(cmd(CommandKind::HistogramRange, fit ? "data" : "unit"));
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("bins over the data's span (rounded to the ticks), or over [0, 1]");
+  ImGui::SameLine();
+  ImGui::TextDisabled("drag: select");
+  HistogramArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 100};
+  area.lo = ui.histogram.lo;
+  area.hi = ui.histogram.hi;
+  ImGui::InvisibleButton("hist", ImVec2(area.w, area.h + HistogramArea::kAxisHeight));
   const bool hovered = ImGui::IsItemHovered();
   draw_histogram_bars(doc, ui, area);
-  histogram_drag(ui, area, hovered, out);
+  draw_histogram_axis(doc, area);
+  histogram_drag(ui, ui.histogram_drag_start, area, hovered, out);
+  ImGui::TextDisabled("quality (%s); white lines: colour range", metric_name(doc.metric()));
   if (const auto& hl = doc.view.highlight) {
     ImGui::Text("selected [%.3f, %.3f], %zu nodes", (*hl)[0], (*hl)[1], doc.num_selected());
     if (ImGui::Button("Pin these nodes")) out.push_back(cmd(CommandKind::PinSelection));
@@ -394,22 +456,15 @@ void statistics_panel(const Document& doc, UiState& ui, std::vector<Command>& ou
 void inspector_panel(const Document& doc, UiState&) {
   if (!doc.view.inspected || *doc.view.inspected >= doc.mesh().num_elements()) return;
   if (!ImGui::CollapsingHeader("SSO inspector", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  const Mesh& mesh = doc.mesh();
-  const size_t e = *doc.view.inspected;
-  std::vector<Vec2> corners;
-  for (int k = 0; k < mesh.element_size(e); ++k)
-    corners.push_back(xy(mesh.points[mesh.element(e)[k]]));
-  const SmoothOptions& o = doc.smooth_options();
-  const Metric lambda_metric =
-      o.sso.lambda_metric == Metric::Auto ? doc.metric() : o.sso.lambda_metric;
-  const double sigma = effective_options(o).sso.stretch;
-  ElementDeformation d = deform_element(corners, doc.metric(), sigma, lambda_metric);
+  const InspectedElement inspected = inspect_element(doc, *doc.view.inspected);
+  const ElementDeformation& d = inspected.deformation;
   // What limits it (core/passes/explain.h): fixed nodes, a single free node at its ceiling.
   if (!doc.inspected_explanation().empty())
     ImGui::TextWrapped("%s", doc.inspected_explanation().c_str());
   else if (doc.busy())
     ImGui::TextDisabled("explained once the cycles end");
-  ImGui::Text("element %zu (%zu nodes), sigma %.2f", e, corners.size(), sigma);
+  ImGui::Text("element %zu (%zu nodes), sigma %.2f%s", inspected.element, d.corners.size(),
+              inspected.sigma, doc.mesh().dim == 3 ? ", in its own plane" : "");
   ImGui::Text("lambda %.4g   k %.4f", d.factors.lambda, d.factors.k);
   ImGui::Text("q before %.4f  ->  after %.4f", d.factors.q_before, d.factors.q_after);
   const float w = ImGui::GetContentRegionAvail().x, h = 200;

@@ -45,7 +45,7 @@ void ScriptRunner::run_directive(const ScriptLine& line) {
 }
 
 bool ScriptRunner::run_command(Document& doc, Dialogs& dialogs, const ScriptLine& line) {
-  if (interactive_) {
+  if (interactive_ && line.command.kind != CommandKind::Print) {
     // As if the user had asked: confirmations may open; failures go to the log and the banner.
     dialogs.request(doc, line.command);
     return true;
@@ -58,6 +58,15 @@ bool ScriptRunner::run_command(Document& doc, Dialogs& dialogs, const ScriptLine
     return false;
   }
   if (!res.message.empty()) std::fprintf(stderr, "meshsmooth-studio: %s\n", res.message.c_str());
+  if (!res.output.empty()) {
+    // stdout holds only print's JSON lines; a failed write fails the script (issue 15).
+    if (std::printf("%s\n", res.output.c_str()) < 0 || std::fflush(stdout) != 0) {
+      std::fprintf(stderr, "meshsmooth-studio: %s:%d: cannot write to stdout\n", path_.c_str(),
+                   line.line);
+      exit_code_ = 2;
+      return false;
+    }
+  }
   return true;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/studio/commands.h"
+#include "app/studio/histogram.h"
 #include "core/quality/stats.h"
 
 namespace ms::studio {
@@ -17,15 +18,14 @@ struct UiState {
   char screenshot_path[1024] = "screenshot.png";
   std::vector<std::string> recent_files;
   bool show_help = false;
-  bool histogram_log = false;
   std::optional<double> histogram_drag_start;
   float sidebar_width = 360;
   // Derived views of the document's quality, recomputed when its quality revision changes.
   uint64_t cached_quality_rev = ~uint64_t(0);
   const Mesh* cached_mesh = nullptr;
+  bool cached_fit_to_data = false;
   QualityStats stats;
-  std::vector<size_t> histogram;  ///< kHistogramBins bins over [0, 1], valid elements only
-  size_t histogram_invalid = 0;
+  QualityHistogram histogram;  ///< kHistogramBins bins (view.histogram_fit_to_data)
 };
 
 constexpr int kHistogramBins = 40;

@@ -18,7 +18,7 @@ enum class NodeDisplay { None, Marked, All };  ///< Marked: pinned and selected 
 struct ViewState {
   render::ColorMapId colormap = render::ColorMapId::Viridis;
   bool reversed = false;
-  render::ColorRange range;  ///< Auto (robust min-max) by default
+  render::ColorRange range;  ///< [0, 1] by default; the percentile range one click away
   bool show_edges = true;
   NodeDisplay nodes = NodeDisplay::Marked;
   bool show_panels = true;
@@ -39,6 +39,9 @@ struct ViewState {
   /// Set by commands (and a load), fulfilled by the window before the next frame is drawn.
   bool fit_requested = false;
 
+  /// The histogram's bins span the data (rounded out to its ticks) rather than [0, 1].
+  bool histogram_fit_to_data = true;
+  bool histogram_log = false;  ///< bar heights by log(1 + count): a few bad elements show
   /// Quality range picked in the histogram; its elements light up in the viewport.
   std::optional<std::array<double, 2>> highlight;
   /// The element shown in the SSO inspector.
