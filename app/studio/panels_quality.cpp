@@ -313,27 +313,85 @@ void geometric_error_line(const Document& doc) {
                       doc.geometric_error_spacing_fraction());
 }
 
-// The convergence plot's rectangle and scales: cycles 0..last across, quality lo..hi up, and
-// for surfaces the geometric error 0..1.1 error_max on its own scale.
+// The convergence plot's rectangle, its plotting area inside the axes' margins, and its scales:
+// cycles 0..last across, quality lo..hi up on the left axis, and for surfaces the geometric
+// error 0..error_top on the right axis.
 struct ConvergenceArea {
   ImVec2 p;
   float w, h;
-  double lo = 1, hi = 0, last = 0, error_max = 0;
+  float left = 36, right = 8, top = 24, bottom = 18;
+  double lo = 1, hi = 0, last = 0, error_top = 0;
+  float x0() const { return p.x + left; }
+  float x1() const { return p.x + w - right; }
+  float y0() const { return p.y + top; }
+  float y1() const { return p.y + h - bottom; }
+  float x_at(double cycle) const {
+    return x0() + float(cycle / std::max(1.0, last)) * (x1() - x0());
+  }
   ImVec2 at(long cycle, double q) const {
-    return ImVec2(p.x + 4 + float(cycle / std::max(1.0, last)) * (w - 8),
-                  p.y + h - 4 - float((q - lo) / (hi - lo)) * (h - 8));
+    return ImVec2(x_at(double(cycle)), y1() - float((q - lo) / (hi - lo)) * (y1() - y0()));
   }
   ImVec2 error_at(long cycle, double g) const {
-    return ImVec2(p.x + 4 + float(cycle / std::max(1.0, last)) * (w - 8),
-                  p.y + h - 4 - float(g / (1.1 * error_max)) * (h - 8));
+    return ImVec2(x_at(double(cycle)), y1() - float(g / error_top) * (y1() - y0()));
   }
 };
+
+int tick_digits(double step) {
+  return std::clamp(int(std::ceil(-std::log10(step) - 1e-9)), 0, 6);
+}
+
+// The axes: cycles along the bottom, quality on the left, the geometric error on the right
+// (surfaces), each with its ticks, labels and name.
+void draw_convergence_axes(const ConvergenceArea& area, bool plot_error) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImU32 axis = IM_COL32(200, 200, 200, 255), grid = IM_COL32(60, 60, 66, 255);
+  const ImU32 error_colour = IM_COL32(80, 200, 255, 255);
+  const float th = ImGui::GetTextLineHeight();
+  dl->AddLine(ImVec2(area.x0(), area.y1()), ImVec2(area.x1(), area.y1()), axis);
+  dl->AddLine(ImVec2(area.x0(), area.y0()), ImVec2(area.x0(), area.y1()), axis);
+  char label[32];
+  const double q_step = tick_step(area.lo, area.hi, 4);
+  for (double t : axis_ticks(area.lo, area.hi, 4)) {
+    const float y = area.at(0, t).y;
+    dl->AddLine(ImVec2(area.x0() - 4, y), ImVec2(area.x0(), y), axis);
+    dl->AddLine(ImVec2(area.x0() + 1, y), ImVec2(area.x1(), y), grid);
+    std::snprintf(label, sizeof label, "%.*f", tick_digits(q_step), t);
+    dl->AddText(ImVec2(area.x0() - 6 - ImGui::CalcTextSize(label).x, y - th / 2), axis, label);
+  }
+  // Whole cycles only.
+  const double c_step = std::max(1.0, std::ceil(tick_step(0, area.last, 5)));
+  for (double c = 0; c <= area.last + 1e-9; c += c_step) {
+    const float x = area.x_at(c);
+    dl->AddLine(ImVec2(x, area.y1()), ImVec2(x, area.y1() + 4), axis);
+    std::snprintf(label, sizeof label, "%.0f", c);
+    const float tw = ImGui::CalcTextSize(label).x;
+    dl->AddText(ImVec2(std::min(x - tw / 2, area.x1() - tw), area.y1() + 4), axis, label);
+  }
+  dl->AddText(ImVec2(area.p.x, area.p.y), axis, "quality");
+  const char* cycle_name = "cycle";
+  dl->AddText(ImVec2(0.5f * (area.x0() + area.x1() - ImGui::CalcTextSize(cycle_name).x),
+                     area.y1() + 4 + th),
+              axis, cycle_name);
+  if (!plot_error) return;
+  dl->AddLine(ImVec2(area.x1(), area.y0()), ImVec2(area.x1(), area.y1()), error_colour);
+  const double e_step = tick_step(0, area.error_top, 4);
+  for (double t : axis_ticks(0, area.error_top, 4)) {
+    const float y = area.error_at(0, t).y;
+    dl->AddLine(ImVec2(area.x1(), y), ImVec2(area.x1() + 4, y), error_colour);
+    std::snprintf(label, sizeof label, "%.*f", tick_digits(e_step), t);
+    dl->AddText(ImVec2(area.x1() + 6, y - th / 2), error_colour, label);
+  }
+  const char* error_name = "geom. error";
+  dl->AddText(ImVec2(area.p.x + area.w - ImGui::CalcTextSize(error_name).x, area.p.y), error_colour,
+              error_name);
+}
 
 void draw_convergence_lines(const Document& doc, const ConvergenceArea& area, bool plot_error) {
   const auto& conv = doc.convergence();
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(area.p, ImVec2(area.p.x + area.w, area.p.y + area.h),
                     IM_COL32(25, 25, 28, 255));
+  draw_convergence_axes(area, plot_error);
   for (size_t i = 1; i < conv.size(); ++i) {
     dl->AddLine(area.at(conv[i - 1].cycle, conv[i - 1].mean), area.at(conv[i].cycle, conv[i].mean),
                 IM_COL32(240, 240, 240, 255), 1.5f);
@@ -346,9 +404,8 @@ void draw_convergence_lines(const Document& doc, const ConvergenceArea& area, bo
         dl->AddLine(area.error_at(conv[i - 1].cycle, conv[i - 1].geometric_error),
                     area.error_at(conv[i].cycle, conv[i].geometric_error),
                     IM_COL32(80, 200, 255, 255), 1.5f);
-  const ImVec2 now = area.at(doc.cycle(), area.hi);
-  dl->AddLine(ImVec2(now.x, area.p.y), ImVec2(now.x, area.p.y + area.h),
-              IM_COL32(0, 220, 255, 160));
+  const float now = area.x_at(double(doc.cycle()));
+  dl->AddLine(ImVec2(now, area.y0()), ImVec2(now, area.y1()), IM_COL32(0, 220, 255, 160));
 }
 
 // Hovering the plot shows a cycle's figures; a click jumps there.
@@ -357,7 +414,7 @@ void convergence_hover(const Document& doc, const ConvergenceArea& area,
   if (!ImGui::IsItemHovered()) return;
   const auto& conv = doc.convergence();
   const float mx = ImGui::GetIO().MousePos.x;
-  long cycle = std::lround((mx - area.p.x - 4) / (area.w - 8) * area.last);
+  long cycle = std::lround((mx - area.x0()) / (area.x1() - area.x0()) * area.last);
   cycle = std::clamp(cycle, 0L, long(area.last));
   const ConvergencePoint& c = conv[size_t(std::min<long>(cycle, long(conv.size()) - 1))];
   if (c.geometric_error >= 0)
@@ -371,35 +428,43 @@ void convergence_hover(const Document& doc, const ConvergenceArea& area,
 }
 
 // Convergence: mean (white) and min (orange) quality against cycle, and for surfaces the
-// geometric error (cyan, its own scale); click to jump there.
+// geometric error (cyan, on its own axis at the right); click to jump there.
 void convergence_plot(const Document& doc, std::vector<Command>& out) {
   const auto& conv = doc.convergence();
   if (conv.size() < 2) {
     ImGui::TextDisabled("convergence plot after the first cycle");
     return;
   }
-  ConvergenceArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 90};
+  ConvergenceArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 130};
+  area.bottom = 20 + ImGui::GetTextLineHeight();  // tick labels, then the axis's name
   ImGui::InvisibleButton("conv", ImVec2(area.w, area.h));
+  double error_max = 0;
   for (const ConvergencePoint& c : conv) {
     area.lo = std::min(area.lo, std::max(c.min, -1.0));
     area.hi = std::max(area.hi, c.mean);
-    area.error_max = std::max(area.error_max, c.geometric_error);
+    error_max = std::max(error_max, c.geometric_error);
   }
-  area.hi = std::min(1.0, area.hi + 0.02);
-  area.lo = std::max(-1.0, area.lo - 0.02);
+  // Rounded out to the ticks, so the axis ends on labelled values.
+  const double q_step = tick_step(area.lo, std::max(area.hi, area.lo + 1e-3), 4);
+  area.lo = std::max(-1.0, std::floor(area.lo / q_step) * q_step);
+  area.hi = std::min(1.0, std::ceil(area.hi / q_step) * q_step);
+  if (!(area.hi > area.lo)) area.lo = area.hi - q_step;
   area.last = double(conv.back().cycle);
-  const bool plot_error = doc.measures_geometric_error() && area.error_max > 0;
+  const bool plot_error = doc.measures_geometric_error() && error_max > 0;
+  if (plot_error) {
+    const double e_step = tick_step(0, error_max, 4);
+    area.error_top = std::ceil(error_max / e_step * (1 - 1e-9)) * e_step;
+    area.right = 44;
+  }
   draw_convergence_lines(doc, area, plot_error);
   convergence_hover(doc, area, out);
   ImGui::TextColored(ImVec4(0.95f, 0.95f, 0.95f, 1), "mean");
   ImGui::SameLine();
   ImGui::TextColored(ImVec4(1, 0.6f, 0.15f, 1), "min");
-  ImGui::SameLine();
   if (plot_error) {
     ImGui::SameLine();
-    ImGui::TextColored(ImVec4(0.31f, 0.78f, 1, 1), "geom. error (0..%.3f)", 1.1 * area.error_max);
+    ImGui::TextColored(ImVec4(0.31f, 0.78f, 1, 1), "geometric error (right axis)");
   }
-  ImGui::TextDisabled("quality %.2f .. %.2f over %ld cycles", area.lo, area.hi, long(area.last));
 }
 
 }  // namespace
