@@ -402,9 +402,12 @@ CommandResult step(Document& doc, const Command& cmd) {
   const CycleReport& r = reports.back();
   double seconds = 0;
   for (const CycleReport& c : reports) seconds += c.seconds;
-  char line[200];
+  // The guard's pull-backs named as what they are: nodes moved back towards where they were
+  // because their move would have inverted an element (a bare "N reset" explained nothing).
+  char line[240];
   std::snprintf(line, sizeof line,
-                "cycle %ld: mean %.4f, min %.4f, %zu invalid, %zu reset (%.1f ms per cycle)",
+                "cycle %ld: mean %.4f, min %.4f, %zu invalid; the validity guard pulled back %zu "
+                "nodes whose move would invert an element; %.1f ms per cycle",
                 doc.cycle(), r.mean_quality, r.min_quality, r.invalid, r.nodes_reset,
                 1000 * seconds / double(reports.size()));
   return done(doc, line);

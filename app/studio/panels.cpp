@@ -27,7 +27,8 @@ Command cmd(CommandKind k, std::string text = {}) {
 
 void file_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
   if (!ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::TextWrapped("%s", doc.has_mesh() ? doc.path().c_str() : "(no mesh)");
+  ImGui::TextUnformatted(doc.has_mesh() ? doc.path().c_str() : "(no mesh)");
+  if (doc.has_mesh() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", doc.path().c_str());
   if (doc.busy() && doc.job_label() != "cycles") {
     // Reading has no partial progress to show: an indeterminate bar that moves.
     ImGui::ProgressBar(float(std::fmod(ImGui::GetTime(), 1.0)), ImVec2(-70, 0),
@@ -35,7 +36,10 @@ void file_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) out.push_back(cmd(CommandKind::Cancel));
   }
-  if (doc.dirty()) ImGui::TextColored(ImVec4(1, 0.7f, 0.2f, 1), "unsaved changes");
+  if (doc.dirty()) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1, 0.7f, 0.2f, 1), "(unsaved)");
+  }
   ImGui::SetNextItemWidth(-60);
   bool enter = ImGui::InputText("##open", ui.open_path, sizeof ui.open_path,
                                 ImGuiInputTextFlags_EnterReturnsTrue);
@@ -84,7 +88,7 @@ void file_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
 }
 
 void view_panel(const Document& doc, std::vector<Command>& out) {
-  if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!ImGui::CollapsingHeader("View")) return;
   const ViewState& v = doc.view;
   if (ImGui::BeginCombo("Colour map", render::colormap_name(v.colormap))) {
     for (render::ColorMapId id : render::all_colormaps())
@@ -106,7 +110,7 @@ void view_panel(const Document& doc, std::vector<Command>& out) {
     out.push_back(c);
   }
   int mode = int(v.range.mode);
-  const char* modes[] = {"auto (1st-99th percentile)", "fixed [0, 1]", "typed"};
+  const char* modes[] = {"1st-99th percentile", "fixed [0, 1]", "typed"};
   if (ImGui::Combo("Range", &mode, modes, 3)) {
     Command c = cmd(CommandKind::SetRange, mode == 0 ? "auto" : mode == 1 ? "unit" : "fixed");
     auto r = doc.color_range();
@@ -158,7 +162,7 @@ void view_panel(const Document& doc, std::vector<Command>& out) {
 }
 
 void pins_panel(const Document& doc, std::vector<Command>& out) {
-  if (!ImGui::CollapsingHeader("Pins and selection", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!ImGui::CollapsingHeader("Pins and selection")) return;
   size_t pinned = std::count(doc.mesh().pinned.begin(), doc.mesh().pinned.end(), uint8_t(1));
   ImGui::Text("%zu pinned, %zu selected", pinned, doc.num_selected());
   if (ImGui::Button("Pin boundary")) out.push_back(cmd(CommandKind::PinBoundary));
@@ -178,7 +182,7 @@ void pins_panel(const Document& doc, std::vector<Command>& out) {
 }
 
 void history_panel(const Document& doc, std::vector<Command>& out) {
-  if (!ImGui::CollapsingHeader("History", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!ImGui::CollapsingHeader("History")) return;
   ImGui::Text("cycle %ld; %zu back, %zu forward", doc.cycle(), doc.undo_depth(), doc.redo_depth());
   if (ImGui::Button("Undo (Ctrl+Z)")) out.push_back(cmd(CommandKind::Undo));
   ImGui::SameLine();
@@ -188,14 +192,17 @@ void history_panel(const Document& doc, std::vector<Command>& out) {
     ImGui::BulletText("%s", stack[i].label.c_str());
 }
 
-void log_panel(const Document& doc) {
-  if (!ImGui::CollapsingHeader("Log", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::BeginChild("log", ImVec2(0, 120), true, ImGuiWindowFlags_HorizontalScrollbar);
+// The log at the bottom of the sidebar, always in view: the latest lines, wrapped, scrolled to
+// the end.
+void log_panel(const Document& doc, float height) {
+  ImGui::BeginChild("log", ImVec2(0, height), true);
   for (const LogLine& l : doc.log_lines()) {
     ImVec4 colour = l.level == LogLine::Level::Error     ? ImVec4(1, 0.4f, 0.4f, 1)
                     : l.level == LogLine::Level::Warning ? ImVec4(1, 0.8f, 0.3f, 1)
                                                          : ImVec4(0.85f, 0.85f, 0.85f, 1);
-    ImGui::TextColored(colour, "%s", l.text.c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, colour);
+    ImGui::TextWrapped("%s", l.text.c_str());
+    ImGui::PopStyleColor();
   }
   if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY()) ImGui::SetScrollHereY(1.0f);
   ImGui::EndChild();
@@ -234,22 +241,28 @@ void draw_panels(const Document& doc, UiState& ui, std::vector<Command>& out) {
   ImGui::SetNextWindowSize(ImVec2(ui.sidebar_width, io.DisplaySize.y));
   ImGui::Begin("meshsmooth", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                   ImGuiWindowFlags_NoTitleBar);
+                   ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+  // The panels scroll in their own child above the log, which stays in view. What a session
+  // needs all the time is open (file, smoothing, histogram, statistics: 1600x1000 shows them
+  // whole); view, pins and history open on a click; the inspector is a window of its own.
+  const float log_height = 4 * ImGui::GetTextLineHeightWithSpacing() + 8;
+  ImGui::BeginChild("panels", ImVec2(0, -(log_height + ImGui::GetStyle().ItemSpacing.y)));
   file_panel(doc, ui, out);
   if (doc.has_mesh()) {
     refresh_quality_views(doc, ui);
     smoothing_panel(doc, ui, out);
     histogram_panel(doc, ui, out);
     statistics_panel(doc, ui, out);
-    inspector_panel(doc, ui);
   }
   view_panel(doc, out);
   if (doc.has_mesh()) {
     pins_panel(doc, out);
     history_panel(doc, out);
   }
-  log_panel(doc);
+  ImGui::EndChild();
+  log_panel(doc, log_height);
   ImGui::End();
+  if (doc.has_mesh()) inspector_panel(doc, ui, out);
 }
 
 }  // namespace ms::studio

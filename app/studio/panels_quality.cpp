@@ -91,8 +91,14 @@ void cycle_controls(const Document& doc, std::vector<Command>& out) {
   ImGui::SameLine();
   if (ImGui::Button("Reset")) out.push_back(cmd(CommandKind::Reset));
   ImGui::Text("cycle %ld%s", doc.cycle(), doc.playing ? "  (playing)" : "");
-  ImGui::TextWrapped("cycles on: %s", doc.cycle_device().empty() ? "(decided at the first cycle)"
-                                                                 : doc.cycle_device().c_str());
+  // One line: where the cycles run; why not on the GPU is the tooltip.
+  const std::string& device = doc.cycle_device();
+  const size_t why = device.find(" (");
+  ImGui::SameLine();
+  ImGui::TextDisabled("on %s",
+                      device.empty() ? "(the first cycle decides)" : device.substr(0, why).c_str());
+  if (why != std::string::npos && ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s", device.substr(why + 2, device.size() - why - 3).c_str());
   if (doc.busy()) {
     auto [done, total] = doc.job_progress();
     char label[64];
@@ -256,8 +262,10 @@ void histogram_drag(const UiState& ui, std::optional<double>& drag_start, const 
     } else {
       const long b = bin_at(area.q_at(m.x));
       const double lo = hist.lo + double(b) * width;
-      ImGui::SetTooltip("quality [%.3f, %.3f%c: %zu elements", lo, lo + width,
-                        b == last ? ']' : ')', hist.counts[size_t(b)]);
+      ImGui::SetTooltip(
+          "quality [%.3f, %.3f%c: %zu elements\n(drag to select a range; white lines: the "
+          "colour range)",
+          lo, lo + width, b == last ? ']' : ')', hist.counts[size_t(b)]);
     }
   }
 }
@@ -307,10 +315,10 @@ void geometric_error_line(const Document& doc) {
     ImGui::TextDisabled("geometric error: not measured at this cycle");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
-        "two-sided Hausdorff distance to the surface as loaded / its mean edge "
-        "length, measured after every cycle");
-  ImGui::TextDisabled("  coarse: sampled at %.2f edge (compare: 0.05)",
-                      doc.geometric_error_spacing_fraction());
+        "two-sided Hausdorff distance to the surface as loaded / its mean edge\n"
+        "length, measured after every cycle; coarse: sampled at %.2f edge\n"
+        "(meshsmooth compare: 0.05)",
+        doc.geometric_error_spacing_fraction());
 }
 
 // The convergence plot's rectangle, its plotting area inside the axes' margins, and its scales:
@@ -368,6 +376,11 @@ void draw_convergence_axes(const ConvergenceArea& area, bool plot_error) {
     dl->AddText(ImVec2(std::min(x - tw / 2, area.x1() - tw), area.y1() + 4), axis, label);
   }
   dl->AddText(ImVec2(area.p.x, area.p.y), axis, "quality");
+  // The legend between the axes' names: the lines' colours.
+  const float legend_x = area.p.x + ImGui::CalcTextSize("quality  ").x;
+  dl->AddText(ImVec2(legend_x, area.p.y), IM_COL32(240, 240, 240, 255), "mean");
+  dl->AddText(ImVec2(legend_x + ImGui::CalcTextSize("mean ").x, area.p.y),
+              IM_COL32(255, 150, 40, 255), "min");
   const char* cycle_name = "cycle";
   dl->AddText(ImVec2(0.5f * (area.x0() + area.x1() - ImGui::CalcTextSize(cycle_name).x),
                      area.y1() + 4 + th),
@@ -435,7 +448,7 @@ void convergence_plot(const Document& doc, std::vector<Command>& out) {
     ImGui::TextDisabled("convergence plot after the first cycle");
     return;
   }
-  ConvergenceArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 130};
+  ConvergenceArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 115};
   area.bottom = 20 + ImGui::GetTextLineHeight();  // tick labels, then the axis's name
   ImGui::InvisibleButton("conv", ImVec2(area.w, area.h));
   double error_max = 0;
@@ -458,13 +471,6 @@ void convergence_plot(const Document& doc, std::vector<Command>& out) {
   }
   draw_convergence_lines(doc, area, plot_error);
   convergence_hover(doc, area, out);
-  ImGui::TextColored(ImVec4(0.95f, 0.95f, 0.95f, 1), "mean");
-  ImGui::SameLine();
-  ImGui::TextColored(ImVec4(1, 0.6f, 0.15f, 1), "min");
-  if (plot_error) {
-    ImGui::SameLine();
-    ImGui::TextColored(ImVec4(0.31f, 0.78f, 1, 1), "geometric error (right axis)");
-  }
 }
 
 }  // namespace
@@ -482,9 +488,16 @@ void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out
     out.push_back(cmd(CommandKind::HistogramRange, fit ? "data" : "unit"));
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("bins over the data's span (rounded to the ticks), or over [0, 1]");
+  // The colour range one click away: fixed [0, 1] (the default) or the data's percentiles.
+  const auto mode = doc.view.range.mode;
+  ImGui::TextUnformatted("colours");
   ImGui::SameLine();
-  ImGui::TextDisabled("drag: select");
-  HistogramArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 100};
+  if (ImGui::RadioButton("[0, 1]", mode == render::ColorRange::Mode::Unit))
+    out.push_back(cmd(CommandKind::SetRange, "unit"));
+  ImGui::SameLine();
+  if (ImGui::RadioButton("1st-99th percentile", mode == render::ColorRange::Mode::Auto))
+    out.push_back(cmd(CommandKind::SetRange, "auto"));
+  HistogramArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 80};
   area.lo = ui.histogram.lo;
   area.hi = ui.histogram.hi;
   ImGui::InvisibleButton("hist", ImVec2(area.w, area.h + HistogramArea::kAxisHeight));
@@ -492,7 +505,6 @@ void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out
   draw_histogram_bars(doc, ui, area);
   draw_histogram_axis(doc, area);
   histogram_drag(ui, ui.histogram_drag_start, area, hovered, out);
-  ImGui::TextDisabled("quality (%s); white lines: colour range", metric_name(doc.metric()));
   if (const auto& hl = doc.view.highlight) {
     ImGui::Text("selected [%.3f, %.3f], %zu nodes", (*hl)[0], (*hl)[1], doc.num_selected());
     if (ImGui::Button("Pin these nodes")) out.push_back(cmd(CommandKind::PinSelection));
@@ -518,9 +530,21 @@ void statistics_panel(const Document& doc, UiState& ui, std::vector<Command>& ou
   convergence_plot(doc, out);
 }
 
-void inspector_panel(const Document& doc, UiState&) {
+void inspector_panel(const Document& doc, UiState&, std::vector<Command>& out) {
   if (!doc.view.inspected || *doc.view.inspected >= doc.mesh().num_elements()) return;
-  if (!ImGui::CollapsingHeader("SSO inspector", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  constexpr float kWidth = 330;
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - kWidth - 8, 8), ImGuiCond_Always);
+  // A fixed size: an auto-sized window is hidden on its first frame (a screenshot straight
+  // after `inspect` would miss it).
+  ImGui::SetNextWindowSize(ImVec2(kWidth, 300));
+  bool open = true;
+  if (!ImGui::Begin(
+          "SSO inspector", &open,
+          ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings)) {
+    ImGui::End();
+    return;
+  }
+  if (!open) out.push_back(cmd_n(CommandKind::Inspect, -1));
   const InspectedElement inspected = inspect_element(doc, *doc.view.inspected);
   const ElementDeformation& d = inspected.deformation;
   // What limits it (core/passes/explain.h): fixed nodes, a single free node at its ceiling.
@@ -528,11 +552,11 @@ void inspector_panel(const Document& doc, UiState&) {
     ImGui::TextWrapped("%s", doc.inspected_explanation().c_str());
   else if (doc.busy())
     ImGui::TextDisabled("explained once the cycles end");
-  ImGui::Text("element %zu (%zu nodes), sigma %.2f%s", inspected.element, d.corners.size(),
-              inspected.sigma, doc.mesh().dim == 3 ? ", in its own plane" : "");
+  ImGui::TextWrapped("element %zu (%zu nodes), sigma %.2f%s", inspected.element, d.corners.size(),
+                     inspected.sigma, doc.mesh().dim == 3 ? ", in its own plane" : "");
   ImGui::Text("lambda %.4g   k %.4f", d.factors.lambda, d.factors.k);
   ImGui::Text("q before %.4f  ->  after %.4f", d.factors.q_before, d.factors.q_after);
-  const float w = ImGui::GetContentRegionAvail().x, h = 200;
+  const float w = ImGui::GetContentRegionAvail().x, h = 170;
   const ImVec2 p = ImGui::GetCursorScreenPos();
   ImGui::Dummy(ImVec2(w, h));
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -566,6 +590,7 @@ void inspector_panel(const Document& doc, UiState&) {
   ImGui::TextColored(ImVec4(1, 0.6f, 0.15f, 1), "stretched");
   ImGui::SameLine();
   ImGui::TextColored(ImVec4(0, 0.86f, 1, 1), "shrunk (result)");
+  ImGui::End();
 }
 
 }  // namespace ms::studio

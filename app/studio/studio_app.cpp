@@ -280,6 +280,12 @@ int run_studio(const StudioOptions& options) {
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // layout is fixed; settings live in our own file
   ImGui::StyleColorsDark();
+  if (scripted) {
+    // A script's screenshots show what its commands did, never where the pointer happens to
+    // be: no cursor drawn, no hover highlight or tooltip (the keys still reach the dialogs).
+    glfwSetInputMode(window, GLFW_CURSOR, GLFW_CURSOR_HIDDEN);
+    ImGui::GetIO().ConfigFlags |= ImGuiConfigFlags_NoMouse | ImGuiConfigFlags_NoMouseCursorChange;
+  }
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 

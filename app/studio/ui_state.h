@@ -33,7 +33,8 @@ constexpr int kHistogramBins = 40;
 void smoothing_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 void statistics_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
-void inspector_panel(const Document& doc, UiState& ui);
+/// The SSO inspector: a window at the top right of the view, while an element is inspected.
+void inspector_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 /// Recomputes the cached statistics and histogram if the document's quality changed.
 void refresh_quality_views(const Document& doc, UiState& ui);
 
