@@ -137,6 +137,39 @@ void main() {
 }
 )";
 
+// Mesh edges (and the ghost's) fade with their length on screen: from nothing at
+// kEdgeFadeStart pixels to full at kEdgeFadeEnd, so that a fine region or a large surface
+// keeps its colours instead of turning into a black mat of edges, while coarse regions of the
+// same mesh keep theirs.
+const char* kFadingEdgeGs = R"(#version 330 core
+layout(lines) in;
+layout(line_strip, max_vertices = 2) out;
+uniform vec2 viewport;  // pixels
+uniform vec2 fade;      // pixels: no edge at fade.x, the full edge at fade.y
+out float v_alpha;
+void main() {
+  vec4 a = gl_in[0].gl_Position, b = gl_in[1].gl_Position;
+  if (a.w <= 0.0 || b.w <= 0.0) return;  // behind the eye
+  float len = length((b.xy / b.w - a.xy / a.w) * 0.5 * viewport);
+  float alpha = clamp((len - fade.x) / (fade.y - fade.x), 0.0, 1.0);
+  if (alpha <= 0.0) return;
+  v_alpha = alpha;
+  gl_Position = a;
+  EmitVertex();
+  v_alpha = alpha;
+  gl_Position = b;
+  EmitVertex();
+  EndPrimitive();
+}
+)";
+
+const char* kFadingEdgeFs = R"(#version 330 core
+uniform vec4 line_color;
+in float v_alpha;
+out vec4 color;
+void main() { color = vec4(line_color.rgb, line_color.a * v_alpha); }
+)";
+
 unsigned compile(GLenum type, const char* src) {
   GLuint s = glCreateShader(type);
   glShaderSource(s, 1, &src, nullptr);
@@ -230,6 +263,7 @@ MeshRenderer::MeshRenderer() {
   line_program_ = link(kFillVs, kLineFs);
   point_program_ = link(kPointVs, kPointFs);
   wide_line_program_ = link(kWideLineVs, kLineFs, kWideLineGs);
+  edge_program_ = link(kWideLineVs, kFadingEdgeFs, kFadingEdgeGs);
   GLuint vaos[4], bufs[7], texs[3];
   glGenVertexArrays(4, vaos);
   glGenBuffers(7, bufs);
@@ -319,6 +353,7 @@ MeshRenderer::~MeshRenderer() {
   glDeleteVertexArrays(2, marked_vaos);
   glDeleteBuffers(2, marked_bufs);
   glDeleteProgram(wide_line_program_);
+  glDeleteProgram(edge_program_);
   glDeleteProgram(fill_program_);
   glDeleteProgram(line_program_);
   glDeleteProgram(point_program_);
@@ -593,14 +628,17 @@ void MeshRenderer::draw_part(const ViewTransform& view, const DrawStyle& style, 
     case Layer::Ghost:
     case Layer::Edges: {
       const bool ghost = layer == Layer::Ghost;
-      glUseProgram(line_program_);
-      set_view_uniforms(line_program_, view, origin_x_, origin_y_, origin_z_);
+      glUseProgram(edge_program_);
+      set_view_uniforms(edge_program_, view, origin_x_, origin_y_, origin_z_);
+      glUniform2f(glGetUniformLocation(edge_program_, "viewport"), float(view.width),
+                  float(view.height));
+      glUniform2f(glGetUniformLocation(edge_program_, "fade"), kEdgeFadeStart, kEdgeFadeEnd);
       glEnable(GL_BLEND);
       glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
       if (ghost)
-        glUniform4f(glGetUniformLocation(line_program_, "line_color"), 1.0f, 1.0f, 1.0f, 0.45f);
+        glUniform4f(glGetUniformLocation(edge_program_, "line_color"), 1.0f, 1.0f, 1.0f, 0.45f);
       else
-        glUniform4f(glGetUniformLocation(line_program_, "line_color"), style.edge_color[0],
+        glUniform4f(glGetUniformLocation(edge_program_, "line_color"), style.edge_color[0],
                     style.edge_color[1], style.edge_color[2], style.edge_color[3]);
       glBindVertexArray(ghost ? vao_ghost_ : vao_edges_);
       draw_runs(GL_LINES, 2, runs, -1);

@@ -64,6 +64,10 @@ constexpr Rgb kMarkedCornerColor{1.0f, 1.0f, 1.0f};
 constexpr float kMarkedLineWidth = 2.5f;                           ///< pixels
 constexpr float kMarkedNodeSize = 4.0f, kMarkedCornerSize = 7.0f;  ///< pixels
 
+/// Mesh edges shorter on screen than kEdgeFadeStart pixels are not drawn; from there they fade
+/// in, drawn whole from kEdgeFadeEnd pixels (dense regions keep their colours).
+constexpr float kEdgeFadeStart = 2.0f, kEdgeFadeEnd = 6.0f;
+
 /// The layers of a full drawing, in the order draw() draws them.
 enum class Layer { Fill, Ghost, Edges, Lines, LineNodes, Nodes };
 
@@ -136,7 +140,8 @@ class MeshRenderer {
   void build_coarse();
   void bind_fill(const ViewTransform& view, const DrawStyle& style, unsigned tri_elem_tex);
 
-  unsigned fill_program_ = 0, line_program_ = 0, point_program_ = 0, wide_line_program_ = 0;
+  unsigned fill_program_ = 0, line_program_ = 0, point_program_ = 0, wide_line_program_ = 0,
+           edge_program_ = 0;
   unsigned vao_fill_ = 0, vao_edges_ = 0, vao_ghost_ = 0, vao_points_ = 0;
   unsigned positions_ = 0, ghost_positions_ = 0, tri_indices_ = 0, edge_indices_ = 0, flags_ = 0;
   unsigned tri_elem_buffer_ = 0, tri_elem_tex_ = 0, quality_buffer_ = 0, quality_tex_ = 0;

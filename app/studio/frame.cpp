@@ -40,8 +40,9 @@ render::DrawStyle style_for(const Document& doc, const Region& r, bool before) {
   style.colormap = doc.view.colormap;
   style.reversed = doc.view.reversed;
   style.range = doc.color_range();
-  // Edges closer than ~3 px would only darken the fill (and cost the most to draw).
-  style.edges = doc.view.show_edges && doc.mean_edge() * pixels_per_unit >= 3.0;
+  // Each edge fades out below a few pixels on screen (render::kEdgeFadeStart); when the mean
+  // edge is under a pixel almost all would, and the layer (the costliest) is not drawn at all.
+  style.edges = doc.view.show_edges && doc.mean_edge() * pixels_per_unit >= 1.0;
   style.nodes = int(doc.view.nodes);
   style.ghost = doc.view.ghost && !before;
   style.lines = doc.view.show_features && doc.mesh().dim == 3 && !before;
