@@ -218,7 +218,7 @@ void draw_histogram_axis(const Document& doc, const HistogramArea& area) {
   for (double end : {range[0], range[1]}) {
     const float x = area.x_at(end);
     if (x >= area.x0() - 0.5f && x <= right + 0.5f)
-      dl->AddLine(ImVec2(x, area.p.y), ImVec2(x, y + 6), IM_COL32(255, 255, 255, 150), 1.0f);
+      dl->AddLine(ImVec2(x, area.p.y), ImVec2(x, y + 6), IM_COL32(255, 255, 255, 210), 1.0f);
   }
   const ImU32 axis = IM_COL32(200, 200, 200, 255);
   dl->AddLine(ImVec2(area.x0(), y + 8), ImVec2(right, y + 8), axis);
