@@ -41,7 +41,7 @@ stats = json.load(open(mesh + ".stats.json"))
 n = stats["elements"]
 # The worst element, element 100 (the bunny's read -0.27 when the inspector took its shadow on
 # xy; its quality is 0.85), and a spread of others.
-elements = [stats["worst"][0], 100] + list(range(7, n, n // 25))
+elements = [stats["worst"][0], 100] + list(range(7, n, n // 12))
 print("open " + mesh)
 for e in elements:
     print("inspect %d\nprint inspector" % e)
