@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "app/cli/json_report.h"
@@ -324,6 +326,50 @@ CommandResult inspect(Document& doc, const Command& cmd) {
   return why.empty() ? no_message() : done(doc, why);
 }
 
+// The list of worst elements' click: the view flies to the element (on a surface, looking at
+// it along its loaded normal), the inspector opens on it, and the nodes that smoothing may move
+// are selected (drawn in the selection colour, ready to pin).
+CommandResult focus(Document& doc, const Command& cmd) {
+  const Mesh& mesh = doc.mesh();
+  if (cmd.n < 0 || size_t(cmd.n) >= mesh.num_elements())
+    return fail(doc, "no element " + std::to_string(cmd.n) + " (the mesh has " +
+                         std::to_string(mesh.num_elements()) + ", numbered from 0)");
+  const size_t e = size_t(cmd.n);
+  const uint32_t* v = mesh.element(e);
+  const int n = mesh.element_size(e);
+  Vec3 c{};
+  for (int k = 0; k < n; ++k) c += mesh.points[v[k]];
+  c = (1.0 / n) * c;
+  double r = 0;
+  for (int k = 0; k < n; ++k) r = std::max(r, norm(mesh.points[v[k]] - c));
+  const double around = r > 0 ? 6 * r : 1.0;  // the element fills about a sixth of the view
+  if (mesh.dim == 3) {
+    Camera3D& cam = doc.view.camera3d;
+    const Vec3 normal = e < mesh.ref_normals.size() ? mesh.ref_normals[e] : Vec3{0, 0, 1};
+    cam.yaw = std::atan2(normal.x, normal.z);  // eye() - center along the normal
+    cam.pitch = std::clamp(std::asin(std::clamp(normal.y, -1.0, 1.0)), -Camera3D::kMaxPitch,
+                           Camera3D::kMaxPitch);
+    cam.fit(c, around, doc.view.viewport3d);
+    cam.scene_radius = bounding_sphere(mesh).second;  // near and far planes hold the whole mesh
+  } else {
+    doc.view.camera.fit(Vec2{c.x - around, c.y - around}, Vec2{c.x + around, c.y + around},
+                        doc.view.viewport3d);
+  }
+  doc.view.fit_requested = false;
+  doc.view.inspected = e;
+  doc.update_inspection();
+  doc.clear_selection();
+  const std::optional<WorstElement> w = doc.explain_element(e);
+  size_t movable = 0;
+  for (int k = 0; k < n; ++k) {
+    const bool moves = w ? can_move(w->freedom[size_t(k)]) : !mesh.pinned[v[k]];
+    if (moves) doc.set_selected(v[k], true);
+    movable += moves;
+  }
+  return done(doc, "element " + std::to_string(e) + ": " + std::to_string(movable) + " of its " +
+                       std::to_string(n) + " nodes can move (selected)");
+}
+
 // --- print: one JSON line for scripts and tests ---
 
 std::vector<size_t> flagged_nodes(const std::vector<uint8_t>& flags) {
@@ -490,6 +536,7 @@ const std::vector<CommandInfo> kCommands = {
     {K::SelectRange, "select-range", "A B", A::Interval, kMesh, kAnyTime, select_range},
     {K::ClearSelection, "clear-selection", "", A::None, kMesh, kAnyTime, clear_selection},
     {K::Inspect, "inspect", "ELEMENT", A::Integer, kMesh, kAnyTime, inspect},
+    {K::Focus, "focus", "ELEMENT", A::Integer, kMesh, kAnyTime, focus},
     {K::Print, "print", "stats|inspector|selection|pins", A::Word, kMesh, kAnyTime, print},
     {K::SetOption, nullptr, "KEY VALUE", A::None, kMesh, kAnyTime, set_smoothing_option},
     {K::Step, "step", "[N]", A::Cycles, kMesh, kIdle, step},

@@ -38,6 +38,7 @@ enum class CommandKind {
   SelectRange,  ///< quality range [a, b]: highlights those elements and selects their nodes
   ClearSelection,
   Inspect,  ///< n: element shown in the SSO inspector, with its explanation (-1: none)
+  Focus,    ///< n: element the view flies to, inspected, its movable nodes selected
   Undo,
   Redo,
   JumpToCycle,  ///< n: cycle number (back or forward through the history)

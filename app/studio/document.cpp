@@ -55,6 +55,8 @@ void Document::load(Mesh mesh, std::string path) {
   view.inspected.reset();
   inspected_explanation_.clear();
   inspected_known_ = false;
+  worst_.clear();
+  worst_known_ = false;
   cycle_ = 0;
   history_.clear();
   dirty_ = false;
@@ -164,6 +166,24 @@ const std::string& Document::update_inspection() {
   inspected_known_ = w.has_value();  // while a job runs: again once it has ended
   inspected_key_ = key;
   return inspected_explanation_;
+}
+
+const std::vector<WorstElement>& Document::update_worst(size_t k) {
+  if (!has_mesh()) {
+    worst_.clear();
+    worst_known_ = false;
+    return worst_;
+  }
+  const std::array<uint64_t, 6> key = explanation_key(k);
+  if ((worst_known_ && key == worst_key_) || busy()) return worst_;
+  try {
+    worst_ = smoother().explain_worst(k);
+  } catch (const MeshError&) {
+    worst_.clear();  // the engine refuses the mesh (a planar-only method on a surface)
+  }
+  worst_known_ = true;
+  worst_key_ = key;
+  return worst_;
 }
 
 void Document::refresh_auto_range() {

@@ -170,6 +170,13 @@ class Document {
   /// sentence.
   const std::string& update_inspection();
 
+  /// The k worst elements with what limits each (Smoother::explain_worst), for the list of
+  /// worst elements; recomputed when k, the positions, the pins, the quality or the constraints
+  /// changed since the last call. Kept as it was while a job runs (the engine is the job's).
+  /// Cost O(E log k + k node searches) when recomputed.
+  const std::vector<WorstElement>& update_worst(size_t k);
+  const std::vector<WorstElement>& worst_elements() const { return worst_; }
+
   /// Surfaces: the geometric error is measured after every cycle (on the thread that runs it).
   bool measures_geometric_error() const { return meter_ != nullptr; }
   /// The live figure's sample spacing as a fraction of the loaded mean edge length.
@@ -254,6 +261,10 @@ class Document {
   /// What inspected_explanation_ was computed for: the element and the revisions.
   std::array<uint64_t, 6> inspected_key_{};
   bool inspected_known_ = false;
+  std::vector<WorstElement> worst_;
+  /// What worst_ was computed for: k and the revisions of explanation_key().
+  std::array<uint64_t, 6> worst_key_{};
+  bool worst_known_ = false;
   bool dirty_ = false;
   std::vector<LogLine> log_;
   Revisions rev_;

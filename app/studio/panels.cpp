@@ -253,6 +253,7 @@ void draw_panels(const Document& doc, UiState& ui, std::vector<Command>& out) {
     smoothing_panel(doc, ui, out);
     histogram_panel(doc, ui, out);
     statistics_panel(doc, ui, out);
+    worst_panel(doc, ui, out);
   }
   view_panel(doc, out);
   if (doc.has_mesh()) {

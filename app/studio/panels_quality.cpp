@@ -530,13 +530,32 @@ void statistics_panel(const Document& doc, UiState& ui, std::vector<Command>& ou
   convergence_plot(doc, out);
 }
 
+void worst_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
+  ui.worst_open = ImGui::CollapsingHeader("Worst elements");
+  if (!ui.worst_open) return;
+  const std::vector<WorstElement>& worst = doc.worst_elements();
+  if (worst.empty()) {
+    ImGui::TextDisabled(doc.busy() ? "listed once the cycles end" : "(none)");
+    return;
+  }
+  ImGui::TextDisabled("click: fly there, inspect, select its movable nodes");
+  for (const WorstElement& w : worst) {
+    char label[96];
+    std::snprintf(label, sizeof label, "%-7u q %7.4f  %d free  %s", w.element, w.quality,
+                  w.free_nodes, verdict_name(w.verdict));
+    if (ImGui::Selectable(label, doc.view.inspected == size_t(w.element)))
+      out.push_back(cmd_n(CommandKind::Focus, long(w.element)));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", w.message.c_str());
+  }
+}
+
 void inspector_panel(const Document& doc, UiState&, std::vector<Command>& out) {
   if (!doc.view.inspected || *doc.view.inspected >= doc.mesh().num_elements()) return;
   constexpr float kWidth = 330;
   ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - kWidth - 8, 8), ImGuiCond_Always);
   // A fixed size: an auto-sized window is hidden on its first frame (a screenshot straight
   // after `inspect` would miss it).
-  ImGui::SetNextWindowSize(ImVec2(kWidth, 300));
+  ImGui::SetNextWindowSize(ImVec2(kWidth, 320));
   bool open = true;
   if (!ImGui::Begin(
           "SSO inspector", &open,

@@ -145,6 +145,7 @@ bool Studio::frame() {
   ImGui::NewFrame();
 
   if (doc_.has_mesh()) doc_.update_inspection();  // the inspector's explanation, when stale
+  if (doc_.has_mesh() && ui_.worst_open && doc_.view.show_panels) doc_.update_worst(kWorstListed);
   const std::vector<Command> commands = gather_commands();
   adopt_finished_job();
   for (const Command& c : commands) dialogs_.request(doc_, c);

@@ -20,6 +20,8 @@ struct UiState {
   bool show_help = false;
   std::optional<double> histogram_drag_start;
   float sidebar_width = 360;
+  /// The list of worst elements was open last frame: the window keeps it up to date.
+  bool worst_open = false;
   // Derived views of the document's quality, recomputed when its quality revision changes.
   uint64_t cached_quality_rev = ~uint64_t(0);
   const Mesh* cached_mesh = nullptr;
@@ -29,10 +31,13 @@ struct UiState {
 };
 
 constexpr int kHistogramBins = 40;
+constexpr size_t kWorstListed = 10;  ///< elements in the list of worst elements
 
 void smoothing_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 void statistics_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
+/// The k worst elements with what limits each; a click flies there (the Focus command).
+void worst_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 /// The SSO inspector: a window at the top right of the view, while an element is inspected.
 void inspector_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 /// Recomputes the cached statistics and histogram if the document's quality changed.

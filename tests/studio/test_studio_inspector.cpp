@@ -237,3 +237,60 @@ TEST(StudioHistogram, AxisTicksAreRoundValuesCoveringTheSpan) {
 }
 
 }  // namespace ms::studio
+
+namespace ms::studio {
+
+TEST(StudioFocus, FliesToTheElementInspectsItAndSelectsItsMovableNodes) {
+  const Mesh plate = generate_plate_structured({}).mesh;
+  Document doc;
+  doc.load(plate, "plate");
+  const QualityStats stats = compute_quality_stats(doc.mesh(), doc.metric());
+  const uint32_t e = stats.total.worst.front();
+  ASSERT_TRUE(apply(doc, number_command(CommandKind::Focus, long(e))).ok);
+  const uint32_t* v = doc.mesh().element(e);
+  const int n = doc.mesh().element_size(e);
+  Vec2 c{0, 0};
+  for (int k = 0; k < n; ++k) c = c + xy(doc.mesh().points[v[k]]);
+  c = (1.0 / n) * c;
+  EXPECT_NEAR(doc.view.camera.center.x, c.x, 1e-12);
+  EXPECT_NEAR(doc.view.camera.center.y, c.y, 1e-12);
+  EXPECT_EQ(doc.view.inspected, std::optional<size_t>(e));
+  // Selected: exactly the element's nodes that are not pinned (the boundary is, on loading).
+  size_t expected = 0;
+  for (int k = 0; k < n; ++k) {
+    EXPECT_EQ(doc.selected()[v[k]] != 0, doc.mesh().pinned[v[k]] == 0) << "node " << v[k];
+    expected += doc.mesh().pinned[v[k]] == 0;
+  }
+  EXPECT_EQ(doc.num_selected(), expected);
+  EXPECT_FALSE(apply(doc, number_command(CommandKind::Focus, long(plate.num_elements()))).ok);
+
+  // On a surface the eye looks at the element along its loaded normal.
+  Document surface;
+  surface.load(generate_noisy_sphere({}).mesh, "sphere");
+  ASSERT_TRUE(apply(surface, number_command(CommandKind::Focus, 300)).ok);
+  const Camera3D& cam = surface.view.camera3d;
+  const Vec3 towards_eye = normalized(cam.eye() - cam.center);
+  EXPECT_GT(dot(towards_eye, surface.mesh().ref_normals[300]), 0.999);
+  EXPECT_EQ(surface.num_selected(), 3u);  // a closed surface: every node is free
+}
+
+TEST(StudioWorstList, IsTheEnginesExplanationOfTheWorstAndFollowsTheMesh) {
+  testing::GridOptions g;
+  g.nx = g.ny = 8;
+  g.jitter = 0.4;
+  Document doc;
+  doc.load(testing::grid_mesh(g), "grid");
+  const QualityStats stats = compute_quality_stats(doc.mesh(), doc.metric());
+  std::vector<WorstElement> worst = doc.update_worst(5);
+  ASSERT_EQ(worst.size(), 5u);
+  for (size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(worst[i].element, stats.total.worst[i]);
+    EXPECT_FALSE(worst[i].message.empty());
+  }
+  doc.step(2);  // the positions changed: a new list, again the statistics' worst
+  worst = doc.update_worst(5);
+  EXPECT_EQ(worst.front().element,
+            compute_quality_stats(doc.mesh(), doc.metric()).total.worst.front());
+}
+
+}  // namespace ms::studio
