@@ -21,7 +21,7 @@ if(MESHSMOOTH_STUDIO AND TARGET meshsmooth_render)
   set(studio_logic_sources
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/commands.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/document.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/histogram.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/history.cpp
-      ${CMAKE_CURRENT_SOURCE_DIR}/studio/inspector.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/studio/inspector.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/recorder.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/job_runner.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/picking.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/script.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/settings.cpp

@@ -614,7 +614,9 @@ CommandResult apply(Document& doc, const Command& cmd) {
   if (row == kCommands.end()) return fail(doc, "internal: a command without a row in the table");
   if (row->needs_mesh && !doc.has_mesh()) return fail(doc, "no mesh is open");
   if (row->refused_while_busy && doc.busy()) return busy(doc);
-  return row->handler(doc, cmd);
+  CommandResult result = row->handler(doc, cmd);
+  if (result.ok && doc.command_applied) doc.command_applied(cmd);
+  return result;
 }
 
 }  // namespace ms::studio

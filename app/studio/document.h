@@ -25,6 +25,8 @@
 
 namespace ms::studio {
 
+struct Command;
+
 struct LogLine {
   enum class Level { Info, Warning, Error } level = Level::Info;
   std::string text;
@@ -209,6 +211,8 @@ class Document {
   const Revisions& revisions() const { return rev_; }
 
   ViewState view;  ///< how the document is shown: display settings, cameras, highlight
+  /// Called by apply() after every command that succeeded (the session recorder, recorder.h).
+  std::function<void(const Command&)> command_applied;
   /// Set by commands, fulfilled by the window after the next frame is drawn.
   std::optional<std::string> pending_screenshot;
   bool quit_requested = false;

@@ -2,6 +2,7 @@
 //
 //   meshsmooth-studio [MESH]                  interactive
 //   meshsmooth-studio --script FILE [MESH]    run FILE's commands in a real window, then exit
+//   meshsmooth-studio --record FILE [MESH]    also write the session's commands to FILE
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -9,16 +10,20 @@
 
 #include "app/studio/script.h"
 #include "app/studio/studio_app.h"
+#include "core/io/atomic_file.h"
 #include "core/mesh/error.h"
 
 namespace {
 
 void usage(FILE* out) {
   std::fprintf(out,
-               "usage: meshsmooth-studio [--size WxH] [--timing] [--script FILE] [MESH]\n"
+               "usage: meshsmooth-studio [--size WxH] [--timing] [--script FILE] [--record FILE] "
+               "[MESH]\n"
                "  --timing       print frame, upload and cycle times at exit\n"
                "  --script FILE  run FILE's commands (one a line) in a window, then exit;\n"
                "                 exit 0 on success, 2 with FILE:LINE: message on the first error\n"
+               "  --record FILE  write every command of the session to FILE as a script that\n"
+               "                 --script replays (same state, same exported bytes)\n"
                "script commands:\n%s\n",
                ms::studio::script_usage().c_str());
 }
@@ -36,6 +41,14 @@ int main(int argc, char** argv) {
       options.timing = true;
     } else if (a == "--script" && i + 1 < argc) {
       options.script_path = argv[++i];
+    } else if (a == "--record" && i + 1 < argc) {
+      options.record_path = argv[++i];
+      try {
+        ms::check_writable_target(options.record_path);  // a typo fails now, not at the end
+      } catch (const ms::MeshError& e) {
+        std::fprintf(stderr, "meshsmooth-studio: --record: %s\n", e.what());
+        return 2;
+      }
     } else if (a == "--size" && i + 1 < argc) {
       if (std::sscanf(argv[++i], "%dx%d", &options.width, &options.height) != 2 ||
           options.width < 64 || options.height < 64) {

@@ -1,6 +1,7 @@
 #include "app/studio/script.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -231,6 +232,8 @@ const DirectiveInfo kDirectives[] = {
      "hold until the open question has been answered (keys, clicks)"},
     {ScriptDirective::Drop, "drop", "PATH", ScriptArgs::Path,
      "as if PATH were dropped onto the window"},
+    {ScriptDirective::WaitFile, "wait-file", "PATH", ScriptArgs::Path,
+     "hold until PATH exists (at most 60 s; tests that press keys)"},
 };
 
 const DirectiveInfo* find_directive(const std::string& word) {
@@ -283,6 +286,50 @@ const std::string& script_usage() {
     return text + "# starts a comment; node and element ids are 0-based";
   }();
   return usage;
+}
+
+std::optional<std::string> script_text(const Command& c) {
+  if (c.kind == CommandKind::SetOption) return c.text + " " + c.value;
+  const CommandInfo* row = nullptr;
+  for (const CommandInfo& r : command_table())
+    if (r.kind == c.kind) row = &r;
+  if (!row || !row->word) return std::nullopt;
+  const std::string word = row->word;
+  const auto numbers = [&](int count) {
+    const double values[] = {c.a, c.b, c.c, c.d};
+    std::string out = word;
+    char text[32];
+    for (int i = 0; i < count; ++i) {
+      std::snprintf(text, sizeof text, " %.17g", values[i]);
+      out += text;
+    }
+    return out;
+  };
+  switch (row->script_args) {
+    case ScriptArgs::None:
+      return word;
+    case ScriptArgs::Path:
+      if (c.text.find('#') != std::string::npos) return std::nullopt;
+      return word + " " + c.text;
+    case ScriptArgs::Word:
+      return word + " " + c.text;
+    case ScriptArgs::OnOff:
+      return word + (c.n ? " on" : " off");
+    case ScriptArgs::Integer:
+    case ScriptArgs::Cycles:
+      return word + " " + std::to_string(c.n);
+    case ScriptArgs::Number:
+      return numbers(1);
+    case ScriptArgs::Interval:
+      return numbers(2);
+    case ScriptArgs::Box:
+      return numbers(4);
+    case ScriptArgs::ColourRange:
+      return c.text == "fixed" ? numbers(2) : word + " " + c.text;
+    case ScriptArgs::Chunks:
+      return word + (c.n == 0 ? " on" : c.n < 0 ? " off" : " " + std::to_string(c.n));
+  }
+  return std::nullopt;
 }
 
 std::optional<Command> parse_script_line(const std::string& line) {

@@ -13,6 +13,12 @@ namespace ms::studio {
 /// arguments.
 std::optional<Command> parse_script_line(const std::string& line);
 
+/// The script line that reads back as `c` (parse_script_line(*script_text(c)) runs the same
+/// command): the session recorder's output. std::nullopt for the commands the UI alone issues
+/// (toggle pin, play, pause, cancel) and for a path holding '#' (a script line's comment).
+/// Numbers are written with 17 significant digits, so they read back exactly.
+std::optional<std::string> script_text(const Command& c);
+
 /// Lines that steer the window rather than the document.
 enum class ScriptDirective {
   Command,      ///< `command` through the command path
@@ -21,7 +27,12 @@ enum class ScriptDirective {
   WaitAnswer,   ///< "wait-answer": hold until a confirmation has been answered (by a person, or
                 ///< keys sent by a test)
   Drop,         ///< "drop PATH": as if PATH were dropped onto the window
+  WaitFile,     ///< "wait-file PATH": hold until PATH exists (a test driving the window with
+                ///< keys says it is done), at most kWaitFileSeconds
 };
+
+/// How long "wait-file" holds before the script fails.
+constexpr double kWaitFileSeconds = 60;
 
 struct ScriptLine {
   int line = 0;  ///< 1-based line number in the file
@@ -29,7 +40,7 @@ struct ScriptLine {
   int wait_frames = 0;  ///< "frames N": draw N frames before the next line (no command)
   ScriptDirective directive = ScriptDirective::Command;
   bool on = false;   ///< interactive on|off
-  std::string path;  ///< drop PATH
+  std::string path;  ///< drop PATH, wait-file PATH
 };
 
 /// Parses a whole script file. Throws MeshError "FILE:LINE: what" on the first bad line.

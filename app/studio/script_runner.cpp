@@ -1,15 +1,30 @@
 #include "app/studio/script_runner.h"
 
 #include <cstdio>
+#include <filesystem>
 
 namespace ms::studio {
 
 bool ScriptRunner::step(Document& doc, Dialogs& dialogs) {
   if (doc.pending_screenshot) return true;  // until the frame with the complete picture
-  if (next_ >= lines_.size() && wait_frames_ == 0 && !waiting_answer_) return false;
+  if (next_ >= lines_.size() && wait_frames_ == 0 && !waiting_answer_ && waiting_file_.empty())
+    return false;
   if (wait_frames_ > 0) {
     --wait_frames_;
     return true;
+  }
+  if (!waiting_file_.empty()) {
+    std::error_code ec;
+    if (!std::filesystem::exists(waiting_file_, ec)) {
+      const double waited =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - waiting_since_).count();
+      if (waited < kWaitFileSeconds) return true;
+      std::fprintf(stderr, "meshsmooth-studio: %s: wait-file %s: not there after %.0f s\n",
+                   path_.c_str(), waiting_file_.c_str(), kWaitFileSeconds);
+      exit_code_ = 2;
+      return false;
+    }
+    waiting_file_.clear();
   }
   if (waiting_answer_) {
     if (dialogs.answered() <= answers_seen_ || dialogs.asking()) return true;
@@ -38,6 +53,10 @@ void ScriptRunner::run_directive(const ScriptLine& line) {
       break;
     case ScriptDirective::Drop:
       drop_(line.path);
+      break;
+    case ScriptDirective::WaitFile:
+      waiting_file_ = line.path;
+      waiting_since_ = std::chrono::steady_clock::now();
       break;
     case ScriptDirective::Command:
       break;

@@ -2,6 +2,7 @@
 // after "interactive on", through the dialogs' request path as if the user had asked), and the
 // window's own lines: frames, interactive, wait-answer, drop.
 #pragma once
+#include <chrono>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -36,6 +37,9 @@ class ScriptRunner {
   int wait_frames_ = 0;
   bool interactive_ = false;  ///< commands go through Dialogs::request()
   bool waiting_answer_ = false;
+  /// wait-file: the path held for, and since when.
+  std::string waiting_file_;
+  std::chrono::steady_clock::time_point waiting_since_;
   // A wait-answer holds until one more question has been answered than it had seen, so an
   // answer that came before the line still counts.
   unsigned answers_seen_ = 0;

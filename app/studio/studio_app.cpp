@@ -10,11 +10,13 @@
 #include <chrono>
 #include <cstdio>
 #include <deque>
+#include <memory>
 
 #include "app/studio/commands.h"
 #include "app/studio/dialogs.h"
 #include "app/studio/document.h"
 #include "app/studio/frame.h"
+#include "app/studio/recorder.h"
 #include "app/studio/script_runner.h"
 #include "app/studio/settings.h"
 #include "app/studio/ui_state.h"
@@ -92,6 +94,7 @@ class Studio {
   ViewportInput input_;
   Dialogs dialogs_;
   ScriptRunner script_;
+  std::unique_ptr<SessionRecorder> recorder_;  ///< --record
   bool script_done_ = false;
   int frames_ = 0;
   int exit_code_ = 0;
@@ -113,6 +116,10 @@ Settings Studio::settings() const {
 int Studio::run() {
   // Interactive: reading, and cycles, run off the UI thread; a script works synchronously.
   doc_.background_jobs = !scripted();
+  if (!options_.record_path.empty()) {
+    recorder_ = std::make_unique<SessionRecorder>(options_.record_path);
+    doc_.command_applied = [this](const Command& c) { recorder_->applied(doc_, c); };
+  }
   if (!options_.mesh_path.empty()) {
     CommandResult res = apply(doc_, make(CommandKind::Open, options_.mesh_path));
     if (!res.ok) {
@@ -198,7 +205,14 @@ std::vector<Command> Studio::gather_commands() {
 
 void Studio::adopt_finished_job() {
   const uint64_t topology = doc_.revisions().topology;
-  doc_.poll_job();
+  const long cycle = doc_.cycle();
+  const bool adopted = doc_.poll_job();
+  if (recorder_ && adopted) {
+    if (doc_.revisions().topology != topology)
+      recorder_->adopted_open(doc_.path());
+    else
+      recorder_->adopted_cycles(doc_.cycle() - cycle);
+  }
   if (!scripted() && doc_.has_mesh() && doc_.revisions().topology != topology)
     add_recent(ui_.recent_files, doc_.path());
 }

@@ -17,6 +17,7 @@ struct StudioOptions {
   int width = 1280, height = 800;
   bool size_given = false;  ///< --size on the command line (else the saved window size)
   bool timing = false;      ///< print frame and upload timings at exit (--timing)
+  std::string record_path;  ///< --record FILE: the session's commands as a script (recorder.h)
 };
 
 /// Opens the window and runs until quit. Returns the process exit code: 0, 1 when no window can be
