@@ -312,7 +312,7 @@ void geometric_error_line(const Document& doc) {
   if (now)
     ImGui::Text("geometric error %.4f", now->geometric_error);
   else
-    ImGui::TextDisabled("geometric error: not measured at this cycle");
+    ImGui::TextDisabled("geometric error: not measured");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
         "two-sided Hausdorff distance to the surface as loaded / its mean edge\n"
@@ -521,10 +521,13 @@ void statistics_panel(const Document& doc, UiState& ui, std::vector<Command>& ou
   if (!ui.stats.total.worst.empty()) {
     const uint32_t worst = ui.stats.total.worst.front();
     char label[64];
-    std::snprintf(label, sizeof label, "Inspect the worst (element %u)", worst);
+    std::snprintf(label, sizeof label, "Inspect worst (%u)", worst);
     if (ImGui::Button(label)) out.push_back(cmd_n(CommandKind::Inspect, long(worst)));
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("the inspector says what limits it, and whether smoothing can lift it");
+      ImGui::SetTooltip(
+          "element %u: the inspector says what limits it, and whether smoothing can lift it",
+          worst);
+    if (doc.measures_geometric_error()) ImGui::SameLine();  // one line for both: the panel fits
   }
   geometric_error_line(doc);
   convergence_plot(doc, out);

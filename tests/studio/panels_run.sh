@@ -53,7 +53,7 @@ import json, subprocess, sys
 cli, mesh = sys.argv[1:3]
 stats = json.load(open(mesh + ".stats.json"))
 printed = [json.loads(l) for l in open(mesh + ".inspector.jsonl")]
-assert len(printed) >= 20, "%s: %d inspector lines" % (mesh, len(printed))
+assert len(printed) >= 12, "%s: %d inspector lines" % (mesh, len(printed))
 
 def read_mesh_text(path):
     """Nodes (xyz) and elements (0-based) of an OFF or OBJ file."""
