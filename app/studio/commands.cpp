@@ -2,15 +2,20 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
+#include "app/cli/json_report.h"
+#include "app/studio/inspector.h"
 #include "app/studio/picking.h"
 #include "core/io/atomic_file.h"
 #include "core/io/io.h"
 #include "core/io/node_attributes.h"
 #include "core/mesh/error.h"
+#include "core/quality/stats.h"
 #include "core/smoother/option_table.h"
 
 namespace ms::studio {
@@ -19,7 +24,7 @@ namespace {
 
 CommandResult fail(Document& doc, std::string message) {
   doc.log(LogLine::Level::Error, message);
-  return {false, std::move(message)};
+  return {false, std::move(message), {}};
 }
 
 CommandResult busy(Document& doc) {
@@ -28,7 +33,7 @@ CommandResult busy(Document& doc) {
 
 CommandResult done(Document& doc, std::string message) {
   doc.log(LogLine::Level::Info, message);
-  return {true, std::move(message)};
+  return {true, std::move(message), {}};
 }
 
 bool valid_node(const Document& doc, long n) {
@@ -79,7 +84,7 @@ CommandResult export_mesh(Document& doc, const Command& cmd) {
 }
 
 CommandResult no_message() {
-  return {true, ""};
+  return {true, "", {}};
 }
 
 CommandResult open_mesh(Document& doc, const Command& cmd) {
@@ -97,7 +102,7 @@ CommandResult screenshot(Document& doc, const Command& cmd) {
 
 CommandResult quit(Document& doc, const Command&) {
   doc.quit_requested = true;
-  return {true, "quit"};
+  return {true, "quit", {}};
 }
 
 // --- view ---
@@ -112,6 +117,18 @@ CommandResult set_colormap(Document& doc, const Command& cmd) {
 
 CommandResult set_reversed(Document& doc, const Command& cmd) {
   doc.view.reversed = cmd.n != 0;
+  return no_message();
+}
+
+CommandResult set_histogram_range(Document& doc, const Command& cmd) {
+  if (cmd.text != "data" && cmd.text != "unit")
+    return fail(doc, "histogram-range: expected data or unit, got '" + cmd.text + "'");
+  doc.view.histogram_fit_to_data = cmd.text == "data";
+  return no_message();
+}
+
+CommandResult set_histogram_log(Document& doc, const Command& cmd) {
+  doc.view.histogram_log = cmd.n != 0;
   return no_message();
 }
 
@@ -268,7 +285,7 @@ CommandResult select_box(Document& doc, const Command& cmd) {
       if (p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1) doc.set_selected(i, cmd.n != 2);
     }
   }
-  return {true, std::to_string(doc.num_selected()) + " nodes selected"};
+  return {true, std::to_string(doc.num_selected()) + " nodes selected", {}};
 }
 
 CommandResult select_range(Document& doc, const Command& cmd) {
@@ -307,6 +324,81 @@ CommandResult inspect(Document& doc, const Command& cmd) {
   doc.view.inspected = size_t(cmd.n);
   const std::string& why = doc.update_inspection();
   return why.empty() ? no_message() : done(doc, why);
+}
+
+// The list of worst elements' click: the view flies to the element (on a surface, looking at
+// it along its loaded normal), the inspector opens on it, and the nodes that smoothing may move
+// are selected (drawn in the selection colour, ready to pin).
+CommandResult focus(Document& doc, const Command& cmd) {
+  const Mesh& mesh = doc.mesh();
+  if (cmd.n < 0 || size_t(cmd.n) >= mesh.num_elements())
+    return fail(doc, "no element " + std::to_string(cmd.n) + " (the mesh has " +
+                         std::to_string(mesh.num_elements()) + ", numbered from 0)");
+  const size_t e = size_t(cmd.n);
+  const uint32_t* v = mesh.element(e);
+  const int n = mesh.element_size(e);
+  Vec3 c{};
+  for (int k = 0; k < n; ++k) c += mesh.points[v[k]];
+  c = (1.0 / n) * c;
+  double r = 0;
+  for (int k = 0; k < n; ++k) r = std::max(r, norm(mesh.points[v[k]] - c));
+  const double around = r > 0 ? 6 * r : 1.0;  // the element fills about a sixth of the view
+  if (mesh.dim == 3) {
+    Camera3D& cam = doc.view.camera3d;
+    const Vec3 normal = e < mesh.ref_normals.size() ? mesh.ref_normals[e] : Vec3{0, 0, 1};
+    cam.yaw = std::atan2(normal.x, normal.z);  // eye() - center along the normal
+    cam.pitch = std::clamp(std::asin(std::clamp(normal.y, -1.0, 1.0)), -Camera3D::kMaxPitch,
+                           Camera3D::kMaxPitch);
+    cam.fit(c, around, doc.view.viewport3d);
+    cam.scene_radius = bounding_sphere(mesh).second;  // near and far planes hold the whole mesh
+  } else {
+    doc.view.camera.fit(Vec2{c.x - around, c.y - around}, Vec2{c.x + around, c.y + around},
+                        doc.view.viewport3d);
+  }
+  doc.view.fit_requested = false;
+  doc.view.inspected = e;
+  doc.update_inspection();
+  doc.clear_selection();
+  const std::optional<WorstElement> w = doc.explain_element(e);
+  size_t movable = 0;
+  for (int k = 0; k < n; ++k) {
+    const bool moves = w ? can_move(w->freedom[size_t(k)]) : !mesh.pinned[v[k]];
+    if (moves) doc.set_selected(v[k], true);
+    movable += moves;
+  }
+  return done(doc, "element " + std::to_string(e) + ": " + std::to_string(movable) + " of its " +
+                       std::to_string(n) + " nodes can move (selected)");
+}
+
+// --- print: one JSON line for scripts and tests ---
+
+std::vector<size_t> flagged_nodes(const std::vector<uint8_t>& flags) {
+  std::vector<size_t> ids;
+  for (size_t i = 0; i < flags.size(); ++i)
+    if (flags[i]) ids.push_back(i);
+  return ids;
+}
+
+CommandResult print(Document& doc, const Command& cmd) {
+  nlohmann::json j;
+  if (cmd.text == "stats") {
+    // What the statistics panel shows, in the schema and with the defaults of `stats --json`.
+    j = cli::stats_to_json(quality_stats(doc.mesh(), doc.quality()), doc.mesh(), doc.metric());
+  } else if (cmd.text == "inspector") {
+    if (!doc.view.inspected)
+      return fail(doc, "print inspector: no element is inspected (inspect ELEMENT first)");
+    return {true, "", inspected_json(doc, inspect_element(doc, *doc.view.inspected))};
+  } else if (cmd.text == "selection") {
+    const std::vector<size_t> ids = flagged_nodes(doc.selected());
+    j = {{"selected", ids}, {"count", ids.size()}, {"range", nullptr}};
+    if (const auto& hl = doc.view.highlight) j["range"] = {(*hl)[0], (*hl)[1]};
+  } else if (cmd.text == "pins") {
+    const std::vector<size_t> ids = flagged_nodes(doc.mesh().pinned);
+    j = {{"pinned", ids}, {"count", ids.size()}};
+  } else {
+    return fail(doc, "print: expected stats, inspector, selection or pins, got '" + cmd.text + "'");
+  }
+  return {true, "", j.dump()};
 }
 
 // --- history ---
@@ -356,9 +448,12 @@ CommandResult step(Document& doc, const Command& cmd) {
   const CycleReport& r = reports.back();
   double seconds = 0;
   for (const CycleReport& c : reports) seconds += c.seconds;
-  char line[200];
+  // The guard's pull-backs named as what they are: nodes moved back towards where they were
+  // because their move would have inverted an element (a bare "N reset" explained nothing).
+  char line[240];
   std::snprintf(line, sizeof line,
-                "cycle %ld: mean %.4f, min %.4f, %zu invalid, %zu reset (%.1f ms per cycle)",
+                "cycle %ld: mean %.4f, min %.4f, %zu invalid; the validity guard pulled back %zu "
+                "nodes whose move would invert an element; %.1f ms per cycle",
                 doc.cycle(), r.mean_quality, r.min_quality, r.invalid, r.nodes_reset,
                 1000 * seconds / double(reports.size()));
   return done(doc, line);
@@ -417,6 +512,9 @@ const std::vector<CommandInfo> kCommands = {
     {K::SetColormap, "colormap", "NAME", A::Word, kNoMesh, kAnyTime, set_colormap},
     {K::SetReversed, "reverse", "on|off", A::OnOff, kNoMesh, kAnyTime, set_reversed},
     {K::SetRange, "range", "auto|unit|LO HI", A::ColourRange, kNoMesh, kAnyTime, set_range},
+    {K::HistogramRange, "histogram-range", "data|unit", A::Word, kNoMesh, kAnyTime,
+     set_histogram_range},
+    {K::HistogramLog, "histogram-log", "on|off", A::OnOff, kNoMesh, kAnyTime, set_histogram_log},
     {K::ShowPanels, "panels", "on|off", A::OnOff, kNoMesh, kAnyTime, show_panels},
     {K::ShowEdges, "edges", "on|off", A::OnOff, kNoMesh, kAnyTime, show_edges},
     {K::ShowGhost, "ghost", "on|off", A::OnOff, kNoMesh, kAnyTime, show_ghost},
@@ -438,6 +536,8 @@ const std::vector<CommandInfo> kCommands = {
     {K::SelectRange, "select-range", "A B", A::Interval, kMesh, kAnyTime, select_range},
     {K::ClearSelection, "clear-selection", "", A::None, kMesh, kAnyTime, clear_selection},
     {K::Inspect, "inspect", "ELEMENT", A::Integer, kMesh, kAnyTime, inspect},
+    {K::Focus, "focus", "ELEMENT", A::Integer, kMesh, kAnyTime, focus},
+    {K::Print, "print", "stats|inspector|selection|pins", A::Word, kMesh, kAnyTime, print},
     {K::SetOption, nullptr, "KEY VALUE", A::None, kMesh, kAnyTime, set_smoothing_option},
     {K::Step, "step", "[N]", A::Cycles, kMesh, kIdle, step},
     {K::Finish, "finish", "", A::None, kMesh, kIdle, finish},
@@ -514,7 +614,9 @@ CommandResult apply(Document& doc, const Command& cmd) {
   if (row == kCommands.end()) return fail(doc, "internal: a command without a row in the table");
   if (row->needs_mesh && !doc.has_mesh()) return fail(doc, "no mesh is open");
   if (row->refused_while_busy && doc.busy()) return busy(doc);
-  return row->handler(doc, cmd);
+  CommandResult result = row->handler(doc, cmd);
+  if (result.ok && doc.command_applied) doc.command_applied(cmd);
+  return result;
 }
 
 }  // namespace ms::studio

@@ -5,10 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
+#include "app/studio/inspector.h"
 #include "app/studio/ui_state.h"
-#include "core/planar/sso.h"
 #include "core/smoother/option_table.h"
 
 namespace ms::studio {
@@ -90,8 +91,14 @@ void cycle_controls(const Document& doc, std::vector<Command>& out) {
   ImGui::SameLine();
   if (ImGui::Button("Reset")) out.push_back(cmd(CommandKind::Reset));
   ImGui::Text("cycle %ld%s", doc.cycle(), doc.playing ? "  (playing)" : "");
-  ImGui::TextWrapped("cycles on: %s", doc.cycle_device().empty() ? "(decided at the first cycle)"
-                                                                 : doc.cycle_device().c_str());
+  // One line: where the cycles run; why not on the GPU is the tooltip.
+  const std::string& device = doc.cycle_device();
+  const size_t why = device.find(" (");
+  ImGui::SameLine();
+  ImGui::TextDisabled("on %s",
+                      device.empty() ? "(the first cycle decides)" : device.substr(0, why).c_str());
+  if (why != std::string::npos && ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s", device.substr(why + 2, device.size() - why - 3).c_str());
   if (doc.busy()) {
     auto [done, total] = doc.job_progress();
     char label[64];
@@ -106,20 +113,14 @@ void cycle_controls(const Document& doc, std::vector<Command>& out) {
 
 void refresh_quality_views(const Document& doc, UiState& ui) {
   if (!doc.has_mesh()) return;
-  if (ui.cached_quality_rev == doc.revisions().quality && ui.cached_mesh == &doc.mesh()) return;
+  if (ui.cached_quality_rev == doc.revisions().quality && ui.cached_mesh == &doc.mesh() &&
+      ui.cached_fit_to_data == doc.view.histogram_fit_to_data)
+    return;
   ui.cached_quality_rev = doc.revisions().quality;
   ui.cached_mesh = &doc.mesh();
+  ui.cached_fit_to_data = doc.view.histogram_fit_to_data;
   ui.stats = quality_stats(doc.mesh(), doc.quality());
-  ui.histogram.assign(kHistogramBins, 0);
-  ui.histogram_invalid = 0;
-  for (double q : doc.quality()) {
-    if (!(q > 0)) {
-      ++ui.histogram_invalid;
-      continue;
-    }
-    int b = std::min(kHistogramBins - 1, int(q * kHistogramBins));
-    ++ui.histogram[size_t(b)];
-  }
+  ui.histogram = bin_quality(doc.quality(), doc.view.histogram_fit_to_data, kHistogramBins);
 }
 
 void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
@@ -147,74 +148,124 @@ void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
 
 namespace {
 
-// The histogram's rectangle: the invalid elements' bar at the left, then kHistogramBins bins over
-// [0, 1].
+// The histogram's rectangle: the invalid elements' bar at the left, then the bins over the
+// histogram's span [lo, hi], with the quality axis (ticks and labels) below them.
 struct HistogramArea {
   ImVec2 p;
-  float w, h;
-  static constexpr float kInvalidWidth = 12, kGap = 4;
+  float w, h;  ///< the bars' area (the axis is drawn below it)
+  double lo = 0, hi = 1;
+  static constexpr float kInvalidWidth = 12, kGap = 6, kAxisHeight = 30;
   float x0() const { return p.x + kInvalidWidth + kGap; }
   float bins_width() const { return w - kInvalidWidth - kGap; }
-  double q_at(float x) const { return std::clamp(double(x - x0()) / bins_width(), 0.0, 1.0); }
+  float x_at(double q) const { return x0() + float((q - lo) / (hi - lo)) * bins_width(); }
+  double q_at(float x) const {
+    return std::clamp(lo + double(x - x0()) / bins_width() * (hi - lo), lo, hi);
+  }
 };
 
 void draw_histogram_bars(const Document& doc, const UiState& ui, const HistogramArea& area) {
+  const QualityHistogram& hist = ui.histogram;
   const ImVec2 p = area.p;
-  const float w = area.w, h = area.h, x0 = area.x0(), bw = area.bins_width() / kHistogramBins;
+  const float w = area.w, h = area.h, x0 = area.x0();
+  const float bw = area.bins_width() / float(hist.counts.size());
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(p, ImVec2(p.x + w, p.y + h), IM_COL32(25, 25, 28, 255));
-  size_t peak = std::max<size_t>(1, ui.histogram_invalid);
-  for (size_t c : ui.histogram) peak = std::max(peak, c);
+  size_t peak = std::max<size_t>(1, hist.invalid);
+  for (size_t c : hist.counts) peak = std::max(peak, c);
   auto height = [&](size_t c) {
     if (c == 0) return 0.0f;
-    double f = ui.histogram_log ? std::log1p(double(c)) / std::log1p(double(peak))
-                                : double(c) / double(peak);
+    double f = doc.view.histogram_log ? std::log1p(double(c)) / std::log1p(double(peak))
+                                      : double(c) / double(peak);
     return float(f * (h - 4));
   };
   const auto range = doc.color_range();
   const auto& hl = doc.view.highlight;
-  for (int b = 0; b < kHistogramBins; ++b) {
-    const double lo = double(b) / kHistogramBins, hi = double(b + 1) / kHistogramBins;
+  for (size_t b = 0; b < hist.counts.size(); ++b) {
+    const double lo = hist.lo + double(b) * hist.bin_width(), hi = lo + hist.bin_width();
     const bool lit = !hl || (hi > (*hl)[0] && lo < (*hl)[1]);
     render::Rgb c =
         render::quality_color(doc.view.colormap, doc.view.reversed, range, 0.5 * (lo + hi));
-    float bh = height(ui.histogram[size_t(b)]);
-    dl->AddRectFilled(ImVec2(x0 + b * bw, p.y + h - bh), ImVec2(x0 + (b + 1) * bw - 1, p.y + h),
-                      to_imgui(c, lit ? 255 : 70));
+    float bh = height(hist.counts[b]);
+    dl->AddRectFilled(ImVec2(x0 + float(b) * bw, p.y + h - bh),
+                      ImVec2(x0 + float(b + 1) * bw - 1, p.y + h), to_imgui(c, lit ? 255 : 70));
   }
-  dl->AddRectFilled(ImVec2(p.x, p.y + h - height(ui.histogram_invalid)),
+  dl->AddRectFilled(ImVec2(p.x, p.y + h - height(hist.invalid)),
                     ImVec2(p.x + HistogramArea::kInvalidWidth, p.y + h),
                     to_imgui(render::kInvalidColor));
+  // The count scale: the peak at the top left.
+  char peak_text[32];
+  std::snprintf(peak_text, sizeof peak_text, "%zu%s", peak, doc.view.histogram_log ? " (log)" : "");
+  dl->AddText(ImVec2(x0 + 2, p.y + 1), IM_COL32(170, 170, 170, 255), peak_text);
+}
+
+// Below the bars: the colour range as a strip of the colour map between its ends (where it
+// falls inside the span), then the quality axis with its ticks and labels.
+void draw_histogram_axis(const Document& doc, const HistogramArea& area) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float y = area.p.y + area.h, right = area.x0() + area.bins_width();
+  const auto range = doc.color_range();
+  const float ra = std::clamp(area.x_at(range[0]), area.x0(), right);
+  const float rb = std::clamp(area.x_at(range[1]), area.x0(), right);
+  constexpr int kStrip = 32;
+  for (int i = 0; i < kStrip && rb > ra; ++i) {
+    const float xa = ra + (rb - ra) * float(i) / kStrip,
+                xb = ra + (rb - ra) * float(i + 1) / kStrip;
+    const double q = area.q_at(0.5f * (xa + xb));
+    dl->AddRectFilled(ImVec2(xa, y + 2), ImVec2(xb, y + 6),
+                      to_imgui(render::quality_color(doc.view.colormap, doc.view.reversed, range,
+                                                     std::max(q, 1e-12))));
+  }
+  for (double end : {range[0], range[1]}) {
+    const float x = area.x_at(end);
+    if (x >= area.x0() - 0.5f && x <= right + 0.5f)
+      dl->AddLine(ImVec2(x, area.p.y), ImVec2(x, y + 6), IM_COL32(255, 255, 255, 210), 1.0f);
+  }
+  const ImU32 axis = IM_COL32(200, 200, 200, 255);
+  dl->AddLine(ImVec2(area.x0(), y + 8), ImVec2(right, y + 8), axis);
+  const double step = tick_step(area.lo, area.hi, 5);
+  const int digits = std::clamp(int(std::ceil(-std::log10(step) - 1e-9)), 0, 6);
+  for (double t : axis_ticks(area.lo, area.hi, 5)) {
+    const float x = area.x_at(t);
+    dl->AddLine(ImVec2(x, y + 8), ImVec2(x, y + 12), axis);
+    char label[16];
+    std::snprintf(label, sizeof label, "%.*f", digits, t);
+    const float tw = ImGui::CalcTextSize(label).x;
+    dl->AddText(ImVec2(std::clamp(x - tw / 2, area.p.x, right - tw), y + 13), axis, label);
+  }
 }
 
 // A drag across the histogram selects a quality range (snapped to whole bins, so that the
 // selection is what the bars show); hovering shows a bin's range and count.
-void histogram_drag(UiState& ui, const HistogramArea& area, bool hovered,
-                    std::vector<Command>& out) {
+void histogram_drag(const UiState& ui, std::optional<double>& drag_start, const HistogramArea& area,
+                    bool hovered, std::vector<Command>& out) {
+  const QualityHistogram& hist = ui.histogram;
   const ImVec2 m = ImGui::GetIO().MousePos;
-  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left))
-    ui.histogram_drag_start = area.q_at(m.x);
-  if (ui.histogram_drag_start) {
-    double a = *ui.histogram_drag_start, b = area.q_at(m.x);
-    float xa = area.x0() + float(std::min(a, b)) * area.bins_width();
-    float xb = area.x0() + float(std::max(a, b)) * area.bins_width();
-    ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(xa, area.p.y), ImVec2(xb, area.p.y + area.h),
+  const double width = hist.bin_width();
+  const long last = long(hist.counts.size()) - 1;
+  auto bin_at = [&](double q) { return std::clamp(long((q - hist.lo) / width), 0L, last); };
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) drag_start = area.q_at(m.x);
+  if (drag_start) {
+    double a = *drag_start, b = area.q_at(m.x);
+    ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(area.x_at(std::min(a, b)), area.p.y),
+                                              ImVec2(area.x_at(std::max(a, b)), area.p.y + area.h),
                                               IM_COL32(255, 255, 255, 50));
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
       Command c = cmd(CommandKind::SelectRange);
-      c.a = std::floor(std::min(a, b) * kHistogramBins) / kHistogramBins;
-      c.b = std::ceil(std::max(a, b) * kHistogramBins) / kHistogramBins;
-      if (c.b <= c.a) c.b = c.a + 1.0 / kHistogramBins;
+      c.a = hist.lo + double(bin_at(std::min(a, b))) * width;
+      c.b = hist.lo + double(bin_at(std::max(a, b)) + 1) * width;
       out.push_back(c);
-      ui.histogram_drag_start.reset();
+      drag_start.reset();
     }
   } else if (hovered) {
     if (m.x < area.x0()) {
-      ImGui::SetTooltip("invalid (q <= 0): %zu elements", ui.histogram_invalid);
+      ImGui::SetTooltip("invalid (q <= 0): %zu elements", hist.invalid);
     } else {
-      int b = std::min(kHistogramBins - 1, int(area.q_at(m.x) * kHistogramBins));
-      ImGui::SetTooltip("quality [%.3f, %.3f): %zu elements", double(b) / kHistogramBins,
-                        double(b + 1) / kHistogramBins, ui.histogram[size_t(b)]);
+      const long b = bin_at(area.q_at(m.x));
+      const double lo = hist.lo + double(b) * width;
+      ImGui::SetTooltip(
+          "quality [%.3f, %.3f%c: %zu elements\n(drag to select a range; white lines: the "
+          "colour range)",
+          lo, lo + width, b == last ? ']' : ')', hist.counts[size_t(b)]);
     }
   }
 }
@@ -222,7 +273,12 @@ void histogram_drag(UiState& ui, const HistogramArea& area, bool hovered,
 void stats_table(const QualityStats& s) {
   if (!ImGui::BeginTable("stats", 6, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg))
     return;
-  for (const char* h : {"n", "count", "mean", "min", "max", "invalid"}) ImGui::TableSetupColumn(h);
+  // Weights given, not measured: a proportional table measures its contents on its first frame
+  // and draws that frame with every column one character wide ("n c m m m i").
+  const char* headers[] = {"n", "count", "mean", "min", "max", "invalid"};
+  const float weights[] = {0.7f, 1.2f, 1.0f, 1.0f, 1.0f, 1.1f};
+  for (int i = 0; i < 6; ++i)
+    ImGui::TableSetupColumn(headers[i], ImGuiTableColumnFlags_WidthStretch, weights[i]);
   ImGui::TableHeadersRow();
   auto row = [](const char* name, const QualitySummary& q) {
     ImGui::TableNextRow();
@@ -256,36 +312,99 @@ void geometric_error_line(const Document& doc) {
   if (now)
     ImGui::Text("geometric error %.4f", now->geometric_error);
   else
-    ImGui::TextDisabled("geometric error: not measured at this cycle");
+    ImGui::TextDisabled("geometric error: not measured");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
-        "two-sided Hausdorff distance to the surface as loaded / its mean edge "
-        "length, measured after every cycle");
-  ImGui::TextDisabled("  coarse: sampled at %.2f edge (compare: 0.05)",
-                      doc.geometric_error_spacing_fraction());
+        "two-sided Hausdorff distance to the surface as loaded / its mean edge\n"
+        "length, measured after every cycle; coarse: sampled at %.2f edge\n"
+        "(meshsmooth compare: 0.05)",
+        doc.geometric_error_spacing_fraction());
 }
 
-// The convergence plot's rectangle and scales: cycles 0..last across, quality lo..hi up, and
-// for surfaces the geometric error 0..1.1 error_max on its own scale.
+// The convergence plot's rectangle, its plotting area inside the axes' margins, and its scales:
+// cycles 0..last across, quality lo..hi up on the left axis, and for surfaces the geometric
+// error 0..error_top on the right axis.
 struct ConvergenceArea {
   ImVec2 p;
   float w, h;
-  double lo = 1, hi = 0, last = 0, error_max = 0;
+  float left = 36, right = 8, top = 24, bottom = 18;
+  double lo = 1, hi = 0, last = 0, error_top = 0;
+  float x0() const { return p.x + left; }
+  float x1() const { return p.x + w - right; }
+  float y0() const { return p.y + top; }
+  float y1() const { return p.y + h - bottom; }
+  float x_at(double cycle) const {
+    return x0() + float(cycle / std::max(1.0, last)) * (x1() - x0());
+  }
   ImVec2 at(long cycle, double q) const {
-    return ImVec2(p.x + 4 + float(cycle / std::max(1.0, last)) * (w - 8),
-                  p.y + h - 4 - float((q - lo) / (hi - lo)) * (h - 8));
+    return ImVec2(x_at(double(cycle)), y1() - float((q - lo) / (hi - lo)) * (y1() - y0()));
   }
   ImVec2 error_at(long cycle, double g) const {
-    return ImVec2(p.x + 4 + float(cycle / std::max(1.0, last)) * (w - 8),
-                  p.y + h - 4 - float(g / (1.1 * error_max)) * (h - 8));
+    return ImVec2(x_at(double(cycle)), y1() - float(g / error_top) * (y1() - y0()));
   }
 };
+
+int tick_digits(double step) {
+  return std::clamp(int(std::ceil(-std::log10(step) - 1e-9)), 0, 6);
+}
+
+// The axes: cycles along the bottom, quality on the left, the geometric error on the right
+// (surfaces), each with its ticks, labels and name.
+void draw_convergence_axes(const ConvergenceArea& area, bool plot_error) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImU32 axis = IM_COL32(200, 200, 200, 255), grid = IM_COL32(60, 60, 66, 255);
+  const ImU32 error_colour = IM_COL32(80, 200, 255, 255);
+  const float th = ImGui::GetTextLineHeight();
+  dl->AddLine(ImVec2(area.x0(), area.y1()), ImVec2(area.x1(), area.y1()), axis);
+  dl->AddLine(ImVec2(area.x0(), area.y0()), ImVec2(area.x0(), area.y1()), axis);
+  char label[32];
+  const double q_step = tick_step(area.lo, area.hi, 4);
+  for (double t : axis_ticks(area.lo, area.hi, 4)) {
+    const float y = area.at(0, t).y;
+    dl->AddLine(ImVec2(area.x0() - 4, y), ImVec2(area.x0(), y), axis);
+    dl->AddLine(ImVec2(area.x0() + 1, y), ImVec2(area.x1(), y), grid);
+    std::snprintf(label, sizeof label, "%.*f", tick_digits(q_step), t);
+    dl->AddText(ImVec2(area.x0() - 6 - ImGui::CalcTextSize(label).x, y - th / 2), axis, label);
+  }
+  // Whole cycles only.
+  const double c_step = std::max(1.0, std::ceil(tick_step(0, area.last, 5)));
+  for (double c = 0; c <= area.last + 1e-9; c += c_step) {
+    const float x = area.x_at(c);
+    dl->AddLine(ImVec2(x, area.y1()), ImVec2(x, area.y1() + 4), axis);
+    std::snprintf(label, sizeof label, "%.0f", c);
+    const float tw = ImGui::CalcTextSize(label).x;
+    dl->AddText(ImVec2(std::min(x - tw / 2, area.x1() - tw), area.y1() + 4), axis, label);
+  }
+  dl->AddText(ImVec2(area.p.x, area.p.y), axis, "quality");
+  // The legend between the axes' names: the lines' colours.
+  const float legend_x = area.p.x + ImGui::CalcTextSize("quality  ").x;
+  dl->AddText(ImVec2(legend_x, area.p.y), IM_COL32(240, 240, 240, 255), "mean");
+  dl->AddText(ImVec2(legend_x + ImGui::CalcTextSize("mean ").x, area.p.y),
+              IM_COL32(255, 150, 40, 255), "min");
+  const char* cycle_name = "cycle";
+  dl->AddText(ImVec2(0.5f * (area.x0() + area.x1() - ImGui::CalcTextSize(cycle_name).x),
+                     area.y1() + 4 + th),
+              axis, cycle_name);
+  if (!plot_error) return;
+  dl->AddLine(ImVec2(area.x1(), area.y0()), ImVec2(area.x1(), area.y1()), error_colour);
+  const double e_step = tick_step(0, area.error_top, 4);
+  for (double t : axis_ticks(0, area.error_top, 4)) {
+    const float y = area.error_at(0, t).y;
+    dl->AddLine(ImVec2(area.x1(), y), ImVec2(area.x1() + 4, y), error_colour);
+    std::snprintf(label, sizeof label, "%.*f", tick_digits(e_step), t);
+    dl->AddText(ImVec2(area.x1() + 6, y - th / 2), error_colour, label);
+  }
+  const char* error_name = "geom. error";
+  dl->AddText(ImVec2(area.p.x + area.w - ImGui::CalcTextSize(error_name).x, area.p.y), error_colour,
+              error_name);
+}
 
 void draw_convergence_lines(const Document& doc, const ConvergenceArea& area, bool plot_error) {
   const auto& conv = doc.convergence();
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(area.p, ImVec2(area.p.x + area.w, area.p.y + area.h),
                     IM_COL32(25, 25, 28, 255));
+  draw_convergence_axes(area, plot_error);
   for (size_t i = 1; i < conv.size(); ++i) {
     dl->AddLine(area.at(conv[i - 1].cycle, conv[i - 1].mean), area.at(conv[i].cycle, conv[i].mean),
                 IM_COL32(240, 240, 240, 255), 1.5f);
@@ -298,9 +417,8 @@ void draw_convergence_lines(const Document& doc, const ConvergenceArea& area, bo
         dl->AddLine(area.error_at(conv[i - 1].cycle, conv[i - 1].geometric_error),
                     area.error_at(conv[i].cycle, conv[i].geometric_error),
                     IM_COL32(80, 200, 255, 255), 1.5f);
-  const ImVec2 now = area.at(doc.cycle(), area.hi);
-  dl->AddLine(ImVec2(now.x, area.p.y), ImVec2(now.x, area.p.y + area.h),
-              IM_COL32(0, 220, 255, 160));
+  const float now = area.x_at(double(doc.cycle()));
+  dl->AddLine(ImVec2(now, area.y0()), ImVec2(now, area.y1()), IM_COL32(0, 220, 255, 160));
 }
 
 // Hovering the plot shows a cycle's figures; a click jumps there.
@@ -309,7 +427,7 @@ void convergence_hover(const Document& doc, const ConvergenceArea& area,
   if (!ImGui::IsItemHovered()) return;
   const auto& conv = doc.convergence();
   const float mx = ImGui::GetIO().MousePos.x;
-  long cycle = std::lround((mx - area.p.x - 4) / (area.w - 8) * area.last);
+  long cycle = std::lround((mx - area.x0()) / (area.x1() - area.x0()) * area.last);
   cycle = std::clamp(cycle, 0L, long(area.last));
   const ConvergencePoint& c = conv[size_t(std::min<long>(cycle, long(conv.size()) - 1))];
   if (c.geometric_error >= 0)
@@ -323,49 +441,70 @@ void convergence_hover(const Document& doc, const ConvergenceArea& area,
 }
 
 // Convergence: mean (white) and min (orange) quality against cycle, and for surfaces the
-// geometric error (cyan, its own scale); click to jump there.
+// geometric error (cyan, on its own axis at the right); click to jump there.
 void convergence_plot(const Document& doc, std::vector<Command>& out) {
   const auto& conv = doc.convergence();
   if (conv.size() < 2) {
     ImGui::TextDisabled("convergence plot after the first cycle");
     return;
   }
-  ConvergenceArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 90};
+  ConvergenceArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 115};
+  area.bottom = 20 + ImGui::GetTextLineHeight();  // tick labels, then the axis's name
   ImGui::InvisibleButton("conv", ImVec2(area.w, area.h));
+  double error_max = 0;
   for (const ConvergencePoint& c : conv) {
     area.lo = std::min(area.lo, std::max(c.min, -1.0));
     area.hi = std::max(area.hi, c.mean);
-    area.error_max = std::max(area.error_max, c.geometric_error);
+    error_max = std::max(error_max, c.geometric_error);
   }
-  area.hi = std::min(1.0, area.hi + 0.02);
-  area.lo = std::max(-1.0, area.lo - 0.02);
+  // Rounded out to the ticks, so the axis ends on labelled values.
+  const double q_step = tick_step(area.lo, std::max(area.hi, area.lo + 1e-3), 4);
+  area.lo = std::max(-1.0, std::floor(area.lo / q_step) * q_step);
+  area.hi = std::min(1.0, std::ceil(area.hi / q_step) * q_step);
+  if (!(area.hi > area.lo)) area.lo = area.hi - q_step;
   area.last = double(conv.back().cycle);
-  const bool plot_error = doc.measures_geometric_error() && area.error_max > 0;
+  const bool plot_error = doc.measures_geometric_error() && error_max > 0;
+  if (plot_error) {
+    const double e_step = tick_step(0, error_max, 4);
+    area.error_top = std::ceil(error_max / e_step * (1 - 1e-9)) * e_step;
+    area.right = 44;
+  }
   draw_convergence_lines(doc, area, plot_error);
   convergence_hover(doc, area, out);
-  ImGui::TextColored(ImVec4(0.95f, 0.95f, 0.95f, 1), "mean");
-  ImGui::SameLine();
-  ImGui::TextColored(ImVec4(1, 0.6f, 0.15f, 1), "min");
-  ImGui::SameLine();
-  if (plot_error) {
-    ImGui::SameLine();
-    ImGui::TextColored(ImVec4(0.31f, 0.78f, 1, 1), "geom. error (0..%.3f)", 1.1 * area.error_max);
-  }
-  ImGui::TextDisabled("quality %.2f .. %.2f over %ld cycles", area.lo, area.hi, long(area.last));
 }
 
 }  // namespace
 
 void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
   if (!ImGui::CollapsingHeader("Histogram", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::Checkbox("log counts", &ui.histogram_log);
+  bool log_counts = doc.view.histogram_log, fit = doc.view.histogram_fit_to_data;
+  if (ImGui::Checkbox("log counts", &log_counts)) {
+    Command c = cmd(CommandKind::HistogramLog);
+    c.n = log_counts;
+    out.push_back(c);
+  }
   ImGui::SameLine();
-  ImGui::TextDisabled("drag to select a quality range");
-  const HistogramArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 110};
-  ImGui::InvisibleButton("hist", ImVec2(area.w, area.h));
+  if (ImGui::Checkbox("fit to data", &fit))
+    out.push_back(cmd(CommandKind::HistogramRange, fit ? "data" : "unit"));
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("bins over the data's span (rounded to the ticks), or over [0, 1]");
+  // The colour range one click away: fixed [0, 1] (the default) or the data's percentiles.
+  const auto mode = doc.view.range.mode;
+  ImGui::TextUnformatted("colours");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("[0, 1]", mode == render::ColorRange::Mode::Unit))
+    out.push_back(cmd(CommandKind::SetRange, "unit"));
+  ImGui::SameLine();
+  if (ImGui::RadioButton("1st-99th percentile", mode == render::ColorRange::Mode::Auto))
+    out.push_back(cmd(CommandKind::SetRange, "auto"));
+  HistogramArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 80};
+  area.lo = ui.histogram.lo;
+  area.hi = ui.histogram.hi;
+  ImGui::InvisibleButton("hist", ImVec2(area.w, area.h + HistogramArea::kAxisHeight));
   const bool hovered = ImGui::IsItemHovered();
   draw_histogram_bars(doc, ui, area);
-  histogram_drag(ui, area, hovered, out);
+  draw_histogram_axis(doc, area);
+  histogram_drag(ui, ui.histogram_drag_start, area, hovered, out);
   if (const auto& hl = doc.view.highlight) {
     ImGui::Text("selected [%.3f, %.3f], %zu nodes", (*hl)[0], (*hl)[1], doc.num_selected());
     if (ImGui::Button("Pin these nodes")) out.push_back(cmd(CommandKind::PinSelection));
@@ -382,37 +521,64 @@ void statistics_panel(const Document& doc, UiState& ui, std::vector<Command>& ou
   if (!ui.stats.total.worst.empty()) {
     const uint32_t worst = ui.stats.total.worst.front();
     char label[64];
-    std::snprintf(label, sizeof label, "Inspect the worst (element %u)", worst);
+    std::snprintf(label, sizeof label, "Inspect worst (%u)", worst);
     if (ImGui::Button(label)) out.push_back(cmd_n(CommandKind::Inspect, long(worst)));
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("the inspector says what limits it, and whether smoothing can lift it");
+      ImGui::SetTooltip(
+          "element %u: the inspector says what limits it, and whether smoothing can lift it",
+          worst);
+    if (doc.measures_geometric_error()) ImGui::SameLine();  // one line for both: the panel fits
   }
   geometric_error_line(doc);
   convergence_plot(doc, out);
 }
 
-void inspector_panel(const Document& doc, UiState&) {
+void worst_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
+  ui.worst_open = ImGui::CollapsingHeader("Worst elements");
+  if (!ui.worst_open) return;
+  const std::vector<WorstElement>& worst = doc.worst_elements();
+  if (worst.empty()) {
+    ImGui::TextDisabled(doc.busy() ? "listed once the cycles end" : "(none)");
+    return;
+  }
+  ImGui::TextDisabled("click: fly there, inspect, select its movable nodes");
+  for (const WorstElement& w : worst) {
+    char label[96];
+    std::snprintf(label, sizeof label, "%-7u q %7.4f  %d free  %s", w.element, w.quality,
+                  w.free_nodes, verdict_name(w.verdict));
+    if (ImGui::Selectable(label, doc.view.inspected == size_t(w.element)))
+      out.push_back(cmd_n(CommandKind::Focus, long(w.element)));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", w.message.c_str());
+  }
+}
+
+void inspector_panel(const Document& doc, UiState&, std::vector<Command>& out) {
   if (!doc.view.inspected || *doc.view.inspected >= doc.mesh().num_elements()) return;
-  if (!ImGui::CollapsingHeader("SSO inspector", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  const Mesh& mesh = doc.mesh();
-  const size_t e = *doc.view.inspected;
-  std::vector<Vec2> corners;
-  for (int k = 0; k < mesh.element_size(e); ++k)
-    corners.push_back(xy(mesh.points[mesh.element(e)[k]]));
-  const SmoothOptions& o = doc.smooth_options();
-  const Metric lambda_metric =
-      o.sso.lambda_metric == Metric::Auto ? doc.metric() : o.sso.lambda_metric;
-  const double sigma = effective_options(o).sso.stretch;
-  ElementDeformation d = deform_element(corners, doc.metric(), sigma, lambda_metric);
+  constexpr float kWidth = 330;
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - kWidth - 8, 8), ImGuiCond_Always);
+  // A fixed size: an auto-sized window is hidden on its first frame (a screenshot straight
+  // after `inspect` would miss it).
+  ImGui::SetNextWindowSize(ImVec2(kWidth, 320));
+  bool open = true;
+  if (!ImGui::Begin(
+          "SSO inspector", &open,
+          ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings)) {
+    ImGui::End();
+    return;
+  }
+  if (!open) out.push_back(cmd_n(CommandKind::Inspect, -1));
+  const InspectedElement inspected = inspect_element(doc, *doc.view.inspected);
+  const ElementDeformation& d = inspected.deformation;
   // What limits it (core/passes/explain.h): fixed nodes, a single free node at its ceiling.
   if (!doc.inspected_explanation().empty())
     ImGui::TextWrapped("%s", doc.inspected_explanation().c_str());
   else if (doc.busy())
     ImGui::TextDisabled("explained once the cycles end");
-  ImGui::Text("element %zu (%zu nodes), sigma %.2f", e, corners.size(), sigma);
+  ImGui::TextWrapped("element %zu (%zu nodes), sigma %.2f%s", inspected.element, d.corners.size(),
+                     inspected.sigma, doc.mesh().dim == 3 ? ", in its own plane" : "");
   ImGui::Text("lambda %.4g   k %.4f", d.factors.lambda, d.factors.k);
   ImGui::Text("q before %.4f  ->  after %.4f", d.factors.q_before, d.factors.q_after);
-  const float w = ImGui::GetContentRegionAvail().x, h = 200;
+  const float w = ImGui::GetContentRegionAvail().x, h = 170;
   const ImVec2 p = ImGui::GetCursorScreenPos();
   ImGui::Dummy(ImVec2(w, h));
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -446,6 +612,7 @@ void inspector_panel(const Document& doc, UiState&) {
   ImGui::TextColored(ImVec4(1, 0.6f, 0.15f, 1), "stretched");
   ImGui::SameLine();
   ImGui::TextColored(ImVec4(0, 0.86f, 1, 1), "shrunk (result)");
+  ImGui::End();
 }
 
 }  // namespace ms::studio

@@ -10,11 +10,13 @@
 #include <chrono>
 #include <cstdio>
 #include <deque>
+#include <memory>
 
 #include "app/studio/commands.h"
 #include "app/studio/dialogs.h"
 #include "app/studio/document.h"
 #include "app/studio/frame.h"
+#include "app/studio/recorder.h"
 #include "app/studio/script_runner.h"
 #include "app/studio/settings.h"
 #include "app/studio/ui_state.h"
@@ -92,6 +94,7 @@ class Studio {
   ViewportInput input_;
   Dialogs dialogs_;
   ScriptRunner script_;
+  std::unique_ptr<SessionRecorder> recorder_;  ///< --record
   bool script_done_ = false;
   int frames_ = 0;
   int exit_code_ = 0;
@@ -113,6 +116,10 @@ Settings Studio::settings() const {
 int Studio::run() {
   // Interactive: reading, and cycles, run off the UI thread; a script works synchronously.
   doc_.background_jobs = !scripted();
+  if (!options_.record_path.empty()) {
+    recorder_ = std::make_unique<SessionRecorder>(options_.record_path);
+    doc_.command_applied = [this](const Command& c) { recorder_->applied(doc_, c); };
+  }
   if (!options_.mesh_path.empty()) {
     CommandResult res = apply(doc_, make(CommandKind::Open, options_.mesh_path));
     if (!res.ok) {
@@ -145,6 +152,7 @@ bool Studio::frame() {
   ImGui::NewFrame();
 
   if (doc_.has_mesh()) doc_.update_inspection();  // the inspector's explanation, when stale
+  if (doc_.has_mesh() && ui_.worst_open && doc_.view.show_panels) doc_.update_worst(kWorstListed);
   const std::vector<Command> commands = gather_commands();
   adopt_finished_job();
   for (const Command& c : commands) dialogs_.request(doc_, c);
@@ -197,7 +205,14 @@ std::vector<Command> Studio::gather_commands() {
 
 void Studio::adopt_finished_job() {
   const uint64_t topology = doc_.revisions().topology;
-  doc_.poll_job();
+  const long cycle = doc_.cycle();
+  const bool adopted = doc_.poll_job();
+  if (recorder_ && adopted) {
+    if (doc_.revisions().topology != topology)
+      recorder_->adopted_open(doc_.path());
+    else
+      recorder_->adopted_cycles(doc_.cycle() - cycle);
+  }
   if (!scripted() && doc_.has_mesh() && doc_.revisions().topology != topology)
     add_recent(ui_.recent_files, doc_.path());
 }
@@ -280,6 +295,12 @@ int run_studio(const StudioOptions& options) {
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // layout is fixed; settings live in our own file
   ImGui::StyleColorsDark();
+  if (scripted) {
+    // A script's screenshots show what its commands did, never where the pointer happens to
+    // be: no cursor drawn, no hover highlight or tooltip (the keys still reach the dialogs).
+    glfwSetInputMode(window, GLFW_CURSOR, GLFW_CURSOR_HIDDEN);
+    ImGui::GetIO().ConfigFlags |= ImGuiConfigFlags_NoMouse | ImGuiConfigFlags_NoMouseCursorChange;
+  }
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 

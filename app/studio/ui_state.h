@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/studio/commands.h"
+#include "app/studio/histogram.h"
 #include "core/quality/stats.h"
 
 namespace ms::studio {
@@ -17,23 +18,28 @@ struct UiState {
   char screenshot_path[1024] = "screenshot.png";
   std::vector<std::string> recent_files;
   bool show_help = false;
-  bool histogram_log = false;
   std::optional<double> histogram_drag_start;
   float sidebar_width = 360;
+  /// The list of worst elements was open last frame: the window keeps it up to date.
+  bool worst_open = false;
   // Derived views of the document's quality, recomputed when its quality revision changes.
   uint64_t cached_quality_rev = ~uint64_t(0);
   const Mesh* cached_mesh = nullptr;
+  bool cached_fit_to_data = false;
   QualityStats stats;
-  std::vector<size_t> histogram;  ///< kHistogramBins bins over [0, 1], valid elements only
-  size_t histogram_invalid = 0;
+  QualityHistogram histogram;  ///< kHistogramBins bins (view.histogram_fit_to_data)
 };
 
 constexpr int kHistogramBins = 40;
+constexpr size_t kWorstListed = 10;  ///< elements in the list of worst elements
 
 void smoothing_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 void statistics_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
-void inspector_panel(const Document& doc, UiState& ui);
+/// The k worst elements with what limits each; a click flies there (the Focus command).
+void worst_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
+/// The SSO inspector: a window at the top right of the view, while an element is inspected.
+void inspector_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 /// Recomputes the cached statistics and histogram if the document's quality changed.
 void refresh_quality_views(const Document& doc, UiState& ui);
 
