@@ -25,6 +25,12 @@ target_compile_options(meshsmooth_core PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-fno-ma
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/planar/detail/triangle_lanes.cpp
                             PROPERTIES
                             COMPILE_OPTIONS -fno-trapping-math)
+# zlib for compressed VTU data (core/io/vtu.cpp); without it such files are refused by name.
+find_package(ZLIB)
+if(ZLIB_FOUND)
+  target_link_libraries(meshsmooth_core PRIVATE ZLIB::ZLIB)
+  target_compile_definitions(meshsmooth_core PRIVATE MESHSMOOTH_HAVE_ZLIB)
+endif()
 if(CMAKE_CUDA_COMPILER)
   add_subdirectory(cuda)
 endif()

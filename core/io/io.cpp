@@ -27,12 +27,12 @@ std::string file_extension(const std::string& path) {
 }
 
 const std::vector<std::string>& supported_extensions() {
-  static const std::vector<std::string> exts = {"obj", "off", "ply", "msh", "vtk", "stl"};
+  static const std::vector<std::string> exts = {"obj", "off", "ply", "msh", "vtk", "vtu", "stl"};
   return exts;
 }
 
 bool has_binary_encoding(const std::string& ext) {
-  return ext == "ply" || ext == "msh" || ext == "stl";
+  return ext == "ply" || ext == "msh" || ext == "stl" || ext == "vtu";
 }
 
 void check_face(const uint32_t* nodes, int64_t n, size_t num_nodes, const std::string& name,
@@ -116,7 +116,8 @@ struct Format {
 const Format* find_format(const std::string& ext) {
   static const Format formats[] = {{"obj", parse_obj, write_obj}, {"off", parse_off, write_off},
                                    {"ply", parse_ply, write_ply}, {"msh", parse_msh, write_msh},
-                                   {"vtk", parse_vtk, write_vtk}, {"stl", parse_stl, write_stl}};
+                                   {"vtk", parse_vtk, write_vtk}, {"vtu", parse_vtu, write_vtu},
+                                   {"stl", parse_stl, write_stl}};
   for (const Format& f : formats)
     if (ext == f.ext) return &f;
   return nullptr;

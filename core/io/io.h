@@ -8,7 +8,7 @@
 namespace ms {
 
 struct ReadReport {
-  std::string format;           ///< "obj", "off", "ply", "msh", "vtk", "stl"
+  std::string format;           ///< "obj", "off", "ply", "msh", "vtk", "vtu", "stl"
   size_t skipped_elements = 0;  ///< elements of types we do not smooth (lines, points, volumes)
   ValidationReport validation;  ///< what validate_mesh() found and did
   /// PLY: the file was binary big-endian (WriteOptions::big_endian writes it back so).
@@ -20,21 +20,22 @@ struct ReadReport {
   bool msh_binary = false;
 };
 
-/// Reads and validates a mesh, the format chosen by the extension (.obj .off .ply .msh .vtk .stl,
-/// any case). Node and element order (and Gmsh tags, in node_tags/elem_tags) are kept as in the
-/// file. Throws MeshError with "FILE:LINE: what" (or "FILE: element E: what") for anything
+/// Reads and validates a mesh, the format chosen by the extension (.obj .off .ply .msh .vtk .vtu
+/// .stl, any case). Node and element order (and Gmsh tags, in node_tags/elem_tags) are kept as in
+/// the file. Throws MeshError with "FILE:LINE: what" (or "FILE: element E: what") for anything
 /// malformed, an unknown extension or a missing file; never returns a partial mesh. Memory is
 /// bounded by a small multiple of the file size, whatever its header claims.
 Mesh read_mesh(const std::string& path, ReadReport* report = nullptr);
 
 struct WriteOptions {
   /// Per-element quality, empty or one value per element, written where the format can carry it
-  /// (VTK CELL_DATA SCALARS, PLY face property, MSH $ElementData; OBJ and OFF drop it).
+  /// (VTK CELL_DATA SCALARS, VTU CellData, PLY face property, MSH $ElementData; OBJ and OFF drop
+  /// it).
   std::vector<double> element_quality;
   /// Its name in the file (blanks become '_').
   std::string quality_name = "quality";
   /// Binary instead of ASCII: PLY binary little-endian, MSH binary in this machine's byte order
-  /// (as Gmsh writes it; readers honour the file's endianness marker).
+  /// (as Gmsh writes it; readers honour the file's endianness marker), VTU base64 "binary" data.
   bool binary = false;
   bool big_endian = false;  ///< PLY: binary big-endian (implies binary), as some tools want
   bool ascii = false;       ///< STL: ASCII instead of binary (the default, a quarter the size)

@@ -74,11 +74,30 @@ std::string render(const std::string& ext, const Sketch& s) {
     points("", false);
     t += "POLYGONS " + nf + " " + std::to_string(corners + s.faces.size()) + "\n";
     faces("", true, 0);
+  } else if (ext == "vtu") {
+    // The face count goes into NumberOfCells; offsets and types follow the faces written.
+    t = "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\">\n"
+        "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" +
+        np + "\" NumberOfCells=\"" + nf +
+        "\">\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    points("", false);
+    t += "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\">\n";
+    faces("", false, 0);
+    std::string offsets, types;
+    size_t end = 0;
+    for (size_t e = 0; e < s.faces.size() && e < s.keep_faces; ++e) {
+      end += s.faces[e].size();
+      offsets += std::to_string(end) + "\n";
+      types += s.faces[e].size() == 3 ? "5\n" : s.faces[e].size() == 4 ? "9\n" : "7\n";
+    }
+    t += "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\">\n" + offsets +
+         "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\">\n" + types +
+         "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
   }
   return t;
 }
 
-const std::vector<std::string> kFormats = {"obj", "off", "ply", "msh", "vtk"};
+const std::vector<std::string> kFormats = {"obj", "off", "ply", "msh", "vtk", "vtu"};
 
 struct BadCase {
   std::string name;
@@ -191,7 +210,7 @@ TEST(IoBadInput, HugeCountsFailOnTheSizeCheckBeforeAllocating) {
   TempDir dir;
   Sketch s;
   s.face_count = "1000000000000";
-  for (const std::string ext : {"off", "ply", "msh", "vtk"}) {
+  for (const std::string ext : {"off", "ply", "msh", "vtk", "vtu"}) {
     write_text(dir.file("huge." + ext), render(ext, s));
     const std::string msg = read_error(dir.file("huge." + ext));
     EXPECT_NE(msg.find("1000000000000"), std::string::npos) << msg;
@@ -323,6 +342,9 @@ TEST(IoBadInput, CommittedCorpusFailsCleanlyAndGoodSeedsLoad) {
     ++bad;
   }
   for (auto& entry : std::filesystem::directory_iterator(root + "good")) {
+    // Compressed VTU reads only in a build with zlib (it says so otherwise: IoVtu).
+    const std::string file = entry.path().filename().string();
+    if (!vtu_reads_compressed() && file.find("-zlib.vtu") != std::string::npos) continue;
     EXPECT_NO_THROW(read_mesh(entry.path().string())) << entry.path();
     ++good;
   }

@@ -34,6 +34,9 @@ Mesh parse_ply(std::string_view data, const std::string& name, ReadReport& repor
 Mesh parse_msh(std::string_view data, const std::string& name, ReadReport& report);
 Mesh parse_vtk(std::string_view data, const std::string& name, ReadReport& report);
 Mesh parse_stl(std::string_view data, const std::string& name, ReadReport& report);
+Mesh parse_vtu(std::string_view data, const std::string& name, ReadReport& report);
+/// Whether parse_vtu() reads vtkZLibDataCompressor data (the build found zlib).
+bool vtu_reads_compressed();
 
 struct StlReadOptions {
   /// Corners closer than this fraction of the bounding box's longest side (in every coordinate)
@@ -52,6 +55,7 @@ void write_ply(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
 void write_msh(const Mesh& mesh, std::ostream& out, const WriteOptions& options);
 void write_vtk(const Mesh& mesh, std::ostream& out, const WriteOptions& options);
 void write_stl(const Mesh& mesh, std::ostream& out, const WriteOptions& options);
+void write_vtu(const Mesh& mesh, std::ostream& out, const WriteOptions& options);
 
 /// Checks one parsed face, number `element` (3..64 nodes, each index in [0, num_nodes) unless
 /// num_nodes is SIZE_MAX, no node repeated); throws "NAME:LINE: element E: what" otherwise.

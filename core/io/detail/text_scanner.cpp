@@ -14,6 +14,14 @@ bool parse_double(std::string_view tok, double& value) {
   return ec == std::errc() && ptr == end;
 }
 
+bool is_out_of_range_number(std::string_view tok) {
+  if (tok.size() > 1 && tok[0] == '+' && tok[1] != '-') tok.remove_prefix(1);
+  const char* end = tok.data() + tok.size();
+  double value;
+  auto [ptr, ec] = std::from_chars(tok.data(), end, value, std::chars_format::general);
+  return ec == std::errc::result_out_of_range && ptr == end;
+}
+
 bool parse_int64(std::string_view tok, int64_t& value) {
   if (tok.size() > 1 && tok[0] == '+' && tok[1] != '-') tok.remove_prefix(1);
   const char* end = tok.data() + tok.size();
@@ -149,8 +157,12 @@ std::string_view TextScanner::rest_of_line() {
 double TextScanner::to_real(std::string_view tok, const char* what) const {
   if (tok.empty()) throw error(std::string("file ends where ") + what + " was expected");
   double v;
-  if (!parse_double(tok, v))
+  if (!parse_double(tok, v)) {
+    if (is_out_of_range_number(tok))
+      throw error(std::string(what) + " " + quote_token(tok) +
+                  " is out of range (beyond the largest or smallest double)");
     throw error(std::string("expected ") + what + ", found " + quote_token(tok));
+  }
   if (!std::isfinite(v)) throw error(std::string("non-finite ") + what + " " + quote_token(tok));
   return v;
 }

@@ -69,6 +69,9 @@ class TextScanner {
 /// Parses a whole token as a double (std::from_chars: correctly rounded, "nan"/"inf" accepted
 /// here and rejected by the caller). False when the token is not entirely a number.
 bool parse_double(std::string_view tok, double& value);
+/// True when `tok` is a number in the syntax of a double but beyond its range (1e309, 1e-400): a
+/// message then says "out of range" rather than "not a number".
+bool is_out_of_range_number(std::string_view tok);
 /// Parses a whole token as a signed 64-bit integer. False on junk or overflow.
 bool parse_int64(std::string_view tok, int64_t& value);
 /// Offset of the first byte below 0x20 other than tab, LF and CR in `text`, npos when none.
