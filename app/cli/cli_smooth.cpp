@@ -35,7 +35,9 @@ namespace {
 struct SmoothArgs {
   std::string in, out, report, pin_file, feature_edges_file;
   std::string reorder = "auto";
-  std::vector<std::string> pin_groups;  ///< Gmsh physical groups, by name or tag
+  std::vector<std::string> pin_groups;    ///< Gmsh physical groups, by name or tag
+  std::vector<std::string> slide_groups;  ///< physical curves whose nodes slide along them
+  std::string pin_tags;                   ///< a file of Gmsh node tags, or a list "7,12,40"
   int threads = 0;
 };
 
@@ -104,6 +106,73 @@ std::vector<uint32_t> pin_file_ids(const std::string& path, const ListLines& lin
   std::vector<uint32_t> ids;
   for (const auto& [lineno, text] : lines)
     ids.push_back(parse_node_id(path, lineno, text, num_nodes, "0-based, one per line"));
+  return ids;
+}
+
+/// Whether a --pin-tags argument is a list of tags ("7,12,40": digits, commas and blanks only)
+/// rather than the name of a file of them.
+bool is_tag_list(const std::string& arg) {
+  return !arg.empty() && arg.find_first_not_of("0123456789, ") == std::string::npos &&
+         arg.find_first_of("0123456789") != std::string::npos;
+}
+
+/// The tags of a --pin-tags argument with where each came from: a list, else a file of one tag
+/// per line (`#` comments). Read before the mesh, so a missing file costs no read.
+struct TagLines {
+  std::string source;  ///< "--pin-tags" or the file name, for messages
+  bool from_file = false;
+  ListLines lines;
+};
+
+TagLines read_pin_tags(const std::string& arg) {
+  TagLines t;
+  if (!is_tag_list(arg)) {
+    t.source = arg;
+    t.from_file = true;
+    t.lines = read_list_lines(arg, "pin-tag file");
+    return t;
+  }
+  t.source = "--pin-tags";
+  std::string tag;
+  for (size_t i = 0; i <= arg.size(); ++i) {
+    if (i < arg.size() && arg[i] != ',') {
+      if (arg[i] != ' ') tag += arg[i];
+      continue;
+    }
+    if (!tag.empty()) t.lines.emplace_back(0, tag);
+    tag.clear();
+  }
+  return t;
+}
+
+/// The node indices of the Gmsh node tags in `tags` (Mesh::node_tags: an MSH file's own ids,
+/// not file order). Errors name the file and line (or the flag) and the tag.
+std::vector<uint32_t> pin_tag_ids(const TagLines& tags, const Mesh& mesh,
+                                  const std::string& format) {
+  if (tags.lines.empty()) return {};
+  if (format != "msh" || mesh.node_tags.size() != mesh.num_nodes())
+    throw MeshError("--pin-tags: the input (" + format +
+                    ") has no node tags; only Gmsh MSH files do (--pins and --pin-file take "
+                    "0-based node ids)");
+  std::vector<std::pair<int64_t, uint32_t>> by_tag(mesh.num_nodes());
+  for (size_t i = 0; i < by_tag.size(); ++i) by_tag[i] = {mesh.node_tags[i], uint32_t(i)};
+  std::sort(by_tag.begin(), by_tag.end());
+  std::vector<uint32_t> ids;
+  for (const auto& [lineno, text] : tags.lines) {
+    const long long line = tags.from_file ? lineno : 0;
+    if (text.find_first_not_of("0123456789") != std::string::npos || text.size() > 18)
+      throw file_error(
+          tags.source, line,
+          "not a node tag (a positive integer, one per line): " + quoted_excerpt(text));
+    const int64_t tag = std::stoll(text);
+    auto it = std::lower_bound(by_tag.begin(), by_tag.end(), std::make_pair(tag, uint32_t(0)));
+    if (it == by_tag.end() || it->first != tag)
+      throw file_error(tags.source, line,
+                       "node tag " + text + " is not in the mesh (its tags run from " +
+                           std::to_string(by_tag.front().first) + " to " +
+                           std::to_string(by_tag.back().first) + ")");
+    ids.push_back(it->second);
+  }
   return ids;
 }
 
@@ -224,6 +293,10 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
                     std::to_string(max_threads / 4) + " hardware threads)");
   const ListLines pin_lines =
       a.pin_file.empty() ? ListLines{} : read_list_lines(a.pin_file, "pin file");
+  const TagLines pin_tags = a.pin_tags.empty() ? TagLines{} : read_pin_tags(a.pin_tags);
+  if (!a.slide_groups.empty() && o.method != SmoothMethod::Sso)
+    throw MeshError(std::string("--slide-group: only the sso method slides nodes along a curve (") +
+                    method_name(o.method) + " would move them off it)");
   const ListLines feature_lines = a.feature_edges_file.empty()
                                       ? ListLines{}
                                       : read_list_lines(a.feature_edges_file, "feature-edge file");
@@ -244,6 +317,11 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
     o.boundary.pins.push_back(id);
   for (const std::string& group : a.pin_groups)
     for (uint32_t id : physical_group_nodes(mesh, group)) o.boundary.pins.push_back(id);
+  for (uint32_t id : pin_tag_ids(pin_tags, mesh, read.format)) o.boundary.pins.push_back(id);
+  // A surface's nodes slide along feature lines: the curve becomes one.
+  for (const std::string& group : a.slide_groups)
+    for (uint32_t id : physical_group_edges(mesh, group))
+      (mesh.dim == 3 ? o.surface.feature_edges : o.boundary.slide_edges).push_back(id);
   if (!a.feature_edges_file.empty())
     o.surface.feature_edges = feature_edge_ids(a.feature_edges_file, feature_lines, mesh);
   const Metric metric = o.metric;
@@ -267,6 +345,7 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
     const std::vector<uint32_t> node_engine = renumbered_nodes(order);
     for (uint32_t& id : o.boundary.pins) id = node_engine[id];
     for (uint32_t& id : o.surface.feature_edges) id = node_engine[id];
+    for (uint32_t& id : o.boundary.slide_edges) id = node_engine[id];
     user_mesh = std::move(mesh);
     mesh = std::move(engine);
   }
@@ -334,6 +413,13 @@ void setup(CLI::App& app) {
                   "MSH: keep every node of this physical group fixed (its name or tag; "
                   "repeatable)")
       ->allow_extra_args(false);  // one group per flag: never the input name after it
+  cmd->add_option("--pin-tags", a->pin_tags,
+                  "MSH: keep these Gmsh node tags fixed: a list (7,12,40) or a file of one tag "
+                  "per line (the file's own ids, not 0-based order)");
+  cmd->add_option("--slide-group", a->slide_groups,
+                  "MSH: the nodes of this physical curve (name or tag) slide along it, its ends "
+                  "and corners fixed, as --boundary slide does for the boundary (repeatable)")
+      ->allow_extra_args(false);
   cmd->add_option("--feature-edges", a->feature_edges_file,
                   "surfaces: file of feature edges kept as lines, two 0-based node ids per line");
   cmd->add_option("--report", a->report, "write a JSON report here (- for stdout)");

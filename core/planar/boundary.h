@@ -1,5 +1,7 @@
 // Boundary `slide` mode: boundary nodes may move, but only along the boundary polyline of the
-// ORIGINAL mesh, so the domain's shape is kept exactly; corner nodes stay fixed.
+// ORIGINAL mesh, so the domain's shape is kept exactly; corner nodes stay fixed. The same for
+// given curves (a Gmsh physical curve, `--slide-group`): their nodes slide along the curve's
+// original polyline, its ends, corners and junctions stay.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -15,12 +17,20 @@ namespace ms {
 class BoundarySlide {
  public:
   BoundarySlide() = default;
-  /// A boundary node slides when it has exactly two boundary neighbours (one incoming and one
-  /// outgoing boundary edge) and the boundary turns there by at most `corner_angle_deg`; every
-  /// other boundary node (a corner, or a node where two boundary loops touch) stays fixed.
-  BoundarySlide(const Mesh& mesh, double corner_angle_deg);
+  /// A boundary node slides (when `boundary_slides`) when it has exactly two boundary neighbours
+  /// (one incoming and one outgoing boundary edge) and the boundary turns there by at most
+  /// `corner_angle_deg`; every other boundary node (a corner, or a node where two boundary loops
+  /// touch) stays fixed. A node of `curve_edges` (node pairs, flattened, in any order and
+  /// orientation; repeats count once) slides along the curve instead, by the same rule with its
+  /// two curve neighbours, whether it is on the boundary, on a material interface or inside.
+  /// Throws MeshError for a curve node out of range. Cost O(nodes + edges log edges).
+  BoundarySlide(const Mesh& mesh, double corner_angle_deg, bool boundary_slides = true,
+                const std::vector<uint32_t>& curve_edges = {});
 
   bool slides(size_t node) const { return node < prev_.size() && prev_[node] != kNone; }
+  /// On one of the curves: then slides() alone says whether it moves (the ends, corners and
+  /// junctions of a curve stay where they are, wherever they lie).
+  bool on_curve(size_t node) const { return node < on_curve_.size() && on_curve_[node]; }
   /// Closest point to `p` on the original segments [prev, node] and [node, next].
   Vec2 project(size_t node, Vec2 p) const;
   size_t num_sliding() const { return sliding_; }
@@ -29,6 +39,7 @@ class BoundarySlide {
  private:
   static constexpr uint32_t kNone = 0xffffffffu;
   std::vector<uint32_t> prev_, next_;
+  std::vector<uint8_t> on_curve_;  // empty without curves
   std::vector<Vec2> original_;
   size_t sliding_ = 0, corners_ = 0;
 };

@@ -19,9 +19,8 @@ ToleranceReport CycleMethod::conclude(SmootherState&) {
 
 PolishReport CycleMethod::polish(SmootherState& state) {
   const SmoothOptions& o = state.options;
-  return polish_mean(state.mesh, state.movable,
-                     o.boundary.mode == BoundaryMode::Slide ? &state.slide : nullptr, o.metric,
-                     o.sso.stretch, o.passes.polish_pass);
+  return polish_mean(state.mesh, state.movable, any_slides(o.boundary) ? &state.slide : nullptr,
+                     o.metric, o.sso.stretch, o.passes.polish_pass);
 }
 
 bool CycleMethod::keeps_best_state(const SmoothOptions&) const {

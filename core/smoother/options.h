@@ -68,10 +68,19 @@ struct BoundaryOptions {
   /// so CAD corners stay and a polyline sampling a curve (turns of a few degrees) slides.
   double corner_angle_deg = 20.0;
   std::vector<uint32_t> pins;  ///< pinned nodes (0-based ids) in addition to mesh.pinned
+  /// Planar: curves whose nodes slide along them, whatever `mode` (node pairs, flattened, 0-based;
+  /// `--slide-group`): a Gmsh physical curve on the boundary or a material interface keeps its
+  /// shape as the boundary does in slide mode; its ends and corners stay (core/planar/boundary.h).
+  std::vector<uint32_t> slide_edges;
   /// Nodes between elements of different physical groups (material interfaces) are held fixed,
   /// like boundary nodes, also when the boundary slides (on; core/mesh/material_interface.h).
   bool hold_interfaces = true;
 };
+
+/// Whether any node may slide: the boundary in slide mode, or given curves.
+inline bool any_slides(const BoundaryOptions& b) {
+  return b.mode == BoundaryMode::Slide || !b.slide_edges.empty();
+}
 
 /// Surface meshes (dim 3; core/surface/sso_surface.h).
 struct SurfaceOptions {

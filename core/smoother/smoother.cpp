@@ -129,16 +129,20 @@ void Smoother::refresh_constraints() {
                       std::to_string(nn) + " nodes)");
     mesh_.pinned[id] = 1;
   }
-  if (options_.boundary.mode == BoundaryMode::Slide) {
+  const bool boundary_slides = options_.boundary.mode == BoundaryMode::Slide;
+  if (mesh_.dim == 3 && !options_.boundary.slide_edges.empty())
+    throw MeshError("slide curves: planar meshes only (on a surface, give them as feature edges)");
+  if (any_slides(options_.boundary)) {
     // The boundary as loaded: the original positions on the same connectivity (swapped in
     // rather than copied, so the Smoother keeps no second mesh).
     std::swap(mesh_.points, original_points_);
-    slide_ = BoundarySlide(mesh_, options_.boundary.corner_angle_deg);
+    slide_ = BoundarySlide(mesh_, options_.boundary.corner_angle_deg, boundary_slides,
+                           options_.boundary.slide_edges);
     std::swap(mesh_.points, original_points_);
   } else {
     slide_ = BoundarySlide();
   }
-  // A material interface is an internal boundary: held fixed (sliding along it is not offered).
+  // A material interface is an internal boundary: held fixed unless a slide curve runs along it.
   const std::vector<uint8_t> interface = options_.boundary.hold_interfaces
                                              ? material_interface_nodes(mesh_)
                                              : std::vector<uint8_t>(nn, 0);
@@ -146,7 +150,8 @@ void Smoother::refresh_constraints() {
   for (size_t i = 0; i < nn; ++i) {
     const bool used = mesh_.node_elem_offsets[i + 1] > mesh_.node_elem_offsets[i];
     const bool boundary_ok = !mesh_.boundary[i] || slide_.slides(i);
-    movable_[i] = used && !mesh_.pinned[i] && boundary_ok && !interface[i] ? 1 : 0;
+    const bool free = slide_.on_curve(i) ? slide_.slides(i) : boundary_ok && !interface[i];
+    movable_[i] = used && !mesh_.pinned[i] && free ? 1 : 0;
   }
   for (std::unique_ptr<CycleMethod>& m : methods_)
     if (m) m->constraints_changed(options_, mesh_, movable_);  // surfaces: feature lines

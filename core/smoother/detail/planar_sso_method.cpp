@@ -96,8 +96,7 @@ class PlanarSso final : public CycleMethod {
   bool has_finish() const override { return true; }
   FinishReport finish(SmootherState& s) override {
     const SmoothOptions& o = s.options;
-    return finish_worst_elements(s.mesh, s.movable,
-                                 o.boundary.mode == BoundaryMode::Slide ? &s.slide : nullptr,
+    return finish_worst_elements(s.mesh, s.movable, any_slides(o.boundary) ? &s.slide : nullptr,
                                  o.metric, o.sso.stretch, o.passes.finish_pass);
   }
   bool keeps_best_state(const SmoothOptions& effective) const override {
@@ -105,7 +104,7 @@ class PlanarSso final : public CycleMethod {
     return effective.sso.variant == SsoVariant::Default;
   }
   std::string device_refusal(const SmoothOptions& effective) const override {
-    return effective.boundary.mode == BoundaryMode::Slide ? "boundary slide runs on the CPU" : "";
+    return any_slides(effective.boundary) ? "boundary and curve slide run on the CPU" : "";
   }
   void constraints_changed(const SmoothOptions&, const Mesh&, std::vector<uint8_t>&) override {
     prepared_ = false;  // the cycle computed ahead moved nodes under the old constraints
