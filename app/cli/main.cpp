@@ -24,6 +24,25 @@ Mesh load_mesh_verbose(const std::string& path, ReadReport* report) {
   return mesh;
 }
 
+/// A CLI11 parse error as one "meshsmooth: ..." line: an unknown command is named as such (CLI11
+/// says only that a subcommand is required), and the rest point to the help of what was parsed.
+std::string parse_error_line(CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+  std::string commands;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    commands += (commands.empty() ? "" : ", ") + sub->get_name();
+  if (app.get_subcommands().empty()) {
+    if (argc < 2) return "no command given (commands: " + commands + "; meshsmooth --help)";
+    if (argv[1][0] != '-')
+      return "unknown command '" + std::string(argv[1]) + "' (commands: " + commands + ")";
+    return "unknown option '" + std::string(argv[1]) + "' before a command (commands: " + commands +
+           "; meshsmooth --help)";
+  }
+  std::string help = "meshsmooth --help";
+  if (!app.get_subcommands().empty())
+    help = "meshsmooth " + app.get_subcommands().front()->get_name() + " --help";
+  return std::string(e.what()) + " (" + help + ")";
+}
+
 // An interrupted write leaves no temporary file behind; then the signal ends the process as it
 // would have.
 void on_interrupt(int sig) {
@@ -50,7 +69,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    std::cerr << "meshsmooth: " << ms::cli::parse_error_line(app, e, argc, argv) << "\n";
     return 2;
   } catch (const ms::MeshError& e) {
     std::cerr << "meshsmooth: " << e.what() << "\n";

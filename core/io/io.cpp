@@ -142,6 +142,17 @@ Mesh read_mesh(const std::string& path, ReadReport* report) {
   const std::string data = read_whole_file(path);
   r.format = format->ext;
   Mesh mesh = format->parse(data, path, r);
+  if (mesh.num_elements() == 0 && r.skipped_elements > 0) {
+    // "mesh has no elements" would hide that the file has some, of kinds that are not smoothed.
+    std::string detail;
+    for (const std::string& m : r.messages)
+      detail += (detail.empty() ? "" : "; ") +
+                (m.rfind(path + ": ", 0) == 0 ? m.substr(path.size() + 2) : m);
+    throw file_error(path, 0,
+                     "no triangles, quads or polygons to smooth, only " +
+                         std::to_string(r.skipped_elements) + " elements of other kinds (" +
+                         detail + ")");
+  }
   r.validation = validate_mesh(mesh, path);
   for (const std::string& m : r.validation.messages) r.messages.push_back(m);
   return mesh;

@@ -139,9 +139,16 @@ struct MshMesh {
     }
   }
 
+  // Gmsh numbers elements from 1: a zero or negative tag is a corrupt file, not an id to keep.
+  void check_element_tag(int64_t tag, long long line) const {
+    if (tag <= 0)
+      throw file_error(name, line, "element tag " + std::to_string(tag) + " is not positive");
+  }
+
   // One smoothed element (triangle or quad) and its groups.
   void face(int64_t tag, const int64_t* node_tags, int n, int64_t physical, int64_t entity,
             long long line) {
+    check_element_tag(tag, line);
     uint32_t nodes[4];
     find_nodes(tag, node_tags, n, nodes, line);
     add_checked_face(mesh, nodes, n, mesh.num_nodes(), name, line);
@@ -153,6 +160,7 @@ struct MshMesh {
   // One element kept unsmoothed (a 0-, 1- or 2-D type other than triangles and quads).
   void other(const GmshType& type, int64_t tag, const int64_t* node_tags, int64_t physical,
              int64_t entity, long long line) {
+    check_element_tag(tag, line);
     MshGroups& g = mesh.msh;
     const size_t at = g.other_nodes.size();
     g.other_nodes.resize(at + size_t(type.nodes));
@@ -177,8 +185,21 @@ struct MshMesh {
 
   void count_skipped(int64_t type, size_t n) { skipped[type] += n; }
 
+  // Refuses an element tag used twice: the writer would give two elements one id, and a boundary
+  // condition on that id would name both. O(E log E).
+  void check_unique_element_tags() const {
+    std::vector<int64_t> tags = mesh.elem_tags;
+    tags.insert(tags.end(), mesh.msh.other_tags.begin(), mesh.msh.other_tags.end());
+    std::sort(tags.begin(), tags.end());
+    const auto twice = std::adjacent_find(tags.begin(), tags.end());
+    if (twice != tags.end())
+      throw file_error(name, 0,
+                       "element tag " + std::to_string(*twice) + " appears twice in $Elements");
+  }
+
   // Refuses 3-D elements and reports the other skipped ones: called once the file is read.
   void finish(ReadReport& report) {
+    check_unique_element_tags();
     std::map<std::string, size_t> volumes;  // family -> count
     size_t volume_count = 0;
     for (const auto& [type, count] : skipped) {
@@ -334,6 +355,10 @@ struct MshReader {
     if (!t || t->dim == 3) return m.count_skipped(type, 1);
     int64_t tags[kMaxGmshNodes];
     for (int k = 0; k < t->nodes; ++k) tags[k] = sc.line_integer("element node tag");
+    if (!sc.line_is_empty())
+      throw sc.error("element tag " + std::to_string(tag) + ": more node tags than the " +
+                     std::to_string(t->nodes) + " of type " + std::to_string(type) + ", such as " +
+                     quote_token(sc.line_token()));
     if (is_kept_type(type))
       m.face(tag, tags, t->nodes, physical, entity, sc.line());
     else

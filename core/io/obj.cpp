@@ -54,6 +54,9 @@ int64_t obj_vertex_index(TextScanner& sc, std::string_view tok) {
   int64_t v;
   if (!parse_int64(tok.substr(0, slash), v))
     throw sc.error("expected a node index, found " + quote_token(tok));
+  if (std::count(tok.begin(), tok.end(), '/') > 2)
+    throw sc.error("face corner " + quote_token(tok) +
+                   " has more than three indices (v, v/t, v//n or v/t/n)");
   while (!rest.empty()) {  // "/t", "//n", "/t/n"
     rest.remove_prefix(1);
     size_t next = rest.find('/');
@@ -107,7 +110,10 @@ ObjCounts check_obj(std::string_view data, const std::string& name, ObjCounts c 
         if (is_plain_finite_decimal(tok)) continue;
         double x;
         if (!parse_double(tok, x))
-          throw sc.error("expected a node coordinate, found " + quote_token(tok));
+          throw sc.error(is_out_of_range_number(tok)
+                             ? "node coordinate " + quote_token(tok) +
+                                   " is out of range (beyond the largest or smallest double)"
+                             : "expected a node coordinate, found " + quote_token(tok));
         if (!std::isfinite(x)) throw sc.error("non-finite node coordinate " + quote_token(tok));
       }
       // tinyobjloader keeps indices in an int.

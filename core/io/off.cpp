@@ -73,7 +73,9 @@ int attribute_values(const OffLayout& layout, bool alpha) {
 double attribute_real(const TextScanner& sc, std::string_view tok, const std::string& what) {
   double v;
   if (!parse_double(tok, v))
-    throw sc.error(what + ": expected a number, found " + quote_token(tok));
+    throw sc.error(what + (is_out_of_range_number(tok)
+                               ? ": " + quote_token(tok) + " is out of range (beyond a double)"
+                               : ": expected a number, found " + quote_token(tok)));
   return v;  // NaN is kept: a normal or a UV is no coordinate
 }
 
@@ -146,7 +148,13 @@ Mesh parse_off(std::string_view data, const std::string& name, ReadReport&) {
   // Smallest node line "0 0\n" is 4 bytes, smallest face line "3 0 1 2\n" 8.
   const size_t nv = sc.count("node count", 4);
   const size_t nf = sc.count("face count", 8);
-  sc.integer("edge count");
+  // Without this check the first coordinate would be taken for the edge count, and the message
+  // would be about a truncated face list.
+  if (sc.line_is_empty())
+    throw sc.error(
+        "the counts line has the node and face counts but no edge count (OFF's counts "
+        "are 'nodes faces edges'; the edge count may be 0)");
+  sc.line_integer("edge count");
   sc.skip_line();
 
   Mesh mesh;

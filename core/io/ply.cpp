@@ -138,7 +138,10 @@ struct BodyReader {
     std::string_view tok = text->next_token();
     double v;
     if (tok.empty()) throw text->error("file ends inside the data");
-    if (!parse_double(tok, v)) throw text->error("expected a number, found " + quote_token(tok));
+    if (!parse_double(tok, v))
+      throw text->error(is_out_of_range_number(tok)
+                            ? "number " + quote_token(tok) + " is out of range (beyond a double)"
+                            : "expected a number, found " + quote_token(tok));
     return v;
   }
 };
@@ -199,7 +202,14 @@ PlyHeader parse_header(TextScanner& sc) {
       header.elements.push_back(el);
     } else if (kw == "property") {
       if (header.elements.empty()) throw sc.error("property before any element");
-      header.elements.back().props.push_back(parse_property_line(sc));
+      PlyElement& el = header.elements.back();
+      PlyProperty p = parse_property_line(sc);
+      // A second x (or any name) would silently win over the first: refuse the ambiguity.
+      for (const PlyProperty& q : el.props)
+        if (q.name == p.name)
+          throw sc.error("property " + quote_token(p.name) + " appears twice in element " +
+                         quote_token(el.name));
+      el.props.push_back(std::move(p));
     } else {
       throw sc.error("unknown header keyword " + quote_token(kw));
     }
@@ -419,6 +429,10 @@ Mesh parse_ply(std::string_view data, const std::string& name, ReadReport& repor
 
   const PlyHeader header = parse_header(sc);
   const size_t body = sc.position();
+  // A binary body starts after the LF that ends `end_header`: a lone CR there leaves its start
+  // ambiguous (the next byte may be a LF of the data).
+  if (header.binary && (body == 0 || data[body - 1] != '\n'))
+    throw sc.error("the end_header line of a binary PLY must end in LF or CRLF, not a lone CR");
   if (!header.binary) check_text_bytes(data, name);  // whole file: line numbers from its start
   const PlyElement& vertex_el = check_element_sizes(header, data.size() - body, name);
 

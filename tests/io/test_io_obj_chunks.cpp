@@ -227,8 +227,10 @@ TEST(IoObjChunks, CoordinatesAreCheckedAsNumbersWhateverTheirForm) {
   const std::string tiny = "0." + std::string(298, '0') + "1";  // 1e-299
   const char* accepted[] = {"+1.5", "-0", "0.5", "12", "-3.25", "1e5", "-1.5E-3", "+7"};
   const std::pair<std::string, std::string> rejected[] = {
-      {"1e400", "expected a node coordinate, found '1e400'"},
-      {ones400, "expected a node coordinate, found '100000000000000000000000...'"},
+      {"1e400", "node coordinate '1e400' is out of range (beyond the largest or smallest double)"},
+      {ones400,
+       "node coordinate '100000000000000000000000...' is out of range (beyond the largest or "
+       "smallest double)"},
       {"inf", "non-finite node coordinate 'inf'"},
       {"+-1", "expected a node coordinate, found '+-1'"},
       {"1.5.2", "expected a node coordinate, found '1.5.2'"},
