@@ -24,7 +24,7 @@ void OutputFlags::check(const std::string& out) const {
   const std::string ext = file_extension(out);
   if (binary_ && !has_binary_encoding(ext))
     throw MeshError("--binary: " + out + ": ." + ext +
-                    " has no binary form (.ply, .msh and .stl do)");
+                    " has no binary form (.ply, .msh, .stl and .vtu do)");
   if (big_endian_ && ext != "ply") throw MeshError("--big-endian: " + out + " is not a .ply file");
   if (!msh_version_.empty() && ext != "msh")
     throw MeshError("--msh-version: " + out + " is not an .msh file");
