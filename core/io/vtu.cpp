@@ -111,8 +111,15 @@ class VtuReader {
   MeshError error_at(size_t offset, const std::string& what) const {
     return xml_.error_at(offset, what);
   }
+  // "DataArray 'NAME'" (the <Points> array may have none), with where its appended data starts.
   MeshError array_error(const ArrayRef& a, const std::string& what) const {
-    return error_at(a.tag_offset, "DataArray " + quote_token(a.name) + ": " + what);
+    const std::string label = a.name.empty() && a.section == Section::Points
+                                  ? std::string("<Points> DataArray")
+                                  : "DataArray " + quote_token(a.name);
+    const std::string at = a.format == ArrayRef::Appended
+                               ? " (appended data offset " + std::to_string(a.offset) + ")"
+                               : "";
+    return error_at(a.tag_offset, label + at + ": " + what);
   }
   void scan();
   void start_array(const XmlEvent& ev, Section section);
