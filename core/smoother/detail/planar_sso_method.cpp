@@ -104,7 +104,8 @@ class PlanarSso final : public CycleMethod {
     return effective.sso.variant == SsoVariant::Default;
   }
   std::string device_refusal(const SmoothOptions& effective) const override {
-    return any_slides(effective.boundary) ? "boundary and curve slide run on the CPU" : "";
+    if (effective.boundary.mode == BoundaryMode::Slide) return "boundary slide runs on the CPU";
+    return effective.boundary.slide_edges.empty() ? "" : "curve slide runs on the CPU";
   }
   void constraints_changed(const SmoothOptions&, const Mesh&, std::vector<uint8_t>&) override {
     prepared_ = false;  // the cycle computed ahead moved nodes under the old constraints
