@@ -586,7 +586,12 @@ Mesh VtuReader::read(ReadReport& report) {
                               " cells that are not triangles, quads or polygons");
   }
   // Attributes: kept ones into the mesh, the rest named.
-  std::string dropped;
+  std::string dropped;  // the first ten arrays not kept, by name; then only counted
+  size_t num_dropped = 0;
+  auto drop = [&](const char* kind, const ArrayRef& a) {
+    if (++num_dropped <= 10)
+      dropped += (dropped.empty() ? "" : ", ") + std::string(kind) + " " + quote_token(a.name);
+  };
   auto colours = [&](const ArrayRef& a, uint64_t items, std::vector<uint8_t>& out) {
     const std::vector<int64_t> v = values<int64_t>(a, items, a.components);
     for (int64_t c : v)
@@ -620,7 +625,7 @@ Mesh VtuReader::read(ReadReport& report) {
       } else if (colour && mesh.node_colors.empty()) {
         colours(a, num_points_, mesh.node_colors);
       } else {
-        dropped += (dropped.empty() ? "" : ", ") + std::string("point data ") + quote_token(a.name);
+        drop("point data", a);
       }
     } else if (a.section == Section::CellData) {
       if (a.name == "gmsh:physical" && a.components == 1 && mesh.elem_physical.empty()) {
@@ -634,13 +639,14 @@ Mesh VtuReader::read(ReadReport& report) {
         for (size_t e = 0; e < kept_cells.size(); ++e)
           std::memcpy(&mesh.elem_colors[4 * e], &cells[4 * size_t(kept_cells[e])], 4);
       } else {
-        dropped += (dropped.empty() ? "" : ", ") + std::string("cell data ") + quote_token(a.name);
+        drop("cell data", a);
       }
     }
   }
   if (!dropped.empty())
     report.messages.push_back(
         name_ + ": not kept: " + dropped +
+        (num_dropped > 10 ? " and " + std::to_string(num_dropped - 10) + " more" : "") +
         " (kept: normals, texture coordinates, colours, gmsh:physical, gmsh:geometrical)");
   return mesh;
 }

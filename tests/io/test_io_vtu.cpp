@@ -341,6 +341,21 @@ TEST(IoVtu, SkippedCellsAreCountedAndCellDataFollowsTheKeptOnes) {
   EXPECT_TRUE(named);
 }
 
+TEST(IoVtu, ManyArraysNotKeptAreNamedUpToTenThenCounted) {
+  std::string arrays;
+  for (int k = 0; k < 12; ++k)
+    arrays +=
+        "<DataArray type=\"Float64\" Name=\"field" + std::to_string(k) + "\">1 2</DataArray>\n";
+  ReadReport report;
+  parse(ascii_file(kSquarePoints, 4, 2, ascii_cells("0 1 2 0 2 3", "3 6", "5 5"),
+                   "<CellData>\n" + arrays + "</CellData>\n"),
+        &report);
+  ASSERT_EQ(report.messages.size(), 1u);
+  const std::string& msg = report.messages[0];
+  EXPECT_NE(msg.find("cell data 'field9' and 2 more"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("field10"), std::string::npos) << msg;
+}
+
 TEST(IoVtu, VolumeCellsAreRefusedAsTheLegacyReaderRefusesThem) {
   const std::string tet =
       ascii_file(kSquarePoints + " 0 0 1", 5, 2, ascii_cells("0 1 2  0 1 2 4", "3 7", "5 10"));
