@@ -27,12 +27,12 @@ std::string file_extension(const std::string& path) {
 }
 
 const std::vector<std::string>& supported_extensions() {
-  static const std::vector<std::string> exts = {"obj", "off", "ply", "msh", "vtk", "stl"};
+  static const std::vector<std::string> exts = {"obj", "off", "ply", "msh", "vtk", "vtu", "stl"};
   return exts;
 }
 
 bool has_binary_encoding(const std::string& ext) {
-  return ext == "ply" || ext == "msh" || ext == "stl";
+  return ext == "ply" || ext == "msh" || ext == "stl" || ext == "vtu";
 }
 
 void check_face(const uint32_t* nodes, int64_t n, size_t num_nodes, const std::string& name,
@@ -116,7 +116,8 @@ struct Format {
 const Format* find_format(const std::string& ext) {
   static const Format formats[] = {{"obj", parse_obj, write_obj}, {"off", parse_off, write_off},
                                    {"ply", parse_ply, write_ply}, {"msh", parse_msh, write_msh},
-                                   {"vtk", parse_vtk, write_vtk}, {"stl", parse_stl, write_stl}};
+                                   {"vtk", parse_vtk, write_vtk}, {"vtu", parse_vtu, write_vtu},
+                                   {"stl", parse_stl, write_stl}};
   for (const Format& f : formats)
     if (ext == f.ext) return &f;
   return nullptr;
@@ -141,6 +142,17 @@ Mesh read_mesh(const std::string& path, ReadReport* report) {
   const std::string data = read_whole_file(path);
   r.format = format->ext;
   Mesh mesh = format->parse(data, path, r);
+  if (mesh.num_elements() == 0 && r.skipped_elements > 0) {
+    // "mesh has no elements" would hide that the file has some, of kinds that are not smoothed.
+    std::string detail;
+    for (const std::string& m : r.messages)
+      detail += (detail.empty() ? "" : "; ") +
+                (m.rfind(path + ": ", 0) == 0 ? m.substr(path.size() + 2) : m);
+    throw file_error(path, 0,
+                     "no triangles, quads or polygons to smooth, only " +
+                         std::to_string(r.skipped_elements) + " elements of other kinds (" +
+                         detail + ")");
+  }
   r.validation = validate_mesh(mesh, path);
   for (const std::string& m : r.validation.messages) r.messages.push_back(m);
   return mesh;
