@@ -49,7 +49,7 @@ void operator delete[](void* p, std::size_t) noexcept {
   counted_free(p);
 }
 
-namespace ms::bench {
+namespace meshsmooth::bench {
 long long heap_live_bytes() {
   return g_live.load();
 }
@@ -59,4 +59,4 @@ long long heap_peak_bytes() {
 void reset_heap_peak() {
   g_peak.store(g_live.load());
 }
-}  // namespace ms::bench
+}  // namespace meshsmooth::bench

@@ -3,8 +3,8 @@
 // none.
 #pragma once
 
-namespace ms::bench {
+namespace meshsmooth::bench {
 long long heap_live_bytes();  ///< bytes allocated and not yet freed
 long long heap_peak_bytes();  ///< largest heap_live_bytes() since the last reset_heap_peak()
 void reset_heap_peak();       ///< peak := live
-}  // namespace ms::bench
+}  // namespace meshsmooth::bench

@@ -11,7 +11,7 @@
 #include "core/cuda/cuda_sso.h"
 #endif
 
-namespace ms::bench {
+namespace meshsmooth::bench {
 namespace {
 
 void BM_CudaSso50Cycles(benchmark::State& state) {
@@ -52,4 +52,4 @@ void BM_CudaSso50Cycles(benchmark::State& state) {
 BENCHMARK(BM_CudaSso50Cycles)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
-}  // namespace ms::bench
+}  // namespace meshsmooth::bench

@@ -28,7 +28,7 @@
 #include "core/planar/sso.h"
 #include "core/smoother/smoother.h"
 
-namespace ms::bench {
+namespace meshsmooth::bench {
 namespace {
 
 void set_threads(int threads) {
@@ -542,6 +542,6 @@ BENCHMARK(BM_PeakMemory)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LoadObj)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
-}  // namespace ms::bench
+}  // namespace meshsmooth::bench
 
 BENCHMARK_MAIN();

@@ -8,7 +8,7 @@
 #include "generate/generate.h"
 #include "generate/generate_surface.h"
 
-namespace ms::bench {
+namespace meshsmooth::bench {
 
 const Mesh& table4_mesh() {
   static const Mesh mesh = [] {
@@ -80,4 +80,4 @@ const Mesh& triangle_grid(size_t elements) {
   return *slot;
 }
 
-}  // namespace ms::bench
+}  // namespace meshsmooth::bench

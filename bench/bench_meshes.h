@@ -4,7 +4,7 @@
 
 #include "core/mesh/mesh.h"
 
-namespace ms::bench {
+namespace meshsmooth::bench {
 
 /// The analogue of the paper's Table 4 mesh (445,182 nodes / 887,622 triangles, initial radius
 /// ratio mean 0.876 / min 0.246): the Delaunay gear plate with holes of
@@ -24,4 +24,4 @@ const Mesh& sphere_mesh_1m();
 /// (alternating diagonals), for the scaling sweep. Cached per size.
 const Mesh& triangle_grid(size_t elements);
 
-}  // namespace ms::bench
+}  // namespace meshsmooth::bench

@@ -20,7 +20,7 @@
 
 namespace py = pybind11;
 
-namespace ms::bench {
+namespace meshsmooth::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -82,7 +82,7 @@ void BM_PythonSmoothAgainstCxx(benchmark::State& state) {
 BENCHMARK(BM_PythonSmoothAgainstCxx)->Iterations(3)->UseRealTime()->Unit(benchmark::kSecond);
 
 }  // namespace
-}  // namespace ms::bench
+}  // namespace meshsmooth::bench
 
 int main(int argc, char** argv) {
   const py::scoped_interpreter python;

@@ -19,8 +19,9 @@
 //                            snapshot, quality, convergence) and the re-upload
 //   Editor/CoarseBuild       a camera frame right after the positions changed: it first
 //                            rebuilds the coarse triangles (vertex clustering)
-//   Baseline/SmootherCycle   the same cycle straight through the engine (ms::Smoother::step)
-//   mesh:0 / mesh:1          a 10k / the 1M mixed mesh; scripts/bench-studio reports each 1M
+//   Baseline/SmootherCycle   the same cycle straight through the engine
+//   (meshsmooth::Smoother::step) mesh:0 / mesh:1          a 10k / the 1M mixed mesh;
+//   scripts/bench-studio reports each 1M
 //                            figure with its ratio to the 10k frame, and the editor's cycle with
 //                            its ratio to the engine's, all from the same run
 //
@@ -51,7 +52,7 @@
 #include "render/mesh_renderer.h"
 #include "render/progressive_redraw.h"
 
-namespace ms::bench {
+namespace meshsmooth::bench {
 namespace {
 
 using studio::Command;
@@ -329,12 +330,12 @@ BENCHMARK(BM_SmootherCycle)->Name("Baseline/SmootherCycle")->FRAME_ARGS->Iterati
 BENCHMARK(BM_Cycle)->Name("Editor/Cycle")->FRAME_ARGS->Iterations(3);
 
 }  // namespace
-}  // namespace ms::bench
+}  // namespace meshsmooth::bench
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  ms::bench::window();  // the GL context, so that the report names the renderer
+  meshsmooth::bench::window();  // the GL context, so that the report names the renderer
   benchmark::AddCustomContext("gl_renderer",
                               reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
   benchmark::RunSpecifiedBenchmarks();

@@ -20,16 +20,16 @@ int main(int argc, char** argv) {
       offsets.push_back(uint32_t(nodes.size()));
     }
   try {
-    ms::Mesh mesh = ms::mesh_from_arrays(xy.data(), xy.size() / 2, 2, offsets.data(),
-                                         offsets.size() - 1, nodes.data());
+    meshsmooth::Mesh mesh = meshsmooth::mesh_from_arrays(
+        xy.data(), xy.size() / 2, 2, offsets.data(), offsets.size() - 1, nodes.data());
     double mean_before = 0, min_before = 0;
-    ms::mean_min_quality(mesh, ms::Metric::MeanRatio, &mean_before, &min_before);
-    ms::Smoother smoother(std::move(mesh));
-    const ms::RunReport report = smoother.run();
+    meshsmooth::mean_min_quality(mesh, meshsmooth::Metric::MeanRatio, &mean_before, &min_before);
+    meshsmooth::Smoother smoother(std::move(mesh));
+    const meshsmooth::RunReport report = smoother.run();
     std::printf("min %.4f -> %.4f in %zu cycles\n", min_before, report.min_after,
                 report.cycles.size());
-    ms::write_mesh(smoother.mesh(), argv[1]);
-  } catch (const ms::MeshError& e) {
+    meshsmooth::write_mesh(smoother.mesh(), argv[1]);
+  } catch (const meshsmooth::MeshError& e) {
     return std::fprintf(stderr, "from_arrays: %s\n", e.what()), 2;
   }
 }

@@ -4,7 +4,7 @@
 #include <limits>
 #include <numeric>
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 double orient(Vec2 a, Vec2 b, Vec2 c) {
@@ -246,4 +246,4 @@ DelaunayTriangulation delaunay_triangulate(const std::vector<Vec2>& points) {
   return Builder(points).run();
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -6,7 +6,7 @@
 
 #include "core/mesh/geometry.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct DelaunayTriangulation {
   /// Counter-clockwise triangles covering the convex hull of the input points (indices into them).
@@ -24,4 +24,4 @@ struct DelaunayTriangulation {
 /// always a valid triangulation of the hull.
 DelaunayTriangulation delaunay_triangulate(const std::vector<Vec2>& points);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -5,7 +5,7 @@
 
 #include "core/quality/quality.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 double quality(const Mesh& mesh, size_t e) {
@@ -180,4 +180,4 @@ double tangle_free_nodes(Mesh& mesh, double inverted_fraction, SeededRandom& rng
   return fraction;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -8,7 +8,7 @@
 #include "core/mesh/mesh.h"
 #include "generate/random.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// Mean length of the element edges that meet at each node (0 for unreferenced nodes).
 std::vector<double> node_local_size(const Mesh& mesh);
@@ -45,4 +45,4 @@ int plant_bad_elements(Mesh& mesh, double target_quality, int count, SeededRando
 /// fraction reached.
 double tangle_free_nodes(Mesh& mesh, double inverted_fraction, SeededRandom& rng);
 
-}  // namespace ms
+}  // namespace meshsmooth

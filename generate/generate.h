@@ -13,7 +13,7 @@
 
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct Circle {
   Vec2 center;
@@ -137,4 +137,4 @@ GeneratedMesh generate_hard_plate(uint64_t seed = 1);
 /// quality about 0.45) that a few smoothing steps improve dramatically.
 GeneratedMesh generate_default_mesh(uint64_t seed = 1);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -11,7 +11,7 @@
 #include "generate/distort.h"
 #include "generate/generate.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 Vec2 circumcentre(Vec2 a, Vec2 b, Vec2 c) {
@@ -303,4 +303,4 @@ GeneratedMesh generate_default_mesh(uint64_t seed) {
   return g;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

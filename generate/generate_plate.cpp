@@ -10,7 +10,7 @@
 #include "generate/distort.h"
 #include "generate/generate.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 uint64_t edge_key(uint32_t a, uint32_t b) {
@@ -368,4 +368,4 @@ GeneratedMesh generate_hard_plate(uint64_t seed) {
   return g;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -7,7 +7,7 @@
 #include "generate/distort.h"
 #include "generate/generate.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 // Smallest quality a random jitter may leave: any positive value keeps every element valid; a
@@ -164,4 +164,4 @@ GeneratedMesh generate_curved_quad(const CurvedQuadOptions& o) {
   return g;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

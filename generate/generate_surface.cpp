@@ -11,7 +11,7 @@
 #include "core/surface/features.h"
 #include "generate/random.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -341,4 +341,4 @@ GeneratedMesh generate_jittered_surface(const Mesh& surface, const SurfaceJitter
   return g;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

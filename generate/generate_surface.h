@@ -9,7 +9,7 @@
 
 #include "generate/generate.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct NoisySphereOptions {
   uint64_t seed = 1;
@@ -68,4 +68,4 @@ struct SurfaceJitterOptions {
 /// falls below quality_floor or flips. Same connectivity; every node on the input surface.
 GeneratedMesh generate_jittered_surface(const Mesh& surface, const SurfaceJitterOptions& options);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -7,7 +7,7 @@
 
 #include "core/mesh/geometry.h"
 
-namespace ms {
+namespace meshsmooth {
 
 class SeededRandom {
  public:
@@ -42,4 +42,4 @@ class SeededRandom {
   std::mt19937_64 engine_;
 };
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 namespace {
 
@@ -138,4 +138,4 @@ Rgb quality_color(ColorMapId id, bool reversed, std::array<double, 2> range, dou
   return colormap_at(id, t, reversed);
 }
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 enum class ColorMapId { Viridis, Turbo, Coolwarm, Grayscale };
 
@@ -47,4 +47,4 @@ std::array<double, 2> resolve_range(const ColorRange& range, const std::vector<d
 /// normalised value.
 Rgb quality_color(ColorMapId id, bool reversed, std::array<double, 2> range, double q);
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

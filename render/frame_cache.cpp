@@ -4,7 +4,7 @@
 
 #include "render/gl.h"
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 FrameCache::~FrameCache() {
   if (fbo_) glDeleteFramebuffers(1, &fbo_);
@@ -58,4 +58,4 @@ void FrameCache::blit_scaled(int dst_width, int dst_height) const {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

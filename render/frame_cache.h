@@ -6,7 +6,7 @@
 #pragma once
 #include <vector>
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 class FrameCache {
  public:
@@ -56,4 +56,4 @@ class FrameCache {
   std::vector<double> key_;
 };
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

@@ -9,7 +9,7 @@
 #include "render/triangulate.h"
 #include "render/vertex_clustering.h"
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 namespace {
 
@@ -732,4 +732,4 @@ void MeshRenderer::draw_coarse(const ViewTransform& view, const DrawStyle& style
   end_view();
 }
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

@@ -26,7 +26,7 @@
 #include "render/progressive_schedule.h"
 #include "render/view_culling.h"
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 /// Where the mesh goes: the viewport rectangle in framebuffer pixels (origin bottom-left, as GL)
 /// and the view: 2D (world point at its centre, pixels per world unit), or, when `perspective`,
@@ -169,4 +169,4 @@ class MeshRenderer {
 /// first. Returns false (with errno-style reason in `error`) when writing fails.
 bool save_framebuffer_png(int width, int height, const std::string& path, std::string* error);
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

@@ -2,7 +2,7 @@
 
 #include "render/gl.h"
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 ProgressiveStep ProgressiveRedraw::advance(FrameCache& target, const std::vector<double>& key,
                                            int width, int height,
@@ -65,4 +65,4 @@ double ProgressiveRedraw::pass_ms() const {
       .count();
 }
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

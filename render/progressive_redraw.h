@@ -12,7 +12,7 @@
 #include "render/mesh_renderer.h"
 #include "render/progressive_schedule.h"
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 /// One view of a picture: the renderer that draws it, where, and how.
 struct ViewDraw {
@@ -69,4 +69,4 @@ class ProgressiveRedraw {
   double pass_ms_ = 0;  ///< the last complete pass's wall time
 };
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 void ProgressiveSchedule::restart(std::vector<PrimitiveRuns> parts, size_t chunk) {
   parts_ = std::move(parts);
@@ -74,4 +74,4 @@ void FrameBudget::record(size_t chunks, double ms) {
   chunks_ = size_t(std::max(1.0, std::floor(std::min(fit, grown))));
 }
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 /// Runs of primitives (first, count), in drawing order.
 using PrimitiveRuns = std::vector<std::array<uint32_t, 2>>;
@@ -86,4 +86,4 @@ class FrameBudget {
   double ms_per_chunk_ = -1;
 };
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

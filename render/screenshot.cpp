@@ -7,7 +7,7 @@
 #include "render/gl.h"
 #include "render/mesh_renderer.h"
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 bool save_framebuffer_png(int width, int height, const std::string& path, std::string* error) {
   std::vector<unsigned char> pixels(size_t(width) * size_t(height) * 3);
@@ -28,4 +28,4 @@ bool save_framebuffer_png(int width, int height, const std::string& path, std::s
   return true;
 }
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

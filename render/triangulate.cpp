@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 namespace {
 
@@ -135,4 +135,4 @@ std::vector<uint32_t> unique_edges(const Mesh& mesh) {
   return edges;
 }
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

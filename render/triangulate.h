@@ -6,7 +6,7 @@
 #include "core/mesh/geometry.h"
 #include "core/mesh/mesh.h"
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 /// Ear-clipping triangulation of a simple counter-clockwise polygon p[0..n), n >= 3, convex or
 /// not. Writes n-2 triangles as corner indices (0..n-1) to `tris` (3(n-2) entries). Returns false
@@ -31,4 +31,4 @@ std::vector<uint32_t> retriangulate_invalid(const Mesh& mesh, std::vector<uint32
 /// the wireframe, never triangulation diagonals.
 std::vector<uint32_t> unique_edges(const Mesh& mesh);
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

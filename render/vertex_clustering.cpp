@@ -4,7 +4,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 namespace {
 // 21 bits per axis: a cell key is unique within 2^21 cells along each axis of the bounding box.
@@ -72,4 +72,4 @@ double cell_for_target(const std::vector<float>& xyz, const std::vector<uint32_t
   return target_cells > 0 && area > 0 ? std::sqrt(area / double(target_cells)) : 0.0;
 }
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 struct ClusteredTriangles {
   std::vector<uint32_t> corners;  ///< 3 node indices per surviving triangle
@@ -27,4 +27,4 @@ ClusteredTriangles cluster_triangles(const std::vector<float>& xyz,
 double cell_for_target(const std::vector<float>& xyz, const std::vector<uint32_t>& tris,
                        size_t target_cells);
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

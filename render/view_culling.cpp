@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 std::vector<Chunk> make_chunks(const uint32_t* indices, size_t primitives, int corners,
                                size_t per_chunk, const std::vector<float>& xyz) {
@@ -70,4 +70,4 @@ size_t visible_count(const std::vector<std::array<uint32_t, 2>>& runs) {
   return n;
 }
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

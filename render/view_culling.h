@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace ms::render {
+namespace meshsmooth::render {
 
 struct Chunk {
   uint32_t first = 0, count = 0;  ///< primitives [first, first + count)
@@ -31,4 +31,4 @@ std::vector<std::array<uint32_t, 2>> visible_runs(const std::vector<Chunk>& chun
 /// Primitives in the visible runs.
 size_t visible_count(const std::vector<std::array<uint32_t, 2>>& runs);
 
-}  // namespace ms::render
+}  // namespace meshsmooth::render

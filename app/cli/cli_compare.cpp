@@ -12,7 +12,7 @@
 #include "app/cli/commands.h"
 #include "core/surface/surface_distance.h"
 
-namespace ms::cli {
+namespace meshsmooth::cli {
 namespace {
 
 struct CompareArgs {
@@ -93,4 +93,4 @@ void setup(CLI::App& app) {
 RegisterCommand reg(setup);
 
 }  // namespace
-}  // namespace ms::cli
+}  // namespace meshsmooth::cli

@@ -3,7 +3,7 @@
 #include "app/cli/output_flags.h"
 #include "app/cli/progress.h"
 
-namespace ms::cli {
+namespace meshsmooth::cli {
 namespace {
 
 struct ConvertArgs {
@@ -32,4 +32,4 @@ void setup(CLI::App& app) {
 RegisterCommand reg(setup);
 
 }  // namespace
-}  // namespace ms::cli
+}  // namespace meshsmooth::cli

@@ -17,7 +17,7 @@
 #include "generate/generate.h"
 #include "generate/generate_surface.h"
 
-namespace ms::cli {
+namespace meshsmooth::cli {
 namespace {
 
 struct GenerateArgs {
@@ -233,4 +233,4 @@ void setup(CLI::App& app) {
 RegisterCommand reg(setup);
 
 }  // namespace
-}  // namespace ms::cli
+}  // namespace meshsmooth::cli

@@ -28,7 +28,7 @@
 #include "core/quality/stats.h"
 #include "core/smoother/smoother.h"
 
-namespace ms::cli {
+namespace meshsmooth::cli {
 namespace {
 
 /// The smooth subcommand's own arguments; the smoothing options come from OptionFlags.
@@ -435,4 +435,4 @@ void setup(CLI::App& app) {
 RegisterCommand reg(setup);
 
 }  // namespace
-}  // namespace ms::cli
+}  // namespace meshsmooth::cli

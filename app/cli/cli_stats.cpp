@@ -12,7 +12,7 @@
 #include "core/quality/quality.h"
 #include "core/quality/stats.h"
 
-namespace ms::cli {
+namespace meshsmooth::cli {
 namespace {
 
 struct StatsArgs {
@@ -129,4 +129,4 @@ void setup(CLI::App& app) {
 RegisterCommand reg(setup);
 
 }  // namespace
-}  // namespace ms::cli
+}  // namespace meshsmooth::cli

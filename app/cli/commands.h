@@ -6,7 +6,7 @@
 
 #include "core/io/io.h"
 
-namespace ms::cli {
+namespace meshsmooth::cli {
 
 using CommandSetup = void (*)(CLI::App& app);
 
@@ -19,4 +19,4 @@ struct RegisterCommand {
 /// Reads a mesh, printing every warning of the read to stderr as "meshsmooth: ...".
 Mesh load_mesh_verbose(const std::string& path, ReadReport* report = nullptr);
 
-}  // namespace ms::cli
+}  // namespace meshsmooth::cli

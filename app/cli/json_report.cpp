@@ -7,7 +7,7 @@
 
 #include "core/smoother/option_table.h"
 
-namespace ms::cli {
+namespace meshsmooth::cli {
 
 namespace {
 
@@ -191,4 +191,4 @@ nlohmann::json smooth_report_json(const SmoothReport& r) {
   return j;
 }
 
-}  // namespace ms::cli
+}  // namespace meshsmooth::cli

@@ -13,7 +13,7 @@
 #include "core/quality/stats.h"
 #include "core/smoother/smoother.h"
 
-namespace ms::cli {
+namespace meshsmooth::cli {
 
 /// {"nodes", "elements", "metric", "quality": {"mean", "min", "max", "invalid"},
 ///  "by_size": {"3": {"count", "mean", "min", "max", "invalid"}, ...},
@@ -49,4 +49,4 @@ struct SmoothReport {
 ///  "plane_normal" ([x, y, z], planar only), "run", "finish", "polish", "worst": [...]}.
 nlohmann::json smooth_report_json(const SmoothReport& report);
 
-}  // namespace ms::cli
+}  // namespace meshsmooth::cli

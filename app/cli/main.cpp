@@ -9,7 +9,7 @@
 #include "core/io/atomic_file.h"
 #include "core/mesh/error.h"
 
-namespace ms::cli {
+namespace meshsmooth::cli {
 
 std::vector<CommandSetup>& command_registry() {
   static std::vector<CommandSetup> registry;
@@ -51,15 +51,15 @@ void on_interrupt(int sig) {
   std::raise(sig);
 }
 
-}  // namespace ms::cli
+}  // namespace meshsmooth::cli
 
 int main(int argc, char** argv) {
-  std::signal(SIGINT, ms::cli::on_interrupt);
-  std::signal(SIGTERM, ms::cli::on_interrupt);
+  std::signal(SIGINT, meshsmooth::cli::on_interrupt);
+  std::signal(SIGTERM, meshsmooth::cli::on_interrupt);
   CLI::App app{"meshsmooth: mesh quality statistics and SSO smoothing"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "meshsmooth 0.1.0");
-  for (ms::cli::CommandSetup setup : ms::cli::command_registry()) setup(app);
+  for (meshsmooth::cli::CommandSetup setup : meshsmooth::cli::command_registry()) setup(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -69,9 +69,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "meshsmooth: " << ms::cli::parse_error_line(app, e, argc, argv) << "\n";
+    std::cerr << "meshsmooth: " << meshsmooth::cli::parse_error_line(app, e, argc, argv) << "\n";
     return 2;
-  } catch (const ms::MeshError& e) {
+  } catch (const meshsmooth::MeshError& e) {
     std::cerr << "meshsmooth: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -3,7 +3,7 @@
 #include "core/mesh/error.h"
 #include "core/smoother/option_table.h"
 
-namespace ms::cli {
+namespace meshsmooth::cli {
 
 namespace {
 
@@ -61,4 +61,4 @@ void OptionFlags::apply(SmoothOptions& o) const {
   }
 }
 
-}  // namespace ms::cli
+}  // namespace meshsmooth::cli

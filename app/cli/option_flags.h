@@ -9,7 +9,7 @@
 
 #include "core/smoother/options.h"
 
-namespace ms::cli {
+namespace meshsmooth::cli {
 
 class OptionFlags {
  public:
@@ -30,4 +30,4 @@ class OptionFlags {
   std::vector<std::unique_ptr<Given>> given_;  ///< stable addresses: CLI11 writes into them
 };
 
-}  // namespace ms::cli
+}  // namespace meshsmooth::cli

@@ -2,7 +2,7 @@
 
 #include "core/mesh/error.h"
 
-namespace ms::cli {
+namespace meshsmooth::cli {
 
 OutputFlags::OutputFlags(CLI::App* cmd) {
   auto* binary = cmd->add_flag("--binary", binary_,
@@ -41,4 +41,4 @@ void OutputFlags::apply(const ReadReport& input, WriteOptions& options) const {
     options.msh_version = input.msh_version;
 }
 
-}  // namespace ms::cli
+}  // namespace meshsmooth::cli

@@ -9,7 +9,7 @@
 
 #include "core/io/io.h"
 
-namespace ms::cli {
+namespace meshsmooth::cli {
 
 class OutputFlags {
  public:
@@ -28,4 +28,4 @@ class OutputFlags {
   std::string msh_version_;  ///< "2.2" or "4.1" (also "22", "41"); empty: the input's
 };
 
-}  // namespace ms::cli
+}  // namespace meshsmooth::cli

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <iostream>
 
-namespace ms::cli {
+namespace meshsmooth::cli {
 
 namespace {
 
@@ -109,4 +109,4 @@ void StageProgress::tick() {
   }
 }
 
-}  // namespace ms::cli
+}  // namespace meshsmooth::cli

@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-namespace ms::cli {
+namespace meshsmooth::cli {
 
 struct ProgressOptions {
   double delay_s = 1.0;     ///< print nothing until the work has run this long
@@ -83,4 +83,4 @@ class StageProgress {
   std::thread ticker_;
 };
 
-}  // namespace ms::cli
+}  // namespace meshsmooth::cli

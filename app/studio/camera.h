@@ -4,7 +4,7 @@
 #pragma once
 #include "core/mesh/geometry.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 struct Viewport {
   double width = 1, height = 1;  ///< pixels
@@ -44,4 +44,4 @@ struct Camera2D {
   }
 };
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

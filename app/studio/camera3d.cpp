@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 Vec3 Camera3D::eye() const {
   const Vec3 back{std::cos(pitch) * std::sin(yaw), std::sin(pitch),
@@ -103,4 +103,4 @@ std::array<double, 16> Camera3D::projection_matrix(Viewport vp) const {
   return {t / aspect, 0, 0, 0, 0, t, 0, 0, 0, 0, a, -1, 0, 0, b, 0};
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -8,7 +8,7 @@
 #include "app/studio/camera.h"
 #include "core/mesh/geometry.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 /// A ray from `origin` along the unit vector `dir`.
 struct Ray {
@@ -61,4 +61,4 @@ struct Camera3D {
   std::array<double, 16> projection_matrix(Viewport vp) const;
 };
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

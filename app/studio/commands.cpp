@@ -18,7 +18,7 @@
 #include "core/quality/stats.h"
 #include "core/smoother/option_table.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 namespace {
 
@@ -619,4 +619,4 @@ CommandResult apply(Document& doc, const Command& cmd) {
   return result;
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

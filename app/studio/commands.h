@@ -7,7 +7,7 @@
 
 #include "app/studio/document.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 enum class CommandKind {
   Open,        ///< text: mesh path; on error the current mesh stays
@@ -119,4 +119,4 @@ void write_pins(const Mesh& mesh, const std::string& path);
 /// Reads a pins file: node indices one a line, '#' comments. Throws MeshError naming the line.
 std::vector<size_t> read_pins(const std::string& path, size_t num_nodes);
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

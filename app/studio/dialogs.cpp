@@ -10,7 +10,7 @@
 
 #include "app/studio/shortcuts.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 namespace {
 
@@ -166,4 +166,4 @@ void draw_help(UiState& ui) {
   ImGui::End();
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -9,7 +9,7 @@
 #include "app/studio/ui_state.h"
 #include "app/studio/view_layout.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 class Dialogs {
  public:
@@ -43,4 +43,4 @@ class Dialogs {
 /// The shortcuts overlay ('?'), from the list the key handler reads.
 void draw_help(UiState& ui);
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

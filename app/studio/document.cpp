@@ -9,7 +9,7 @@
 #include "core/smoother/option_table.h"
 #include "core/surface/sso_surface.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 namespace {
 constexpr size_t kLogLines = 2000;
@@ -106,7 +106,7 @@ const char* Document::option_not_settable(std::string_view key) {
 std::string Document::set_option(std::string_view key, std::string_view value) {
   if (const char* why = option_not_settable(key)) return why;
   SmoothOptions o = smooth_;
-  if (std::string error = ms::set_option(o, key, value); !error.empty()) return error;
+  if (std::string error = meshsmooth::set_option(o, key, value); !error.empty()) return error;
   const Metric metric = o.metric;
   smooth_ = std::move(o);
   if (metric != metric_) set_metric(metric);
@@ -492,4 +492,4 @@ void Document::log(LogLine::Level level, std::string text) {
   if (log_.size() > kLogLines) log_.erase(log_.begin(), log_.begin() + long(log_.size() / 2));
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -23,7 +23,7 @@
 #include "core/quality/quality.h"
 #include "core/smoother/smoother.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 struct Command;
 
@@ -282,4 +282,4 @@ std::array<Vec2, 2> mesh_bounds(const Mesh& mesh);
 /// no nodes).
 std::pair<Vec3, double> bounding_sphere(const Mesh& mesh);
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

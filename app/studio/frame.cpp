@@ -11,7 +11,7 @@
 #include "core/quality/stats.h"
 #include "render/gl.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 namespace {
 
@@ -261,4 +261,4 @@ void FrameDrawer::print_timing(const Document& doc) const {
   summary("upload after change", upload_ms_list_);
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

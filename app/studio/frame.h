@@ -14,7 +14,7 @@
 #include "render/mesh_renderer.h"
 #include "render/progressive_redraw.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 /// The window's framebuffer: its size in pixels, and its pixels per window unit.
 struct Framebuffer {
@@ -108,4 +108,4 @@ class FrameDrawer {
   std::vector<double> frame_ms_[4], upload_frame_ms_, upload_ms_list_, pass_ms_, pass_frames_;
 };
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -5,7 +5,7 @@
 
 #include "core/surface/surface_distance.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 GeometricErrorMeter::GeometricErrorMeter(const Mesh& original, double spacing_fraction)
     : original_(original),
@@ -25,4 +25,4 @@ double GeometricErrorMeter::measure(const Mesh& current) const {
   return std::max(there.get(), back) / reference_length_;
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -9,7 +9,7 @@
 #include "core/mesh/mesh.h"
 #include "core/surface/bvh.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 class GeometricErrorMeter {
  public:
@@ -37,4 +37,4 @@ class GeometricErrorMeter {
   double reference_length_ = 0, spacing_ = 0;
 };
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 double tick_step(double lo, double hi, int target) {
   const double span = hi - lo;
@@ -63,4 +63,4 @@ QualityHistogram bin_quality(const std::vector<double>& quality, bool fit_to_dat
   return h;
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

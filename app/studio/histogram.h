@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 struct QualityHistogram {
   double lo = 0, hi = 1;  ///< the span the bins cover
@@ -29,4 +29,4 @@ double tick_step(double lo, double hi, int target);
 /// The multiples of tick_step(lo, hi, target) in [lo, hi] (within a millionth of a step).
 std::vector<double> axis_ticks(double lo, double hi, int target);
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 CycleSnapshots CycleSnapshots::for_mesh(size_t num_nodes) {
   CycleSnapshots s;
@@ -70,4 +70,4 @@ void History::trim() {
   while (undo_.size() > 1 && undo_.size() * per > kBytes) undo_.pop_front();
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

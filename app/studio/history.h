@@ -9,7 +9,7 @@
 
 #include "core/mesh/geometry.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 /// One entry of the undo history: the positions and pins at a moment, and what led there.
 struct Snapshot {
@@ -61,4 +61,4 @@ class History {
   std::deque<Snapshot> undo_, redo_;
 };
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

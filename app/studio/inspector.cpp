@@ -5,7 +5,7 @@
 
 #include "core/smoother/options.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 namespace {
 
@@ -56,4 +56,4 @@ std::string inspected_json(const Document& doc, const InspectedElement& inspecte
   return j.dump();
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -10,7 +10,7 @@
 #include "app/studio/document.h"
 #include "core/planar/sso.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 struct InspectedElement {
   size_t element = 0;
@@ -29,4 +29,4 @@ InspectedElement inspect_element(const Document& doc, size_t e);
 /// One JSON line: {"element", "nodes", "q_before", "q_after", "lambda", "k", "sigma", "metric"}.
 std::string inspected_json(const Document& doc, const InspectedElement& inspected);
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -6,7 +6,7 @@
 
 #include "core/quality/stats.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 struct JobRunner::Job {
   JobResult result;
@@ -96,4 +96,4 @@ std::optional<JobResult> JobRunner::take_finished() {
   return r;
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

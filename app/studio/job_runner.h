@@ -14,7 +14,7 @@
 #include "core/mesh/mesh.h"
 #include "core/smoother/smoother.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 /// What a finished job hands back.
 struct JobResult {
@@ -65,4 +65,4 @@ class JobRunner {
   std::unique_ptr<Job> job_;
 };
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -25,13 +25,13 @@ void usage(FILE* out) {
                "  --record FILE  write every command of the session to FILE as a script that\n"
                "                 --script replays (same state, same exported bytes)\n"
                "script commands:\n%s\n",
-               ms::studio::script_usage().c_str());
+               meshsmooth::studio::script_usage().c_str());
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  ms::studio::StudioOptions options;
+  meshsmooth::studio::StudioOptions options;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--help" || a == "-h") {
@@ -44,8 +44,8 @@ int main(int argc, char** argv) {
     } else if (a == "--record" && i + 1 < argc) {
       options.record_path = argv[++i];
       try {
-        ms::check_writable_target(options.record_path);  // a typo fails now, not at the end
-      } catch (const ms::MeshError& e) {
+        meshsmooth::check_writable_target(options.record_path);  // a typo fails now, not at the end
+      } catch (const meshsmooth::MeshError& e) {
         std::fprintf(stderr, "meshsmooth-studio: --record: %s\n", e.what());
         return 2;
       }
@@ -70,8 +70,8 @@ int main(int argc, char** argv) {
   }
   if (!options.script_path.empty()) {
     try {
-      options.script = ms::studio::read_script(options.script_path);
-    } catch (const ms::MeshError& e) {
+      options.script = meshsmooth::studio::read_script(options.script_path);
+    } catch (const meshsmooth::MeshError& e) {
       std::fprintf(stderr, "meshsmooth-studio: %s\n", e.what());
       return 2;
     }
@@ -84,5 +84,5 @@ int main(int argc, char** argv) {
                  "xvfb-run, or use the command-line tool: meshsmooth --help\n");
     return 1;
   }
-  return ms::studio::run_studio(options);
+  return meshsmooth::studio::run_studio(options);
 }

@@ -9,7 +9,7 @@
 #include "app/studio/ui_state.h"
 #include "core/io/io.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 namespace {
 
@@ -266,4 +266,4 @@ void draw_panels(const Document& doc, UiState& ui, std::vector<Command>& out) {
   if (doc.has_mesh()) inspector_panel(doc, ui, out);
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

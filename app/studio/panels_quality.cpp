@@ -12,7 +12,7 @@
 #include "app/studio/ui_state.h"
 #include "core/smoother/option_table.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 namespace {
 
@@ -615,4 +615,4 @@ void inspector_panel(const Document& doc, UiState&, std::vector<Command>& out) {
   ImGui::End();
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

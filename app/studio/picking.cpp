@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 std::optional<size_t> nearest_node(const Mesh& mesh, Vec2 p, double radius) {
   std::optional<size_t> best;
@@ -173,4 +173,4 @@ std::vector<size_t> visible_nodes_in_box(const Mesh& mesh, const Camera3D& camer
   return out;
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

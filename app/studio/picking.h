@@ -9,7 +9,7 @@
 #include "app/studio/camera3d.h"
 #include "core/mesh/mesh.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 /// The node closest to `p` (xy) within `radius`, if any.
 std::optional<size_t> nearest_node(const Mesh& mesh, Vec2 p, double radius);
@@ -48,4 +48,4 @@ std::vector<size_t> visible_nodes_in_box(const Mesh& mesh, const Camera3D& camer
 /// Even-odd point-in-polygon test.
 bool polygon_contains(const Vec2* poly, int n, Vec2 p);
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

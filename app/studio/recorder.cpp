@@ -5,7 +5,7 @@
 #include "app/studio/script.h"
 #include "core/io/atomic_file.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 SessionRecorder::SessionRecorder(std::string path) : path_(std::move(path)) {
   write();
@@ -64,4 +64,4 @@ void SessionRecorder::write() const {
   });
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -11,7 +11,7 @@
 
 #include "app/studio/commands.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 class SessionRecorder {
  public:
@@ -40,4 +40,4 @@ class SessionRecorder {
   long pending_steps_ = 0;  ///< cycles of the last line when it is a step
 };
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

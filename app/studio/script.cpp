@@ -10,7 +10,7 @@
 #include "core/mesh/error.h"
 #include "core/smoother/option_table.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 namespace {
 
@@ -364,4 +364,4 @@ std::vector<ScriptLine> read_script(const std::string& path) {
   return out;
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -6,7 +6,7 @@
 
 #include "app/studio/commands.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 /// One line of a script as a Command; std::nullopt for blank lines and '#' comments. Throws
 /// std::invalid_argument with a message (without the line number) for an unknown command or bad
@@ -50,4 +50,4 @@ std::vector<ScriptLine> read_script(const std::string& path);
 /// lines, for --help and the docs.
 const std::string& script_usage();
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 bool ScriptRunner::step(Document& doc, Dialogs& dialogs) {
   if (doc.pending_screenshot) return true;  // until the frame with the complete picture
@@ -89,4 +89,4 @@ bool ScriptRunner::run_command(Document& doc, Dialogs& dialogs, const ScriptLine
   return true;
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

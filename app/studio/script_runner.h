@@ -11,7 +11,7 @@
 #include "app/studio/dialogs.h"
 #include "app/studio/script.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 class ScriptRunner {
  public:
@@ -46,4 +46,4 @@ class ScriptRunner {
   int exit_code_ = 0;
 };
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -9,7 +9,7 @@
 #include "core/io/atomic_file.h"
 #include "core/mesh/error.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 std::string settings_path() {
   const char* xdg = std::getenv("XDG_CONFIG_HOME");
@@ -75,4 +75,4 @@ void add_recent(std::vector<std::string>& recent, const std::string& path) {
   if (recent.size() > kMaxRecent) recent.resize(kMaxRecent);
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

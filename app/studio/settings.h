@@ -7,7 +7,7 @@
 
 #include "app/studio/document.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 struct Settings {
   render::ColorMapId colormap = render::ColorMapId::Viridis;
@@ -34,4 +34,4 @@ bool save_settings(const Settings& settings, const std::string& path, std::strin
 /// Moves `path` to the front of the recent list (no duplicates, at most kMaxRecent).
 void add_recent(std::vector<std::string>& recent, const std::string& path);
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

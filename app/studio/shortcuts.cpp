@@ -4,7 +4,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 namespace {
 Command make(CommandKind k) {
@@ -52,4 +52,4 @@ const std::vector<Shortcut>& shortcuts() {
   return list;
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -4,7 +4,7 @@
 
 #include "app/studio/commands.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 struct Shortcut {
   int key;           ///< GLFW key code
@@ -16,4 +16,4 @@ struct Shortcut {
 
 const std::vector<Shortcut>& shortcuts();
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -25,7 +25,7 @@
 #include "render/gl.h"
 #include "render/mesh_renderer.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 namespace {
 
@@ -323,4 +323,4 @@ int run_studio(const StudioOptions& options) {
   return code;
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -8,7 +8,7 @@
 
 #include "app/studio/script.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 struct StudioOptions {
   std::string mesh_path;
@@ -24,4 +24,4 @@ struct StudioOptions {
 /// opened, 2 when a script command fails.
 int run_studio(const StudioOptions& options);
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

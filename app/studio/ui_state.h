@@ -9,7 +9,7 @@
 #include "app/studio/histogram.h"
 #include "core/quality/stats.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 struct UiState {
   char open_path[1024] = "";
@@ -49,4 +49,4 @@ void draw_panels(const Document& doc, UiState& ui, std::vector<Command>& out);
 /// A colour bar of the document's colour map and range, `width` x `height` pixels, at the cursor.
 void draw_color_bar(const Document& doc, float width, float height);
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -11,7 +11,7 @@
 
 #include "app/studio/document.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 /// One view's rectangle in window coordinates (pixels, y down).
 struct Region {
@@ -43,4 +43,4 @@ inline std::optional<size_t> view_at(const std::vector<Region>& views, ImVec2 p)
   return std::nullopt;
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -10,7 +10,7 @@
 #include "app/studio/camera3d.h"
 #include "render/colormap.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 /// Which nodes the viewport draws as points.
 enum class NodeDisplay { None, Marked, All };  ///< Marked: pinned and selected nodes only
@@ -48,4 +48,4 @@ struct ViewState {
   std::optional<size_t> inspected;
 };
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

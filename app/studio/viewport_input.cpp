@@ -11,7 +11,7 @@
 #include "app/studio/picking.h"
 #include "app/studio/shortcuts.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 namespace {
 
@@ -250,4 +250,4 @@ void ViewportInput::draw_overlays(const Document& doc, const std::vector<Region>
   }
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -15,7 +15,7 @@
 #include "app/studio/ui_state.h"
 #include "app/studio/view_layout.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 /// The shortcuts pressed this frame (shortcuts.h), unless a text field has the keyboard; '?'
 /// toggles the help.
@@ -67,4 +67,4 @@ class ViewportInput {
   std::optional<std::array<uint64_t, 6>> hover_explained_;  ///< element and revisions of it
 };
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -14,7 +14,7 @@
 #include "core/detail/min_tree.h"
 #include "core/quality/quality.h"
 
-namespace ms {
+namespace meshsmooth {
 
 double getme_default_theta(int n) {
   // The base angles of [34] for the generalised transformation: pi/4 for triangles, pi/6 for
@@ -488,4 +488,4 @@ GetmeSmoothResult getme_smooth(Mesh& mesh, const GetmeOptions& options) {
   return r;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

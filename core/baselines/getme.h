@@ -13,7 +13,7 @@
 #include "core/mesh/geometry.h"
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// Parameters of the generalised GETMe polygon transformation.
 struct GetmeTransformParams {
@@ -135,4 +135,4 @@ struct GetmeSmoothResult {
 /// lift the worst elements.
 GetmeSmoothResult getme_smooth(Mesh& mesh, const GetmeOptions& options = {});
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace ms {
+namespace meshsmooth {
 
 NodeNeighbours build_node_neighbours(const Mesh& mesh) {
   const size_t nn = mesh.num_nodes();
@@ -124,4 +124,4 @@ LaplaceCycleReport smart_laplace_cycle(Mesh& mesh, const NodeNeighbours& nb,
   return report;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

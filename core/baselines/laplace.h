@@ -15,7 +15,7 @@
 #include "core/mesh/mesh.h"
 #include "core/quality/quality.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// Node-to-node adjacency over element edges, as CSR: the neighbours of node i are
 /// nodes[offsets[i] .. offsets[i+1]), sorted ascending, each once. Two nodes are neighbours when
@@ -66,4 +66,4 @@ struct SmartLaplaceOptions {
 LaplaceCycleReport smart_laplace_cycle(Mesh& mesh, const NodeNeighbours& neighbours,
                                        const SmartLaplaceOptions& options = {});
 
-}  // namespace ms
+}  // namespace meshsmooth

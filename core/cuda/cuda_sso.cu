@@ -14,7 +14,7 @@
 #include "core/cuda/cuda_sso.h"
 #include "core/mesh/error.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 constexpr int kBlock = 256;
@@ -631,4 +631,4 @@ void CudaSsoBackend::quality(Metric metric, double* mean, double* min, size_t* i
   *invalid = impl_->count_invalid();
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

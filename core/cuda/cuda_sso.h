@@ -25,7 +25,7 @@
 #include "core/mesh/mesh.h"
 #include "core/smoother/cycle_backend.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// Whether a CUDA device can be used: `available` false with the reason in `message` (no
 /// device, no driver); otherwise the device's name in `message`.
@@ -70,4 +70,4 @@ class CudaSsoBackend final : public CycleBackend {
   double device_ms_ = 0;
 };
 
-}  // namespace ms
+}  // namespace meshsmooth

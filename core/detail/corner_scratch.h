@@ -6,7 +6,7 @@
 #include "core/mesh/geometry.h"
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct CornerScratch {
   CornerScratch() {}  // leaves the union's array unconstructed: no per-element fill
@@ -17,4 +17,4 @@ struct CornerScratch {
   };
 };
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -6,7 +6,7 @@
 #include <sys/mman.h>
 #endif
 
-namespace ms {
+namespace meshsmooth {
 
 void advise_huge_pages(const void* data, size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
@@ -20,4 +20,4 @@ void advise_huge_pages(const void* data, size_t bytes) {
 #endif
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

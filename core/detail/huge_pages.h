@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace ms {
+namespace meshsmooth {
 
 /// Asks the kernel to back the whole 2 MiB pages inside [data, data + bytes) with huge pages.
 /// Advice only: a no-op where unsupported, for ranges under 2 MiB, and when it fails. Call it
@@ -22,4 +22,4 @@ void reserve_on_huge_pages(std::vector<T>& v, size_t n) {
   advise_huge_pages(v.data(), n * sizeof(T));
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

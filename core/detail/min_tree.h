@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace ms::detail {
+namespace meshsmooth::detail {
 
 /// The minimum of an array under point updates: a complete binary tree of minima over the leaves
 /// (O(log E) per update, 16 bytes per element; an ordered set of (quality, element) cost 48 and
@@ -30,4 +30,4 @@ class MinTree {
   std::vector<double> tree_;
 };
 
-}  // namespace ms::detail
+}  // namespace meshsmooth::detail

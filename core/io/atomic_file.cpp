@@ -12,7 +12,7 @@
 
 #include "core/mesh/error.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -121,4 +121,4 @@ void check_writable_target(const std::string& path) {
     throw file_error(path, 0, "cannot write in folder '" + folder + "': " + std::strerror(errno));
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

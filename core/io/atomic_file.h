@@ -4,7 +4,7 @@
 #include <ostream>
 #include <string>
 
-namespace ms {
+namespace meshsmooth {
 
 /// Calls `write` on a stream to a temporary file next to `path`, flushes and closes it, then
 /// renames it over `path`. On any failure (exception from `write`, I/O error) the temporary file is
@@ -24,4 +24,4 @@ void remove_pending_temporary();
 /// folder. Run before any long work, so a typo in an output name fails at once, not after it.
 void check_writable_target(const std::string& path);
 
-}  // namespace ms
+}  // namespace meshsmooth

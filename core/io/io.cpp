@@ -14,7 +14,7 @@
 #include "core/io/detail/formats.h"
 #include "core/mesh/error.h"
 
-namespace ms {
+namespace meshsmooth {
 
 std::string file_extension(const std::string& path) {
   size_t slash = path.find_last_of('/');
@@ -179,4 +179,4 @@ void check_output_path(const std::string& path) {
   if (!find_format(ext)) throw file_error(path, 0, unknown_format_message(ext) + " for writing");
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -5,7 +5,7 @@
 
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct ReadReport {
   std::string format;           ///< "obj", "off", "ply", "msh", "vtk", "vtu", "stl"
@@ -63,4 +63,4 @@ bool has_binary_encoding(const std::string& ext);
 /// Extensions read_mesh()/write_mesh() accept.
 const std::vector<std::string>& supported_extensions();
 
-}  // namespace ms
+}  // namespace meshsmooth

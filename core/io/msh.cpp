@@ -23,7 +23,7 @@
 #include "core/io/detail/text_scanner.h"
 #include "core/io/detail/text_writer.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 // Node tag -> node index. Dense table when tags are compact (the common case), else sorted pairs.
@@ -1113,4 +1113,4 @@ void write_msh(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
   }
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

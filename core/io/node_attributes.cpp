@@ -5,7 +5,7 @@
 
 #include "core/io/detail/formats.h"
 
-namespace ms {
+namespace meshsmooth {
 
 void refresh_moved_normals(Mesh& mesh, const std::vector<Vec3>& loaded_points) {
   if (mesh.node_normals.empty()) return;
@@ -39,4 +39,4 @@ void check_attribute_sizes(const Mesh& mesh) {
   check(mesh.elem_entity.size(), 1, mesh.num_elements(), "elem_entity");
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -7,7 +7,7 @@
 
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// For a mesh with node_normals (topology built) whose nodes may have moved from `loaded_points`:
 /// every node whose position is bit for bit the loaded one keeps its normal from the file (it may
@@ -17,4 +17,4 @@ namespace ms {
 /// element or a zero mean keeps its file normal. No-op without normals. Cost O(corners).
 void refresh_moved_normals(Mesh& mesh, const std::vector<Vec3>& loaded_points);
 
-}  // namespace ms
+}  // namespace meshsmooth

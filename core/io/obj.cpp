@@ -35,7 +35,7 @@
 #include <omp.h>
 #endif
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -416,4 +416,4 @@ void write_obj(const Mesh& mesh, std::ostream& out, const WriteOptions&) {
   }
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

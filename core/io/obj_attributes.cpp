@@ -10,7 +10,7 @@
 #include "core/io/detail/formats.h"
 #include "core/io/detail/text_scanner.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -124,4 +124,4 @@ void read_obj_attributes(std::string_view body, const std::string& name, Mesh& m
   normal.finish(mesh.node_normals, name, report);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

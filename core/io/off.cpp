@@ -13,7 +13,7 @@
 #include "core/io/detail/text_scanner.h"
 #include "core/io/detail/text_writer.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -233,4 +233,4 @@ void write_off(const Mesh& mesh, std::ostream& out, const WriteOptions&) {
   }
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -13,7 +13,7 @@
 #include "core/io/detail/text_scanner.h"
 #include "core/io/detail/text_writer.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -575,4 +575,4 @@ void write_ply(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
   flush(true);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

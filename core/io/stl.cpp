@@ -23,7 +23,7 @@
 #include "core/io/detail/text_scanner.h"
 #include "core/io/detail/text_writer.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -353,4 +353,4 @@ void write_stl(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
   out.write(buf.data(), std::streamsize(buf.size()));
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

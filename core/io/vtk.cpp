@@ -15,7 +15,7 @@
 #include "core/io/detail/text_scanner.h"
 #include "core/io/detail/text_writer.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -375,4 +375,4 @@ void write_vtk(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
   if (!mesh.node_colors.empty()) colours("colors", mesh.node_colors);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -27,7 +27,7 @@
 #include "core/io/detail/text_writer.h"
 #include "core/io/detail/xml_scanner.h"
 
-namespace ms {
+namespace meshsmooth {
 
 bool vtu_reads_compressed() {
 #ifdef MESHSMOOTH_HAVE_ZLIB
@@ -768,4 +768,4 @@ void write_vtu(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
   w << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

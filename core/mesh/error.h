@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace ms {
+namespace meshsmooth {
 
 class MeshError : public std::runtime_error {
  public:
@@ -17,4 +17,4 @@ inline MeshError file_error(const std::string& file, long long line, const std::
   return MeshError(file + ": " + what);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -29,4 +29,4 @@ Vec3 normalized_rescaled(Vec3 a) {
   return n > 0 ? (1.0 / n) * b : Vec3{};
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -3,7 +3,7 @@
 #pragma once
 #include <cmath>
 
-namespace ms {
+namespace meshsmooth {
 
 struct Vec2 {
   double x = 0, y = 0;
@@ -106,4 +106,4 @@ inline Vec2 xy(Vec3 a) {
 
 constexpr double kPi = 3.14159265358979323846;
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -1,6 +1,6 @@
 #include "core/mesh/material_interface.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -34,4 +34,4 @@ std::vector<uint8_t> material_interface_nodes(const Mesh& mesh) {
   return on_interface;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

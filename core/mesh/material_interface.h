@@ -8,11 +8,11 @@
 
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// One flag per node: 1 for both nodes of every edge shared by two elements whose physical tags
 /// differ. All zero when the mesh has no physical tags. Needs the topology (build_topology());
 /// cost O(corners x elements around a node).
 std::vector<uint8_t> material_interface_nodes(const Mesh& mesh);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -6,7 +6,7 @@
 #include "core/detail/huge_pages.h"
 #include "core/mesh/error.h"
 
-namespace ms {
+namespace meshsmooth {
 
 void Mesh::add_element(const uint32_t* nodes, int n) {
   elem_nodes.insert(elem_nodes.end(), nodes, nodes + n);
@@ -416,4 +416,4 @@ ValidationReport validate_mesh(Mesh& mesh, const std::string& source) {
   return report;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -10,7 +10,7 @@
 #include "core/mesh/msh_groups.h"
 #include "core/mesh/plane_fit.h"
 
-namespace ms {
+namespace meshsmooth {
 
 constexpr int kMinElementSize = 3;
 constexpr int kMaxElementSize = 64;
@@ -115,4 +115,4 @@ Vec3 newell_normal(const Mesh& mesh, size_t e);
 /// Mean edge length over all elements (each element's edges counted in that element).
 double mean_edge_length(const Mesh& mesh);
 
-}  // namespace ms
+}  // namespace meshsmooth

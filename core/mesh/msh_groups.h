@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace ms {
+namespace meshsmooth {
 
 /// One $PhysicalNames entry.
 struct MshPhysicalName {
@@ -39,4 +39,4 @@ struct MshGroups {
   size_t num_other() const { return other_types.size(); }
 };
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -1,6 +1,6 @@
 #include "core/mesh/node_colouring.h"
 
-namespace ms {
+namespace meshsmooth {
 
 NodeColouring colour_nodes(const Mesh& mesh, const std::vector<uint8_t>& active) {
   const size_t nn = mesh.num_nodes();
@@ -37,4 +37,4 @@ NodeColouring colour_nodes(const Mesh& mesh, const std::vector<uint8_t>& active)
   return out;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -8,7 +8,7 @@
 
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// The nodes of each class in ascending order, classes one after another (CSR).
 struct NodeColouring {
@@ -22,4 +22,4 @@ struct NodeColouring {
 /// classes). Deterministic. Cost O(sum over nodes of their elements' corners).
 NodeColouring colour_nodes(const Mesh& mesh, const std::vector<uint8_t>& active);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -6,7 +6,7 @@
 
 #include "core/mesh/error.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -101,4 +101,4 @@ std::vector<uint32_t> physical_group_edges(const Mesh& mesh, const std::string& 
   return edges;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -8,7 +8,7 @@
 
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// Every node of the elements (smoothed or not) in the physical group `group`: a name from
 /// mesh.msh.physical_names (its dimension then counts), else a decimal tag (any dimension). An
@@ -23,4 +23,4 @@ std::vector<uint32_t> physical_group_nodes(const Mesh& mesh, const std::string& 
 /// is no such group or it has no line element (a physical surface or point does not slide).
 std::vector<uint32_t> physical_group_edges(const Mesh& mesh, const std::string& group);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -93,4 +93,4 @@ MeshPlane frame_of_plane(Vec3 origin, Vec3 normal) {
   return f;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

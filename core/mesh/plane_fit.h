@@ -8,7 +8,7 @@
 
 #include "core/mesh/geometry.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// An orthonormal frame of a plane: `origin` on it, `u` and `v` along it, `normal` = u x v.
 struct MeshPlane {
@@ -59,4 +59,4 @@ PlaneFit fit_plane(const std::vector<Vec3>& points, const PlaneFitOptions& optio
 /// axis plane gets world axes), v = normal x u.
 MeshPlane frame_of_plane(Vec3 origin, Vec3 normal);
 
-}  // namespace ms
+}  // namespace meshsmooth

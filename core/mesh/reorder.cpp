@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 constexpr int kCurveBits = 20;  // 2^20 cells per axis of the bounding box
@@ -129,4 +129,4 @@ void restore_positions(const Mesh& renumbered, const Reordering& order, Mesh& us
     user.points[order.node_user[k]] = renumbered.points[k];
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

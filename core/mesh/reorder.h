@@ -13,7 +13,7 @@
 
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct Reordering {
   std::vector<uint32_t> node_user;  ///< node_user[k]: the user's index of renumbered node k
@@ -46,4 +46,4 @@ std::vector<T> elements_to_user(const std::vector<T>& renumbered, const Reorderi
   return user;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

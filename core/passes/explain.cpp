@@ -6,7 +6,7 @@
 #include "core/passes/node_search.h"
 #include "core/passes/surface_node_search.h"
 
-namespace ms {
+namespace meshsmooth {
 
 const char* verdict_name(WorstVerdict v) {
   switch (v) {
@@ -195,4 +195,4 @@ std::vector<WorstElement> explain_worst_elements(const Mesh& mesh,
   return explain_worst_elements(mesh, freedom, metric, k);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

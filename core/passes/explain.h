@@ -14,7 +14,7 @@
 #include "core/mesh/mesh.h"
 #include "core/quality/quality.h"
 
-namespace ms {
+namespace meshsmooth {
 
 enum class WorstVerdict {
   AllNodesFixed,   ///< no node of the element can move: no smoothing can change it
@@ -83,4 +83,4 @@ std::vector<WorstElement> explain_worst_elements(const Mesh& mesh,
                                                  const std::vector<uint8_t>& movable, Metric metric,
                                                  size_t k);
 
-}  // namespace ms
+}  // namespace meshsmooth

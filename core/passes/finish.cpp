@@ -9,7 +9,7 @@
 #include "core/planar/sso.h"
 #include "core/quality/stats.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -450,4 +450,4 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
   return FinishPass(mesh, movable, slide, metric, stretch, options).run();
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

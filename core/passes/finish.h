@@ -14,7 +14,7 @@
 #include "core/planar/boundary.h"
 #include "core/quality/quality.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct FinishOptions {
   /// Blend factors rho in x <- (1 - rho) x + rho x'' tried for each SSO move, largest first: a
@@ -85,4 +85,4 @@ FinishReport finish_worst_elements(Mesh& mesh, const std::vector<uint8_t>& movab
                                    const BoundarySlide* slide, Metric metric, double stretch,
                                    const FinishOptions& options = {});
 
-}  // namespace ms
+}  // namespace meshsmooth

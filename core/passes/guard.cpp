@@ -5,7 +5,7 @@
 #include "core/mesh/geometry.h"
 #include "core/planar/sso.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -138,4 +138,4 @@ template GuardReport pull_back_rejected<Vec3>(const Mesh&, const std::vector<uin
                                               std::vector<uint8_t>&, size_t, int,
                                               GuardedCycle<Vec3>&, GuardBuffers&);
 
-}  // namespace ms
+}  // namespace meshsmooth

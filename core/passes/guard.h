@@ -13,7 +13,7 @@
 
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// What the guard did to a cycle's proposal.
 struct GuardReport {
@@ -70,4 +70,4 @@ GuardReport pull_back_rejected(const Mesh& mesh, const std::vector<uint8_t>& mov
                                size_t rejected, int partial_rounds, GuardedCycle<Point>& cycle,
                                GuardBuffers& buffers);
 
-}  // namespace ms
+}  // namespace meshsmooth

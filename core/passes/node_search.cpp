@@ -5,7 +5,7 @@
 
 #include "core/detail/corner_scratch.h"
 
-namespace ms {
+namespace meshsmooth {
 
 double element_quality_with(const Mesh& mesh, size_t e, uint32_t node, Vec2 at, Metric metric) {
   const uint32_t* v = mesh.element(e);
@@ -119,4 +119,4 @@ NodeSearchResult best_position_for_node(const Mesh& mesh, uint32_t node, Metric 
   return r;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -8,7 +8,7 @@
 #include "core/mesh/mesh.h"
 #include "core/quality/quality.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// Quality of element e with node `node` placed at `at` (the mesh's other nodes as they are).
 double element_quality_with(const Mesh& mesh, size_t e, uint32_t node, Vec2 at, Metric metric);
@@ -47,4 +47,4 @@ bool leximin_better(const std::vector<double>& a, const std::vector<double>& b, 
 NodeSearchResult best_position_for_node(const Mesh& mesh, uint32_t node, Metric metric,
                                         const NodeSearchOptions& options = {});
 
-}  // namespace ms
+}  // namespace meshsmooth

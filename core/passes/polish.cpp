@@ -14,7 +14,7 @@
 #include "core/planar/sso.h"
 #include "core/quality/stats.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -266,4 +266,4 @@ PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable,
   return r;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -16,7 +16,7 @@
 #include "core/planar/boundary.h"
 #include "core/quality/quality.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct PolishOptions {
   int max_sweeps = 60;  ///< sweeps over all free nodes at most
@@ -42,4 +42,4 @@ PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable,
                          const BoundarySlide* slide, Metric metric, double stretch,
                          const PolishOptions& options = {});
 
-}  // namespace ms
+}  // namespace meshsmooth

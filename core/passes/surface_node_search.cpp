@@ -5,7 +5,7 @@
 
 #include "core/detail/corner_scratch.h"
 
-namespace ms {
+namespace meshsmooth {
 
 double surface_element_quality_with(const Mesh& mesh, size_t e, uint32_t node, Vec3 at,
                                     Metric metric) {
@@ -108,4 +108,4 @@ SurfaceNodeSearchResult best_surface_position_for_node(
   return r;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

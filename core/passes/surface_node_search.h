@@ -11,7 +11,7 @@
 #include "core/mesh/mesh.h"
 #include "core/quality/quality.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// Quality of surface element e (element_quality: in its own plane, seen from its loaded normal,
 /// so a flipped element scores <= 0) with node `node` placed at `at`.
@@ -43,4 +43,4 @@ SurfaceNodeSearchResult best_surface_position_for_node(
     const Mesh& mesh, uint32_t node, Metric metric,
     const std::function<Vec3(uint32_t, Vec3)>& place, const SurfaceNodeSearchOptions& options = {});
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -6,7 +6,7 @@
 
 #include "core/mesh/error.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 Vec2 closest_on_segment(Vec2 p, Vec2 a, Vec2 b) {
@@ -94,4 +94,4 @@ Vec2 BoundarySlide::project(size_t node, Vec2 p) const {
   return dot(p - a, p - a) <= dot(p - b, p - b) ? a : b;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -9,7 +9,7 @@
 #include "core/mesh/geometry.h"
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// Which boundary nodes slide, and along which two original segments. Built once from the mesh as
 /// loaded; the projection always uses those original positions, so after any number of cycles a
@@ -47,4 +47,4 @@ class BoundarySlide {
 /// Distance from `p` to the segment [a, b].
 double distance_to_segment(Vec2 p, Vec2 a, Vec2 b);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -7,7 +7,7 @@
 #include "core/planar/detail/sso_element_pass.h"
 #include "core/quality/stats.h"
 
-namespace ms {
+namespace meshsmooth {
 
 Vec2 vertex_centroid(const Vec2* p, int n) {
   Vec2 c{};
@@ -190,4 +190,4 @@ bool operator==(const SsoCycleParams& a, const SsoCycleParams& b) {
          a.weights == b.weights && a.eta == b.eta && a.gain_floor == b.gain_floor;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -11,7 +11,7 @@
 #include "core/mesh/mesh.h"
 #include "core/quality/quality.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// The scalars of one SSO, for reports and the inspector.
 struct SsoFactors {
@@ -136,4 +136,4 @@ void sso_cycle_positions(const Mesh& mesh, const std::vector<uint32_t>& slots,
                          const SsoCycleParams& params, const std::vector<uint8_t>& movable,
                          SsoCycleBuffers& buffers, std::vector<Vec2>& out);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -8,7 +8,7 @@
 
 #include "core/detail/corner_scratch.h"
 
-namespace ms {
+namespace meshsmooth {
 
 const char* metric_name(Metric m) {
   switch (m) {
@@ -226,4 +226,4 @@ double element_quality(const Mesh& mesh, size_t e, Metric metric) {
   return polygon_quality(metric, local, n);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

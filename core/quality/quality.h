@@ -11,7 +11,7 @@
 #include "core/mesh/geometry.h"
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 enum class Metric {
   Auto,            ///< radius ratio for triangles, mean ratio for every other element
@@ -64,4 +64,4 @@ double radius_ratio_3d(Vec3 a, Vec3 b, Vec3 c, Vec3 ref_normal);
 /// when the polygon's normal points against `ref_normal`.
 bool project_to_own_plane(const Vec3* p, int n, Vec3 ref_normal, Vec2* out, double* sign);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace ms {
+namespace meshsmooth {
 
 std::vector<double> element_qualities(const Mesh& mesh, Metric metric) {
   const long long ne = static_cast<long long>(mesh.num_elements());
@@ -133,4 +133,4 @@ void mean_and_min(const std::vector<double>& quality, double* mean, double* min)
   combine_quality_chunks(chunks, n, mean, min);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -13,7 +13,7 @@
 #include "core/mesh/mesh.h"
 #include "core/quality/quality.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct StatsOptions {
   int bins = 20;  ///< histogram bins of equal width over [0, 1]; at least 1
@@ -77,4 +77,4 @@ void mean_and_min(const std::vector<double>& quality, double* mean, double* min)
 QualityStats compute_quality_stats(const Mesh& mesh, Metric metric,
                                    const StatsOptions& options = {});
 
-}  // namespace ms
+}  // namespace meshsmooth

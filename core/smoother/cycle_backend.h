@@ -18,7 +18,7 @@
 #include "core/planar/sso.h"
 #include "core/smoother/smoother.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// What a backend cycle does: eq. 3-7's parameters (`cycle.metric` is also the metric of the
 /// report's quality figures) and the guard.
@@ -76,4 +76,4 @@ CudaProbe probe_cuda();
 /// *why_not says why in one line ("no CUDA device: ...").
 std::unique_ptr<CycleBackend> make_cuda_backend(std::string* why_not);
 
-}  // namespace ms
+}  // namespace meshsmooth

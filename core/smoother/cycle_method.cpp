@@ -4,7 +4,7 @@
 #include "core/quality/stats.h"
 #include "core/smoother/smoother.h"
 
-namespace ms {
+namespace meshsmooth {
 
 FinishReport CycleMethod::finish(SmootherState&) {
   FinishReport f;
@@ -55,4 +55,4 @@ void measure_positions(const Mesh& mesh, Metric metric, CycleReport& r,
   mean_and_min(quality, &r.mean_quality, &r.min_quality);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -16,7 +16,7 @@
 #include "core/smoother/options.h"
 #include "core/surface/tolerance.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct CycleReport;
 class SurfaceSso;
@@ -89,4 +89,4 @@ std::unique_ptr<CycleMethod> make_getme();
 void measure_positions(const Mesh& mesh, Metric metric, CycleReport& r,
                        std::vector<double>& quality);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -355,4 +355,4 @@ bool constraints_change(const SmoothOptions& from, const SmoothOptions& to) {
   return false;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

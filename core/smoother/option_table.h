@@ -19,7 +19,7 @@
 
 #include "core/smoother/options.h"
 
-namespace ms {
+namespace meshsmooth {
 
 enum class OptionType {
   Flag,      ///< on / off; the CLI has --KEY and --no-KEY
@@ -67,4 +67,4 @@ std::string validate(const SmoothOptions& o);
 /// Whether going from `from` to `to` changes a row that rebuilds the constraints.
 bool constraints_change(const SmoothOptions& from, const SmoothOptions& to);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace ms {
+namespace meshsmooth {
 
 const char* method_name(SmoothMethod m) {
   switch (m) {
@@ -95,4 +95,4 @@ SsoCycleParams sso_cycle_params(const SmoothOptions& effective) {
   return p;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

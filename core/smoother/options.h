@@ -12,7 +12,7 @@
 #include "core/planar/sso.h"
 #include "core/quality/quality.h"
 
-namespace ms {
+namespace meshsmooth {
 
 enum class SmoothMethod { Sso, Getme, SmartLaplace, Laplace };
 enum class SsoVariant {
@@ -151,4 +151,4 @@ SmoothOptions effective_options(const SmoothOptions& options);
 /// metric, stretch, eq. 7 weights.
 SsoCycleParams sso_cycle_params(const SmoothOptions& effective);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -14,7 +14,7 @@
 #include "core/smoother/detail/smoother_device.h"
 #include "core/surface/sso_surface.h"
 
-namespace ms {
+namespace meshsmooth {
 
 // ---- mesh-wide measures -------------------------------------------------------------------------
 
@@ -404,7 +404,7 @@ std::vector<WorstElement> Smoother::explain_worst(size_t k) const {
 
 WorstElement Smoother::explain_element(uint32_t element) const {
   sync_host();
-  return ms::explain_element(mesh_, node_freedoms(), options_.metric, element, placement());
+  return meshsmooth::explain_element(mesh_, node_freedoms(), options_.metric, element, placement());
 }
 
 std::vector<NodeFreedom> Smoother::node_freedoms() const {
@@ -522,4 +522,4 @@ void Smoother::restore_best(BestState& best) {
   device_->restore_checkpoint();
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

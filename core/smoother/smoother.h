@@ -23,7 +23,7 @@
 #include "core/smoother/options.h"
 #include "core/surface/tolerance.h"
 
-namespace ms {
+namespace meshsmooth {
 
 class CycleBackend;
 class CycleMethod;
@@ -234,4 +234,4 @@ size_t count_invalid_elements(const Mesh& mesh);
 /// Mean and minimum of element_quality over the mesh.
 void mean_min_quality(const Mesh& mesh, Metric metric, double* mean, double* min);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace ms {
+namespace meshsmooth {
 
 Vec3 closest_point_on_triangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
   // Barycentric tests of Ericson 5.1.5: which Voronoi region of the triangle holds p.
@@ -258,4 +258,4 @@ bool TriangleBvh::search(Vec3 p, double best_d2, ClosestPoint* out) const {
   return true;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

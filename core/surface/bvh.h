@@ -18,7 +18,7 @@
 #include "core/mesh/geometry.h"
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// Closest point to p on the triangle (a, b, c), exact in the sense of the Voronoi regions of the
 /// triangle's vertices, edges and face (Ericson, Real-Time Collision Detection, 5.1.5). A
@@ -147,4 +147,4 @@ void TriangleBvh::for_each_within(Vec3 p, double radius, Visit visit) const {
   }
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -7,7 +7,7 @@
 #include "core/mesh/error.h"
 #include "core/quality/quality.h"
 
-namespace ms {
+namespace meshsmooth {
 
 Vec3 closest_point_on_segment(Vec3 p, Vec3 a, Vec3 b) {
   const Vec3 ab = b - a;
@@ -292,4 +292,4 @@ Vec3 FeatureLines::project(size_t node, Vec3 p) const {
   return dot(a - p, a - p) <= dot(b - p, b - p) ? a : b;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

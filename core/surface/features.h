@@ -11,7 +11,7 @@
 #include "core/mesh/geometry.h"
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct FeatureOptions {
   /// An interior edge is a feature above this dihedral angle (degrees, 45: above a smooth
@@ -75,4 +75,4 @@ class FeatureLines {
 /// Closest point to p on the segment [a, b].
 Vec3 closest_point_on_segment(Vec3 p, Vec3 a, Vec3 b);
 
-}  // namespace ms
+}  // namespace meshsmooth

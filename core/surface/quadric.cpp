@@ -1,6 +1,6 @@
 #include "core/surface/quadric.h"
 
-namespace ms {
+namespace meshsmooth {
 
 Quadric Quadric::plane(Vec3 n, Vec3 point, Vec3 origin) {
   const double d = -dot(n, point - origin);
@@ -67,4 +67,4 @@ std::vector<Quadric> node_quadrics(const Mesh& mesh) {
   return q;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -8,7 +8,7 @@
 #include "core/mesh/geometry.h"
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// A symmetric 4x4 quadric [[A, b], [b^T, c]] with A 3x3 symmetric, stored as its 10 distinct
 /// entries, in coordinates relative to `origin`: Q(x) = y^T A y + 2 b.y + c with y = x - origin.
@@ -45,4 +45,4 @@ struct Quadric {
 /// Needs the topology (build_topology). Cost O(corners), memory 10 doubles per node.
 std::vector<Quadric> node_quadrics(const Mesh& mesh);
 
-}  // namespace ms
+}  // namespace meshsmooth

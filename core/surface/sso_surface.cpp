@@ -7,7 +7,7 @@
 #include "core/mesh/error.h"
 #include "core/passes/surface_node_search.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -789,4 +789,4 @@ void movable_moves(const std::vector<uint8_t>& movable, const std::vector<Vec3>&
   *mean_move = moved ? move_sum / double(moved) : 0.0;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -30,7 +30,7 @@
 #include "core/surface/quadric.h"
 #include "core/surface/surface_walk.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// The shrink factor of eq. 9-10 and how it was chosen.
 struct QemShrink {
@@ -248,4 +248,4 @@ class SurfaceSso {
   bool floor_known_ = false;
 };
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -5,7 +5,7 @@
 
 #include "core/mesh/error.h"
 
-namespace ms {
+namespace meshsmooth {
 
 OneSidedDistance one_sided_distance(const Mesh& from, const TriangleBvh& to, double spacing) {
   // Fan triangles of every element.
@@ -77,4 +77,4 @@ SurfaceDistance surface_distance(const Mesh& original, const Mesh& result,
   return d;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -10,7 +10,7 @@
 #include "core/mesh/mesh.h"
 #include "core/surface/bvh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct SurfaceDistanceOptions {
   /// Sample spacing in ORIGINAL mean edge lengths (0.05): a one-sided maximum is exact to within
@@ -63,4 +63,4 @@ OneSidedDistance one_sided_distance(const Mesh& from, const TriangleBvh& to, dou
 SurfaceDistance surface_distance(const Mesh& original, const Mesh& result,
                                  const SurfaceDistanceOptions& options = {});
 
-}  // namespace ms
+}  // namespace meshsmooth

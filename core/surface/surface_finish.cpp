@@ -8,7 +8,7 @@
 #include "core/passes/surface_node_search.h"
 #include "core/quality/stats.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -248,4 +248,4 @@ FinishReport surface_finish_worst_elements(Mesh& mesh, const SurfaceSso& sso, Me
   return SurfaceFinishPass(mesh, sso, metric, stretch, options).run();
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -16,7 +16,7 @@
 #include "core/quality/quality.h"
 #include "core/surface/sso_surface.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct SurfaceFinishOptions {
   /// Blend factors rho in x <- (1 - rho) x + rho x'' tried per attempt, largest first: a full
@@ -54,4 +54,4 @@ FinishReport surface_finish_worst_elements(Mesh& mesh, const SurfaceSso& sso, Me
                                            double stretch,
                                            const SurfaceFinishOptions& options = {});
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -5,7 +5,7 @@
 
 #include "core/quality/stats.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -144,4 +144,4 @@ PolishReport surface_polish_mean(Mesh& mesh, SurfaceSso& sso, Metric metric,
   return r;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -24,7 +24,7 @@
 #include "core/quality/quality.h"
 #include "core/surface/sso_surface.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct SurfacePolishOptions {
   /// Jacobi rounds at most, per call (10: the Smoother calls the polish in each of its finish
@@ -49,4 +49,4 @@ struct SurfacePolishOptions {
 PolishReport surface_polish_mean(Mesh& mesh, SurfaceSso& sso, Metric metric,
                                  const SurfacePolishOptions& options = {});
 
-}  // namespace ms
+}  // namespace meshsmooth

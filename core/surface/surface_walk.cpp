@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -150,4 +150,4 @@ SurfaceWalkResult SurfaceWalk::walk(Vec3 p, uint32_t start) const {
   }
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

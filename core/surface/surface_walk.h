@@ -22,7 +22,7 @@
 #include "core/mesh/mesh.h"
 #include "core/surface/bvh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct SurfaceWalkOptions {
   /// Triangles stepped to before the walk gives up (8): a node that moved a fraction of an edge
@@ -77,4 +77,4 @@ class SurfaceWalk {
   std::vector<uint32_t> node_offsets_, node_triangles_;  ///< the triangles at each node (CSR)
 };
 
-}  // namespace ms
+}  // namespace meshsmooth

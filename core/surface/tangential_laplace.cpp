@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -86,4 +86,4 @@ TangentialLaplaceReport tangential_laplace_cycle(Mesh& mesh, const std::vector<u
   return r;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -15,7 +15,7 @@
 #include "core/passes/guard.h"
 #include "core/surface/sso_surface.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct TangentialLaplaceOptions {
   /// Validity guard: once the mesh is valid, no cycle leaves an element invalid
@@ -50,4 +50,4 @@ TangentialLaplaceReport tangential_laplace_cycle(Mesh& mesh, const std::vector<u
                                                  const TangentialLaplaceOptions& options,
                                                  TangentialLaplaceBuffers& buffers);
 
-}  // namespace ms
+}  // namespace meshsmooth

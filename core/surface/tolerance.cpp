@@ -7,7 +7,7 @@
 
 #include "core/surface/surface_distance.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -197,4 +197,4 @@ ToleranceReport enforce_tolerance(Mesh& mesh, const SurfaceSso& sso, Metric metr
   return r;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -15,7 +15,7 @@
 #include "core/quality/quality.h"
 #include "core/surface/sso_surface.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct ToleranceOptions {
   /// The limit: the Hausdorff distance in the original's mean edge lengths (0 = no pass).
@@ -41,4 +41,4 @@ struct ToleranceReport {
 ToleranceReport enforce_tolerance(Mesh& mesh, const SurfaceSso& sso, Metric metric,
                                   const ToleranceOptions& options = {});
 
-}  // namespace ms
+}  // namespace meshsmooth

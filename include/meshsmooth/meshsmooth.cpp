@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-namespace ms {
+namespace meshsmooth {
 
 const char* version() {
   return MESHSMOOTH_VERSION;
@@ -35,4 +35,4 @@ Mesh mesh_from_arrays(const double* points, size_t num_points, int point_dim,
   return mesh;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -5,8 +5,8 @@
 // (find_package(meshsmooth)) or `pkg-config --cflags --libs meshsmooth`.
 //
 // Errors: bad input (a malformed file, a mesh that fails validation, an option out of its bounds)
-// throws ms::MeshError, whose what() is one line naming the file and the line or element, as the
-// command-line tool prints it; a misuse of the API (an array of the wrong size) throws
+// throws meshsmooth::MeshError, whose what() is one line naming the file and the line or element,
+// as the command-line tool prints it; a misuse of the API (an array of the wrong size) throws
 // std::invalid_argument.
 #pragma once
 #include <cstddef>
@@ -23,7 +23,7 @@
 #include "core/smoother/options.h"
 #include "core/smoother/smoother.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// The library's version, "MAJOR.MINOR.PATCH" (the CMake package's version).
 const char* version();
@@ -43,4 +43,4 @@ Mesh mesh_from_arrays(const double* points, size_t num_points, int point_dim,
                       const uint32_t* offsets, size_t num_elements, const uint32_t* nodes,
                       const std::string& source = "arrays", ValidationReport* report = nullptr);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -17,7 +17,7 @@
 
 namespace py = pybind11;
 
-namespace ms::python {
+namespace meshsmooth::python {
 namespace {
 
 using PointArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
@@ -260,7 +260,7 @@ class PySmoother {
   void set_option(const std::string& key, const std::string& value) {
     if (!find_option(key)) throw MeshError("unknown option '" + key + "'");
     SmoothOptions o = smoother_->options();
-    if (const std::string error = ms::set_option(o, key, value); !error.empty())
+    if (const std::string error = meshsmooth::set_option(o, key, value); !error.empty())
       throw MeshError(error);
     smoother_->set_options(std::move(o));
   }
@@ -368,11 +368,11 @@ void write(const std::string& path, const PointArray& points, const IndexArray& 
 }
 
 }  // namespace
-}  // namespace ms::python
+}  // namespace meshsmooth::python
 
 PYBIND11_MODULE(_meshsmooth, m) {
-  using namespace ms;
-  using namespace ms::python;
+  using namespace meshsmooth;
+  using namespace meshsmooth::python;
   m.doc() = "meshsmooth's engine on NumPy arrays (the documented API is the meshsmooth package)";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -381,7 +381,7 @@ PYBIND11_MODULE(_meshsmooth, m) {
       PyErr_SetString(PyExc_ValueError, e.what());
     }
   });
-  m.attr("__version__") = ms::version();
+  m.attr("__version__") = meshsmooth::version();
   m.def("quality", &python::quality, py::arg("points"), py::arg("offsets"), py::arg("nodes"),
         py::arg("metric"));
   m.def("stats_json", &stats_json, py::arg("points"), py::arg("offsets"), py::arg("nodes"),

@@ -12,15 +12,15 @@
 #include "generate/generate.h"
 #include "tests/support/test_meshes.h"
 
-using namespace ms;
+using namespace meshsmooth;
 
 namespace {
 
-using ms::testing::generator_meshes;
-using ms::testing::grid_mesh;
-using ms::testing::GridCells;
-using ms::testing::GridLayout;
-using ms::testing::l_shape_fan;
+using meshsmooth::testing::generator_meshes;
+using meshsmooth::testing::grid_mesh;
+using meshsmooth::testing::GridCells;
+using meshsmooth::testing::GridLayout;
+using meshsmooth::testing::l_shape_fan;
 
 double min_quality(const Mesh& m, Metric metric) {
   double q = 2;

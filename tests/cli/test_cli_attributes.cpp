@@ -8,8 +8,8 @@
 
 #include "tests/support/test_io_util.h"
 
-using namespace ms;
-using namespace ms::test;
+using namespace meshsmooth;
+using namespace meshsmooth::test;
 
 namespace {
 

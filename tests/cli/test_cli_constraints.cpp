@@ -13,8 +13,8 @@
 #include "core/planar/boundary.h"
 #include "tests/support/test_io_util.h"
 
-using namespace ms;
-using namespace ms::test;
+using namespace meshsmooth;
+using namespace meshsmooth::test;
 
 namespace {
 

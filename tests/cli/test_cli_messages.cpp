@@ -7,7 +7,7 @@
 
 #include "tests/support/test_io_util.h"
 
-using namespace ms::test;
+using namespace meshsmooth::test;
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include "core/smoother/smoother.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 // Each member, written back as text through its row, gives the option's value again: the block
@@ -127,4 +127,4 @@ TEST(JsonReport, SmoothReportCarriesTheRun) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

@@ -7,8 +7,8 @@
 
 #include "app/cli/progress.h"
 
-using ms::cli::Progress;
-using ms::cli::ProgressOptions;
+using meshsmooth::cli::Progress;
+using meshsmooth::cli::ProgressOptions;
 
 TEST(Progress, SilentWhenWorkIsQuick) {
   // Work that ends before the 1 s delay prints nothing, not even a newline.
@@ -76,7 +76,8 @@ TEST(Progress, UnknownTotalShowsCount) {
 TEST(StageProgress, TickerDrawsTheCurrentStageWhileItRuns) {
   std::ostringstream out;
   {
-    ms::cli::StageProgress p("convert", {"reading a.obj", "writing b.vtk"}, {0.0, 0.01}, out, true);
+    meshsmooth::cli::StageProgress p("convert", {"reading a.obj", "writing b.vtk"}, {0.0, 0.01},
+                                     out, true);
     p.begin(1);
     // No update call while the stage runs: only the ticker can draw it.
     for (int i = 0; i < 200 && out.str().find("writing b.vtk") == std::string::npos; ++i)
@@ -91,7 +92,7 @@ TEST(StageProgress, TickerDrawsTheCurrentStageWhileItRuns) {
 TEST(StageProgress, SilentWhenDisabled) {
   std::ostringstream out;
   {
-    ms::cli::StageProgress p("convert", {"reading", "writing"}, {0.0, 0.01}, out, false);
+    meshsmooth::cli::StageProgress p("convert", {"reading", "writing"}, {0.0, 0.01}, out, false);
     p.begin(1);
   }
   EXPECT_TRUE(out.str().empty());

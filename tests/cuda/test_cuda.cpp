@@ -17,7 +17,7 @@
 #include "core/cuda/cuda_sso.h"
 #endif
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 #define SKIP_WITHOUT_GPU()                               \
@@ -159,4 +159,4 @@ TEST(Cuda, WithoutDeviceTheBackendRefusesInOneLine) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

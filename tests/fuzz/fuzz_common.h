@@ -13,7 +13,7 @@
 #include "core/io/detail/formats.h"
 #include "core/mesh/error.h"
 
-namespace ms::fuzz {
+namespace meshsmooth::fuzz {
 
 // Equal values, NaN equal to NaN (a normal may be NaN in a file; the text writers write "nan").
 inline bool same_value(double a, double b) {
@@ -62,4 +62,4 @@ inline int run_one(const uint8_t* data, size_t size, Parser parse, Writer write,
   return 0;
 }
 
-}  // namespace ms::fuzz
+}  // namespace meshsmooth::fuzz

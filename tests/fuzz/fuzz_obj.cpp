@@ -10,17 +10,17 @@ namespace {
 // The Mesh arrays and error message of one read, for comparing chunkings.
 struct ObjOutcome {
   std::string error;
-  ms::Mesh mesh;
+  meshsmooth::Mesh mesh;
 };
 
 ObjOutcome read_in_chunks(std::string_view text, size_t chunks) {
   ObjOutcome out;
-  ms::ObjParseOptions options;
+  meshsmooth::ObjParseOptions options;
   options.chunks = chunks;
   try {
-    ms::ReadReport report;
-    out.mesh = ms::parse_obj(text, "fuzz.obj", report, options);
-  } catch (const ms::MeshError& e) {
+    meshsmooth::ReadReport report;
+    out.mesh = meshsmooth::parse_obj(text, "fuzz.obj", report, options);
+  } catch (const meshsmooth::MeshError& e) {
     out.error = e.what();
   }
   return out;
@@ -36,9 +36,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (many.error != one.error || many.mesh.elem_offsets != one.mesh.elem_offsets ||
         many.mesh.elem_nodes != one.mesh.elem_nodes ||
         many.mesh.points.size() != one.mesh.points.size() ||
-        (!one.mesh.points.empty() && std::memcmp(many.mesh.points.data(), one.mesh.points.data(),
-                                                 one.mesh.points.size() * sizeof(ms::Vec3)) != 0))
+        (!one.mesh.points.empty() &&
+         std::memcmp(many.mesh.points.data(), one.mesh.points.data(),
+                     one.mesh.points.size() * sizeof(meshsmooth::Vec3)) != 0))
       std::abort();
   }
-  return ms::fuzz::run_one(data, size, ms::parse_obj, ms::write_obj, "fuzz.obj");
+  return meshsmooth::fuzz::run_one(data, size, meshsmooth::parse_obj, meshsmooth::write_obj,
+                                   "fuzz.obj");
 }

@@ -2,5 +2,6 @@
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  return ms::fuzz::run_one(data, size, ms::parse_off, ms::write_off, "fuzz.off");
+  return meshsmooth::fuzz::run_one(data, size, meshsmooth::parse_off, meshsmooth::write_off,
+                                   "fuzz.off");
 }

@@ -34,32 +34,32 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string in, out;
   cmd->add_option("IN", in);
   cmd->add_option("-o,--output", out);
-  ms::cli::OptionFlags flags(cmd);
-  ms::cli::OutputFlags output(cmd);
+  meshsmooth::cli::OptionFlags flags(cmd);
+  meshsmooth::cli::OutputFlags output(cmd);
   try {
     app.parse(words);
   } catch (const CLI::ParseError&) {
     return 0;
   }
-  ms::SmoothOptions o;
+  meshsmooth::SmoothOptions o;
   try {
     flags.apply(o);
-  } catch (const ms::MeshError&) {
+  } catch (const meshsmooth::MeshError&) {
     return 0;
   }
-  if (!ms::validate(o).empty()) std::abort();
+  if (!meshsmooth::validate(o).empty()) std::abort();
   // Every value reads back to itself through its text form.
-  for (const ms::OptionInfo& row : ms::option_table()) {
-    ms::SmoothOptions again;
-    if (!ms::set_option(again, row.key, row.get(o)).empty()) std::abort();
+  for (const meshsmooth::OptionInfo& row : meshsmooth::option_table()) {
+    meshsmooth::SmoothOptions again;
+    if (!meshsmooth::set_option(again, row.key, row.get(o)).empty()) std::abort();
     if (row.get(again) != row.get(o)) std::abort();
   }
   try {
     output.check(out.empty() ? std::string("out.obj") : out);
-  } catch (const ms::MeshError&) {
+  } catch (const meshsmooth::MeshError&) {
     return 0;
   }
-  ms::WriteOptions written;
-  output.apply(ms::ReadReport{}, written);
+  meshsmooth::WriteOptions written;
+  output.apply(meshsmooth::ReadReport{}, written);
   return 0;
 }

@@ -4,8 +4,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // The input's last byte picks the writer (ASCII, binary little- or big-endian), so all three
   // are exercised.
-  ms::WriteOptions options;
+  meshsmooth::WriteOptions options;
   options.binary = size > 0 && (data[size - 1] & 1);
   options.big_endian = size > 0 && (data[size - 1] & 2);
-  return ms::fuzz::run_one(data, size, ms::parse_ply, ms::write_ply, "fuzz.ply", options);
+  return meshsmooth::fuzz::run_one(data, size, meshsmooth::parse_ply, meshsmooth::write_ply,
+                                   "fuzz.ply", options);
 }

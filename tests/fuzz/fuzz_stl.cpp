@@ -8,26 +8,28 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  ms::Mesh mesh;
+  meshsmooth::Mesh mesh;
   try {
-    ms::ReadReport report;
-    mesh = ms::parse_stl(text, "fuzz.stl", report);
-    ms::validate_mesh(mesh, "fuzz.stl");
-  } catch (const ms::MeshError&) {
+    meshsmooth::ReadReport report;
+    mesh = meshsmooth::parse_stl(text, "fuzz.stl", report);
+    meshsmooth::validate_mesh(mesh, "fuzz.stl");
+  } catch (const meshsmooth::MeshError&) {
     return 0;
   }
   // As write_mesh does: a planar mesh held in its plane's frame is written in the world frame,
   // where it was welded (the frame's bounding box, and so the weld tolerance, differ).
-  ms::move_to_frame(mesh, ms::MeshPlane{});
+  meshsmooth::move_to_frame(mesh, meshsmooth::MeshPlane{});
   std::ostringstream out;
-  ms::WriteOptions ascii;
+  meshsmooth::WriteOptions ascii;
   ascii.ascii = true;
-  ms::write_stl(mesh, out, ascii);
-  ms::ReadReport report;
-  const ms::Mesh back = ms::parse_stl(out.str(), "fuzz.stl", report);  // our own output
+  meshsmooth::write_stl(mesh, out, ascii);
+  meshsmooth::ReadReport report;
+  const meshsmooth::Mesh back =
+      meshsmooth::parse_stl(out.str(), "fuzz.stl", report);  // our own output
   if (back.num_nodes() != mesh.num_nodes() || back.elem_offsets != mesh.elem_offsets) std::abort();
   for (size_t k = 0; k < mesh.elem_nodes.size(); ++k) {
-    const ms::Vec3 &p = mesh.points[mesh.elem_nodes[k]], &q = back.points[back.elem_nodes[k]];
+    const meshsmooth::Vec3 &p = mesh.points[mesh.elem_nodes[k]],
+                           &q = back.points[back.elem_nodes[k]];
     if (!(p.x == q.x && p.y == q.y && p.z == q.z)) std::abort();
   }
   return 0;

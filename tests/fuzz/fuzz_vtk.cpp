@@ -2,5 +2,6 @@
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  return ms::fuzz::run_one(data, size, ms::parse_vtk, ms::write_vtk, "fuzz.vtk");
+  return meshsmooth::fuzz::run_one(data, size, meshsmooth::parse_vtk, meshsmooth::write_vtk,
+                                   "fuzz.vtk");
 }

@@ -3,7 +3,8 @@
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  ms::WriteOptions binary;
+  meshsmooth::WriteOptions binary;
   binary.binary = true;
-  return ms::fuzz::run_one(data, size, ms::parse_vtu, ms::write_vtu, "fuzz.vtu", binary);
+  return meshsmooth::fuzz::run_one(data, size, meshsmooth::parse_vtu, meshsmooth::write_vtu,
+                                   "fuzz.vtu", binary);
 }

@@ -21,7 +21,7 @@
 #include "generate/generate.h"
 #include "generate/random.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 const uint64_t kSeeds[] = {1, 2, 3, 7, 12345};
@@ -398,4 +398,4 @@ TEST(GenerateCli, WritesTheMeshAndRejectsBadKinds) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

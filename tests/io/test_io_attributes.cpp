@@ -10,8 +10,8 @@
 #include "core/io/node_attributes.h"
 #include "tests/support/test_io_util.h"
 
-using namespace ms;
-using namespace ms::test;
+using namespace meshsmooth;
+using namespace meshsmooth::test;
 
 namespace {
 

@@ -14,8 +14,8 @@
 #include "core/io/detail/formats.h"
 #include "tests/support/test_io_util.h"
 
-using namespace ms;
-using namespace ms::test;
+using namespace meshsmooth;
+using namespace meshsmooth::test;
 
 namespace {
 

@@ -10,8 +10,8 @@
 #include "core/mesh/physical_group.h"
 #include "tests/support/test_io_util.h"
 
-using namespace ms;
-using namespace ms::test;
+using namespace meshsmooth;
+using namespace meshsmooth::test;
 
 namespace {
 

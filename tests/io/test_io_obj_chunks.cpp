@@ -14,7 +14,7 @@
 #include "core/io/detail/formats.h"
 #include "core/mesh/error.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 const size_t kChunkCounts[] = {2, 3, 5, 8, 17, 64, 100000};
@@ -272,4 +272,4 @@ TEST(IoObjChunks, DefaultChunkingMatchesOnePassOnALargeFile) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

@@ -14,8 +14,8 @@
 #include "core/mesh/material_interface.h"
 #include "tests/support/test_io_util.h"
 
-using namespace ms;
-using namespace ms::test;
+using namespace meshsmooth;
+using namespace meshsmooth::test;
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include "core/mesh/error.h"
 #include "core/mesh/mesh.h"
 
-using namespace ms;
+using namespace meshsmooth;
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include "core/mesh/error.h"
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 constexpr uint32_t kN = 250;  // quads per side: 251^2 = 63001 nodes, four ranges of the scan
@@ -224,4 +224,4 @@ TEST(MeshParallel, BuildTopologyMatchesValidation) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

@@ -6,7 +6,7 @@
 #include "core/mesh/node_colouring.h"
 #include "generate/generate.h"
 
-using namespace ms;
+using namespace meshsmooth;
 
 namespace {
 

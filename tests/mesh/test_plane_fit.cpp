@@ -11,8 +11,8 @@
 #include "core/smoother/smoother.h"
 #include "tests/support/test_meshes.h"
 
-using namespace ms;
-using namespace ms::testing;
+using namespace meshsmooth;
+using namespace meshsmooth::testing;
 
 namespace {
 

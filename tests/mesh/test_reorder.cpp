@@ -16,7 +16,7 @@
 #include "generate/generate.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 std::vector<Mesh> meshes() {
@@ -113,4 +113,4 @@ TEST(Reorder, CurveOrderIsMoreLocalThanAShuffle) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

@@ -11,7 +11,7 @@
 #include "core/smoother/smoother.h"
 #include "core/surface/sso_surface.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 // The unit cube, each face split into two triangles (outward normals). Node i = (x, y, z) with
@@ -204,4 +204,4 @@ TEST(ExplainPlanar, NamesPinnedAndBoundaryNodes) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

@@ -13,7 +13,7 @@
 #include "core/smoother/smoother.h"
 #include "generate/generate.h"
 
-using namespace ms;
+using namespace meshsmooth;
 
 namespace {
 

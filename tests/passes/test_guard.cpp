@@ -8,7 +8,7 @@
 #include "core/passes/guard.h"
 #include "core/planar/sso.h"
 
-using namespace ms;
+using namespace meshsmooth;
 
 namespace {
 

@@ -7,16 +7,16 @@
 #include "core/planar/boundary.h"
 #include "tests/support/test_meshes.h"
 
-using namespace ms;
+using namespace meshsmooth;
 
 namespace {
 
 // A 4 x 4 grid of quads in the unit square, nodes numbered row by row (node = 5 * row + column).
 Mesh grid() {
-  ms::testing::GridOptions o;
+  meshsmooth::testing::GridOptions o;
   o.nx = 4;
   o.ny = 4;
-  return ms::testing::grid_mesh(o);
+  return meshsmooth::testing::grid_mesh(o);
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 
 #include "core/planar/sso.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 std::vector<Vec2> regular_polygon(int n, double radius, Vec2 centre, double phase) {
@@ -169,4 +169,4 @@ TEST(SsoElement, DegenerateInputIsReturnedUnchanged) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

@@ -21,7 +21,7 @@
 #include <omp.h>
 #endif
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 bool same_bits(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
@@ -310,4 +310,4 @@ TEST(SsoBlocks, SlidingNodesAreProjectedOntoTheBoundary) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

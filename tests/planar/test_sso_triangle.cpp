@@ -9,7 +9,7 @@
 #include "core/planar/detail/sso_triangle.h"
 #include "core/planar/sso.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 bool same_bits(double a, double b) {
@@ -53,4 +53,4 @@ TEST(SsoTriangleKernel, BitIdenticalOnDegenerateTriangles) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

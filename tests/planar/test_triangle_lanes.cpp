@@ -17,7 +17,7 @@
 #include "core/smoother/smoother.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 bool same_bits(double a, double b) {
@@ -350,4 +350,4 @@ TEST(TriangleLanes, CheckPositionsMatchesSeparatePasses) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

@@ -12,7 +12,7 @@
 #include "core/quality/quality.h"
 #include "tests/support/test_meshes.h"
 
-using namespace ms;
+using namespace meshsmooth;
 
 namespace {
 
@@ -361,7 +361,7 @@ Mesh lifted(const std::vector<Vec2>& p, double tilt, double spin, Vec3 offset) {
     ids.push_back(uint32_t(ids.size()));
   }
   m.add_element(ids.data(), int(ids.size()));
-  ms::testing::validate_as_surface(m, "lifted");
+  meshsmooth::testing::validate_as_surface(m, "lifted");
   return m;
 }
 
@@ -416,7 +416,7 @@ TEST(Quality, DegenerateSurfaceElementIsZero) {
   Mesh m;
   m.points = {{0, 0, 0}, {1, 1, 1}, {3, 1, 2}};
   m.add_element({0, 1, 2});
-  ms::testing::validate_as_surface(m, "t");
+  meshsmooth::testing::validate_as_surface(m, "t");
   m.points[2] = {2, 2, 2};
   for (Metric mt : kAllMetrics) EXPECT_EQ(element_quality(m, 0, mt), 0.0);
 }

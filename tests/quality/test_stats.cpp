@@ -9,7 +9,7 @@
 #include "core/mesh/mesh.h"
 #include "core/quality/stats.h"
 
-using namespace ms;
+using namespace meshsmooth;
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include "generate/generate_surface.h"
 #include "tests/support/test_meshes.h"
 
-using namespace ms;
+using namespace meshsmooth;
 
 namespace {
 
@@ -31,8 +31,9 @@ SmoothOptions cycles_only() {
 // SSO (planar and surface) and GETMe have a finish pass and keep their best state (SSO only in
 // the default variant); the Laplacians have neither; only the surface methods have no polish.
 TEST(CycleMethods, EachSaysWhatFollowsItsCycles) {
-  const Mesh plane = ms::testing::grid_mesh({4, 4, ms::testing::GridCells::MixedRandom, 0.2, 1,
-                                             ms::testing::GridLayout::UnitSquare, 1.0});
+  const Mesh plane =
+      meshsmooth::testing::grid_mesh({4, 4, meshsmooth::testing::GridCells::MixedRandom, 0.2, 1,
+                                      meshsmooth::testing::GridLayout::UnitSquare, 1.0});
   NoisySphereOptions n;
   n.subdivisions = 1;
   const Mesh sphere = generate_noisy_sphere(n).mesh;
@@ -71,8 +72,9 @@ TEST(CycleMethods, EachSaysWhatFollowsItsCycles) {
 // ahead: the next SSO cycle must start from the Laplacian's positions, as a fresh Smoother there
 // does (the mesh stays valid, so the untangling measure plays no part).
 TEST(CycleMethods, SwitchingMethodsLiveStartsFromTheOtherMethodsPositions) {
-  const Mesh mesh = ms::testing::grid_mesh({12, 12, ms::testing::GridCells::MixedRandom, 0.3, 3,
-                                            ms::testing::GridLayout::UnitSquare, 1.0});
+  const Mesh mesh =
+      meshsmooth::testing::grid_mesh({12, 12, meshsmooth::testing::GridCells::MixedRandom, 0.3, 3,
+                                      meshsmooth::testing::GridLayout::UnitSquare, 1.0});
   Smoother live(mesh, cycles_only());
   live.step();
   live.step();

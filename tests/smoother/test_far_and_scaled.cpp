@@ -20,7 +20,7 @@
 #include "generate/generate_surface.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 std::vector<Mesh> planar_meshes() {
@@ -266,4 +266,4 @@ TEST(FarAndScaled, OppositelyOrientedPartsAreEachOrientedOnTheirOwn) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

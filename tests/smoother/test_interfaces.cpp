@@ -12,7 +12,7 @@
 #include "core/smoother/smoother.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 const std::string kGood = std::string(MESHSMOOTH_SOURCE_DIR) + "/tests/data/good/";
@@ -84,4 +84,4 @@ TEST(MaterialInterface, InterfaceNodesMoveOnlyWhenAskedAndStayHeldWhenReordered)
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

@@ -21,7 +21,7 @@
 #include "tests/support/cpu_cycle_backend.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 bool numeric(const OptionInfo& row) {
@@ -345,4 +345,4 @@ TEST(FeatureMinQuality, RemovesTheSpuriousFeatureEdgesOfSlivers) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

@@ -17,7 +17,7 @@
 #include "generate/generate.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 std::vector<Mesh> property_meshes() {
@@ -457,4 +457,4 @@ TEST(SmootherSso, PreparedCycleNeverOutlivesItsPositionsOrOptions) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

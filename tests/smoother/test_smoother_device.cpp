@@ -18,7 +18,7 @@
 #include "tests/support/cpu_cycle_backend.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 using testing::BackendCalls;
@@ -400,4 +400,4 @@ TEST(SmootherDevice, WithoutAGpuAutoRunsOnTheCpuAndCudaRefusesInOneLine) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

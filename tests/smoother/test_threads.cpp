@@ -13,7 +13,7 @@
 #include "core/smoother/smoother.h"
 #include "generate/generate.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 #ifdef _OPENMP
@@ -73,4 +73,4 @@ TEST(Threads, MixedMeshSameBytesFor124Threads) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

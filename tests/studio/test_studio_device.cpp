@@ -13,11 +13,11 @@
 #include "tests/support/cpu_cycle_backend.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 namespace {
 
 Mesh grid() {
-  return ms::testing::grid_mesh({8, 8, ms::testing::GridCells::Triangles, 0.3, 2});
+  return meshsmooth::testing::grid_mesh({8, 8, meshsmooth::testing::GridCells::Triangles, 0.3, 2});
 }
 
 Command command(CommandKind k, long n = 0) {
@@ -56,10 +56,10 @@ TEST(StudioDevice, WithoutAGpuTheDocumentSaysCpuAndSmoothsAsBefore) {
 }
 
 TEST(StudioDevice, OnADeviceTheDocumentSaysSoAndReadsOncePerCycle) {
-  ms::testing::BackendCalls calls;
+  meshsmooth::testing::BackendCalls calls;
   Document doc;
   doc.cycle_backend_factory = [&calls] {
-    return std::make_unique<ms::testing::CpuCycleBackend>(&calls);
+    return std::make_unique<meshsmooth::testing::CpuCycleBackend>(&calls);
   };
   doc.load(grid(), "grid");
   ASSERT_TRUE(apply(doc, command(CommandKind::Step, 5)).ok);
@@ -87,10 +87,10 @@ TEST(StudioDevice, OnADeviceTheDocumentSaysSoAndReadsOncePerCycle) {
 }
 
 TEST(StudioDevice, BackgroundCyclesOnADeviceMatchTheCpu) {
-  ms::testing::BackendCalls calls;
+  meshsmooth::testing::BackendCalls calls;
   Document doc;
   doc.cycle_backend_factory = [&calls] {
-    return std::make_unique<ms::testing::CpuCycleBackend>(&calls);
+    return std::make_unique<meshsmooth::testing::CpuCycleBackend>(&calls);
   };
   doc.background_jobs = true;
   doc.load(grid(), "grid");
@@ -103,4 +103,4 @@ TEST(StudioDevice, BackgroundCyclesOnADeviceMatchTheCpu) {
 }
 
 }  // namespace
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

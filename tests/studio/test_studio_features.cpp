@@ -11,7 +11,7 @@
 #include "generate/generate_surface.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 namespace {
 
 Mesh holed_block() {
@@ -126,4 +126,4 @@ TEST(StudioInspector, ExplanationFollowsTheFeatureOptions) {
   EXPECT_NE(now.find("best position the surface allows"), std::string::npos) << now;
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -15,7 +15,7 @@
 #include "generate/generate_surface.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 namespace {
 
 Command print_command(const char* what) {
@@ -236,9 +236,9 @@ TEST(StudioHistogram, AxisTicksAreRoundValuesCoveringTheSpan) {
   for (double t : axis_ticks(-0.4, 0.4, 4)) EXPECT_FALSE(std::signbit(t) && t == 0);  // no -0
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 
 TEST(StudioFocus, FliesToTheElementInspectsItAndSelectsItsMovableNodes) {
   const Mesh plate = generate_plate_structured({}).mesh;
@@ -293,4 +293,4 @@ TEST(StudioWorstList, IsTheEnginesExplanationOfTheWorstAndFollowsTheMesh) {
             compute_quality_stats(doc.mesh(), doc.metric()).total.worst.front());
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -23,8 +23,8 @@
 #include "render/triangulate.h"
 #include "tests/support/test_meshes.h"
 
-using namespace ms;
-using namespace ms::studio;
+using namespace meshsmooth;
+using namespace meshsmooth::studio;
 
 namespace {
 
@@ -35,8 +35,8 @@ Mesh validated(Mesh m) {
 
 // An n x n grid of unit quads with interior nodes displaced by a fixed pattern (none inverted).
 Mesh perturbed_grid(int n) {
-  return ms::testing::grid_mesh(
-      {n, n, ms::testing::GridCells::Quads, 0.3, 1, ms::testing::GridLayout::UnitCellsPattern});
+  return meshsmooth::testing::grid_mesh({n, n, meshsmooth::testing::GridCells::Quads, 0.3, 1,
+                                         meshsmooth::testing::GridLayout::UnitCellsPattern});
 }
 
 double polygon_area(const Vec2* p, int n) {

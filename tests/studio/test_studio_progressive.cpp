@@ -10,7 +10,7 @@
 #include "app/studio/script.h"
 #include "render/progressive_schedule.h"
 
-namespace ms::render {
+namespace meshsmooth::render {
 namespace {
 
 // Random parts: runs of primitives (some empty, some parts empty), increasing within a part as
@@ -207,4 +207,4 @@ TEST(StudioProgressive, ScriptLineAndCommandSetTheChunksPerFrame) {
 }
 
 }  // namespace
-}  // namespace ms::render
+}  // namespace meshsmooth::render

@@ -13,7 +13,7 @@
 #include "app/studio/script.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 namespace {
 
 Command make(CommandKind k, long n = 0, std::string text = {}) {
@@ -136,4 +136,4 @@ TEST(StudioRecorder, ARecordedSessionReplaysToTheSamePositionsAndPins) {
   std::remove(path.c_str());
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

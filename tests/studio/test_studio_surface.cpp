@@ -15,7 +15,7 @@
 #include "generate/generate_surface.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 namespace {
 
 double distance_to_ray(const Ray& r, Vec3 p) {
@@ -302,4 +302,4 @@ TEST(StudioCommands, SurfaceOptionsAreCommandsAndScriptLines) {
   EXPECT_EQ(doc.convergence().back().invalid, 0u);
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

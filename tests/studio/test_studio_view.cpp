@@ -14,7 +14,7 @@
 #include "render/view_culling.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms::studio {
+namespace meshsmooth::studio {
 namespace {
 
 using testing::add_square;
@@ -195,4 +195,4 @@ TEST(StudioViewCulling, ChunksOutsideTheClipVolumeAreSkippedAndRunsMerge) {
   EXPECT_TRUE(render::visible_runs(chunks, mvp).empty());
 }
 
-}  // namespace ms::studio
+}  // namespace meshsmooth::studio

@@ -10,7 +10,7 @@
 #include "core/smoother/cycle_backend.h"
 #include "core/smoother/smoother.h"
 
-namespace ms::testing {
+namespace meshsmooth::testing {
 
 struct BackendCalls {
   int uploads = 0;           ///< upload(): the mesh and everything
@@ -107,4 +107,4 @@ class CpuCycleBackend final : public CycleBackend {
   std::vector<Vec3> checkpoint_;
 };
 
-}  // namespace ms::testing
+}  // namespace meshsmooth::testing

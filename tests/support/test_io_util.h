@@ -12,7 +12,7 @@
 #include "core/mesh/error.h"
 #include "core/mesh/mesh.h"
 
-namespace ms::test {
+namespace meshsmooth::test {
 
 /// A fresh folder under the system temp dir, removed with everything in it at the end of scope.
 class TempDir {
@@ -143,4 +143,4 @@ inline void expect_same_mesh(const Mesh& a, const Mesh& b, double rel, const std
   EXPECT_EQ(off, 0u);
 }
 
-}  // namespace ms::test
+}  // namespace meshsmooth::test

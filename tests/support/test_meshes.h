@@ -19,7 +19,7 @@
 #include "core/surface/bvh.h"
 #include "generate/generate.h"
 
-namespace ms::testing {
+namespace meshsmooth::testing {
 
 /// validate_mesh(), keeping a flat mesh off the xy plane a surface in space (points where they
 /// are, reference normals from the elements): the surface engine's tests on flat meshes, which
@@ -311,4 +311,4 @@ inline Mesh stacked_squares() {
   return m;
 }
 
-}  // namespace ms::testing
+}  // namespace meshsmooth::testing

@@ -8,7 +8,7 @@
 #include "core/surface/bvh.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 void expect_vec(Vec3 a, Vec3 b, double tol = 1e-15) {
@@ -97,4 +97,4 @@ TEST(Bvh, FromMeshFansPolygons) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

@@ -8,7 +8,7 @@
 #include "generate/generate_surface.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 Mesh tilted_square_grid(int n) {
@@ -102,4 +102,4 @@ TEST(Compare, RejectsEmptyMeshes) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

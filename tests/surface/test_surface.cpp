@@ -13,7 +13,7 @@
 #include "generate/generate_surface.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 struct Rigid {
@@ -317,4 +317,4 @@ TEST(SurfaceSso, JitteredSurfaceStaysOnTheInput) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

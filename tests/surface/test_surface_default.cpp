@@ -24,7 +24,7 @@
 #include "core/surface/tolerance.h"
 #include "generate/generate_surface.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 struct NamedMesh {
@@ -318,4 +318,4 @@ TEST(SurfaceFeatures, UserEdgesAreKeptAndBadOnesNamed) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

@@ -10,7 +10,7 @@
 #include "generate/generate_surface.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 double min_quality(const Mesh& m) {
@@ -113,4 +113,4 @@ TEST(SurfaceFinish, CyclesNeverGoBelowTheInputsMinimum) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

@@ -13,7 +13,7 @@
 #include "generate/generate_surface.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 void mean_min(const Mesh& m, double* mean, double* min) {
@@ -111,4 +111,4 @@ TEST(SurfacePolish, LaplaceCycleHoldsItsFloor) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

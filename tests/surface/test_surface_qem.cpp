@@ -8,7 +8,7 @@
 #include "core/surface/quadric.h"
 #include "core/surface/sso_surface.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 TEST(SurfaceQuadric, PlaneQuadricIsSquaredDistance) {
@@ -188,4 +188,4 @@ TEST(SurfaceQem, ClampKeepsKNearPlanar) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

@@ -11,7 +11,7 @@
 #include "generate/generate_surface.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 // A rotation about the axis (1, 2, 3) by 0.7 rad, then a shift: z is no longer constant.
@@ -173,4 +173,4 @@ TEST(SurfaceSmoother, FeatureAngleOptionControlsFixedNodes) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

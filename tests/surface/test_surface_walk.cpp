@@ -16,7 +16,7 @@
 #include "core/surface/sso_surface.h"
 #include "generate/generate_surface.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 struct NamedMesh {
@@ -160,4 +160,4 @@ TEST(SurfaceWalk, SurfaceCyclesSameBytesFor1And2Threads) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

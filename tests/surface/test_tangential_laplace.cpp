@@ -18,7 +18,7 @@
 #include "generate/generate_surface.h"
 #include "tests/support/test_meshes.h"
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 struct NamedMesh {
@@ -213,4 +213,4 @@ TEST(TangentialLaplace, GuardKeepsTheMeanOfADartFanFromFlipping) {
 }
 
 }  // namespace
-}  // namespace ms
+}  // namespace meshsmooth

@@ -1,6 +1,6 @@
 #include "core/io/detail/base64.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -60,4 +60,4 @@ void encode_base64(const uint8_t* data, size_t n, std::string& out) {
   out.push_back('=');
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-namespace ms {
+namespace meshsmooth {
 
 /// Decodes `text`, skipping blanks (a writer may break lines), into `out` (appended). Each group
 /// of four characters gives 3 bytes, or fewer where it ends in '=' padding; a padded group may be
@@ -19,4 +19,4 @@ size_t decode_base64(std::string_view text, std::vector<uint8_t>& out);
 /// Appends the encoding of `n` bytes at `data` to `out`, padded. O(n).
 void encode_base64(const uint8_t* data, size_t n, std::string& out);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -10,7 +10,7 @@
 
 #include "core/io/io.h"
 
-namespace ms {
+namespace meshsmooth {
 
 Mesh parse_obj(std::string_view data, const std::string& name, ReadReport& report);
 
@@ -77,4 +77,4 @@ void check_quality_size(const Mesh& mesh, const WriteOptions& options);
 /// neither empty nor one entry per node or element.
 void check_attribute_sizes(const Mesh& mesh);
 
-}  // namespace ms
+}  // namespace meshsmooth

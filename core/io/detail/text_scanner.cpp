@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace ms {
+namespace meshsmooth {
 
 bool parse_double(std::string_view tok, double& value) {
   // from_chars rejects a leading '+', which other tools write.
@@ -204,4 +204,4 @@ size_t TextScanner::count(const char* what, size_t min_bytes) {
   return size_t(n);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -9,7 +9,7 @@
 
 #include "core/mesh/error.h"
 
-namespace ms {
+namespace meshsmooth {
 
 class TextScanner {
  public:
@@ -83,4 +83,4 @@ void check_text_bytes(std::string_view text, const std::string& name);
 /// A token made printable and short for an error message: 'abc', or 'binary data'.
 std::string quote_token(std::string_view tok);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-namespace ms {
+namespace meshsmooth {
 
 class TextWriter {
  public:
@@ -59,4 +59,4 @@ class TextWriter {
   std::string buf_;
 };
 
-}  // namespace ms
+}  // namespace meshsmooth

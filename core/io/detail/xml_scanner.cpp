@@ -4,7 +4,7 @@
 
 #include "core/io/detail/text_scanner.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -148,4 +148,4 @@ XmlEvent XmlScanner::next() {
   }
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

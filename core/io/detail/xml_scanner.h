@@ -11,7 +11,7 @@
 
 #include "core/mesh/error.h"
 
-namespace ms {
+namespace meshsmooth {
 
 struct XmlAttribute {
   std::string_view name;
@@ -59,4 +59,4 @@ class XmlScanner {
   size_t pos_ = 0;
 };
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -8,7 +8,7 @@
 
 #include "core/detail/min_tree.h"
 
-namespace ms::detail {
+namespace meshsmooth::detail {
 
 /// The elements by current quality, worst first: an indexed binary heap over (quality, element),
 /// each element in it at most once. Pushing an element that is in the heap moves it to its new
@@ -105,4 +105,4 @@ class WorstFirstQueue {
   std::vector<uint32_t> position_;  ///< each element's place in heap_, kOut when not in it
 };
 
-}  // namespace ms::detail
+}  // namespace meshsmooth::detail

@@ -13,7 +13,7 @@
 #include <omp.h>
 #endif
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -357,4 +357,4 @@ MoveSummary sso_block_moves(const SsoBlocks& blocks, const std::vector<uint8_t>&
   return total_moves(buffers.moves);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -21,7 +21,7 @@
 #include "core/planar/sso.h"
 #include "core/quality/stats.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// Elements per block: mean_and_min's summing chunk (core/quality/stats.h), so that a block's
 /// quality sum is that chunk's and the check needs no quality array. The deformed copies of a block
@@ -123,4 +123,4 @@ MoveSummary sso_block_moves(const SsoBlocks& blocks, const std::vector<uint8_t>&
                             const std::vector<Vec2>& before, const std::vector<Vec2>& after,
                             SsoBlockBuffers& buffers);
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -17,7 +17,7 @@
 #include "core/planar/detail/triangle_lanes.h"
 #include "core/planar/sso.h"
 
-namespace ms::detail {
+namespace meshsmooth::detail {
 
 inline bool radius_ratio_metric(Metric m) {
   return m == Metric::Auto || m == Metric::RadiusRatio;
@@ -240,4 +240,4 @@ class ElementPass {
   bool triangle_kernel_ = false, quad_kernel_ = false, need_q_after_ = false, weighted_ = false;
 };
 
-}  // namespace ms::detail
+}  // namespace meshsmooth::detail

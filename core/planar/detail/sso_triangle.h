@@ -12,7 +12,7 @@
 
 #include "core/mesh/geometry.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// The radius ratio of triangle (a, b, c) from its side lengths la = |c - b|, lb = |a - c|,
 /// lc = |b - a| and twice its signed area: exactly core/quality/quality.cpp's radius_ratio.
@@ -71,4 +71,4 @@ inline void sso_deform_triangle(const Vec2* p, double sigma, Vec2* shrunk, doubl
   }
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -16,7 +16,7 @@
 #define MS_LANE_CLONES_BELOW_AVX512
 #endif
 
-namespace ms {
+namespace meshsmooth {
 namespace {
 
 // The portable kernels' shrunk corners, structure of arrays (corner i of lane l is
@@ -310,4 +310,4 @@ void check_triangle_lanes(const LaneCorners& in, uint8_t* valid, double* quality
   store_verdicts(ok, valid);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

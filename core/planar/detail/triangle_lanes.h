@@ -15,7 +15,7 @@
 #include "core/mesh/geometry.h"
 #include "core/mesh/mesh.h"
 
-namespace ms {
+namespace meshsmooth {
 
 constexpr int kTriangleLanes = 8;
 
@@ -119,4 +119,4 @@ inline bool triangle_block(const Mesh& mesh, size_t first) {
              uint32_t(3 * kTriangleLanes);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -20,7 +20,7 @@
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
-namespace ms::detail {
+namespace meshsmooth::detail {
 namespace {
 
 using V = __m512d;
@@ -256,7 +256,7 @@ void sso_deform_triangle_lane_pair_avx512(const LaneBlock* pair, double sigma) {
   deform<2>(pair, sigma);
 }
 
-}  // namespace ms::detail
+}  // namespace meshsmooth::detail
 
 #pragma GCC diagnostic pop
 #pragma GCC pop_options

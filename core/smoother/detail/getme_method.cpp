@@ -4,7 +4,7 @@
 #include "core/smoother/cycle_method.h"
 #include "core/smoother/smoother.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -50,4 +50,4 @@ std::unique_ptr<CycleMethod> make_getme() {
   return std::make_unique<GetmeMethod>();
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

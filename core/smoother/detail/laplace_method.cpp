@@ -6,7 +6,7 @@
 #include "core/smoother/cycle_method.h"
 #include "core/smoother/smoother.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -48,4 +48,4 @@ std::unique_ptr<CycleMethod> make_smart_laplace(const Mesh& mesh) {
   return std::make_unique<LaplaceMethod>(mesh, true);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -11,7 +11,7 @@
 #include "core/smoother/cycle_method.h"
 #include "core/smoother/smoother.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -233,4 +233,4 @@ std::unique_ptr<CycleMethod> make_planar_sso(const Mesh& mesh) {
   return std::make_unique<PlanarSso>(mesh);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

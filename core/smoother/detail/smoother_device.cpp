@@ -19,7 +19,7 @@
 #include "core/cuda/cuda_sso.h"
 #endif
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -181,4 +181,4 @@ void DeviceSso::restore_checkpoint() {
   host_stale_ = true;
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -9,7 +9,7 @@
 #include "core/smoother/cycle_method.h"
 #include "core/smoother/smoother.h"
 
-namespace ms {
+namespace meshsmooth {
 
 /// The invalid count of the host's positions when nothing measured it.
 constexpr size_t kInvalidUnknown = size_t(-1);
@@ -59,4 +59,4 @@ class DeviceSso final : public CycleMethod {
   DeviceStatus status_;
 };
 
-}  // namespace ms
+}  // namespace meshsmooth

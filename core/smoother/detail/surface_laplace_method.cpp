@@ -10,7 +10,7 @@
 #include "core/surface/sso_surface.h"
 #include "core/surface/tangential_laplace.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -61,4 +61,4 @@ std::unique_ptr<CycleMethod> make_surface_laplace(const Mesh& mesh) {
   return std::make_unique<SurfaceLaplaceMethod>(mesh);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth

@@ -8,7 +8,7 @@
 #include "core/surface/surface_polish.h"
 #include "core/surface/tolerance.h"
 
-namespace ms {
+namespace meshsmooth {
 
 namespace {
 
@@ -96,4 +96,4 @@ std::unique_ptr<CycleMethod> make_surface_sso(const Mesh& mesh) {
   return std::make_unique<SurfaceSsoMethod>(mesh);
 }
 
-}  // namespace ms
+}  // namespace meshsmooth
