@@ -124,11 +124,23 @@ class FinishPass {
     int failures_in_row = 0;
     report_.stop_reason = "no element left that can improve";
     uint32_t e = 0;
+    size_t in_window = 0;
+    double window_start_min = lowest_.min();
     for (;;) {
       if (out_of_work()) break;
       if (failures_in_row >= options_.max_failures_in_row) {
         report_.stop_reason = "attempts without gain";
         break;
+      }
+      if (++in_window > size_t(options_.window_attempts)) {
+        // The minimum creeps (every attempt a little, as on a near-regular grid) too slowly to
+        // show: the rest of the climb would cost the mesh's size for nothing visible.
+        if (!(lowest_.min() > window_start_min + options_.window_gain)) {
+          report_.stop_reason = "minimum rising too slowly";
+          break;
+        }
+        in_window = 1;
+        window_start_min = lowest_.min();
       }
       if (!pick_worst(&e)) break;
       report_.attempts++;

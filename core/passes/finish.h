@@ -29,6 +29,12 @@ struct FinishOptions {
   /// Stop after this many attempts in a row without a rise of the mesh's minimum (1000: a higher
   /// minimum than 200, at well under a second more). A refused element waits for a neighbour.
   int max_failures_in_row = 1000;
+  /// Stop a climb once `window_attempts` attempts in a row (1000) raised the mesh's minimum by
+  /// less than `window_gain` (1e-4, the reported fourth decimal) in all, however often each rose
+  /// it a little: on a 10^6-quad grid the climb went on lifting a minimum of 0.9998 by 1e-6 at a
+  /// time for the whole work bound.
+  int window_attempts = 1000;
+  double window_gain = 1e-4;
   /// Work bound of each climb: element evaluations (FinishReport::evaluations), as a multiple of
   /// the number of elements (150). Counting evaluations rather than attempts bounds the time
   /// whatever the valence: a node search around a node of 8,000 triangles evaluates all of them a

@@ -186,3 +186,27 @@ TEST(Polish, SameBytesForOneTwoAndFourThreads) {
       ASSERT_EQ(out[k].points[i].y, out[0].points[i].y) << "node " << i << ", run " << k;
     }
 }
+
+// The window rule: a climb whose last `window_attempts` attempts raised the minimum by less than
+// `window_gain` stops (on a near-regular 10^6 grid the minimum rose by 1e-6 at almost every
+// attempt, so the failures-in-a-row rule never stopped it). With a gain no window can reach, the
+// climb stops after its first window; with none asked, the rule never stops it.
+TEST(FinishPass, ClimbStopsWhenTheMinimumRisesTooSlowly) {
+  CurvedQuadOptions co;
+  const Mesh start = generate_curved_quad(co).mesh;
+  const std::vector<uint8_t> movable = interior_nodes(start);
+  FinishOptions o;
+  o.relax = false;
+  o.window_attempts = 50;
+  o.window_gain = 2.0;  // above any rise of a quality in [-1, 1]
+  Mesh m = start;
+  const FinishReport r = finish_worst_elements(m, movable, nullptr, Metric::Auto, 1.2, o);
+  EXPECT_EQ(r.stop_reason, "minimum rising too slowly");
+  EXPECT_EQ(r.attempts, 50u);
+  EXPECT_GT(r.min_after, r.min_before);
+  o.window_gain = -3.0;  // every window passes
+  Mesh n = start;
+  const FinishReport s = finish_worst_elements(n, movable, nullptr, Metric::Auto, 1.2, o);
+  EXPECT_NE(s.stop_reason, "minimum rising too slowly");
+  EXPECT_GT(s.attempts, 50u);
+}
