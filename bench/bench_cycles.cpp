@@ -10,9 +10,11 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <map>
+#include <random>
 #include <string>
 #include <utility>
 #ifdef _OPENMP
@@ -374,6 +376,68 @@ void BM_Table4FiftyCycles(benchmark::State& state) {
 }
 
 // Scaling sweep: default Smoother::step() cycles on split quad grids of 10^4 .. 10^7 triangles.
+// A fan of 8,000 triangles around one free node (the rim jittered in radius): every element
+// touches the one free node, the finish pass's worst case for its cost per attempt.
+const Mesh& fan_mesh_8000() {
+  static const Mesh mesh = [] {
+    const uint32_t n = 8000;
+    Mesh m;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> jitter(0.0, 0.05);
+    m.points.push_back({0.01, 0.02, 0});
+    for (uint32_t k = 0; k < n; ++k) {
+      const double a = 2 * M_PI * k / n, r = 1 + jitter(rng);
+      m.points.push_back({r * std::cos(a), r * std::sin(a), 0});
+    }
+    for (uint32_t k = 0; k < n; ++k) m.add_element({0, 1 + k, 1 + (k + 1) % n});
+    validate_mesh(m, "fan");
+    return m;
+  }();
+  return mesh;
+}
+
+// Issue 16's figure: the whole default run (cycles, finish pass, polish: Smoother::run, what
+// `meshsmooth smooth` does) against its cycles alone (the same count of Smoother::step), timed one
+// after the other in the same process on all cores. Range 0: the mesh (0 Table 4, 1 quad-1M,
+// 2 mixed-1M, 5 a fan of 8,000 triangles, 6 the 10^6-quad grid with 3 cycles, as the issue's
+// adversary ran it).
+void BM_WholeRun(benchmark::State& state) {
+  const int id = int(state.range(0));
+  const Mesh& mesh = id == 5 ? fan_mesh_8000() : id == 6 ? quad_mesh_1m() : mesh_by_id(id);
+  const int cycles = id == 6 ? 3 : 50;
+  int threads = 1;
+#ifdef _OPENMP
+  threads = omp_get_num_procs();
+#endif
+  set_threads(threads);
+  double cycle_seconds = 0, whole_seconds = 0;
+  RunReport r;
+  for (auto _ : state) {
+    SmoothOptions o;
+    o.keep_history = false;
+    o.stop.cycles = cycles;
+    Smoother c(mesh, o);
+    auto t0 = Clock::now();
+    for (int k = 0; k < cycles; ++k) benchmark::DoNotOptimize(c.step());
+    cycle_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    Smoother w(mesh, o);
+    t0 = Clock::now();
+    r = w.run();
+    whole_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  state.counters["elements"] = double(mesh.num_elements());
+  state.counters["threads"] = threads;
+  state.counters["cycles"] = cycles;
+  state.counters["seconds_cycles"] = cycle_seconds;
+  state.counters["seconds_whole"] = whole_seconds;
+  state.counters["seconds_finish"] = r.finish.seconds;
+  state.counters["seconds_polish"] = r.polish.seconds;
+  state.counters["x_cycles"] = whole_seconds / cycle_seconds;
+  state.counters["mean_after"] = r.mean_after;
+  state.counters["min_after"] = r.min_after;
+  state.SetLabel(id == 5 ? "fan-8000" : id == 6 ? "quad-1M, 3 cycles" : "");
+}
+
 void BM_SsoScaling(benchmark::State& state) {
   const Mesh& mesh = triangle_grid(size_t(state.range(0)));
   const int threads = int(state.range(1));
@@ -527,6 +591,16 @@ BENCHMARK(BM_GetmeCycle)->Apply(cycle_args);
 BENCHMARK(BM_LaplaceCycle)->Apply(cycle_args);
 BENCHMARK(BM_Table4FiftyCycles)
     ->DenseRange(0, 3)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WholeRun)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(5)
+    ->Arg(6)
+    ->ArgName("mesh")
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

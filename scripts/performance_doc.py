@@ -11,6 +11,32 @@ PAPER = {"nodes": 445182, "elements": 887622, "cpu_s": 276.05, "gpu_s": 0.8150,
          "before": (0.876, 0.246), "after": (0.952, 0.504)}
 
 
+WHOLE_RUN_MESHES = {0: "Table 4 gear plate", 1: "quad-1M", 2: "mixed-1M", 5: "fan of 8,000 triangles",
+                    6: "quad-1M, 3 cycles"}
+
+
+def whole_run_section(rows, w):
+    """Issue 16's table: the whole default run against its cycles alone (BM_WholeRun)."""
+    if not rows:
+        return
+    w("## The whole default run against its cycles")
+    w("")
+    w("`Smoother::run()` with the defaults (the cycles, the finish pass, the polish: what "
+      "`meshsmooth smooth` does between reading and writing) against the same count of "
+      "`Smoother::step()` alone, one after the other in the same process on all cores "
+      "(`BM_WholeRun`). Issue 16 asks for at most 2.5 times the cycles, and no stage over 3 times.")
+    w("")
+    w("| mesh | elements | cycles | cycles alone | finish pass | polish | whole run | ratio "
+      "| mean / min after |")
+    w("|---|---:|---:|---:|---:|---:|---:|---:|---|")
+    for b in rows:
+        mesh = WHOLE_RUN_MESHES.get(int(b["name"].split("mesh:")[1].split("/")[0]), b["name"])
+        w(f"| {mesh} | {int(b['elements']):,} | {int(b['cycles'])} | {b['seconds_cycles']:.2f} s | "
+          f"{b['seconds_finish']:.2f} s | {b['seconds_polish']:.2f} s | {b['seconds_whole']:.2f} s | "
+          f"{b['x_cycles']:.1f} | {b['mean_after']:.4f} / {b['min_after']:.4f} |")
+    w("")
+
+
 def main():
     path, machine, load = sys.argv[1], sys.argv[2], sys.argv[3]
     with open(path) as f:
@@ -133,6 +159,8 @@ def main():
           "cmake --build build-bench -j2 --target meshsmooth_bench && "
           "build-bench/bin/meshsmooth_bench --benchmark_filter=BM_Surface`.")
         w("")
+
+    whole_run_section(by.get("BM_WholeRun", []), w)
 
     w("## Scaling: default SSO steps on split quad grids")
     w("")
