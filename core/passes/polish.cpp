@@ -3,11 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include "core/detail/corner_scratch.h"
+#include "core/detail/threads.h"
 #include "core/mesh/node_colouring.h"
 #include "core/passes/node_search.h"
 #include "core/planar/detail/sso_triangle.h"
@@ -40,22 +37,6 @@ void mean_min(const Mesh& mesh, Metric metric, double* mean, double* mn, bool* v
   *mn = m;
 }
 
-int thread_index() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
-
-int max_threads() {
-#ifdef _OPENMP
-  return omp_get_max_threads();
-#else
-  return 1;
-#endif
-}
-
 // Below this many nodes in a class, the class runs on one thread (the team costs more).
 constexpr size_t kParallelMin = 2048;
 
@@ -80,7 +61,7 @@ class Polish {
         q_(mesh.num_elements()),
         moved_at_(mesh.num_nodes(), 1),
         tried_at_(mesh.num_nodes(), 0),
-        scratch_(size_t(max_threads())) {
+        scratch_(size_t(detail::max_threads())) {
     // Current quality of every element, updated when a node moves: a candidate is compared
     // against these instead of re-evaluating the node's elements at the old position.
     for (size_t e = 0; e < q_.size(); ++e) q_[e] = element_quality(mesh, e, metric);
@@ -122,7 +103,7 @@ class Polish {
     const uint32_t begin = mesh_.node_elem_offsets[i], end = mesh_.node_elem_offsets[i + 1];
     if (!changed_since_tried(i, begin, end)) return 0;
     tried_at_[i] = stamp_;
-    Scratch& s = scratch_[size_t(thread_index())];
+    Scratch& s = scratch_[size_t(detail::thread_index())];
     Vec2 best_x;
     if (!best_candidate(i, begin, end, s, &best_x)) return 0;
     move(i, begin, end, best_x, s);

@@ -99,6 +99,14 @@ std::string stats_json(const PointArray& points, const IndexArray& offsets, cons
   return cli::stats_to_json(stats, mesh, metric).dump();
 }
 
+// Pins are node ids of the caller's arrays: checked there, before a reordering renumbers them.
+void check_pins(const SmoothOptions& o, const Mesh& mesh) {
+  for (uint32_t id : o.boundary.pins)
+    if (id >= mesh.num_nodes())
+      throw MeshError("pins: node " + std::to_string(id) + " out of range (mesh has " +
+                      std::to_string(mesh.num_nodes()) + " nodes)");
+}
+
 /// What smooth() returns: the smoothed points and the report (`meshsmooth smooth --report`'s
 /// schema) as JSON text.
 std::pair<py::array, std::string> smooth(const PointArray& points, const IndexArray& offsets,
@@ -113,10 +121,7 @@ std::pair<py::array, std::string> smooth(const PointArray& points, const IndexAr
   {
     py::gil_scoped_release unlocked;
     Mesh mesh = mesh_of(points, offsets, nodes, "cells");
-    for (uint32_t id : o.boundary.pins)
-      if (id >= mesh.num_nodes())
-        throw MeshError("pins: node " + std::to_string(id) + " out of range (mesh has " +
-                        std::to_string(mesh.num_nodes()) + " nodes)");
+    check_pins(o, mesh);
     const Metric metric = o.metric;
     cli::SmoothReport report;
     report.before = cli::stats_to_json(compute_quality_stats(mesh, metric), mesh, metric);
@@ -196,10 +201,7 @@ class PySmoother {
     o.keep_history = true;  // undo in a notebook: jump_to()
     py::gil_scoped_release unlocked;
     Mesh mesh = mesh_of(points, offsets, nodes, "cells");
-    for (uint32_t id : o.boundary.pins)
-      if (id >= mesh.num_nodes())
-        throw MeshError("pins: node " + std::to_string(id) + " out of range (mesh has " +
-                        std::to_string(mesh.num_nodes()) + " nodes)");
+    check_pins(o, mesh);
     smoother_ = std::make_unique<Smoother>(std::move(mesh), o);
   }
 

@@ -6,12 +6,9 @@
 #include <string>
 
 #include "core/detail/huge_pages.h"
+#include "core/detail/threads.h"
 #include "core/planar/detail/sso_element_pass.h"
 #include "core/planar/detail/triangle_lanes.h"
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace meshsmooth {
 
@@ -20,22 +17,6 @@ namespace {
 constexpr uint32_t kNone = 0xffffffffu;
 /// Seam nodes are gathered, and their moves summed, in chunks of this many nodes.
 constexpr size_t kSeamChunk = 1024;
-
-int thread_index() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
-
-int max_threads() {
-#ifdef _OPENMP
-  return omp_get_max_threads();
-#else
-  return 1;
-#endif
-}
 
 void add_move(MoveSummary& m, Vec2 before, Vec2 after) {
   const double d = norm(after - before);
@@ -183,7 +164,7 @@ void size_cycle_buffers(const Mesh& mesh, const SsoBlocks& blocks, bool unit,
   reserve_on_huge_pages(buffers.seam, blocks.seam_corners());
   buffers.seam.resize(blocks.seam_corners());
   buffers.seam_weight.resize(unit ? 0 : blocks.seam_corners());
-  const size_t threads = size_t(std::max(1, max_threads()));
+  const size_t threads = size_t(std::max(1, detail::max_threads()));
   buffers.scratch.resize(threads);
   for (std::vector<Vec2>& s : buffers.scratch) s.resize(blocks.scratch_corners);
   buffers.weight_scratch.resize(unit ? 0 : threads);
@@ -246,12 +227,13 @@ SsoBlockedCycle sso_cycle_blocked(const Mesh& mesh, const SsoBlocks& blocks,
   size_t invalid = 0;
 #pragma omp parallel if (long(ne) >= kParallelMinItems) reduction(+ : invalid)
   {
-    Vec2* scratch = buffers.scratch[size_t(thread_index())].data();
+    Vec2* scratch = buffers.scratch[size_t(detail::thread_index())].data();
     // Eq. 7's weights beside the copies, corner for corner (the deform writes them there): the
     // gathers read a copy's weight at the copy's own index. Through node_elems, the weights of a
     // seam node's elements lay anywhere in the mesh (reading weights as a constant ran the
     // paper's cycle 23 % faster; this layout gains about 15 %).
-    double* weight_scratch = unit ? nullptr : buffers.weight_scratch[size_t(thread_index())].data();
+    double* weight_scratch =
+        unit ? nullptr : buffers.weight_scratch[size_t(detail::thread_index())].data();
     // Dynamic: blocks differ in cost (seam copies, element kinds), and no result depends on
     // which thread takes which block.
 #pragma omp for schedule(dynamic, 1)
