@@ -273,7 +273,8 @@ std::vector<OptionInfo> build_table() {
           "surfaces: element normals judged for features from this radius ratio up",
           [](auto& o) -> auto& { return o.surface.feature_min_quality; }, 0.0, 1.0)),
       rebuilding(int_row(
-          "feature-min-chain", "surfaces: fewest edges in a detected feature line",
+          "feature-min-chain",
+          "surfaces: fewest edges in a detected feature line (1: no chain rules at all)",
           [](auto& o) -> auto& { return o.surface.feature_min_chain; }, 1, 1000)),
       slider_span(real_row(
                       "max-deviation", "surfaces: geometric tolerance, mean edge lengths (0 = off)",

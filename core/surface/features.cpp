@@ -204,6 +204,106 @@ void drop_short_spurs(size_t num_nodes, std::vector<uint32_t>& edges,
   edges.resize(2 * out);
 }
 
+/// Drops every connected run of detected feature edges (those not marked in `keep`) that ends in
+/// the open (a node on one of its edges, off the open boundary) and along which the line turns by
+/// more than `corner_angle_deg` at more than half of its nodes on two of its edges. A crease runs
+/// from corner to corner, to the boundary or round a closed loop (a hole's rim, however coarse
+/// its polygon); the sharp edges of a scan's coarse tessellation or of its noise zigzag and stop
+/// in the middle of the surface. On the bundled bunny (3,674 triangles) 57 edges passed the angle
+/// and chain tests, with 53 corners among their 67 nodes; fixed, those nodes held its worst
+/// elements.
+void drop_crooked_chains(const std::vector<Vec3>& points, std::vector<uint32_t>& edges,
+                         std::vector<uint8_t>& keep, const std::vector<uint8_t>& on_boundary,
+                         double corner_angle_deg) {
+  const size_t ne = edges.size() / 2, nn = points.size();
+  if (ne == 0) return;
+  std::vector<uint32_t> parent(nn);
+  for (size_t i = 0; i < nn; ++i) parent[i] = uint32_t(i);
+  auto root = [&](uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::vector<std::vector<uint32_t>> at(nn);  // detected edges' other ends at each node
+  for (size_t k = 0; k < ne; ++k) {
+    if (keep[k]) continue;
+    const uint32_t a = edges[2 * k], b = edges[2 * k + 1];
+    parent[root(a)] = root(b);
+    at[a].push_back(b);
+    at[b].push_back(a);
+  }
+  const double cos_corner = std::cos(corner_angle_deg * kPi / 180.0);
+  // Per run (at its root): nodes on two of its edges, those turning sharply, and open ends.
+  std::vector<uint32_t> through(nn, 0), turning(nn, 0), open_ends(nn, 0);
+  for (size_t i = 0; i < nn; ++i) {
+    if (at[i].size() == 1 && !on_boundary[i]) open_ends[root(uint32_t(i))]++;
+    if (at[i].size() != 2) continue;
+    const Vec3 in = normalized(points[i] - points[at[i][0]]);
+    const Vec3 out = normalized(points[at[i][1]] - points[i]);
+    const uint32_t r = root(uint32_t(i));
+    through[r]++;
+    if (dot(in, out) < cos_corner) turning[r]++;
+  }
+  size_t out = 0;
+  for (size_t k = 0; k < ne; ++k) {
+    const uint32_t r = root(edges[2 * k]);
+    if (!keep[k] && open_ends[r] > 0 && 2 * turning[r] > through[r]) continue;
+    edges[2 * out] = edges[2 * k];
+    edges[2 * out + 1] = edges[2 * k + 1];
+    keep[out] = keep[k];
+    out++;
+  }
+  edges.resize(2 * out);
+  keep.resize(out);
+}
+
+/// Drops every run of detected feature edges (not marked in `keep`) that is the outline of one
+/// element: an element tilted against all its neighbours (a fold, a spike of noise, a sliver judged
+/// through the elements behind it) has every edge sharp, and its edges close a loop that no
+/// chain-length rule removes. On the jittered bunny of docs/results-surface.md three such loops
+/// were left, one of them round the worst element, whose nodes it froze.
+void drop_element_outlines(const Mesh& mesh, const EdgeTable& table, std::vector<uint32_t>& edges,
+                           std::vector<uint8_t>& keep) {
+  const size_t ne = edges.size() / 2, nn = mesh.num_nodes();
+  std::vector<uint32_t> parent(nn);
+  for (size_t i = 0; i < nn; ++i) parent[i] = uint32_t(i);
+  auto root = [&](uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (size_t k = 0; k < ne; ++k)
+    if (!keep[k]) parent[root(edges[2 * k])] = root(edges[2 * k + 1]);
+  // Per run: its edge count, and for each of the two elements of its first edge how many of its
+  // edges that element has.
+  std::vector<uint32_t> count(nn, 0), shared[2], candidate[2];
+  for (int side = 0; side < 2; ++side) {
+    shared[side].assign(nn, 0);
+    candidate[side].assign(nn, UINT32_MAX);
+  }
+  for (size_t k = 0; k < ne; ++k) {
+    if (keep[k]) continue;
+    const uint32_t r = root(edges[2 * k]);
+    const EdgeTable::Edge* edge = table.find(edges[2 * k], edges[2 * k + 1]);
+    count[r]++;
+    if (candidate[0][r] == UINT32_MAX)
+      for (int side = 0; side < 2 && side < int(edge->count); ++side)
+        candidate[side][r] = table.element(*edge, side);
+    for (int side = 0; side < 2; ++side)
+      for (uint32_t u = 0; u < edge->count; ++u)
+        if (table.element(*edge, int(u)) == candidate[side][r]) shared[side][r]++;
+  }
+  size_t out = 0;
+  for (size_t k = 0; k < ne; ++k) {
+    const uint32_t r = root(edges[2 * k]);
+    if (!keep[k] && (shared[0][r] == count[r] || shared[1][r] == count[r])) continue;
+    edges[2 * out] = edges[2 * k];
+    edges[2 * out + 1] = edges[2 * k + 1];
+    keep[out] = keep[k];
+    out++;
+  }
+  edges.resize(2 * out);
+  keep.resize(out);
+}
+
 }  // namespace
 
 FeatureLines::FeatureLines(const Mesh& mesh, const FeatureOptions& options)
@@ -230,6 +330,10 @@ FeatureLines::FeatureLines(const Mesh& mesh, const FeatureOptions& options)
         edges_.insert(edges_.end(), {uint32_t(edge.key >> 32), uint32_t(edge.key & 0xffffffffu)});
         keep.push_back(0);
       }
+  if (options.min_chain_edges > 1) {
+    drop_element_outlines(mesh, table, edges_, keep);
+    drop_crooked_chains(mesh.points, edges_, keep, on_boundary, options.corner_angle_deg);
+  }
   drop_short_spurs(nn, edges_, keep, on_boundary, options.min_chain_edges);
   drop_short_chains(nn, edges_, keep, on_boundary, options.min_chain_edges);
   for (size_t k = 0; k + 1 < options.user_edges.size(); k += 2) {

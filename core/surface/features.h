@@ -24,7 +24,9 @@ struct FeatureOptions {
   /// Detected feature edges count only in chains (connected runs) of at least this many edges or
   /// reaching the open boundary, and spurs off a junction shorter than this that end inside the
   /// surface are dropped (3): noise makes short sharp runs, a real crease runs from corner to
-  /// corner or to the boundary. User edges always count.
+  /// corner or to the boundary. Runs that are one element's outline, or that end in the open and
+  /// turn sharply at most of their nodes (a zigzag), are dropped too. 1: every detected edge
+  /// counts. User edges always count.
   int min_chain_edges = 3;
   /// A detected feature edge's dihedral angle must be at least this many times that of every
   /// non-feature edge of its two elements (2): a crease stands out from its faces, a rough patch
