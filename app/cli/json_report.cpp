@@ -183,6 +183,7 @@ nlohmann::json smooth_report_json(const SmoothReport& r) {
                     {"rounds", t.rounds},
                     {"elements_over", t.elements_over},
                     {"nodes_pulled_back", t.nodes_pulled_back},
+                    {"repair_moves", t.repair_moves},
                     {"elements_left", t.elements_left},
                     {"seconds", t.seconds}};
   nlohmann::json worst = nlohmann::json::array();

@@ -164,6 +164,7 @@ class SurfaceFinishPass {
   // measured only when one is outside after it (most moves stay well inside).
   bool deviation_allows(const std::vector<uint32_t>& elements, const uint32_t* nodes,
                         const Vec3* from, int count) {
+    if (options_.within_tolerance) return options_.within_tolerance(mesh_, elements);
     sso_.local_deviation(mesh_, elements, &excess_after_);
     bool outside = false;
     for (double x : excess_after_) outside = outside || x > 0;

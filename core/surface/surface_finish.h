@@ -8,6 +8,7 @@
 // does, optimise each free node alone on the surface (core/passes/surface_node_search.h) under
 // the same rules. The cycles raise the mean; this lifts the minimum, which they cannot see.
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "core/mesh/mesh.h"
@@ -42,6 +43,10 @@ struct SurfaceFinishOptions {
   /// rough optimum each time is enough; the explanation's defaults cost 2x the pass's time for
   /// the same final minimum on the results surfaces.
   SurfaceNodeSearchOptions node_search{0.25, 1e-2, 30};
+  /// When set, a move is kept only when this holds for the elements it touches, in place of the
+  /// geometric guard's samples: the repair climb after the tolerance pass passes compare's own
+  /// measure (LocalTolerance, core/surface/tolerance.h).
+  std::function<bool(const Mesh&, const std::vector<uint32_t>&)> within_tolerance;
 };
 
 /// Runs the pass on `mesh` (the connectivity `sso` was built from) in place, raising the minimum of

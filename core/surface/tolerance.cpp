@@ -5,23 +5,13 @@
 #include <cmath>
 #include <vector>
 
+#include "core/quality/stats.h"
 #include "core/surface/surface_distance.h"
+#include "core/surface/surface_finish.h"
 
 namespace meshsmooth {
 
-namespace {
-
-// The fan triangles of every element (as compare and TriangleBvh::from_mesh take them) and the
-// element each belongs to.
-void fan_triangles(const Mesh& mesh, std::vector<uint32_t>& tris, std::vector<uint32_t>& element) {
-  for (size_t e = 0; e < mesh.num_elements(); ++e) {
-    const uint32_t* v = mesh.element(e);
-    for (int i = 1; i + 1 < mesh.element_size(e); ++i) {
-      tris.insert(tris.end(), {v[0], v[i], v[i + 1]});
-      element.push_back(uint32_t(e));
-    }
-  }
-}
+namespace detail {
 
 // One triangle W of the other surface as a test that needs no closest-point search: a point x
 // whose orthogonal projection onto W's plane falls inside W lies |h(x)| from W, h the signed
@@ -62,14 +52,33 @@ struct PrismTest {
   }
 };
 
+}  // namespace detail
+
+using detail::PrismTest;
+
+namespace {
+
+// The fan triangles of every element (as compare and TriangleBvh::from_mesh take them) and the
+// element each belongs to.
+void fan_triangles(const Mesh& mesh, std::vector<uint32_t>& tris, std::vector<uint32_t>& element) {
+  for (size_t e = 0; e < mesh.num_elements(); ++e) {
+    const uint32_t* v = mesh.element(e);
+    for (int i = 1; i + 1 < mesh.element_size(e); ++i) {
+      tris.insert(tris.end(), {v[0], v[i], v[i + 1]});
+      element.push_back(uint32_t(e));
+    }
+  }
+}
+
 // True when every sample of triangle (a, b, c) lies within `limit` of the surface `to` (whose
 // triangles' corners are `points`). Each sample first tries the prism tests of the triangles
 // `near` (ring_fan_triangles of the sampled element, in the other mesh; the last one that held
 // first, as neighbouring samples share it), with a margin of a billionth of the limit that keeps
 // the answer clear of their rounding; then, as where no prism holds it (over a convex edge, or
 // farther), the triangles' exact closest points, and the BVH for a sample none of them holds, so
-// the answer is exact.
-bool within(const TriangleBvh& to, const std::vector<Vec3>& points,
+// the answer is exact. Without a BVH (null `to`) only `near` counts: a true answer is still
+// exact, a false one may overstate a distance.
+bool within(const TriangleBvh* to, const std::vector<Vec3>& points,
             const std::vector<uint32_t>& near, std::vector<PrismTest>& prisms, Vec3 a, Vec3 b,
             Vec3 c, double spacing, double limit) {
   const double limit2 = limit * limit, safe2 = limit2 * (1 - 2e-9);
@@ -91,8 +100,8 @@ bool within(const TriangleBvh& to, const std::vector<Vec3>& points,
         return;
       }
     }
-    ok =
-        any_triangle_below(p, points, near, limit2, &last) || to.closest_point_below(p, limit, &cp);
+    ok = any_triangle_below(p, points, near, limit2, &last) ||
+         (to && to->closest_point_below(p, limit, &cp));
   });
   return ok;
 }
@@ -135,10 +144,10 @@ ToleranceReport enforce_tolerance(Mesh& mesh, const SurfaceSso& sso, Metric metr
         const uint32_t* v = &tris[3 * size_t(t)];
         ring_fan_triangles(original, tri_element[size_t(t)], near);
         tri_over[size_t(t)] =
-            !within(sso.surface(), original.points, near, prisms, mesh.points[v[0]],
+            !within(&sso.surface(), original.points, near, prisms, mesh.points[v[0]],
                     mesh.points[v[1]], mesh.points[v[2]], spacing, limit) ||
-            !within(result, mesh.points, near, prisms, original.points[v[0]], original.points[v[1]],
-                    original.points[v[2]], spacing, limit);
+            !within(&result, mesh.points, near, prisms, original.points[v[0]],
+                    original.points[v[1]], original.points[v[2]], spacing, limit);
       }
     }
     std::fill(over.begin(), over.end(), 0);
@@ -195,6 +204,53 @@ ToleranceReport enforce_tolerance(Mesh& mesh, const SurfaceSso& sso, Metric metr
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
+}
+
+ToleranceReport enforce_tolerance_keeping_minimum(Mesh& mesh, const SurfaceSso& sso, Metric metric,
+                                                  double stretch, const ToleranceOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  double mean = 0, min_before = 0, min_after = 0;
+  mean_and_min(element_qualities(mesh, metric), &mean, &min_before);
+  ToleranceReport r = enforce_tolerance(mesh, sso, metric, options);
+  mean_and_min(element_qualities(mesh, metric), &mean, &min_after);
+  if (r.nodes_pulled_back == 0 || !(min_after < min_before)) return r;
+  LocalTolerance local(sso, options.max_deviation);
+  SurfaceFinishOptions repair;
+  repair.within_tolerance = [&local](const Mesh& m, const std::vector<uint32_t>& elements) {
+    return local.holds(m, elements);
+  };
+  r.repair_moves = surface_finish_worst_elements(mesh, sso, metric, stretch, repair).accepted;
+  const ToleranceReport again = enforce_tolerance(mesh, sso, metric, options);
+  r.rounds += again.rounds;
+  r.nodes_pulled_back += again.nodes_pulled_back;
+  r.elements_left = again.elements_left;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+LocalTolerance::LocalTolerance(const SurfaceSso& sso, double max_deviation) : sso_(sso) {
+  const double edge = mean_edge_length(sso.original());
+  limit_ = max_deviation * edge;
+  spacing_ = SurfaceDistanceOptions{}.spacing_fraction * edge;
+}
+
+LocalTolerance::~LocalTolerance() = default;
+
+bool LocalTolerance::holds(const Mesh& mesh, const std::vector<uint32_t>& elements) {
+  const Mesh& original = sso_.original();
+  for (uint32_t e : elements) {
+    ring_fan_triangles(original, e, near_);
+    const uint32_t* v = mesh.element(e);
+    for (int i = 1; i + 1 < mesh.element_size(e); ++i) {
+      const uint32_t a = v[0], b = v[i], c = v[i + 1];
+      if (!within(&sso_.surface(), original.points, near_, prisms_, mesh.points[a], mesh.points[b],
+                  mesh.points[c], spacing_, limit_) ||
+          !within(nullptr, mesh.points, near_, prisms_, original.points[a], original.points[b],
+                  original.points[c], spacing_, limit_))
+        return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace meshsmooth

@@ -10,6 +10,8 @@
 // ends, within the limit, in a bounded number of rounds.
 #pragma once
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "core/mesh/mesh.h"
 #include "core/quality/quality.h"
@@ -31,6 +33,9 @@ struct ToleranceReport {
   /// Elements left over the limit: every node that could go back is back, the rest may not move
   /// (pinned away from where they were loaded, e.g. in the editor). 0 otherwise.
   size_t elements_left = 0;
+  /// Moves of the repair climb (enforce_tolerance_keeping_minimum) that lifted elements the
+  /// pull-backs had lowered, within the limit; 0 when it did not run.
+  size_t repair_moves = 0;
   double seconds = 0;
 };
 
@@ -40,5 +45,39 @@ struct ToleranceReport {
 /// distance query per sample.
 ToleranceReport enforce_tolerance(Mesh& mesh, const SurfaceSso& sso, Metric metric,
                                   const ToleranceOptions& options = {});
+
+/// enforce_tolerance(), then, when its pull-backs lowered the minimum quality, the surface
+/// worst-element pass (core/surface/surface_finish.h, `stretch` its sigma) once more with every
+/// move held to compare's measure (LocalTolerance), and enforce_tolerance() again for what a
+/// local check cannot see. The pull-backs undo the passes' moves element by element, the worst
+/// elements' first (they moved most): on the jittered bunny of docs/results-surface.md the
+/// minimum fell from 0.134 to 0.080 in them.
+ToleranceReport enforce_tolerance_keeping_minimum(Mesh& mesh, const SurfaceSso& sso, Metric metric,
+                                                  double stretch,
+                                                  const ToleranceOptions& options = {});
+
+/// compare's measure around a local move, for a pass that must keep a result within the tolerance
+/// (the repair climb after enforce_tolerance): holds() is true when every compare sample of the
+/// current `elements` lies within the limit of the surface as loaded (exact, as the pass
+/// measures), and every compare sample of those elements as loaded lies within the limit of the
+/// current elements around them (local, so it may refuse a move the whole surface would allow).
+/// Elements farther off whose nearest result point a move takes away are not seen: a run ends
+/// with enforce_tolerance, which measures everything. Not thread-safe (scratch buffers).
+namespace detail {
+struct PrismTest;
+}
+
+class LocalTolerance {
+ public:
+  LocalTolerance(const SurfaceSso& sso, double max_deviation);
+  ~LocalTolerance();
+  bool holds(const Mesh& mesh, const std::vector<uint32_t>& elements);
+
+ private:
+  const SurfaceSso& sso_;
+  double limit_ = 0, spacing_ = 0;
+  std::vector<uint32_t> near_;
+  std::vector<detail::PrismTest> prisms_;
+};
 
 }  // namespace meshsmooth

@@ -37,6 +37,19 @@ Mesh validated(Mesh m) {
   return m;
 }
 
+Mesh bunny() {
+  return validated(read_mesh(std::string(MESHSMOOTH_SOURCE_DIR) + "/assets/bunny.obj"));
+}
+
+// The bunny jittered along itself to about the paper's starting quality (docs/results-surface.md):
+// its slivers' edges made feature loops, and the tolerance pass's pull-backs lowered what the
+// finish pass had lifted.
+Mesh jittered_bunny() {
+  SurfaceJitterOptions j;
+  j.jitter = 0.8;
+  return generate_jittered_surface(bunny(), j).mesh;
+}
+
 std::vector<NamedMesh> surfaces() {
   NoisySphereOptions sphere;
   sphere.subdivisions = 3;
@@ -48,12 +61,12 @@ std::vector<NamedMesh> surfaces() {
   block.around = 32, block.radial = block.vertical = 4;
   HoledBlockOptions quads = block;
   quads.quads = true;
-  return {
-      {"noisy sphere", generate_noisy_sphere(sphere).mesh},
-      {"sliver sphere", generate_noisy_sphere(slivers).mesh},
-      {"holed block", generate_holed_block(block).mesh},
-      {"quad holed block", generate_holed_block(quads).mesh},
-      {"bunny", validated(read_mesh(std::string(MESHSMOOTH_SOURCE_DIR) + "/assets/bunny.obj"))}};
+  return {{"noisy sphere", generate_noisy_sphere(sphere).mesh},
+          {"sliver sphere", generate_noisy_sphere(slivers).mesh},
+          {"holed block", generate_holed_block(block).mesh},
+          {"quad holed block", generate_holed_block(quads).mesh},
+          {"bunny", bunny()},
+          {"jittered bunny", jittered_bunny()}};
 }
 
 double min_quality(const Mesh& m) {
@@ -200,6 +213,7 @@ TEST(SurfaceTolerance, EndsAndReportsElementsItCannotFix) {
 // finds over the limit are exactly those a brute-force measurement finds (every compare sample of
 // their fan triangles against the other surface's BVH), and after the pass compare measures
 // within the limit.
+// LocalTolerance, the repair climb's check, agrees: never true for an element over the limit.
 TEST(SurfaceTolerance, FindsExactlyTheElementsOverTheLimit) {
   NoisySphereOptions so;
   so.subdivisions = 3;
@@ -214,7 +228,8 @@ TEST(SurfaceTolerance, FindsExactlyTheElementsOverTheLimit) {
   const TriangleBvh original_bvh = TriangleBvh::from_mesh(sphere);
   const TriangleBvh moved_bvh = TriangleBvh::from_mesh(moved);
   const double spacing = SurfaceDistanceOptions{}.spacing_fraction * edge;
-  size_t expected = 0;
+  size_t expected = 0, held_locally = 0;
+  LocalTolerance local(sso, 0.05);  // the repair climb's check: never true where compare is over
   for (size_t e = 0; e < moved.num_elements(); ++e) {
     const uint32_t* v = moved.element(e);
     bool over = false;
@@ -226,7 +241,12 @@ TEST(SurfaceTolerance, FindsExactlyTheElementsOverTheLimit) {
     check(moved, original_bvh);
     check(sphere, moved_bvh);
     expected += over ? 1 : 0;
+    const bool holds = local.holds(moved, {uint32_t(e)});
+    EXPECT_FALSE(over && holds) << "element " << e;
+    held_locally += holds ? 1 : 0;
   }
+  // Local, so it may refuse a few elements compare would let through, not many.
+  EXPECT_GE(held_locally, (moved.num_elements() - expected) * 9 / 10);
   ASSERT_GT(expected, moved.num_elements() / 10);
   ASSERT_LT(expected, moved.num_elements() * 9 / 10);
   ToleranceOptions o;
@@ -265,6 +285,37 @@ TEST(SurfaceFeatures, NoisySpheresHaveNoFeatureLine) {
       EXPECT_TRUE(FeatureLines(s.mesh, FeatureOptions{}).edges().empty()) << s.name;
     }
   }
+}
+
+// A scan's coarse tessellation has sharp edges that zigzag and stop in the open: the bundled
+// bunny had 57 feature edges with 53 corners among their 67 nodes, every one fixed. A CAD part's
+// hole rim of 8 segments turns by 45 degrees at every node too, but closes a loop: it stays.
+TEST(SurfaceFeatures, ScanZigzagsAreDroppedCoarseRimsKept) {
+  const FeatureLines scan(bunny(), FeatureOptions{});
+  EXPECT_LE(scan.edges().size() / 2, 20u);
+  EXPECT_LE(scan.num_corners(), 12u);
+  const Mesh part = validated(
+      read_mesh(std::string(MESHSMOOTH_SOURCE_DIR) + "/tests/data/surface/gmsh-quad-part.obj"));
+  const std::set<std::pair<uint32_t, uint32_t>> found =
+      edge_set(FeatureLines(part, FeatureOptions{}));
+  // The rim at z = 0.3 (nodes 0, 12..18) and at z = 0.6 (8, 124..130).
+  for (const auto& e : std::vector<std::pair<uint32_t, uint32_t>>{{0, 12},
+                                                                  {12, 13},
+                                                                  {13, 14},
+                                                                  {14, 15},
+                                                                  {15, 16},
+                                                                  {16, 17},
+                                                                  {17, 18},
+                                                                  {0, 18},
+                                                                  {8, 124},
+                                                                  {124, 125},
+                                                                  {125, 126},
+                                                                  {126, 127},
+                                                                  {127, 128},
+                                                                  {128, 129},
+                                                                  {129, 130},
+                                                                  {8, 130}})
+    EXPECT_TRUE(found.count(e)) << e.first << "-" << e.second;
 }
 
 TEST(SurfaceFeatures, UserEdgesAreKeptAndBadOnesNamed) {

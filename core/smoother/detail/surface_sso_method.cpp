@@ -56,7 +56,8 @@ class SurfaceSsoMethod final : public CycleMethod {
     if (s.options.sso.variant == SsoVariant::Paper) return ToleranceReport{};
     ToleranceOptions o;
     o.max_deviation = s.options.surface.max_deviation;
-    return enforce_tolerance(s.mesh, sso_, s.options.metric, o);
+    return enforce_tolerance_keeping_minimum(s.mesh, sso_, s.options.metric, s.options.sso.stretch,
+                                             o);
   }
   bool keeps_best_state(const SmoothOptions& effective) const override {
     return effective.sso.variant == SsoVariant::Default;
