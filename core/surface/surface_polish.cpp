@@ -95,10 +95,14 @@ void gauss_seidel_sweeps(Mesh& mesh, const SurfaceSso& sso, Metric metric, doubl
       // The geometric guard: no sample leaves the tolerance, none outside moves farther out
       // (the samples before the move are needed only when one is outside after it).
       mesh.points[i] = best;
-      sso.local_deviation(mesh, star, &excess_after);
       bool within = true;
-      for (size_t k = 0; k < excess_after.size() && within; ++k) within = excess_after[k] == 0;
-      if (!within) {
+      if (options.within_tolerance) {
+        within = options.within_tolerance(mesh, star);
+      } else {
+        sso.local_deviation(mesh, star, &excess_after);
+        for (size_t k = 0; k < excess_after.size() && within; ++k) within = excess_after[k] == 0;
+      }
+      if (!within && !options.within_tolerance) {
         mesh.points[i] = x;
         sso.local_deviation(mesh, star, &excess_before);
         mesh.points[i] = best;

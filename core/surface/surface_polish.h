@@ -17,6 +17,7 @@
 // So the mean rises as a tangential Laplacian's does, the minimum never falls, nothing flips,
 // the shape stays within the tolerance, and the result is the same for any thread count.
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "core/mesh/mesh.h"
@@ -39,6 +40,11 @@ struct SurfacePolishOptions {
   /// Each stage stops once a round or sweep raises the mean quality by less than this (1e-5, the
   /// planar polish's).
   double tol = 1e-5;
+  /// When set, a sweep's move is kept only when this holds for the node's elements, in place of
+  /// the geometric guard's samples (after the tolerance pass: LocalTolerance,
+  /// core/surface/tolerance.h; the caller sets max_rounds to 0 then, since a Jacobi round's guard
+  /// is the cycle's).
+  std::function<bool(const Mesh&, const std::vector<uint32_t>&)> within_tolerance;
 };
 
 /// Runs the polish in place on `mesh` (the connectivity `sso` was built from), raising the mean

@@ -8,6 +8,7 @@
 #include "core/quality/stats.h"
 #include "core/surface/surface_distance.h"
 #include "core/surface/surface_finish.h"
+#include "core/surface/surface_polish.h"
 
 namespace meshsmooth {
 
@@ -206,20 +207,28 @@ ToleranceReport enforce_tolerance(Mesh& mesh, const SurfaceSso& sso, Metric metr
   return r;
 }
 
-ToleranceReport enforce_tolerance_keeping_minimum(Mesh& mesh, const SurfaceSso& sso, Metric metric,
+ToleranceReport enforce_tolerance_keeping_minimum(Mesh& mesh, SurfaceSso& sso, Metric metric,
                                                   double stretch, const ToleranceOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   double mean = 0, min_before = 0, min_after = 0;
   mean_and_min(element_qualities(mesh, metric), &mean, &min_before);
   ToleranceReport r = enforce_tolerance(mesh, sso, metric, options);
+  if (r.nodes_pulled_back == 0) return r;
   mean_and_min(element_qualities(mesh, metric), &mean, &min_after);
-  if (r.nodes_pulled_back == 0 || !(min_after < min_before)) return r;
   LocalTolerance local(sso, options.max_deviation);
-  SurfaceFinishOptions repair;
-  repair.within_tolerance = [&local](const Mesh& m, const std::vector<uint32_t>& elements) {
+  const auto within = [&local](const Mesh& m, const std::vector<uint32_t>& elements) {
     return local.holds(m, elements);
   };
-  r.repair_moves = surface_finish_worst_elements(mesh, sso, metric, stretch, repair).accepted;
+  if (min_after < min_before - 1e-4) {
+    SurfaceFinishOptions repair;
+    repair.within_tolerance = within;
+    r.repair_moves = surface_finish_worst_elements(mesh, sso, metric, stretch, repair).accepted;
+  }
+  // The pull-backs lowered the mean too: Gauss-Seidel sweeps of the polish, held the same way.
+  SurfacePolishOptions sweeps;
+  sweeps.max_rounds = 0;
+  sweeps.within_tolerance = within;
+  r.repair_moves += surface_polish_mean(mesh, sso, metric, sweeps).moves;
   const ToleranceReport again = enforce_tolerance(mesh, sso, metric, options);
   r.rounds += again.rounds;
   r.nodes_pulled_back += again.nodes_pulled_back;

@@ -33,8 +33,8 @@ struct ToleranceReport {
   /// Elements left over the limit: every node that could go back is back, the rest may not move
   /// (pinned away from where they were loaded, e.g. in the editor). 0 otherwise.
   size_t elements_left = 0;
-  /// Moves of the repair climb (enforce_tolerance_keeping_minimum) that lifted elements the
-  /// pull-backs had lowered, within the limit; 0 when it did not run.
+  /// Moves after the pull-backs (enforce_tolerance_keeping_minimum): the repair climb's and the
+  /// sweeps', each within the limit; 0 when they did not run.
   size_t repair_moves = 0;
   double seconds = 0;
 };
@@ -46,13 +46,14 @@ struct ToleranceReport {
 ToleranceReport enforce_tolerance(Mesh& mesh, const SurfaceSso& sso, Metric metric,
                                   const ToleranceOptions& options = {});
 
-/// enforce_tolerance(), then, when its pull-backs lowered the minimum quality, the surface
-/// worst-element pass (core/surface/surface_finish.h, `stretch` its sigma) once more with every
-/// move held to compare's measure (LocalTolerance), and enforce_tolerance() again for what a
-/// local check cannot see. The pull-backs undo the passes' moves element by element, the worst
-/// elements' first (they moved most): on the jittered bunny of docs/results-surface.md the
+/// enforce_tolerance(), then, when it pulled nodes back: the surface worst-element pass
+/// (core/surface/surface_finish.h, `stretch` its sigma) once more if the minimum quality fell (by
+/// more than 1e-4), and the polish's Gauss-Seidel sweeps (core/surface/surface_polish.h) for the
+/// mean, every move held to compare's measure (LocalTolerance); then enforce_tolerance() again
+/// for what a local check cannot see. The pull-backs undo the passes' moves element by element, the
+/// worst elements' first (they moved most): on the jittered bunny of docs/results-surface.md the
 /// minimum fell from 0.134 to 0.080 in them.
-ToleranceReport enforce_tolerance_keeping_minimum(Mesh& mesh, const SurfaceSso& sso, Metric metric,
+ToleranceReport enforce_tolerance_keeping_minimum(Mesh& mesh, SurfaceSso& sso, Metric metric,
                                                   double stretch,
                                                   const ToleranceOptions& options = {});
 
