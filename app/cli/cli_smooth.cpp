@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -39,6 +40,8 @@ struct SmoothArgs {
   std::vector<std::string> slide_groups;  ///< physical curves whose nodes slide along them
   std::string pin_tags;                   ///< a file of Gmsh node tags, or a list "7,12,40"
   int threads = 0;
+  bool progress = false;     ///< --progress: the progress line always, every stage at once
+  bool no_progress = false;  ///< --no-progress: never
 };
 
 /// The lines of a list file (pins, feature edges) that say something: `#` starts a comment,
@@ -274,6 +277,23 @@ void write_report(const std::string& path, const nlohmann::json& json) {
   write_file_atomically(path, [&](std::ostream& out) { out << json.dump(2) << "\n"; });
 }
 
+/// The smooth command's stages on the progress line (StageProgress), in order.
+enum SmoothStage : size_t { kReading, kCycles, kFinish, kPolish, kWriting };
+
+/// The progress line of a smooth run: on a terminal once the run has taken a second (default),
+/// on stderr at every stage and cycle (--progress, so it can be tested), or never.
+std::unique_ptr<StageProgress> smooth_progress(const SmoothArgs& a) {
+  std::vector<std::string> stages{"reading " + a.in, "smoothing", "finish pass", "polish",
+                                  "writing " + a.out};
+  if (a.progress)
+    return std::make_unique<StageProgress>("smooth", std::move(stages), ProgressOptions{0.0, 0.0},
+                                           std::cerr, true);
+  if (a.no_progress)
+    return std::make_unique<StageProgress>("smooth", std::move(stages), ProgressOptions{},
+                                           std::cerr, false);
+  return std::make_unique<StageProgress>("smooth", std::move(stages));
+}
+
 void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags& output) {
   // Everything that does not need the mesh is checked before it is read: a typo in an output
   // name or an option must not cost a whole read and smoothing run.
@@ -304,6 +324,8 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
   if (a.threads > 0) omp_set_num_threads(a.threads);
 #endif
 
+  std::unique_ptr<StageProgress> progress = smooth_progress(a);
+  progress->begin(kReading);
   ReadReport read;
   Mesh mesh = load_mesh_verbose(a.in, &read);
   // The file's normals stay right only where nodes did not move (core/io/node_attributes.h).
@@ -353,15 +375,20 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
   // Device cuda: throws "no CUDA device: ..." here (one line, exit 2) when there is none.
   Smoother smoother(std::move(mesh), o);
   const SmoothOptions eff = effective_options(o);
-  Progress progress("smooth", uint64_t(eff.stop.cycles));
-  char detail[96];
+  progress->begin(kCycles);
+  char detail[128];
   const ProgressCallback on_cycle = [&](const CycleReport& c) {
-    std::snprintf(detail, sizeof detail, "mean %.4f min %.4f invalid %zu", c.mean_quality,
-                  c.min_quality, c.invalid);
-    progress.update(uint64_t(c.cycle), detail);
+    std::snprintf(detail, sizeof detail, "cycle %d of %d, mean %.4f min %.4f invalid %zu", c.cycle,
+                  eff.stop.cycles, c.mean_quality, c.min_quality, c.invalid);
+    progress->detail(detail);
   };
-  RunReport rep = smoother.run(on_cycle);
-  progress.finish();
+  const PassCallback on_pass = [&](const PassProgress& p) {
+    std::string text = "round " + std::to_string(p.round);
+    if (p.sweep > 0) text += ", sweep " + std::to_string(p.sweep);
+    progress->begin(std::string(p.pass) == "polish" ? kPolish : kFinish, text);
+  };
+  RunReport rep = smoother.run(on_cycle, nullptr, on_pass);
+  progress->begin(kWriting);
 
   if (reorder) restore_positions(smoother.mesh(), order, user_mesh);
   Mesh with_normals;  // a copy only for a file with normals, whose moved nodes get new ones
@@ -397,6 +424,7 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
     write_report(a.report, smooth_report_json(report));
   }
 
+  progress.reset();  // the progress line ends before the summary line
   print_summary(o, before.total, after.total, rep, smoother);
 }
 
@@ -428,6 +456,11 @@ void setup(CLI::App& app) {
                   "auto | on | off: smooth in a space-filling-curve numbering, output in the "
                   "file's (auto: from 100000 elements)")
       ->check(CLI::IsMember({"auto", "on", "off"}));
+  auto* progress = cmd->add_flag("--progress", a->progress,
+                                 "print the progress line on stderr at every stage, terminal or "
+                                 "not (default: on a terminal, once a run takes over a second)");
+  cmd->add_flag("--no-progress", a->no_progress, "never print the progress line")
+      ->excludes(progress);
   auto output = std::make_shared<OutputFlags>(cmd);
   cmd->callback([a, flags, output] { run_smooth(*a, *flags, *output); });
 }

@@ -94,10 +94,23 @@ StageProgress::~StageProgress() {
   progress_.finish();
 }
 
-void StageProgress::begin(size_t index) {
+void StageProgress::begin(size_t index, const std::string& detail) {
   std::lock_guard<std::mutex> lock(mutex_);
   current_ = index;
-  progress_.update(index, index < stages_.size() ? stages_[index] : std::string());
+  detail_ = detail;
+  progress_.update(index, current_text());
+}
+
+void StageProgress::detail(const std::string& detail) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  detail_ = detail;
+  progress_.update(current_, current_text());
+}
+
+std::string StageProgress::current_text() const {
+  std::string text = current_ < stages_.size() ? stages_[current_] : std::string();
+  if (!detail_.empty()) text += ": " + detail_;
+  return text;
 }
 
 void StageProgress::tick() {
@@ -105,7 +118,7 @@ void StageProgress::tick() {
   while (!stop_) {
     wake_.wait_for(lock, std::chrono::milliseconds(100));
     if (stop_) break;
-    progress_.update(current_, current_ < stages_.size() ? stages_[current_] : std::string());
+    progress_.update(current_, current_text());
   }
 }
 

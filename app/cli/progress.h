@@ -68,17 +68,22 @@ class StageProgress {
   ~StageProgress();  ///< stops the ticker and ends the line
   StageProgress(const StageProgress&) = delete;
   StageProgress& operator=(const StageProgress&) = delete;
-  /// Begins stage `index` (0-based) of the list given to the constructor.
-  void begin(size_t index);
+  /// Begins stage `index` (0-based) of the list given to the constructor; `detail` follows the
+  /// stage's name on the line ("smoothing: cycle 3 of 50").
+  void begin(size_t index, const std::string& detail = {});
+  /// Replaces the current stage's detail; drawn when the line is next due. Cheap: one clock read.
+  void detail(const std::string& detail);
 
  private:
   void tick();
+  std::string current_text() const;  ///< the current stage's name and detail (mutex held)
 
   Progress progress_;
   std::vector<std::string> stages_;
   std::mutex mutex_;
   std::condition_variable wake_;
   size_t current_ = 0;
+  std::string detail_;
   bool stop_ = false;
   std::thread ticker_;
 };

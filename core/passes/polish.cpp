@@ -225,7 +225,7 @@ class Polish {
 
 PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable,
                          const BoundarySlide* slide, Metric metric, double stretch,
-                         const PolishOptions& options) {
+                         const PolishOptions& options, const SweepCallback& on_sweep) {
   const auto t0 = std::chrono::steady_clock::now();
   PolishReport r;
   bool valid = true;
@@ -240,6 +240,7 @@ PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable,
     r.moves += polish.sweep();
     // Every move kept every element valid, and the polish keeps every element's quality.
     mean_and_min(polish.qualities(), &r.mean_after, &r.min_after);
+    if (on_sweep) on_sweep(r.sweeps);
     if (r.mean_after - previous_mean < options.tol) break;
     previous_mean = r.mean_after;
   }

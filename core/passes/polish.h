@@ -10,6 +10,7 @@
 // result, less work). Measurements behind the defaults: docs/tuning.md, section Polish.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/mesh/mesh.h"
@@ -35,11 +36,14 @@ struct PolishReport {
   double seconds = 0;
 };
 
+/// Called after each sweep with the sweeps done so far (a progress line).
+using SweepCallback = std::function<void(int sweeps_done)>;
+
 /// Runs the polish in place on a valid mesh (an invalid one is left untouched, sweeps = 0), raising
 /// the mean of `metric`; `stretch` is the SSO candidate's sigma (eq. 4).
 /// Cost O(sweeps * corners * candidates).
 PolishReport polish_mean(Mesh& mesh, const std::vector<uint8_t>& movable,
                          const BoundarySlide* slide, Metric metric, double stretch,
-                         const PolishOptions& options = {});
+                         const PolishOptions& options = {}, const SweepCallback& on_sweep = {});
 
 }  // namespace meshsmooth

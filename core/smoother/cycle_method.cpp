@@ -20,7 +20,8 @@ ToleranceReport CycleMethod::conclude(SmootherState&) {
 PolishReport CycleMethod::polish(SmootherState& state) {
   const SmoothOptions& o = state.options;
   return polish_mean(state.mesh, state.movable, any_slides(o.boundary) ? &state.slide : nullptr,
-                     o.metric, o.sso.stretch, o.passes.polish_pass);
+                     o.metric, o.sso.stretch, o.passes.polish_pass,
+                     state.on_sweep ? *state.on_sweep : SweepCallback());
 }
 
 bool CycleMethod::keeps_best_state(const SmoothOptions&) const {

@@ -27,6 +27,7 @@ struct SmootherState {
   const std::vector<uint8_t>& movable;  ///< the nodes a method may move
   const BoundarySlide& slide;           ///< boundary nodes that slide (none unless boundary slide)
   const SmoothOptions& options;         ///< effective_options() of the Smoother's options
+  const SweepCallback* on_sweep = nullptr;  ///< polish(): called after each sweep when set
 };
 
 class CycleMethod {

@@ -252,19 +252,21 @@ FinishReport Smoother::finish() {
   return f;
 }
 
-PolishReport Smoother::polish() {
+PolishReport Smoother::polish(const SweepCallback& on_sweep) {
   sync_host();
   positions_changed();
   const SmoothOptions eff = effective_options(options_);
   CycleMethod& method = cpu_method(eff.method);
   if (!method.has_polish()) return PolishReport{};
   SmootherState s = state(eff);
+  if (on_sweep) s.on_sweep = &on_sweep;
   PolishReport p = method.polish(s);
   snapshot();
   return p;
 }
 
-RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool>* cancel) {
+RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool>* cancel,
+                        const PassCallback& on_pass) {
   const auto t0 = std::chrono::steady_clock::now();
   SmoothOptions eff = effective_options(options_);
   RunReport rep;
@@ -281,7 +283,7 @@ RunReport Smoother::run(const ProgressCallback& progress, const std::atomic<bool
   run_cycles(eff, rep, progress, cancel);
   // No cycles asked for, none run: the mesh stays as it is (the passes would move it, and a user
   // who says --cycles 0 measures the input).
-  if (eff.stop.cycles > 0) run_passes(eff, rep);
+  if (eff.stop.cycles > 0) run_passes(eff, rep, on_pass);
   {
     positions_changed();
     SmootherState s = state(eff);
@@ -344,13 +346,14 @@ void Smoother::run_cycles(const SmoothOptions& eff, RunReport& rep,
   release_cycle_buffers();
 }
 
-void Smoother::run_passes(const SmoothOptions& eff, RunReport& rep) {
+void Smoother::run_passes(const SmoothOptions& eff, RunReport& rep, const PassCallback& on_pass) {
   // Finish first (it lifts the minimum), then the polish, whose floor is that lifted minimum:
   // polishing first measured a lower final minimum (the finish pass then had less room).
   for (int round = 0; round < std::max(1, eff.passes.rounds); ++round) {
     double min_start = 0, mean_start = 0;
     mean_min_quality(mesh_, options_.metric, &mean_start, &min_start);
     if (eff.passes.finish) {
+      if (on_pass) on_pass({"finish pass", round + 1, 0});
       const FinishReport f = finish();
       if (round == 0) {
         rep.finish = f;
@@ -370,7 +373,9 @@ void Smoother::run_passes(const SmoothOptions& eff, RunReport& rep) {
       rep.finished = true;
     }
     if (eff.passes.polish) {
-      const PolishReport p = polish();
+      if (on_pass) on_pass({"polish", round + 1, 0});
+      const SweepCallback on_sweep = [&](int sweep) { on_pass({"polish", round + 1, sweep}); };
+      const PolishReport p = polish(on_pass ? on_sweep : SweepCallback());
       if (round == 0) {
         rep.polish = p;
       } else {

@@ -71,6 +71,15 @@ struct RunReport {
 
 using ProgressCallback = std::function<void(const CycleReport&)>;
 
+/// Where run() is after its cycles, for a progress line: a pass beginning (sweep 0) or, for the
+/// planar polish, a sweep done.
+struct PassProgress {
+  const char* pass = "";  ///< "finish pass" or "polish"
+  int round = 1;          ///< the round of (finish pass, polish), 1-based
+  int sweep = 0;          ///< polish sweeps done in this round
+};
+using PassCallback = std::function<void(const PassProgress&)>;
+
 /// Where the Smoother's cycles ran and what moving the positions cost (options().device).
 struct DeviceStatus {
   std::string backend;          ///< the device backend's name; empty when none is in use
@@ -126,12 +135,14 @@ class Smoother {
   CycleReport step();
   /// Loops step() under the stopping rules (cycles, tol; `cancel` checked before each cycle),
   /// keeps the best state seen (fewest invalid elements, then highest mean quality; for SSO),
-  /// then the finish pass when enabled. `progress` is called after each cycle.
-  RunReport run(const ProgressCallback& progress = {}, const std::atomic<bool>* cancel = nullptr);
+  /// then the finish pass when enabled. `progress` is called after each cycle, `on_pass` as each
+  /// pass begins and after each polish sweep.
+  RunReport run(const ProgressCallback& progress = {}, const std::atomic<bool>* cancel = nullptr,
+                const PassCallback& on_pass = {});
   /// The worst-element pass on the current state (SSO: finish_worst_elements; GETMe: sequential).
   FinishReport finish();
-  /// The mean-raising polish on the current state (SSO).
-  PolishReport polish();
+  /// The mean-raising polish on the current state (SSO); `on_sweep` after each planar sweep.
+  PolishReport polish(const SweepCallback& on_sweep = {});
   /// The k worst elements, each with what limits it (explain.h): on a surface, whose nodes are
   /// feature corners or slide on a feature line, and single free nodes searched on the surface.
   std::vector<WorstElement> explain_worst(size_t k) const;
@@ -180,7 +191,8 @@ class Smoother {
   CycleMethod& pick(const SmoothOptions& effective);
   void run_cycles(const SmoothOptions& effective, RunReport& rep, const ProgressCallback& progress,
                   const std::atomic<bool>* cancel);
-  void run_passes(const SmoothOptions& effective, RunReport& rep);  ///< finish and polish rounds
+  /// The finish and polish rounds.
+  void run_passes(const SmoothOptions& effective, RunReport& rep, const PassCallback& on_pass);
   /// Brings mesh_.points up to date after device cycles (logically const: a cache refill).
   void sync_host() const;
   /// The host is about to move the nodes: the device's positions come back and go stale.
