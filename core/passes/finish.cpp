@@ -126,13 +126,16 @@ class FinishPass {
     uint32_t e = 0;
     size_t in_window = 0;
     double window_start_min = lowest_.min();
+    size_t window_start_work = report_.evaluations;
+    const size_t window_work = work_for(options_.window_evaluations_per_element);
     for (;;) {
       if (out_of_work()) break;
       if (failures_in_row >= options_.max_failures_in_row) {
         report_.stop_reason = "attempts without gain";
         break;
       }
-      if (++in_window > size_t(options_.window_attempts)) {
+      if (++in_window > size_t(options_.window_attempts) ||
+          report_.evaluations - window_start_work > window_work) {
         // The minimum creeps (every attempt a little, as on a near-regular grid) too slowly to
         // show: the rest of the climb would cost the mesh's size for nothing visible.
         if (!(lowest_.min() > window_start_min + options_.window_gain)) {
@@ -141,6 +144,7 @@ class FinishPass {
         }
         in_window = 1;
         window_start_min = lowest_.min();
+        window_start_work = report_.evaluations;
       }
       if (!pick_worst(&e)) break;
       report_.attempts++;

@@ -35,6 +35,11 @@ struct FinishOptions {
   /// time for the whole work bound.
   int window_attempts = 1000;
   double window_gain = 1e-4;
+  /// The window also closes after this many element evaluations per element of the mesh (40):
+  /// on the hard plate a thousand attempts at its stuck worst elements cost more than the whole
+  /// work bound, so the attempts window never closed and every climb ran to the bound (20 lost
+  /// 0.003 of minimum on a 15k-triangle plate; 40 kept it within 0.0002).
+  double window_evaluations_per_element = 40.0;
   /// Work bound of each climb: element evaluations (FinishReport::evaluations), as a multiple of
   /// the number of elements (150). Counting evaluations rather than attempts bounds the time
   /// whatever the valence: a node search around a node of 8,000 triangles evaluates all of them a

@@ -42,8 +42,9 @@ constexpr size_t kParallelMin = 2048;
 
 // The polish as Gauss-Seidel sweeps over the free nodes, one class of the node colouring
 // (core/mesh/node_colouring.h) at a time and the nodes of a class in parallel: each node tries
-// six candidates (its eq. 7 update with equal weights, its edge-neighbour mean, each halfway and
-// three times as far) and keeps the one that raises the sum of its elements' qualities most
+// up to seven candidates (its eq. 7 update with equal weights and its edge-neighbour mean, each
+// also halfway; the eq. 7 update three times as far; its own last move repeated once and twice)
+// and keeps the one that raises the sum of its elements' qualities most
 // without pushing an element below the floor or out of validity. Nodes of one class share no
 // element, so a node's candidates, its scores and what it writes (its position, its elements'
 // qualities) are the same whichever thread runs it and whenever.
@@ -61,6 +62,7 @@ class Polish {
         q_(mesh.num_elements()),
         moved_at_(mesh.num_nodes(), 1),
         tried_at_(mesh.num_nodes(), 0),
+        last_move_(mesh.num_nodes()),
         scratch_(size_t(detail::max_threads())) {
     // Current quality of every element, updated when a node moves: a candidate is compared
     // against these instead of re-evaluating the node's elements at the old position.
@@ -154,15 +156,19 @@ class Polish {
     const Vec2 x = xy(mesh_.points[i]);
     Vec2 sso, ring;
     targets(i, begin, end, s, &sso, &ring);
-    // Also three times as far (over-relaxation, as in SOR): a Gauss-Seidel node update creeps
-    // towards the optimum in ever smaller steps (docs/tuning.md, Polish).
-    const Vec2 candidates[6] = {
-        sso, ring, 0.5 * (x + sso), 0.5 * (x + ring), x + 3.0 * (sso - x), x + 3.0 * (ring - x)};
+    // Also three times as far (over-relaxation, as in SOR), and the node's last move again, once
+    // and twice (momentum): a Gauss-Seidel node update creeps towards the optimum in ever smaller
+    // steps, mostly in the direction it last went (docs/tuning.md, Polish).
+    const Vec2 d = last_move_[i];
+    const Vec2 candidates[7] = {
+        sso, ring, 0.5 * (x + sso), 0.5 * (x + ring), x + 3.0 * (sso - x), x + d, x + 2.0 * d};
+    const int count = d.x == 0 && d.y == 0 ? 5 : 7;  // never moved: no momentum to follow
     double base = 0;
     for (uint32_t j = begin; j < end; ++j) base += q_[mesh_.node_elems[j]];
     double best = base;
     *best_x = x;
-    for (Vec2 c : candidates) {
+    for (int k = 0; k < count; ++k) {
+      Vec2 c = candidates[k];
       if (slide_ && slide_->slides(i)) c = slide_->project(i, c);
       double sum = 0;
       if (scores(i, begin, end, c, s, &sum) && sum > best && wins(i, begin, end, c)) {
@@ -200,6 +206,7 @@ class Polish {
   }
 
   void move(uint32_t i, uint32_t begin, uint32_t end, Vec2 to, const Scratch& s) {
+    last_move_[i] = to - xy(mesh_.points[i]);
     mesh_.points[i].x = to.x;
     mesh_.points[i].y = to.y;
     moved_at_[i] = stamp_ + 1;
@@ -217,6 +224,7 @@ class Polish {
   // moved_at_[i]: stamp of node i's last move; tried_at_[i]: of its last try. Each written only
   // by the thread that runs node i.
   std::vector<uint64_t> moved_at_, tried_at_;
+  std::vector<Vec2> last_move_;  ///< each node's last move in this polish (zero before the first)
   uint64_t stamp_ = 2;
   std::vector<Scratch> scratch_;  ///< one per thread
 };

@@ -1,6 +1,7 @@
 // A mean-raising polish after the SSO cycles: Gauss-Seidel sweeps over the free nodes; each node
 // tries a few candidate positions (the mean of its SSO-deformed copies, eq. 3-7
-// for that node alone; the mean of its edge neighbours; halfway to each, three times as far) and
+// for that node alone, also halfway and three times as far; the mean of its edge neighbours and
+// halfway to it; its own last move repeated once and twice) and
 // takes the one that most raises the summed quality of its elements, provided every one of them
 // stays valid and at or above the mesh's minimum quality at the start of the polish, and
 // (optionally) no element within `protect_band` of that minimum gets worse. So the mean rises and
@@ -21,9 +22,10 @@ namespace meshsmooth {
 
 struct PolishOptions {
   int max_sweeps = 60;  ///< sweeps over all free nodes at most
-  /// Stop once a sweep raises the mean quality by less than this (1e-5: 1e-6 cost 2.5 times the
-  /// sweeps for 0.0001 of mean).
-  double tol = 1e-5;
+  /// Stop once a sweep raises the mean quality by less than this (3e-5: with the momentum
+  /// candidates, 1e-5 cost a third more sweeps for at most 0.0004 of mean; 1e-4 lost 0.002 on the
+  /// curved quads).
+  double tol = 3e-5;
   /// Elements within this of the starting minimum may not get worse (0, off: the minimum came out
   /// the same with a band, and the mean lower).
   double protect_band = 0.0;

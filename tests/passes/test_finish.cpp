@@ -198,7 +198,8 @@ TEST(FinishPass, ClimbStopsWhenTheMinimumRisesTooSlowly) {
   FinishOptions o;
   o.relax = false;
   o.window_attempts = 50;
-  o.window_gain = 2.0;  // above any rise of a quality in [-1, 1]
+  o.window_evaluations_per_element = 1e9;  // the attempts close the window
+  o.window_gain = 2.0;                     // above any rise of a quality in [-1, 1]
   Mesh m = start;
   const FinishReport r = finish_worst_elements(m, movable, nullptr, Metric::Auto, 1.2, o);
   EXPECT_EQ(r.stop_reason, "minimum rising too slowly");
@@ -209,4 +210,29 @@ TEST(FinishPass, ClimbStopsWhenTheMinimumRisesTooSlowly) {
   const FinishReport s = finish_worst_elements(n, movable, nullptr, Metric::Auto, 1.2, o);
   EXPECT_NE(s.stop_reason, "minimum rising too slowly");
   EXPECT_GT(s.attempts, 50u);
+}
+
+TEST(FinishPass, ClimbWindowAlsoClosesAfterItsEvaluations) {
+  // Attempts that each cost many evaluations (node searches at stuck elements) close the window
+  // by their work: one evaluation per element, far below the work bound of 150.
+  CurvedQuadOptions co;
+  const Mesh start = generate_curved_quad(co).mesh;
+  const std::vector<uint8_t> movable = interior_nodes(start);
+  FinishOptions o;
+  o.relax = false;
+  o.window_attempts = 1000000;
+  o.window_evaluations_per_element = 1.0;
+  o.window_gain = 2.0;
+  Mesh m = start;
+  const FinishReport r = finish_worst_elements(m, movable, nullptr, Metric::Auto, 1.2, o);
+  EXPECT_EQ(r.stop_reason, "minimum rising too slowly");
+  const double elements = double(start.num_elements());
+  EXPECT_GT(double(r.evaluations), elements);
+  EXPECT_LT(double(r.evaluations), 10.0 * elements);
+  EXPECT_GE(r.min_after, r.min_before);
+  o.window_evaluations_per_element = 1e9;
+  Mesh n = start;
+  const FinishReport s = finish_worst_elements(n, movable, nullptr, Metric::Auto, 1.2, o);
+  EXPECT_NE(s.stop_reason, "minimum rising too slowly");
+  EXPECT_GT(s.evaluations, r.evaluations);
 }
