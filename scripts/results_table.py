@@ -13,6 +13,9 @@ MESHES = [
     ("mixed", "Mixed triangle-to-octagon mesh (`generate mixed --size 5000 --target-mean 0.5 --seed 1`)", ""),
     ("tangled", "Tangled mixed mesh (`generate tangled --size 5700 --seed 1`)", ""),
     ("quad-grid", "Perturbed structured quad grid (`generate quad-grid --size 1024 --distortion 0.45 --seed 1`); optimum: the regular grid (1.0 / 1.0)", "Target: mean >= 0.99, min >= 0.95."),
+    ("gmsh-plate-holes", "Gmsh triangles: a plate with three holes (`gmsh -2 assets/gmsh/plate-holes.geo`)", ""),
+    ("gmsh-airfoil-box", "Gmsh mixed: a NACA 0012 airfoil in a box (`gmsh -2 assets/gmsh/airfoil-box.geo`, simple recombination: quads and triangles)", ""),
+    ("gmsh-gear", "Gmsh quads: a 16-tooth gear with a bore (`gmsh -2 assets/gmsh/gear.geo`, full-quad recombination)", ""),
 ]
 ROWS = [
     ("laplace", "Laplacian"),
@@ -78,6 +81,10 @@ for mesh, title, paper in MESHES:
     out.append(f"| initial | {fmt(bq['mean'])} | {fmt(bq['min'])} | {bq['invalid']} | {fmt(bm['mean'])} | {fmt(bm['min'])} | | | |")
     out.extend(rows)
     d = os.path.join(work, f"{mesh}.sso-default.json")
+    lap = os.path.join(work, f"{mesh}.laplace.json")
+    if os.path.exists(d) and os.path.exists(lap):
+        gap = json.load(open(d))["after"]["quality"]["mean"] - json.load(open(lap))["after"]["quality"]["mean"]
+        out.append(f"\nDefault mean minus the Laplacian's: {gap:+.4f}.")
     if os.path.exists(d):
         j = json.load(open(d))
         f = j["finish"]
