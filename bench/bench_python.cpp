@@ -46,13 +46,11 @@ double cxx_smooth(const Arrays& a) {
   const auto t0 = Clock::now();
   Mesh mesh = mesh_from_arrays(a.xyz.data(), a.xyz.size() / 3, 3, a.offsets.data(),
                                a.offsets.size() - 1, a.nodes.data());
-  const Reordering order = spatial_order(mesh);
   SmoothOptions options;
   options.keep_history = false;
-  Smoother smoother(apply_order(mesh, order), options);
-  benchmark::DoNotOptimize(smoother.run());
-  restore_positions(smoother.mesh(), order, mesh);
-  benchmark::DoNotOptimize(mesh.points.data());
+  UserOrderSmoother engine(std::move(mesh), options, ReorderMode::Auto);
+  benchmark::DoNotOptimize(engine.smoother().run());
+  benchmark::DoNotOptimize(engine.take_user_mesh().points.data());
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 

@@ -25,9 +25,9 @@
 #include "core/io/node_attributes.h"
 #include "core/mesh/error.h"
 #include "core/mesh/physical_group.h"
-#include "core/mesh/reorder.h"
 #include "core/quality/stats.h"
 #include "core/smoother/smoother.h"
+#include "core/smoother/user_order.h"
 
 namespace meshsmooth::cli {
 namespace {
@@ -212,14 +212,6 @@ std::vector<uint32_t> feature_edge_ids(const std::string& path, const ListLines&
   return ids;
 }
 
-/// The Smoother's movable flags in the file's numbering (explained worst elements name file ids).
-std::vector<uint8_t> movable_in_file(const Smoother& smoother, const Reordering& order) {
-  std::vector<uint8_t> movable(order.node_user.size());
-  for (size_t k = 0; k < order.node_user.size(); ++k)
-    movable[order.node_user[k]] = smoother.movable()[k];
-  return movable;
-}
-
 /// Which path the mesh took: "planar (plane normal NX NY NZ)" or "surface".
 std::string path_label(const Mesh& mesh) {
   if (mesh.dim == 3) return "surface";
@@ -234,7 +226,8 @@ std::string path_label(const Mesh& mesh) {
 /// The summary line on stderr: before -> after, cycles, time, untangling, where the cycles ran,
 /// the path taken.
 void print_summary(const SmoothOptions& o, const QualitySummary& before,
-                   const QualitySummary& after, const RunReport& rep, const Smoother& smoother) {
+                   const QualitySummary& after, const RunReport& rep, const Smoother& smoother,
+                   const Mesh& result) {
   std::string tangle;
   if (rep.was_tangled)
     tangle = rep.untangled ? ", untangled at cycle " + std::to_string(rep.untangled_at_cycle)
@@ -252,7 +245,7 @@ void print_summary(const SmoothOptions& o, const QualitySummary& before,
                "%zu, %zu cycles%s, %.2f s%s, %s\n",
                method_name(o.method), variant.c_str(), before.mean, after.mean, before.min,
                after.min, rep.initial_invalid, rep.invalid_after, rep.cycles.size(), where.c_str(),
-               rep.seconds, tangle.c_str(), path_label(smoother.mesh()).c_str());
+               rep.seconds, tangle.c_str(), path_label(result).c_str());
   const ToleranceReport& t = rep.tolerance;
   if (t.ran && t.elements_over > 0)
     std::fprintf(stderr,
@@ -352,28 +345,11 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
   report.before = stats_to_json(before, mesh, metric);
   report.before_both = both_metrics_json(mesh);
 
-  // Large meshes are smoothed renumbered along a space-filling curve (core/mesh/reorder.h), so a
-  // cycle's reads stay in cache whatever numbering the file has (a shuffled Table 4 size mesh
-  // took 2x as long per cycle as its curve order, measured); the output, the per-element
-  // qualities and the worst elements come back in the file's numbering.
-  // Planar meshes only: a surface's projection and guard have their own trees.
-  const bool reorder = mesh.dim == 2 && (a.reorder == "on" ||
-                                         (a.reorder == "auto" && mesh.num_elements() >= 100000));
-  Reordering order;
-  Mesh user_mesh;
-  if (reorder) {
-    order = spatial_order(mesh);
-    Mesh engine = apply_order(mesh, order);
-    const std::vector<uint32_t> node_engine = renumbered_nodes(order);
-    for (uint32_t& id : o.boundary.pins) id = node_engine[id];
-    for (uint32_t& id : o.surface.feature_edges) id = node_engine[id];
-    for (uint32_t& id : o.boundary.slide_edges) id = node_engine[id];
-    user_mesh = std::move(mesh);
-    mesh = std::move(engine);
-  }
-
-  // Device cuda: throws "no CUDA device: ..." here (one line, exit 2) when there is none.
-  Smoother smoother(std::move(mesh), o);
+  // Large planar meshes are smoothed renumbered, and come back in the file's numbering
+  // (core/smoother/user_order.h). Device cuda: throws "no CUDA device: ..." here (one line,
+  // exit 2) when there is none.
+  UserOrderSmoother engine(std::move(mesh), o, reorder_mode(a.reorder, "--reorder"));
+  Smoother& smoother = engine.smoother();
   const SmoothOptions eff = effective_options(o);
   progress->begin(kCycles);
   char detail[128];
@@ -390,19 +366,16 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
   RunReport rep = smoother.run(on_cycle, nullptr, on_pass);
   progress->begin(kWriting);
 
-  if (reorder) restore_positions(smoother.mesh(), order, user_mesh);
-  Mesh with_normals;  // a copy only for a file with normals, whose moved nodes get new ones
-  if (!loaded_points.empty()) {
-    with_normals = reorder ? std::move(user_mesh) : smoother.mesh();
-    refresh_moved_normals(with_normals, loaded_points);
-  }
-  const Mesh& result = !loaded_points.empty() ? with_normals
-                       : reorder              ? user_mesh
-                                              : smoother.mesh();
   WriteOptions wo;
   output.apply(read, wo);
-  wo.element_quality =
-      reorder ? elements_to_user(smoother.qualities(), order) : smoother.qualities();
+  wo.element_quality = engine.qualities();
+  if (!a.report.empty()) report.worst = engine.explain_worst(5);
+  Mesh with_normals;  // only for a file with normals, whose moved nodes get new ones
+  if (!loaded_points.empty()) {
+    with_normals = engine.take_user_mesh();
+    refresh_moved_normals(with_normals, loaded_points);
+  }
+  const Mesh& result = loaded_points.empty() ? engine.user_mesh() : with_normals;
   write_mesh(result, a.out, wo);
 
   const QualityStats after = compute_quality_stats(result, metric);
@@ -415,17 +388,14 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
     report.run = &rep;
     report.device_kind = cycle_device_name(o.device);
     if (o.device != CycleDevice::Cpu) report.device = &smoother.device_status();
-    report.reordered = reorder;
+    report.reordered = engine.reordered();
     report.planar = result.dim == 2;
     report.plane_normal = plane_normal(result);
-    report.worst = reorder
-                       ? explain_worst_elements(result, movable_in_file(smoother, order), metric, 5)
-                       : smoother.explain_worst(5);
     write_report(a.report, smooth_report_json(report));
   }
 
   progress.reset();  // the progress line ends before the summary line
-  print_summary(o, before.total, after.total, rep, smoother);
+  print_summary(o, before.total, after.total, rep, smoother, result);
 }
 
 void setup(CLI::App& app) {

@@ -477,6 +477,11 @@ const Mesh& Smoother::mesh() const {
   return mesh_;
 }
 
+Mesh Smoother::release_mesh() {
+  sync_host();
+  return std::move(mesh_);
+}
+
 void Smoother::sync_host() const {
   // mesh_.points is a cache of the backend's positions: refilling it changes no observable state,
   // which is why mesh() and the other readers can stay const.

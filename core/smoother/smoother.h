@@ -107,6 +107,9 @@ class Smoother {
   /// The current state. After device cycles, the first read downloads the positions (so, like
   /// every other member, call it from one thread at a time).
   const Mesh& mesh() const;
+  /// Gives the mesh away at the current positions (downloaded first after device cycles), without
+  /// a copy; the Smoother is left with no mesh, and only destruction may follow.
+  Mesh release_mesh();
   /// The positions as constructed: reset() goes back to them, slide mode slides along their
   /// boundary, set_positions() never changes them.
   const std::vector<Vec3>& original_points() const { return original_points_; }

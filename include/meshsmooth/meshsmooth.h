@@ -22,6 +22,7 @@
 #include "core/smoother/option_table.h"
 #include "core/smoother/options.h"
 #include "core/smoother/smoother.h"
+#include "core/smoother/user_order.h"
 
 namespace meshsmooth {
 
@@ -41,6 +42,11 @@ const char* version();
 /// 3. Copies the arrays once. Cost O(points + corners log corners).
 Mesh mesh_from_arrays(const double* points, size_t num_points, int point_dim,
                       const uint32_t* offsets, size_t num_elements, const uint32_t* nodes,
+                      const std::string& source = "arrays", ValidationReport* report = nullptr);
+/// The same with 64-bit signed indices (NumPy's default integer), read in place; an offset or a
+/// node index that is negative or out of range throws MeshError naming the element.
+Mesh mesh_from_arrays(const double* points, size_t num_points, int point_dim,
+                      const int64_t* offsets, size_t num_elements, const int64_t* nodes,
                       const std::string& source = "arrays", ValidationReport* report = nullptr);
 
 }  // namespace meshsmooth

@@ -31,12 +31,21 @@ __all__ = ["Cells", "Mesh", "Smoother", "quality", "stats", "smooth", "read", "w
            "from_meshio", "to_meshio", "option_keys"]
 
 
+def _indices(a):
+    """Node indices the engine reads in place: a C-contiguous uint32 or int64 array (NumPy's
+    default integer) as it is, anything else converted to uint32 once."""
+    a = _np.asarray(a)
+    if a.dtype in (_np.uint32, _np.int64) and a.flags.c_contiguous:
+        return a
+    return _np.ascontiguousarray(a, dtype=_np.uint32)
+
+
 class Cells:
     """Cells in CSR form: cell ``e`` has the nodes ``nodes[offsets[e]:offsets[e + 1]]``."""
 
     def __init__(self, offsets, nodes):
-        self.offsets = _np.ascontiguousarray(offsets, dtype=_np.uint32)
-        self.nodes = _np.ascontiguousarray(nodes, dtype=_np.uint32)
+        self.nodes = _indices(nodes)
+        self.offsets = _np.ascontiguousarray(offsets, dtype=self.nodes.dtype)
 
     def __len__(self):
         return len(self.offsets) - 1
@@ -54,12 +63,14 @@ class Cells:
 
 
 def _as_cells(cells):
-    """Cells of any accepted form as CSR (no copy for a C-contiguous uint32 (M, k) array)."""
+    """Cells of any accepted form as CSR (no copy for a C-contiguous uint32 or int64 (M, k)
+    array)."""
     if isinstance(cells, Cells):
         return cells
     if isinstance(cells, _np.ndarray) and cells.ndim == 2:
         m, k = cells.shape
-        return Cells(_np.arange(0, (m + 1) * k, k, dtype=_np.uint32), cells.reshape(-1))
+        nodes = _indices(cells.reshape(-1))
+        return Cells(_np.arange(0, (m + 1) * k, k, dtype=nodes.dtype), nodes)
     if isinstance(cells, (list, tuple)):
         sizes, parts = [], []
         for item in cells:

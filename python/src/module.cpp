@@ -18,10 +18,55 @@
 namespace py = pybind11;
 
 namespace meshsmooth::python {
+
+/// Cell indices as the engine reads them: the caller's array itself when it is C-contiguous
+/// uint32 or int64 (NumPy's default integer), else converted to uint32 once (the type caster
+/// below, with the GIL held).
+struct IndexArray {
+  py::array array;
+  bool wide = false;  ///< int64
+
+  py::ssize_t ndim() const { return array.ndim(); }
+  py::ssize_t size() const { return array.size(); }
+  /// Entry k as a 64-bit value (the last offset, for the size check).
+  int64_t at(py::ssize_t k) const {
+    return wide ? static_cast<const int64_t*>(array.data())[k]
+                : int64_t(static_cast<const uint32_t*>(array.data())[k]);
+  }
+};
+
+}  // namespace meshsmooth::python
+
+namespace pybind11::detail {
+template <>
+struct type_caster<meshsmooth::python::IndexArray> {
+  PYBIND11_TYPE_CASTER(meshsmooth::python::IndexArray, const_name("numpy.ndarray"));
+  bool load(handle source, bool convert) {
+    if (isinstance<array>(source)) {
+      const auto given = reinterpret_borrow<array>(source);
+      const bool contiguous = (given.flags() & array::c_style) != 0;
+      if (contiguous && given.dtype().is(dtype::of<uint32_t>())) {
+        value = {given, false};
+        return true;
+      }
+      if (contiguous && given.dtype().is(dtype::of<int64_t>())) {
+        value = {given, true};
+        return true;
+      }
+    }
+    if (!convert) return false;
+    auto converted = array_t<uint32_t, array::c_style | array::forcecast>::ensure(source);
+    if (!converted) return false;
+    value = {std::move(converted), false};
+    return true;
+  }
+};
+}  // namespace pybind11::detail
+
+namespace meshsmooth::python {
 namespace {
 
 using PointArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
-using IndexArray = py::array_t<uint32_t, py::array::c_style | py::array::forcecast>;
 
 /// A NumPy array over `values` (moved into a capsule that frees it with the array), `shape` its
 /// shape in elements of T.
@@ -45,10 +90,19 @@ Mesh mesh_of(const PointArray& points, const IndexArray& offsets, const IndexArr
   if (offsets.ndim() != 1 || offsets.size() < 1)
     throw MeshError(source + ": cell offsets must be a 1-D array starting at 0");
   const size_t num_elements = size_t(offsets.size()) - 1;
-  if (nodes.ndim() != 1 || size_t(nodes.size()) != offsets.data()[num_elements])
+  if (nodes.ndim() != 1 || int64_t(nodes.size()) != offsets.at(py::ssize_t(num_elements)))
     throw MeshError(source + ": cell nodes must be a 1-D array of offsets[-1] node indices");
-  return mesh_from_arrays(points.data(), size_t(points.shape(0)), int(points.shape(1)),
-                          offsets.data(), num_elements, nodes.data(), source);
+  if (offsets.wide != nodes.wide)
+    throw MeshError(source + ": cell offsets and nodes must have the same integer type");
+  const size_t num_points = size_t(points.shape(0));
+  const int dim = int(points.shape(1));
+  if (offsets.wide)
+    return mesh_from_arrays(points.data(), num_points, dim,
+                            static_cast<const int64_t*>(offsets.array.data()), num_elements,
+                            static_cast<const int64_t*>(nodes.array.data()), source);
+  return mesh_from_arrays(points.data(), num_points, dim,
+                          static_cast<const uint32_t*>(offsets.array.data()), num_elements,
+                          static_cast<const uint32_t*>(nodes.array.data()), source);
 }
 
 /// Options from {key: text form} (the option table's keys), refused as the CLI refuses them.
@@ -112,10 +166,9 @@ void check_pins(const SmoothOptions& o, const Mesh& mesh) {
 std::pair<py::array, std::string> smooth(const PointArray& points, const IndexArray& offsets,
                                          const IndexArray& nodes,
                                          const std::map<std::string, std::string>& given,
-                                         const std::string& reorder_mode) {
+                                         const std::string& reorder_text) {
   const SmoothOptions o = options_of(given);
-  if (reorder_mode != "auto" && reorder_mode != "on" && reorder_mode != "off")
-    throw MeshError("reorder: '" + reorder_mode + "' is not one of auto | on | off");
+  const ReorderMode mode = reorder_mode(reorder_text, "reorder");
   std::vector<Vec3> result_points;
   std::string report_json;
   {
@@ -126,52 +179,24 @@ std::pair<py::array, std::string> smooth(const PointArray& points, const IndexAr
     cli::SmoothReport report;
     report.before = cli::stats_to_json(compute_quality_stats(mesh, metric), mesh, metric);
     report.before_both = cli::both_metrics_json(mesh);
-    // As `meshsmooth smooth --reorder`: large planar meshes are smoothed in Hilbert-curve order
-    // (a cycle's reads stay in cache) and come back in the caller's numbering, the same bits.
-    const bool reorder =
-        mesh.dim == 2 &&
-        (reorder_mode == "on" || (reorder_mode == "auto" && mesh.num_elements() >= 100000));
-    SmoothOptions engine_options = o;
-    Reordering order;
-    Mesh user_mesh;
-    if (reorder) {
-      order = spatial_order(mesh);
-      Mesh engine = apply_order(mesh, order);
-      const std::vector<uint32_t> node_engine = renumbered_nodes(order);
-      for (uint32_t& id : engine_options.boundary.pins) id = node_engine[id];
-      user_mesh = std::move(mesh);
-      mesh = std::move(engine);
-    }
-    Smoother smoother(std::move(mesh), engine_options);
-    const RunReport run = smoother.run();
-    if (reorder) restore_positions(smoother.mesh(), order, user_mesh);
-    const Mesh& result = reorder ? user_mesh : smoother.mesh();
+    // As `meshsmooth smooth --reorder` (core/smoother/user_order.h): the same bits.
+    UserOrderSmoother engine(std::move(mesh), o, mode);
+    const RunReport run = engine.smoother().run();
+    report.worst = engine.explain_worst(5);
+    const Mesh& result = engine.user_mesh();
     report.effective = effective_options(o);
     report.after = cli::stats_to_json(compute_quality_stats(result, metric), result, metric);
     report.after_both = cli::both_metrics_json(result);
     report.run = &run;
     report.device_kind = cycle_device_name(o.device);
-    if (o.device != CycleDevice::Cpu) report.device = &smoother.device_status();
-    report.reordered = reorder;
+    if (o.device != CycleDevice::Cpu) report.device = &engine.smoother().device_status();
+    report.reordered = engine.reordered();
     report.planar = result.dim == 2;
     report.plane_normal = plane_normal(result);
-    if (reorder) {
-      std::vector<uint8_t> movable(order.node_user.size());
-      for (size_t k = 0; k < order.node_user.size(); ++k)
-        movable[order.node_user[k]] = smoother.movable()[k];
-      report.worst = explain_worst_elements(result, movable, metric, 5);
-    } else {
-      report.worst = smoother.explain_worst(5);
-    }
     report_json = cli::smooth_report_json(report).dump();
-    // The caller's numbering is already a mesh of our own after a reorder: its points go out as
-    // they are; otherwise they are the Smoother's, copied once.
-    if (result.plane.rotated)
-      result_points = world_points(result);
-    else if (reorder)
-      result_points = std::move(user_mesh.points);
-    else
-      result_points = result.points;
+    // The engine's own positions go out as they are (no copy), unless the plane was rotated.
+    Mesh out = engine.take_user_mesh();
+    result_points = out.plane.rotated ? world_points(out) : std::move(out.points);
   }
   return {points_array(std::move(result_points)), std::move(report_json)};
 }

@@ -8,6 +8,7 @@ import pathlib
 import subprocess
 import threading
 import time
+import tracemalloc
 
 import meshio
 import numpy as np
@@ -92,6 +93,48 @@ def test_arrays_come_back_without_copies():
     q = meshsmooth.quality(points, tris)
     assert np.array_equal(meshsmooth.quality(points, as_int64), q)
     assert np.array_equal(meshsmooth.quality(points[:, :2].copy(), as_list), q)
+
+
+def grid(n):
+    """An n x n grid of unit squares, each cut into two triangles, as NumPy's default types."""
+    xs, ys = np.meshgrid(np.arange(n + 1, dtype=np.float64), np.arange(n + 1, dtype=np.float64))
+    points = np.stack([xs.ravel(), ys.ravel(), np.zeros(xs.size)], axis=1)
+    points[:, :2] += 0.2 * np.sin(points[:, ::-1][:, :2] * 1.7)  # a distortion the cycles undo
+    a = (np.arange(n)[None, :] + (n + 1) * np.arange(n)[:, None]).ravel()
+    tris = np.concatenate([np.stack([a, a + 1, a + n + 2], 1), np.stack([a, a + n + 2, a + n + 1], 1)])
+    return points, tris.astype(np.int64)
+
+
+def test_smooth_reads_the_callers_arrays_in_place():
+    # float64 points and int64 cells (NumPy's defaults) go in as they are: tracemalloc sees every
+    # NumPy allocation and none of the engine's own, so a converted copy of either would show.
+    # The CSR offsets of an (M, k) array are made (M + 1 entries) before the measurement.
+    points, tris = grid(150)
+    cells = meshsmooth._as_cells(tris)
+    assert np.shares_memory(cells.nodes, tris) and cells.offsets.dtype == np.int64
+    options = dict(cycles=2, finish=False, polish=False)
+    tracemalloc.start()
+    try:
+        new_points, report = meshsmooth.smooth(points, cells, **options)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak < min(points.nbytes, tris.nbytes) / 4, peak
+    assert owned_elsewhere(new_points)
+    assert report["after"]["quality"]["mean"] > report["before"]["quality"]["mean"]
+    # The same bits as the engine's own index type, and points given as (N, 2).
+    same, _ = meshsmooth.smooth(points[:, :2].copy(), tris.astype(np.uint32), **options)
+    assert np.array_equal(same, new_points)
+
+
+def test_int64_cells_out_of_range_raise_naming_the_element():
+    points, tris = grid(3)
+    tris[4, 1] = -1
+    with pytest.raises(ValueError, match=r"element 4: node index -1 out of range \(mesh has 16 nodes\)"):
+        meshsmooth.smooth(points, tris)
+    tris[4, 1] = 2**40
+    with pytest.raises(ValueError, match=r"element 4: node index 1099511627776 out of range"):
+        meshsmooth.quality(points, tris)
 
 
 def test_meshio_round_trip_keeps_point_and_cell_data(tmp_path):
