@@ -187,52 +187,52 @@ TEST(Polish, SameBytesForOneTwoAndFourThreads) {
     }
 }
 
+namespace {
+
+// The climb alone (no relaxation) on the curved quad mesh under `o`, for its stopping rules.
+FinishReport climb_curved_quad(FinishOptions o) {
+  CurvedQuadOptions co;
+  Mesh m = generate_curved_quad(co).mesh;
+  o.relax = false;
+  return finish_worst_elements(m, interior_nodes(m), nullptr, Metric::Auto, 1.2, o);
+}
+
+}  // namespace
+
 // The window rule: a climb whose last `window_attempts` attempts raised the minimum by less than
 // `window_gain` stops (on a near-regular 10^6 grid the minimum rose by 1e-6 at almost every
 // attempt, so the failures-in-a-row rule never stopped it). With a gain no window can reach, the
 // climb stops after its first window; with none asked, the rule never stops it.
 TEST(FinishPass, ClimbStopsWhenTheMinimumRisesTooSlowly) {
-  CurvedQuadOptions co;
-  const Mesh start = generate_curved_quad(co).mesh;
-  const std::vector<uint8_t> movable = interior_nodes(start);
   FinishOptions o;
-  o.relax = false;
   o.window_attempts = 50;
   o.window_evaluations_per_element = 1e9;  // the attempts close the window
   o.window_gain = 2.0;                     // above any rise of a quality in [-1, 1]
-  Mesh m = start;
-  const FinishReport r = finish_worst_elements(m, movable, nullptr, Metric::Auto, 1.2, o);
+  const FinishReport r = climb_curved_quad(o);
   EXPECT_EQ(r.stop_reason, "minimum rising too slowly");
   EXPECT_EQ(r.attempts, 50u);
   EXPECT_GT(r.min_after, r.min_before);
   o.window_gain = -3.0;  // every window passes
-  Mesh n = start;
-  const FinishReport s = finish_worst_elements(n, movable, nullptr, Metric::Auto, 1.2, o);
+  const FinishReport s = climb_curved_quad(o);
   EXPECT_NE(s.stop_reason, "minimum rising too slowly");
   EXPECT_GT(s.attempts, 50u);
 }
 
+// Attempts that each cost many evaluations (node searches at stuck elements) close the window by
+// their work: here one evaluation per element, far below the work bound of 150.
 TEST(FinishPass, ClimbWindowAlsoClosesAfterItsEvaluations) {
-  // Attempts that each cost many evaluations (node searches at stuck elements) close the window
-  // by their work: one evaluation per element, far below the work bound of 150.
-  CurvedQuadOptions co;
-  const Mesh start = generate_curved_quad(co).mesh;
-  const std::vector<uint8_t> movable = interior_nodes(start);
   FinishOptions o;
-  o.relax = false;
   o.window_attempts = 1000000;
   o.window_evaluations_per_element = 1.0;
   o.window_gain = 2.0;
-  Mesh m = start;
-  const FinishReport r = finish_worst_elements(m, movable, nullptr, Metric::Auto, 1.2, o);
+  const FinishReport r = climb_curved_quad(o);
   EXPECT_EQ(r.stop_reason, "minimum rising too slowly");
-  const double elements = double(start.num_elements());
+  const double elements = 1024;  // generate_curved_quad's default 32 x 32 quads
   EXPECT_GT(double(r.evaluations), elements);
   EXPECT_LT(double(r.evaluations), 10.0 * elements);
   EXPECT_GE(r.min_after, r.min_before);
   o.window_evaluations_per_element = 1e9;
-  Mesh n = start;
-  const FinishReport s = finish_worst_elements(n, movable, nullptr, Metric::Auto, 1.2, o);
+  const FinishReport s = climb_curved_quad(o);
   EXPECT_NE(s.stop_reason, "minimum rising too slowly");
   EXPECT_GT(s.evaluations, r.evaluations);
 }
