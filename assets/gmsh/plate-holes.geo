@@ -24,7 +24,7 @@ For k In {0 : 2}
   a2 = newl; Circle(a2) = {p2, c, p3};
   a3 = newl; Circle(a3) = {p3, c, p4};
   a4 = newl; Circle(a4) = {p4, c, p1};
-  l = newcl; Curve Loop(l) = {a1, a2, a3, a4};
+  l = newll; Curve Loop(l) = {a1, a2, a3, a4};
   loops[] += {l};
 EndFor
 Plane Surface(1) = {loops[]};
