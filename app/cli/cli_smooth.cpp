@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -24,9 +25,9 @@
 #include "core/io/node_attributes.h"
 #include "core/mesh/error.h"
 #include "core/mesh/physical_group.h"
-#include "core/mesh/reorder.h"
 #include "core/quality/stats.h"
 #include "core/smoother/smoother.h"
+#include "core/smoother/user_order.h"
 
 namespace meshsmooth::cli {
 namespace {
@@ -39,6 +40,8 @@ struct SmoothArgs {
   std::vector<std::string> slide_groups;  ///< physical curves whose nodes slide along them
   std::string pin_tags;                   ///< a file of Gmsh node tags, or a list "7,12,40"
   int threads = 0;
+  bool progress = false;     ///< --progress: the progress line always, every stage at once
+  bool no_progress = false;  ///< --no-progress: never
 };
 
 /// The lines of a list file (pins, feature edges) that say something: `#` starts a comment,
@@ -209,14 +212,6 @@ std::vector<uint32_t> feature_edge_ids(const std::string& path, const ListLines&
   return ids;
 }
 
-/// The Smoother's movable flags in the file's numbering (explained worst elements name file ids).
-std::vector<uint8_t> movable_in_file(const Smoother& smoother, const Reordering& order) {
-  std::vector<uint8_t> movable(order.node_user.size());
-  for (size_t k = 0; k < order.node_user.size(); ++k)
-    movable[order.node_user[k]] = smoother.movable()[k];
-  return movable;
-}
-
 /// Which path the mesh took: "planar (plane normal NX NY NZ)" or "surface".
 std::string path_label(const Mesh& mesh) {
   if (mesh.dim == 3) return "surface";
@@ -231,7 +226,8 @@ std::string path_label(const Mesh& mesh) {
 /// The summary line on stderr: before -> after, cycles, time, untangling, where the cycles ran,
 /// the path taken.
 void print_summary(const SmoothOptions& o, const QualitySummary& before,
-                   const QualitySummary& after, const RunReport& rep, const Smoother& smoother) {
+                   const QualitySummary& after, const RunReport& rep, const Smoother& smoother,
+                   const Mesh& result) {
   std::string tangle;
   if (rep.was_tangled)
     tangle = rep.untangled ? ", untangled at cycle " + std::to_string(rep.untangled_at_cycle)
@@ -249,7 +245,7 @@ void print_summary(const SmoothOptions& o, const QualitySummary& before,
                "%zu, %zu cycles%s, %.2f s%s, %s\n",
                method_name(o.method), variant.c_str(), before.mean, after.mean, before.min,
                after.min, rep.initial_invalid, rep.invalid_after, rep.cycles.size(), where.c_str(),
-               rep.seconds, tangle.c_str(), path_label(smoother.mesh()).c_str());
+               rep.seconds, tangle.c_str(), path_label(result).c_str());
   const ToleranceReport& t = rep.tolerance;
   if (t.ran && t.elements_over > 0)
     std::fprintf(stderr,
@@ -272,6 +268,23 @@ void write_report(const std::string& path, const nlohmann::json& json) {
     return;
   }
   write_file_atomically(path, [&](std::ostream& out) { out << json.dump(2) << "\n"; });
+}
+
+/// The smooth command's stages on the progress line (StageProgress), in order.
+enum SmoothStage : size_t { kReading, kCycles, kFinish, kPolish, kWriting };
+
+/// The progress line of a smooth run: on a terminal once the run has taken a second (default),
+/// on stderr at every stage and cycle (--progress, so it can be tested), or never.
+std::unique_ptr<StageProgress> smooth_progress(const SmoothArgs& a) {
+  std::vector<std::string> stages{"reading " + a.in, "smoothing", "finish pass", "polish",
+                                  "writing " + a.out};
+  if (a.progress)
+    return std::make_unique<StageProgress>("smooth", std::move(stages), ProgressOptions{0.0, 0.0},
+                                           std::cerr, true);
+  if (a.no_progress)
+    return std::make_unique<StageProgress>("smooth", std::move(stages), ProgressOptions{},
+                                           std::cerr, false);
+  return std::make_unique<StageProgress>("smooth", std::move(stages));
 }
 
 void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags& output) {
@@ -304,6 +317,8 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
   if (a.threads > 0) omp_set_num_threads(a.threads);
 #endif
 
+  std::unique_ptr<StageProgress> progress = smooth_progress(a);
+  progress->begin(kReading);
   ReadReport read;
   Mesh mesh = load_mesh_verbose(a.in, &read);
   // The file's normals stay right only where nodes did not move (core/io/node_attributes.h).
@@ -330,52 +345,37 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
   report.before = stats_to_json(before, mesh, metric);
   report.before_both = both_metrics_json(mesh);
 
-  // Large meshes are smoothed renumbered along a space-filling curve (core/mesh/reorder.h), so a
-  // cycle's reads stay in cache whatever numbering the file has (a shuffled Table 4 size mesh
-  // took 2x as long per cycle as its curve order, measured); the output, the per-element
-  // qualities and the worst elements come back in the file's numbering.
-  // Planar meshes only: a surface's projection and guard have their own trees.
-  const bool reorder = mesh.dim == 2 && (a.reorder == "on" ||
-                                         (a.reorder == "auto" && mesh.num_elements() >= 100000));
-  Reordering order;
-  Mesh user_mesh;
-  if (reorder) {
-    order = spatial_order(mesh);
-    Mesh engine = apply_order(mesh, order);
-    const std::vector<uint32_t> node_engine = renumbered_nodes(order);
-    for (uint32_t& id : o.boundary.pins) id = node_engine[id];
-    for (uint32_t& id : o.surface.feature_edges) id = node_engine[id];
-    for (uint32_t& id : o.boundary.slide_edges) id = node_engine[id];
-    user_mesh = std::move(mesh);
-    mesh = std::move(engine);
-  }
-
-  // Device cuda: throws "no CUDA device: ..." here (one line, exit 2) when there is none.
-  Smoother smoother(std::move(mesh), o);
+  // Large planar meshes are smoothed renumbered, and come back in the file's numbering
+  // (core/smoother/user_order.h). Device cuda: throws "no CUDA device: ..." here (one line,
+  // exit 2) when there is none.
+  UserOrderSmoother engine(std::move(mesh), o, reorder_mode(a.reorder, "--reorder"));
+  Smoother& smoother = engine.smoother();
   const SmoothOptions eff = effective_options(o);
-  Progress progress("smooth", uint64_t(eff.stop.cycles));
-  char detail[96];
+  progress->begin(kCycles);
+  char detail[128];
   const ProgressCallback on_cycle = [&](const CycleReport& c) {
-    std::snprintf(detail, sizeof detail, "mean %.4f min %.4f invalid %zu", c.mean_quality,
-                  c.min_quality, c.invalid);
-    progress.update(uint64_t(c.cycle), detail);
+    std::snprintf(detail, sizeof detail, "cycle %d of %d, mean %.4f min %.4f invalid %zu", c.cycle,
+                  eff.stop.cycles, c.mean_quality, c.min_quality, c.invalid);
+    progress->detail(detail);
   };
-  RunReport rep = smoother.run(on_cycle);
-  progress.finish();
+  const PassCallback on_pass = [&](const PassProgress& p) {
+    std::string text = "round " + std::to_string(p.round);
+    if (p.sweep > 0) text += ", sweep " + std::to_string(p.sweep);
+    progress->begin(std::string(p.pass) == "polish" ? kPolish : kFinish, text);
+  };
+  RunReport rep = smoother.run(on_cycle, nullptr, on_pass);
+  progress->begin(kWriting);
 
-  if (reorder) restore_positions(smoother.mesh(), order, user_mesh);
-  Mesh with_normals;  // a copy only for a file with normals, whose moved nodes get new ones
-  if (!loaded_points.empty()) {
-    with_normals = reorder ? std::move(user_mesh) : smoother.mesh();
-    refresh_moved_normals(with_normals, loaded_points);
-  }
-  const Mesh& result = !loaded_points.empty() ? with_normals
-                       : reorder              ? user_mesh
-                                              : smoother.mesh();
   WriteOptions wo;
   output.apply(read, wo);
-  wo.element_quality =
-      reorder ? elements_to_user(smoother.qualities(), order) : smoother.qualities();
+  wo.element_quality = engine.qualities();
+  if (!a.report.empty()) report.worst = engine.explain_worst(5);
+  Mesh with_normals;  // only for a file with normals, whose moved nodes get new ones
+  if (!loaded_points.empty()) {
+    with_normals = engine.take_user_mesh();
+    refresh_moved_normals(with_normals, loaded_points);
+  }
+  const Mesh& result = loaded_points.empty() ? engine.user_mesh() : with_normals;
   write_mesh(result, a.out, wo);
 
   const QualityStats after = compute_quality_stats(result, metric);
@@ -388,16 +388,14 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
     report.run = &rep;
     report.device_kind = cycle_device_name(o.device);
     if (o.device != CycleDevice::Cpu) report.device = &smoother.device_status();
-    report.reordered = reorder;
+    report.reordered = engine.reordered();
     report.planar = result.dim == 2;
     report.plane_normal = plane_normal(result);
-    report.worst = reorder
-                       ? explain_worst_elements(result, movable_in_file(smoother, order), metric, 5)
-                       : smoother.explain_worst(5);
     write_report(a.report, smooth_report_json(report));
   }
 
-  print_summary(o, before.total, after.total, rep, smoother);
+  progress.reset();  // the progress line ends before the summary line
+  print_summary(o, before.total, after.total, rep, smoother, result);
 }
 
 void setup(CLI::App& app) {
@@ -428,6 +426,11 @@ void setup(CLI::App& app) {
                   "auto | on | off: smooth in a space-filling-curve numbering, output in the "
                   "file's (auto: from 100000 elements)")
       ->check(CLI::IsMember({"auto", "on", "off"}));
+  auto* progress = cmd->add_flag("--progress", a->progress,
+                                 "print the progress line on stderr at every stage, terminal or "
+                                 "not (default: on a terminal, once a run takes over a second)");
+  cmd->add_flag("--no-progress", a->no_progress, "never print the progress line")
+      ->excludes(progress);
   auto output = std::make_shared<OutputFlags>(cmd);
   cmd->callback([a, flags, output] { run_smooth(*a, *flags, *output); });
 }
