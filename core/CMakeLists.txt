@@ -1,6 +1,6 @@
 # meshsmooth_core: the engine. No GL, window or GUI dependency.
 # One folder per concern (CONTRIBUTING.md); headers under detail/ are internal.
-set(core_folders mesh quality io planar baselines passes surface smoother detail)
+set(core_folders mesh quality io planar baselines passes surface smoother volume detail)
 set(core_sources)
 foreach(folder ${core_folders})
   file(GLOB_RECURSE folder_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
