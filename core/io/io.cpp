@@ -27,7 +27,8 @@ std::string file_extension(const std::string& path) {
 }
 
 const std::vector<std::string>& supported_extensions() {
-  static const std::vector<std::string> exts = {"obj", "off", "ply", "msh", "vtk", "vtu", "stl"};
+  static const std::vector<std::string> exts = {"obj", "off", "ply", "msh",
+                                                "vtk", "vtu", "stl", "mesh"};
   return exts;
 }
 
@@ -74,8 +75,6 @@ void check_quality_size(const Mesh& mesh, const WriteOptions& options) {
                                 std::to_string(mesh.num_elements()) + " elements");
 }
 
-namespace {
-
 // The whole file in one read: parsers then work on a buffer, with no per-line stream overhead.
 std::string read_whole_file(const std::string& path) {
   struct stat st;
@@ -104,6 +103,8 @@ std::string read_whole_file(const std::string& path) {
   return data;
 }
 
+namespace {
+
 using Parser = Mesh (*)(std::string_view, const std::string&, ReadReport&);
 using Writer = void (*)(const Mesh&, std::ostream&, const WriteOptions&);
 
@@ -114,10 +115,11 @@ struct Format {
 };
 
 const Format* find_format(const std::string& ext) {
-  static const Format formats[] = {{"obj", parse_obj, write_obj}, {"off", parse_off, write_off},
-                                   {"ply", parse_ply, write_ply}, {"msh", parse_msh, write_msh},
-                                   {"vtk", parse_vtk, write_vtk}, {"vtu", parse_vtu, write_vtu},
-                                   {"stl", parse_stl, write_stl}};
+  static const Format formats[] = {
+      {"obj", parse_obj, write_obj}, {"off", parse_off, write_off},
+      {"ply", parse_ply, write_ply}, {"msh", parse_msh, write_msh},
+      {"vtk", parse_vtk, write_vtk}, {"vtu", parse_vtu, write_vtu},
+      {"stl", parse_stl, write_stl}, {"mesh", parse_medit, write_medit}};
   for (const Format& f : formats)
     if (ext == f.ext) return &f;
   return nullptr;

@@ -21,9 +21,10 @@ struct ReadReport {
 };
 
 /// Reads and validates a mesh, the format chosen by the extension (.obj .off .ply .msh .vtk .vtu
-/// .stl, any case). Node and element order (and Gmsh tags, in node_tags/elem_tags) are kept as in
-/// the file. Throws MeshError with "FILE:LINE: what" (or "FILE: element E: what") for anything
-/// malformed, an unknown extension or a missing file; never returns a partial mesh. Memory is
+/// .stl .mesh, any case). Node and element order (and Gmsh tags, in node_tags/elem_tags) are kept
+/// as in the file. Throws MeshError with "FILE:LINE: what" (or "FILE: element E: what") for
+/// anything malformed, an unknown extension or a missing file, and VolumeMeshError for a volume
+/// mesh (read_volume_mesh reads it); never returns a partial mesh. Memory is
 /// bounded by a small multiple of the file size, whatever its header claims.
 Mesh read_mesh(const std::string& path, ReadReport* report = nullptr);
 

@@ -2,15 +2,16 @@
 // integer 1 after the header). Read: $PhysicalNames, $Entities (4.1), $Nodes and $Elements;
 // triangles (type 2) and quads (type 3) are smoothed, every other 0-, 1- and 2-D element (points,
 // lines, second-order faces) is kept in mesh.msh with its nodes and written back unchanged, and a
-// file with 3-D elements (tetrahedra, hexahedra, prisms, pyramids) is refused: smoothing its skin
-// would silently drop its volume. Elements of types Gmsh does not list are skipped and counted;
-// other sections are skipped. Node and element tags are kept in mesh.node_tags / mesh.elem_tags
-// (they may be sparse), each element's physical and entity tags in mesh.elem_physical /
-// elem_entity (4.1: the entity's first physical tag), and written back, so a user's ids and
-// boundary conditions still match after export; the version and encoding read go to the
-// ReadReport. Written: MSH 4.1 by default (WriteOptions::msh_version 22 for 2.2), ASCII or binary
-// (WriteOptions::binary): $PhysicalNames, the entities read (and any an element needs that the
-// file did not list, from its nodes' bounding box), the unsmoothed elements, then the smoothed
+// file with 3-D elements (tetrahedra, hexahedra, prisms, pyramids) is refused with VolumeMeshError:
+// smoothing its skin would silently drop its volume. The volume read (parse_msh_volume) takes the
+// linear 3-D elements instead (core/volume/volume_io.h). Elements of types Gmsh does not list are
+// skipped and counted; other sections are skipped. Node and element tags are kept in mesh.node_tags
+// / mesh.elem_tags (they may be sparse), each element's physical and entity tags in
+// mesh.elem_physical / elem_entity (4.1: the entity's first physical tag), and written back, so a
+// user's ids and boundary conditions still match after export; the version and encoding read go to
+// the ReadReport. Written: MSH 4.1 by default (WriteOptions::msh_version 22 for 2.2), ASCII or
+// binary (WriteOptions::binary): $PhysicalNames, the entities read (and any an element needs that
+// the file did not list, from its nodes' bounding box), the unsmoothed elements, then the smoothed
 // ones in element order, and the element quality as $ElementData. 2.2 tags beyond the physical
 // and elementary ones (mesh partitions) are not kept.
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include "core/io/detail/formats.h"
 #include "core/io/detail/text_scanner.h"
 #include "core/io/detail/text_writer.h"
+#include "core/volume/detail/volume_formats.h"
 
 namespace meshsmooth {
 
@@ -127,6 +129,7 @@ struct MshMesh {
   bool have_nodes = false, have_elements = false;
   std::map<int64_t, size_t> skipped;                               // element type -> count
   std::map<std::pair<int64_t, int64_t>, int64_t> entity_physical;  // (dim, tag) -> physical tag
+  VolumeMesh* volume;  // the volume read: linear 3-D elements go here; null: they are refused
 
   // An element's node indices from its node tags; `line` names it in messages (0 in binary).
   void find_nodes(int64_t tag, const int64_t* node_tags, int n, uint32_t* nodes, long long line) {
@@ -172,6 +175,19 @@ struct MshMesh {
     g.other_entity.push_back(entity);
   }
 
+  // One linear 3-D element (volume read); higher orders are counted, to be refused by name.
+  void cell(const GmshType& type, int64_t tag, const int64_t* node_tags, int64_t physical,
+            long long line) {
+    const std::optional<CellType> cell_type = gmsh_cell_type(type.type);
+    if (!cell_type) return count_skipped(type.type, 1);
+    check_element_tag(tag, line);
+    uint32_t nodes[8];
+    find_nodes(tag, node_tags, type.nodes, nodes, line);
+    volume->add_cell(*cell_type, nodes);
+    volume->cell_tags.push_back(tag);
+    volume->cell_physical.push_back(physical);
+  }
+
   // A 4.1 element's physical tag: its entity's first one (0 when none or not listed).
   int64_t physical_of(int64_t dim, int64_t entity) const {
     auto it = entity_physical.find({dim, entity});
@@ -190,6 +206,7 @@ struct MshMesh {
   void check_unique_element_tags() const {
     std::vector<int64_t> tags = mesh.elem_tags;
     tags.insert(tags.end(), mesh.msh.other_tags.begin(), mesh.msh.other_tags.end());
+    if (volume) tags.insert(tags.end(), volume->cell_tags.begin(), volume->cell_tags.end());
     std::sort(tags.begin(), tags.end());
     const auto twice = std::adjacent_find(tags.begin(), tags.end());
     if (twice != tags.end())
@@ -213,10 +230,23 @@ struct MshMesh {
       std::string families;
       for (const auto& [family, count] : volumes)
         families += (families.empty() ? "" : ", ") + std::to_string(count) + " " + family;
-      throw file_error(name, 0,
-                       "has " + std::to_string(volume_count) + " 3-D elements (" + families +
-                           "): volume meshes are not supported yet (issue 19), and smoothing "
-                           "only their surface would drop them");
+      if (volume)
+        throw file_error(name, 0,
+                         "has " + std::to_string(volume_count) + " higher-order 3-D elements (" +
+                             families +
+                             "): only linear tetrahedra, hexahedra, prisms and pyramids are read");
+      throw VolumeMeshError(name + ": has " + std::to_string(volume_count) + " 3-D elements (" +
+                            families + "): a volume mesh, read as one by read_volume_mesh " +
+                            "(meshsmooth stats, smooth, convert); smoothing only its surface " +
+                            "would drop them");
+    }
+    if (volume) {
+      const size_t lower = mesh.num_elements() + mesh.msh.num_other();
+      if (lower)
+        report.messages.push_back(name + ": " + std::to_string(lower) +
+                                  " elements of lower dimension (faces, lines, points) are not "
+                                  "kept: volume files are written with their cells only");
+      return;
     }
     std::string types;
     size_t count_all = 0;
@@ -352,14 +382,16 @@ struct MshReader {
   // and unlisted types are counted (the first refused, the second skipped).
   void element(int64_t type, int64_t tag, int64_t physical, int64_t entity) {
     const GmshType* t = gmsh_type(type);
-    if (!t || t->dim == 3) return m.count_skipped(type, 1);
+    if (!t || (t->dim == 3 && !m.volume)) return m.count_skipped(type, 1);
     int64_t tags[kMaxGmshNodes];
     for (int k = 0; k < t->nodes; ++k) tags[k] = sc.line_integer("element node tag");
     if (!sc.line_is_empty())
       throw sc.error("element tag " + std::to_string(tag) + ": more node tags than the " +
                      std::to_string(t->nodes) + " of type " + std::to_string(type) + ", such as " +
                      quote_token(sc.line_token()));
-    if (is_kept_type(type))
+    if (t->dim == 3)
+      m.cell(*t, tag, tags, physical, sc.line());
+    else if (is_kept_type(type))
       m.face(tag, tags, t->nodes, physical, entity, sc.line());
     else
       m.other(*t, tag, tags, physical, entity, sc.line());
@@ -746,6 +778,8 @@ class BinaryMshReader {
                int64_t entity) {
     if (is_kept_type(t.type))
       m_.face(tag, node_tags, t.nodes, physical, entity, 0);
+    else if (t.dim == 3 && m_.volume)
+      m_.cell(t, tag, node_tags, physical, 0);
     else if (t.dim == 3)
       m_.count_skipped(t.type, 1);
     else
@@ -787,6 +821,19 @@ class MshFields {
 }  // namespace
 
 Mesh parse_msh(std::string_view data, const std::string& name, ReadReport& report) {
+  return parse_msh(data, name, report, nullptr);
+}
+
+VolumeMesh parse_msh_volume(std::string_view data, const std::string& name, ReadReport& report) {
+  VolumeMesh volume;
+  Mesh nodes = parse_msh(data, name, report, &volume);
+  volume.points = std::move(nodes.points);
+  volume.node_tags = std::move(nodes.node_tags);
+  return volume;
+}
+
+Mesh parse_msh(std::string_view data, const std::string& name, ReadReport& report,
+               VolumeMesh* volume) {
   TextScanner sc(data, name);
   std::string_view tok = sc.next_token();
   if (tok.empty()) throw file_error(name, 0, "empty file");
@@ -805,7 +852,7 @@ Mesh parse_msh(std::string_view data, const std::string& name, ReadReport& repor
   }
   if (file_type != 0 && file_type != 1)
     throw sc.error("file type " + std::to_string(file_type) + " (0 ASCII or 1 binary)");
-  MshMesh m{name, {}, {}, false, false, {}, {}};
+  MshMesh m{name, {}, {}, false, false, {}, {}, volume};
   if (file_type == 0) {
     check_text_bytes(data, name);
     MshReader r{sc, m};

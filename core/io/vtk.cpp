@@ -1,19 +1,21 @@
 // Legacy VTK, ASCII. Read: DATASET POLYDATA (POLYGONS; VERTICES, LINES and TRIANGLE_STRIPS are
 // skipped and counted) and DATASET UNSTRUCTURED_GRID (cell types 5 triangle, 9 quad, 7 polygon;
-// points and lines are skipped and counted; a grid with 3-D cells is refused, as smoothing its skin
-// would silently drop its volume), in the classic cell layout ("n i0 i1 ...") and in the 5.1 layout
-// (OFFSETS + CONNECTIVITY). Attributes kept from POINT_DATA: NORMALS, TEXTURE_COORDINATES and
-// COLOR_SCALARS (node normals, UVs, colours); from CELL_DATA: COLOR_SCALARS (element colours, when
-// every cell of the file is an element of the mesh); SCALARS, VECTORS, TENSORS and FIELD arrays
-// are skipped by their counts; reading stops quietly at anything else (METADATA, LOOKUP_TABLE
-// data, ...). Written: version 3.0 POLYDATA with POLYGONS (readable by every VTK and ParaView),
-// the element quality as CELL_DATA SCALARS <name> double with LOOKUP_TABLE default so ParaView can
-// colour by it, and the kept attributes.
+// points and lines are skipped and counted; a grid with 3-D cells is refused with VolumeMeshError,
+// as smoothing its skin would silently drop its volume; the volume read, parse_vtk_volume, takes
+// its linear cells 10, 12, 13 and 14), in the classic cell layout ("n i0 i1 ...") and in the 5.1
+// layout (OFFSETS + CONNECTIVITY). Attributes kept from POINT_DATA: NORMALS, TEXTURE_COORDINATES
+// and COLOR_SCALARS (node normals, UVs, colours); from CELL_DATA: COLOR_SCALARS (element colours,
+// when every cell of the file is an element of the mesh); SCALARS, VECTORS, TENSORS and FIELD
+// arrays are skipped by their counts; reading stops quietly at anything else (METADATA,
+// LOOKUP_TABLE data, ...). Written: version 3.0 POLYDATA with POLYGONS (readable by every VTK and
+// ParaView), the element quality as CELL_DATA SCALARS <name> double with LOOKUP_TABLE default so
+// ParaView can colour by it, and the kept attributes.
 #include <cmath>
 
 #include "core/io/detail/formats.h"
 #include "core/io/detail/text_scanner.h"
 #include "core/io/detail/text_writer.h"
+#include "core/volume/detail/volume_formats.h"
 
 namespace meshsmooth {
 
@@ -38,6 +40,23 @@ uint32_t node_index(TextScanner& sc, size_t num_nodes, const char* what) {
     throw sc.error(std::string(what) + " " + std::to_string(i) + " out of range (" +
                    std::to_string(num_nodes) + " points)");
   return uint32_t(i);
+}
+
+// One linear 3-D cell of the volume read, in Gmsh order; other 3-D types are refused by name.
+void add_volume_cell(VolumeMesh& volume, const VtkCells& cells, size_t i, int64_t type,
+                     const TextScanner& sc) {
+  const std::optional<CellType> t = vtk_cell_type(type);
+  if (!t)
+    throw sc.error("cell " + std::to_string(i) + ": VTK type " + std::to_string(type) +
+                   " is not a linear tetrahedron, hexahedron, wedge or pyramid");
+  const uint64_t k = cells.offsets[i + 1] - cells.offsets[i];
+  if (k != uint64_t(cell_type_nodes(*t)))
+    throw sc.error("cell " + std::to_string(i) + " of type " + std::to_string(type) + " has " +
+                   std::to_string(k) + " nodes");
+  const int* order = vtk_node_order(*t);
+  uint32_t nodes[8];
+  for (uint64_t j = 0; j < k; ++j) nodes[j] = cells.nodes[cells.offsets[i] + uint64_t(order[j])];
+  volume.add_cell(*t, nodes);
 }
 
 // "KEYWORD n size" already read up to n; reads the cells in either layout.
@@ -237,6 +256,17 @@ void read_attributes(TextScanner& sc, std::string_view kw, bool cells_are_elemen
 }  // namespace
 
 Mesh parse_vtk(std::string_view data, const std::string& name, ReadReport& report) {
+  return parse_vtk(data, name, report, nullptr);
+}
+
+VolumeMesh parse_vtk_volume(std::string_view data, const std::string& name, ReadReport& report) {
+  VolumeMesh volume;
+  volume.points = parse_vtk(data, name, report, &volume).points;
+  return volume;
+}
+
+Mesh parse_vtk(std::string_view data, const std::string& name, ReadReport& report,
+               VolumeMesh* volume) {
   TextScanner sc(data, name);
   if (!sc.skip_blank_lines()) throw file_error(name, 0, "empty file");
   std::string_view head = sc.rest_of_line();
@@ -303,6 +333,8 @@ Mesh parse_vtk(std::string_view data, const std::string& name, ReadReport& repor
             throw sc.error("cell " + std::to_string(i) + " of type " + std::to_string(type) +
                            " has " + std::to_string(k) + " nodes");
           add_cell(mesh, grid_cells, i, name);
+        } else if (volume && is_volume_cell(type)) {
+          add_volume_cell(*volume, grid_cells, i, type, sc);
         } else {
           ++(is_volume_cell(type) ? volumes : skipped);
         }
@@ -321,11 +353,15 @@ Mesh parse_vtk(std::string_view data, const std::string& name, ReadReport& repor
   if (!have_points) throw file_error(name, 0, "no POINTS section");
   if (!polydata && grid_cells.offsets.size() > 1)
     throw file_error(name, 0, "CELLS without CELL_TYPES");
-  if (volumes)
-    throw file_error(name, 0,
-                     "has " + std::to_string(volumes) +
-                         " 3-D cells: volume meshes are not supported yet (issue 19), and "
-                         "smoothing only their surface would drop them");
+  if (volumes) throw VolumeMeshError(volume_refusal(name, volumes));
+  if (volume) {
+    skipped += mesh.num_elements();
+    if (skipped)
+      report.messages.push_back(name + ": " + std::to_string(skipped) +
+                                " cells of lower dimension are not kept: volume files are "
+                                "written with their 3-D cells only");
+    return mesh;
+  }
   if (skipped) {
     report.skipped_elements += skipped;
     report.messages.push_back(name + ": skipped " + std::to_string(skipped) +

@@ -4,10 +4,10 @@
 // header, either byte order, and vtkZLibDataCompressor blocks when the build has zlib. Cells kept
 // as the legacy reader (vtk.cpp) keeps them: triangles (5), quads (9) and polygons (7); vertices,
 // lines, strips and other 2-D cells are skipped and counted; a grid with 3-D cells is refused with
-// the legacy reader's message. Kept from PointData: normals (the Normals attribute's array, else
-// one named Normals), texture coordinates (TCoords, else one named TCoords), colours (a UInt8 array
-// of 3 or 4 components); from CellData: gmsh:physical and gmsh:geometrical (meshio's names for
-// Gmsh's physical and entity tags: material interfaces hold, as from an MSH) and colours. Every
+// the legacy reader's VolumeMeshError. Kept from PointData: normals (the Normals attribute's array,
+// else one named Normals), texture coordinates (TCoords, else one named TCoords), colours (a UInt8
+// array of 3 or 4 components); from CellData: gmsh:physical and gmsh:geometrical (meshio's names
+// for Gmsh's physical and entity tags: material interfaces hold, as from an MSH) and colours. Every
 // other array is named in a message as not kept. Written: version 1.0, UInt64 headers, "ascii" or
 // (WriteOptions::binary) "binary" base64 in this machine's byte order, the element quality as
 // CellData Float64 (the active Scalars, so ParaView colours by it), the tags and attributes above.
@@ -26,6 +26,7 @@
 #include "core/io/detail/text_scanner.h"
 #include "core/io/detail/text_writer.h"
 #include "core/io/detail/xml_scanner.h"
+#include "core/volume/detail/volume_formats.h"
 
 namespace meshsmooth {
 
@@ -575,11 +576,7 @@ Mesh VtuReader::read(ReadReport& report) {
     }
     if (start != corners) throw array_error(*offs, "offsets do not end at the connectivity size");
   }
-  if (volumes)
-    throw file_error(name_, 0,
-                     "has " + std::to_string(volumes) +
-                         " 3-D cells: volume meshes are not supported yet (issue 19), and "
-                         "smoothing only their surface would drop them");
+  if (volumes) throw VolumeMeshError(volume_refusal(name_, volumes));
   if (skipped) {
     report.skipped_elements += skipped;
     report.messages.push_back(name_ + ": skipped " + std::to_string(skipped) +

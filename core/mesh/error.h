@@ -11,6 +11,13 @@ class MeshError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A planar or surface read of a file that holds a volume mesh (3-D cells): read it with
+/// read_volume_mesh (core/volume/volume_io.h), as the CLI does on catching this.
+class VolumeMeshError : public MeshError {
+ public:
+  using MeshError::MeshError;
+};
+
 /// "FILE:LINE: what" (line > 0) or "FILE: what".
 inline MeshError file_error(const std::string& file, long long line, const std::string& what) {
   if (line > 0) return MeshError(file + ":" + std::to_string(line) + ": " + what);

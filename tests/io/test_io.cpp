@@ -63,9 +63,12 @@ std::vector<Variant> write_variants() {
 }
 
 bool can_store(const std::string& ext, const Mesh& m) {
-  if (ext != "msh") return true;  // Gmsh has triangles and quads, no general polygon
+  // Gmsh and Medit have triangles and quads, no general polygon; Medit lists all triangles
+  // before all quads, so the element order of a mix does not survive it.
+  if (ext != "msh" && ext != "mesh") return true;
   for (size_t e = 0; e < m.num_elements(); ++e)
-    if (m.element_size(e) > 4) return false;
+    if (m.element_size(e) > 4 || (ext == "mesh" && m.element_size(e) != m.element_size(0)))
+      return false;
   return true;
 }
 

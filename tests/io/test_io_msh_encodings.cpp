@@ -155,11 +155,14 @@ TEST(IoMshEncodings, BinaryV22RefusesTagsOver32Bits) {
 
 TEST(IoVolumes, TetrahedralMeshesWrittenByGmshAreRefusedNamingFileAndCount) {
   // tet-box.geo meshed by Gmsh 4.8.4: 100 tetrahedra and their boundary triangles. Smoothing
-  // the triangles alone would drop the volume: the read must refuse, in every format.
+  // the triangles alone would drop the volume: the surface read must refuse, in every format,
+  // with the VolumeMeshError that sends the CLI to the volume read (tests/volume).
+  const std::string volumes = std::string(MESHSMOOTH_SOURCE_DIR) + "/tests/data/volume/";
   for (const char* name : {"tet-box-gmsh22.msh", "tet-box-gmsh41-binary.msh", "tet-box.vtk"}) {
-    const std::string msg = read_error(kBad + name);
+    const std::string msg = read_error(volumes + name);
     EXPECT_NE(msg.find(std::string(name) + ": has 100 3-D "), std::string::npos) << msg;
-    EXPECT_NE(msg.find("volume meshes are not supported yet (issue 19)"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("a volume mesh, read as one by read_volume_mesh"), std::string::npos) << msg;
+    EXPECT_THROW(read_mesh(volumes + name), VolumeMeshError);
   }
 }
 

@@ -360,7 +360,7 @@ TEST(IoVtu, VolumeCellsAreRefusedAsTheLegacyReaderRefusesThem) {
   const std::string tet =
       ascii_file(kSquarePoints + " 0 0 1", 5, 2, ascii_cells("0 1 2  0 1 2 4", "3 7", "5 10"));
   const std::string msg = vtu_error(tet);
-  EXPECT_NE(msg.find("has 1 3-D cells: volume meshes are not supported"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("has 1 3-D cells: a volume mesh"), std::string::npos) << msg;
 }
 
 TEST(IoVtu, MaterialInterfacesSurviveTheTripFromMsh) {

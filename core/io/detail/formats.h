@@ -35,6 +35,7 @@ Mesh parse_msh(std::string_view data, const std::string& name, ReadReport& repor
 Mesh parse_vtk(std::string_view data, const std::string& name, ReadReport& report);
 Mesh parse_stl(std::string_view data, const std::string& name, ReadReport& report);
 Mesh parse_vtu(std::string_view data, const std::string& name, ReadReport& report);
+Mesh parse_medit(std::string_view data, const std::string& name, ReadReport& report);
 /// Whether parse_vtu() reads vtkZLibDataCompressor data (the build found zlib).
 bool vtu_reads_compressed();
 
@@ -56,6 +57,11 @@ void write_msh(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
 void write_vtk(const Mesh& mesh, std::ostream& out, const WriteOptions& options);
 void write_stl(const Mesh& mesh, std::ostream& out, const WriteOptions& options);
 void write_vtu(const Mesh& mesh, std::ostream& out, const WriteOptions& options);
+void write_medit(const Mesh& mesh, std::ostream& out, const WriteOptions& options);
+
+/// The whole file at `path` in memory (regular files only: a device or pipe has no size to cap
+/// the read by). Throws MeshError naming the path.
+std::string read_whole_file(const std::string& path);
 
 /// Checks one parsed face, number `element` (3..64 nodes, each index in [0, num_nodes) unless
 /// num_nodes is SIZE_MAX, no node repeated); throws "NAME:LINE: element E: what" otherwise.
