@@ -2,6 +2,8 @@
 #include "app/cli/commands.h"
 #include "app/cli/output_flags.h"
 #include "app/cli/progress.h"
+#include "app/cli/volume_commands.h"
+#include "core/mesh/error.h"
 
 namespace meshsmooth::cli {
 namespace {
@@ -19,10 +21,15 @@ void setup(CLI::App& app) {
   cmd->callback([args, output] {
     check_output_path(args->out);  // before the read: a bad output name fails at once
     output->check(args->out);
-    StageProgress progress("convert", {"reading " + args->in, "writing " + args->out});
     ReadReport read;
-    Mesh mesh = load_mesh_verbose(args->in, &read);
-    progress.begin(1);
+    Mesh mesh;
+    try {
+      StageProgress reading("convert", {"reading " + args->in});
+      mesh = load_mesh_verbose(args->in, &read);
+    } catch (const VolumeMeshError&) {
+      return volume_convert(args->in, args->out, output->volume_msh_version());
+    }
+    StageProgress progress("convert", {"writing " + args->out});
     WriteOptions options;
     output->apply(read, options);
     write_mesh(mesh, args->out, options);

@@ -11,11 +11,13 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/progress.h"
+#include "app/cli/volume_commands.h"
 #include "core/mesh/error.h"
 #include "core/quality/stats.h"
 #include "generate/distort.h"
 #include "generate/generate.h"
 #include "generate/generate_surface.h"
+#include "generate/generate_volume.h"
 
 namespace meshsmooth::cli {
 namespace {
@@ -50,7 +52,13 @@ const char* kKindsHelp =
     "                    (default 4096), --distortion (jitter, default 0.45), --target-min,\n"
     "                    --quads (quads, not triangles)\n"
     "jittered-surface    --surface FILE with its nodes jittered along it (sharp edges kept);\n"
-    "                    --distortion (jitter, default 0.45), --target-min (jitter floor)";
+    "                    --distortion (jitter, default 0.45), --target-min (jitter floor)\n"
+    "tet-box             volume: unit cube of jittered tetrahedra (6 per grid cube); --size\n"
+    "                    cells (default 3072), --distortion (default 0.3 of a cube side)\n"
+    "hex-grid            volume: jittered hexahedral grid; --size cells (default 512),\n"
+    "                    --distortion (default 0.3)\n"
+    "prism-tet           volume: prisms below, tetrahedra above, conforming; --size cells\n"
+    "                    (default 2048), --distortion (default 0.3)";
 
 // Rejects options that the kind does not take, naming the option and the ones it does take.
 void allow_only(const GenerateArgs& a, std::initializer_list<std::string> allowed) {
@@ -174,7 +182,8 @@ GeneratedMesh run_generator(const GenerateArgs& a) {
   }
   throw MeshError("generate: unknown kind '" + a.kind +
                   "' (quad-grid, plate, plate-unstructured, curved-quad, mixed, tangled, "
-                  "hard-plate, default, noisy-sphere, holed-block, jittered-surface)");
+                  "hard-plate, default, noisy-sphere, holed-block, jittered-surface, tet-box, "
+                  "hex-grid, prism-tet)");
 }
 
 void setup(CLI::App& app) {
@@ -202,6 +211,10 @@ void setup(CLI::App& app) {
   cmd->add_option("--inverted-fraction", a->inverted_fraction,
                   "fraction of elements to invert (tangled)");
   cmd->callback([a] {
+    if (parse_volume_grid_kind(a->kind)) {
+      allow_only(*a, {"--size", "--distortion"});
+      return volume_generate(a->kind, a->out, a->seed, a->size, a->distortion);
+    }
     check_output_path(a->out);  // before generating: a bad output name fails at once
     GeneratedMesh g;
     double seconds = 0;

@@ -20,6 +20,7 @@
 #include "app/cli/option_flags.h"
 #include "app/cli/output_flags.h"
 #include "app/cli/progress.h"
+#include "app/cli/volume_commands.h"
 #include "core/io/atomic_file.h"
 #include "core/io/node_attributes.h"
 #include "core/mesh/error.h"
@@ -305,7 +306,15 @@ void run_smooth(const SmoothArgs& a, const OptionFlags& flags, const OutputFlags
 #endif
 
   ReadReport read;
-  Mesh mesh = load_mesh_verbose(a.in, &read);
+  Mesh mesh;
+  try {
+    mesh = load_mesh_verbose(a.in, &read);
+  } catch (const VolumeMeshError&) {
+    const nlohmann::json volume_report =
+        volume_smooth(a.in, a.out, o, a.threads, output.volume_msh_version());
+    if (!a.report.empty()) write_report(a.report, volume_report);
+    return;
+  }
   // The file's normals stay right only where nodes did not move (core/io/node_attributes.h).
   const std::vector<Vec3> loaded_points =
       mesh.node_normals.empty() ? std::vector<Vec3>{} : mesh.points;

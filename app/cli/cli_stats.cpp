@@ -9,6 +9,8 @@
 #include "app/cli/commands.h"
 #include "app/cli/json_report.h"
 #include "app/cli/progress.h"
+#include "app/cli/volume_commands.h"
+#include "core/mesh/error.h"
 #include "core/quality/quality.h"
 #include "core/quality/stats.h"
 
@@ -114,7 +116,11 @@ void setup(CLI::App& app) {
     QualityStats stats;
     {  // the progress line ends before the table starts
       StageProgress progress("stats", {"reading " + args->file, "measuring quality"});
-      mesh = load_mesh_verbose(args->file);
+      try {
+        mesh = load_mesh_verbose(args->file);
+      } catch (const VolumeMeshError&) {
+        return volume_stats(args->file, args->json);
+      }
       progress.begin(1);
       quality = element_qualities(mesh, metric);
       stats = quality_stats(mesh, quality, options);

@@ -41,4 +41,12 @@ void OutputFlags::apply(const ReadReport& input, WriteOptions& options) const {
     options.msh_version = input.msh_version;
 }
 
+int OutputFlags::volume_msh_version() const {
+  if (binary_ || big_endian_)
+    throw MeshError(std::string(binary_ ? "--binary" : "--big-endian") +
+                    ": volume meshes are written in ASCII");
+  if (msh_version_.empty()) return 0;
+  return msh_version_ == "2.2" || msh_version_ == "22" ? 22 : 41;
+}
+
 }  // namespace meshsmooth::cli

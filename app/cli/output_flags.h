@@ -22,6 +22,9 @@ class OutputFlags {
   /// (`input`: an MSH's version and encoding, a PLY's big-endian order), else ASCII (binary for
   /// STL) and MSH 4.1.
   void apply(const ReadReport& input, WriteOptions& options) const;
+  /// For a volume output (written in ASCII): the --msh-version given (22 or 41), 0 if none.
+  /// Throws MeshError naming --binary or --big-endian when given.
+  int volume_msh_version() const;
 
  private:
   bool binary_ = false, ascii_ = false, big_endian_ = false;

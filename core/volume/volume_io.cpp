@@ -77,4 +77,11 @@ void write_volume_mesh(const VolumeMesh& mesh, const std::string& path,
   write_file_atomically(path, [&](std::ostream& out) { format->write(mesh, out, options); });
 }
 
+void check_volume_output_path(const std::string& path) {
+  check_writable_target(path);
+  const std::string ext = file_extension(path);
+  if (!find_volume_format(ext))
+    throw file_error(path, 0, unknown_volume_format(ext) + " for writing");
+}
+
 }  // namespace meshsmooth

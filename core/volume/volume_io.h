@@ -38,6 +38,10 @@ struct VolumeWriteOptions {
 void write_volume_mesh(const VolumeMesh& mesh, const std::string& path,
                        const VolumeWriteOptions& options = {});
 
+/// Throws MeshError naming `path` when write_volume_mesh() would refuse it whatever the mesh: an
+/// extension no volume writer has, or a folder that is missing or not writable.
+void check_volume_output_path(const std::string& path);
+
 /// Extensions read_volume_mesh() and write_volume_mesh() accept: msh, vtk, mesh.
 const std::vector<std::string>& volume_extensions();
 

@@ -50,12 +50,17 @@ python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert j["output
   "$T/report.json" || fail "--report - did not print the report"
 grep -q "^meshsmooth: smooth" "$T/err" || fail "no summary on stderr"
 
-# Volume meshes: refused by smooth, stats and convert, naming the file and the count.
-for f in tet-box-gmsh22.msh tet-box-gmsh41-binary.msh tet-box.vtk; do
-  for cmd in "smooth $DATA/bad/$f -o $T/x.obj" "stats $DATA/bad/$f" "convert $DATA/bad/$f $T/x.obj"; do
-    refused "$f: has 100 3-D .*volume meshes are not supported yet (issue 19)" "$BIN" $cmd
-  done
+# Volume meshes: stats, smooth and convert read them as volumes; a surface output is refused.
+for f in tet-box-gmsh22.msh tet-box-gmsh41-binary.msh tet-box.vtk tet-box.mesh; do
+  "$BIN" stats "$DATA/volume/$f" >"$T/st" 2>"$T/err" || fail "stats $f: $(cat "$T/err")"
+  grep -q "100 cells" "$T/st" || fail "stats $f: $(head -1 "$T/st")"
+  "$BIN" smooth "$DATA/volume/$f" -o "$T/v.vtk" --cycles 5 2>"$T/err" || fail "smooth $f: $(cat "$T/err")"
+  grep -q "invalid 0 -> 0" "$T/err" || fail "smooth $f: $(cat "$T/err")"
+  "$BIN" convert "$DATA/volume/$f" "$T/v.mesh" 2>"$T/err" || fail "convert $f: $(cat "$T/err")"
+  refused "unknown volume mesh format '.obj'" "$BIN" convert "$DATA/volume/$f" "$T/x.obj"
+  refused "--binary: volume meshes are written in ASCII" "$BIN" convert "$DATA/volume/$f" "$T/x.msh" --binary
 done
+[ ! -e "$T/x.obj" ] || fail "a refused volume conversion wrote x.obj"
 
 # MSH version and encoding kept by smooth and convert, or chosen; gmsh reads each back.
 header() { sed -n 2p "$1" | tr -d '\r'; }
