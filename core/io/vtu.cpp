@@ -4,15 +4,15 @@
 // header, either byte order, and vtkZLibDataCompressor blocks when the build has zlib. Cells kept
 // as the legacy reader (vtk.cpp) keeps them: triangles (5), quads (9) and polygons (7); vertices,
 // lines, strips and other 2-D cells are skipped and counted; a grid with 3-D cells is refused with
-// the legacy reader's VolumeMeshError. Kept from PointData: normals (the Normals attribute's array,
-// else one named Normals), texture coordinates (TCoords, else one named TCoords), colours (a UInt8
-// array of 3 or 4 components); from CellData: gmsh:physical and gmsh:geometrical (meshio's names
-// for Gmsh's physical and entity tags: material interfaces hold, as from an MSH) and colours. Every
-// other array is named in a message as not kept. Written: version 1.0, UInt64 headers, "ascii" or
-// (WriteOptions::binary) "binary" base64 in this machine's byte order, the element quality as
-// CellData Float64 (the active Scalars, so ParaView colours by it), the tags and attributes above.
-// Not written: compression (every VTK reads uncompressed data; zlib would cost the writer its
-// O(1) memory).
+// a message naming the count (VTU volumes are not read yet: the volume read takes .msh .vtk .mesh).
+// Kept from PointData: normals (the Normals attribute's array, else one named Normals), texture
+// coordinates (TCoords, else one named TCoords), colours (a UInt8 array of 3 or 4 components); from
+// CellData: gmsh:physical and gmsh:geometrical (meshio's names for Gmsh's physical and entity tags:
+// material interfaces hold, as from an MSH) and colours. Every other array is named in a message as
+// not kept. Written: version 1.0, UInt64 headers, "ascii" or (WriteOptions::binary) "binary" base64
+// in this machine's byte order, the element quality as CellData Float64 (the active Scalars, so
+// ParaView colours by it), the tags and attributes above. Not written: compression (every VTK reads
+// uncompressed data; zlib would cost the writer its O(1) memory).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -576,7 +576,7 @@ Mesh VtuReader::read(ReadReport& report) {
     }
     if (start != corners) throw array_error(*offs, "offsets do not end at the connectivity size");
   }
-  if (volumes) throw VolumeMeshError(volume_refusal(name_, volumes));
+  if (volumes) throw MeshError(volume_refusal(name_, volumes, false));
   if (skipped) {
     report.skipped_elements += skipped;
     report.messages.push_back(name_ + ": skipped " + std::to_string(skipped) +

@@ -133,8 +133,8 @@ VolumeGuardReport getme_volume_cycle(const VolumeMesh& mesh, const VolumeGetmePa
     }
     next[size_t(i)] = x + (1.0 / double(end - begin)) * sum;
   }
-  return guard_volume_cycle(mesh, movable, current, params.guard_partial_rounds, params.threads,
-                            buffers, next);
+  return guard_volume_cycle(mesh, movable, current, params.metric, params.guard_partial_rounds,
+                            params.threads, buffers, next);
 }
 
 size_t getme_volume_sequential_pass(const VolumeMesh& mesh, const VolumeGetmeParams& params,

@@ -24,11 +24,14 @@ Vec3 cell_centroid(const Vec3* p, int n) {
   return p[0] + (1.0 / n) * c;
 }
 
-bool valid_at(const VolumeMesh& mesh, size_t c, const std::vector<Vec3>& x) {
+// Quality of cell c at `x`, or -2 (below every quality) when it is not valid.
+double valid_quality_at(const VolumeMesh& mesh, size_t c, VolumeMetric metric,
+                        const std::vector<Vec3>& x) {
   Vec3 p[8];
   const uint32_t* v = mesh.cell(c);
   for (int i = 0; i < mesh.cell_size(c); ++i) p[i] = x[v[i]];
-  return cell_is_valid(mesh.cell_types[c], p);
+  const CellType t = mesh.cell_types[c];
+  return cell_is_valid(t, p) ? cell_quality(metric, t, p) : -2.0;
 }
 
 void size_buffers(const VolumeMesh& mesh, VolumeSsoBuffers& b) {
@@ -103,8 +106,8 @@ VolumeSsoFactors sso_deform_cell(CellType t, const Vec3* p, VolumeMetric metric,
 }
 
 VolumeGuardReport guard_volume_cycle(const VolumeMesh& mesh, const std::vector<uint8_t>& movable,
-                                     const std::vector<Vec3>& current, int partial_rounds,
-                                     int threads, VolumeSsoBuffers& buffers,
+                                     const std::vector<Vec3>& current, VolumeMetric metric,
+                                     int partial_rounds, int threads, VolumeSsoBuffers& buffers,
                                      std::vector<Vec3>& next) {
   const long nc = long(mesh.num_cells()), nn = long(mesh.num_nodes());
   std::vector<uint8_t>& before = buffers.valid_before;
@@ -113,12 +116,23 @@ VolumeGuardReport guard_volume_cycle(const VolumeMesh& mesh, const std::vector<u
   before.resize(size_t(nc));
   offending.resize(size_t(nc));
   pulled.resize(size_t(nn));
+  // The floor: the lowest quality of a valid cell before the cycle. A valid cell offends when
+  // the proposal inverts it or puts it below the floor, so the minimum never falls.
+  double floor = 1;
+#pragma omp parallel for schedule(static)                                     \
+    num_threads(team_size(threads)) if (nc > kParallelMinItems) reduction(min \
+                                                                          : floor)
+  for (long c = 0; c < nc; ++c) {
+    const double q = valid_quality_at(mesh, size_t(c), metric, current);
+    before[size_t(c)] = q > -2.0;
+    if (before[size_t(c)]) floor = std::min(floor, q);
+  }
   size_t count = 0;
 #pragma omp parallel for schedule(static) num_threads(team_size(threads)) \
     if (nc > kParallelMinItems) reduction(+ : count)
   for (long c = 0; c < nc; ++c) {
-    before[size_t(c)] = valid_at(mesh, size_t(c), current);
-    offending[size_t(c)] = before[size_t(c)] && !valid_at(mesh, size_t(c), next);
+    offending[size_t(c)] =
+        before[size_t(c)] && valid_quality_at(mesh, size_t(c), metric, next) < floor;
     count += offending[size_t(c)];
   }
   VolumeGuardReport report;
@@ -151,7 +165,8 @@ VolumeGuardReport guard_volume_cycle(const VolumeMesh& mesh, const std::vector<u
 #pragma omp parallel for schedule(static) num_threads(team_size(threads)) \
     if (nc > kParallelMinItems) reduction(+ : count)
     for (long c = 0; c < nc; ++c) {
-      offending[size_t(c)] = before[size_t(c)] && !valid_at(mesh, size_t(c), next);
+      offending[size_t(c)] =
+          before[size_t(c)] && valid_quality_at(mesh, size_t(c), metric, next) < floor;
       count += offending[size_t(c)];
     }
     if (moved == 0) break;  // only cells with no movable node left: nothing more to pull
@@ -196,8 +211,8 @@ VolumeGuardReport sso_volume_cycle(const VolumeMesh& mesh, const VolumeSsoParams
     }
     next[size_t(i)] = weight > 0 ? x + (1.0 / weight) * sum : x;
   }
-  return guard_volume_cycle(mesh, movable, current, params.guard_partial_rounds, params.threads,
-                            buffers, next);
+  return guard_volume_cycle(mesh, movable, current, params.metric, params.guard_partial_rounds,
+                            params.threads, buffers, next);
 }
 
 }  // namespace meshsmooth

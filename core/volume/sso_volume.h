@@ -63,8 +63,10 @@ struct VolumeGuardReport {
 /// One SSO cycle from `current` (one position per node) into `next`: every cell deformed
 /// (eq. 3-6), every node with movable[i] != 0 moved to the weighted mean of its copies (eq. 7,
 /// summed in the fixed CSR order of node_cells, relative to its position), the others kept; then
-/// the guard: a cell valid at `current` but not at `next` has its movable nodes pulled halfway
-/// back, up to params.guard_partial_rounds times, then fully, until no valid cell is inverted.
+/// the guard: a cell valid at `current` that `next` inverts or puts below the lowest quality of
+/// a valid cell at `current` has its movable nodes pulled halfway back, up to
+/// params.guard_partial_rounds times, then fully, until there is none: a valid mesh stays valid
+/// and its minimum quality never falls.
 /// Bit-identical for any number of threads. Cost O(corners) per cycle plus O(cells) per guard
 /// round.
 VolumeGuardReport sso_volume_cycle(const VolumeMesh& mesh, const VolumeSsoParams& params,
@@ -75,8 +77,8 @@ VolumeGuardReport sso_volume_cycle(const VolumeMesh& mesh, const VolumeSsoParams
 /// The validity guard on its own, for every volume cycle (SSO, GETMe): `next` is a proposal made
 /// from `current`; see sso_volume_cycle.
 VolumeGuardReport guard_volume_cycle(const VolumeMesh& mesh, const std::vector<uint8_t>& movable,
-                                     const std::vector<Vec3>& current, int partial_rounds,
-                                     int threads, VolumeSsoBuffers& buffers,
+                                     const std::vector<Vec3>& current, VolumeMetric metric,
+                                     int partial_rounds, int threads, VolumeSsoBuffers& buffers,
                                      std::vector<Vec3>& next);
 
 }  // namespace meshsmooth

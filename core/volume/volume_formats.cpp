@@ -46,10 +46,12 @@ const int* vtk_node_order(CellType t) {
   return t == CellType::Prism ? wedge : identity;
 }
 
-std::string volume_refusal(const std::string& name, size_t cells) {
-  return name + ": has " + std::to_string(cells) +
-         " 3-D cells: a volume mesh, read as one by read_volume_mesh (meshsmooth stats, smooth, "
-         "convert); smoothing only its surface would drop them";
+std::string volume_refusal(const std::string& name, size_t cells, bool readable) {
+  const std::string head = name + ": has " + std::to_string(cells) + " 3-D cells: a volume mesh";
+  if (!readable) return head + "; VTU volumes are not read yet (save it as .msh, .vtk or .mesh)";
+  return head +
+         ", read as one by read_volume_mesh (meshsmooth stats, smooth, convert); smoothing only "
+         "its surface would drop them";
 }
 
 }  // namespace meshsmooth

@@ -94,7 +94,12 @@ TEST(VolumeSso, CyclesKeepValidityBoundaryAndPinsAndRaiseTheMean) {
     VolumeSsoBuffers buffers;
     for (int cycle = 0; cycle < 20; ++cycle) {
       sso_volume_cycle(mesh, {}, movable, x, buffers, next);
-      ASSERT_EQ(summarize_volume_quality(mesh, VolumeMetric::MeanRatio, &next).invalid, 0u);
+      const VolumeQualitySummary before =
+          summarize_volume_quality(mesh, VolumeMetric::MeanRatio, &x);
+      const VolumeQualitySummary after =
+          summarize_volume_quality(mesh, VolumeMetric::MeanRatio, &next);
+      ASSERT_EQ(after.invalid, 0u);
+      ASSERT_GE(after.min, before.min);  // the guard's floor
       x.swap(next);
     }
     for (size_t i = 0; i < mesh.num_nodes(); ++i)
@@ -142,7 +147,8 @@ TEST(VolumeSso, GuardPullsBackAMoveThatWouldInvert) {
     if (movable[i]) next[i] += Vec3{0.9, 0.0, 0.0}, moved = i;
   next[moved] += Vec3{0.5, 0.5, 0.5};
   VolumeSsoBuffers buffers;
-  const VolumeGuardReport r = guard_volume_cycle(mesh, movable, mesh.points, 3, 0, buffers, next);
+  const VolumeGuardReport r =
+      guard_volume_cycle(mesh, movable, mesh.points, VolumeMetric::MeanRatio, 3, 0, buffers, next);
   EXPECT_GT(r.nodes_reset, 0u);
   EXPECT_EQ(summarize_volume_quality(mesh, VolumeMetric::MeanRatio, &next).invalid, 0u);
 }

@@ -24,8 +24,9 @@ int vtk_cell_code(CellType t);
 /// map is its own inverse): a VTK wedge runs its triangles the other way (Gmsh MPrism's VTK map).
 const int* vtk_node_order(CellType t);
 
-/// "NAME: has N 3-D cells: a volume mesh, ..." for VolumeMeshError from the surface reads.
-std::string volume_refusal(const std::string& name, size_t cells);
+/// "NAME: has N 3-D cells: a volume mesh, ..." for VolumeMeshError from the surface reads;
+/// `readable`: whether read_volume_mesh reads the format (VTU: not yet).
+std::string volume_refusal(const std::string& name, size_t cells, bool readable = true);
 
 /// The MSH and legacy VTK parsers with the volume read on: linear 3-D cells go to `volume`, and
 /// the returned Mesh holds the nodes (and any 2-D elements, which the volume read drops). With
