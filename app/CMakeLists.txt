@@ -26,6 +26,7 @@ if(MESHSMOOTH_BUILD_STUDIO AND TARGET meshsmooth_render)
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/histogram.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/history.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/inspector.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/recorder.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/job_runner.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/studio/method_comparison.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/picking.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/script.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/settings.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/studio/camera3d.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/geometric_error.cpp)

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -395,8 +396,26 @@ CommandResult print(Document& doc, const Command& cmd) {
   } else if (cmd.text == "pins") {
     const std::vector<size_t> ids = flagged_nodes(doc.mesh().pinned);
     j = {{"pinned", ids}, {"count", ids.size()}};
+  } else if (cmd.text == "compare") {
+    // Each method's statistics in the schema of `stats --json` of its result, so that a test
+    // can hold them against `meshsmooth smooth --method X` then `meshsmooth stats --json`.
+    if (doc.comparison().empty()) return fail(doc, "print compare: no comparison (compare first)");
+    j = {{"from_cycle", doc.comparison_cycle()}, {"methods", nlohmann::json::array()}};
+    for (const MethodOutcome& o : doc.comparison()) {
+      nlohmann::json m = {{"method", method_name(o.method)}};
+      if (o.error.empty()) {
+        Mesh result = doc.mesh();
+        result.points = o.points;
+        m["stats"] = cli::stats_to_json(o.stats, result, doc.metric());
+        m["cycles"] = o.cycles.size();
+      } else {
+        m["error"] = o.error;
+      }
+      j["methods"].push_back(m);
+    }
   } else {
-    return fail(doc, "print: expected stats, inspector, selection or pins, got '" + cmd.text + "'");
+    return fail(doc, "print: expected stats, inspector, selection, pins or compare, got '" +
+                         cmd.text + "'");
   }
   return {true, "", j.dump()};
 }
@@ -433,7 +452,8 @@ CommandResult set_smoothing_option(Document& doc, const Command& cmd) {
 // --- cycles ---
 
 CommandResult step(Document& doc, const Command& cmd) {
-  if (cmd.n < 1 || cmd.n > 100000) return fail(doc, "step wants a number of cycles >= 1");
+  if (cmd.n < 1 || cmd.n > kMaxCycles)
+    return fail(doc, "step wants a number of cycles in [1, " + std::to_string(kMaxCycles) + "]");
   std::vector<CycleReport> reports;
   try {
     if (doc.background_jobs) {
@@ -459,17 +479,58 @@ CommandResult step(Document& doc, const Command& cmd) {
   return done(doc, line);
 }
 
-CommandResult finish(Document& doc, const Command&) {
-  FinishReport r;
+// The worst-element pass or the whole default run: in the window a background job, in a
+// script now.
+template <class Report>
+CommandResult engine_pass(Document& doc, void (Document::*start_job)(), Report (Document::*now)()) {
+  if (doc.background_jobs) {
+    (doc.*start_job)();
+    return no_message();
+  }
+  Report r;
   try {
-    r = doc.finish();
+    r = (doc.*now)();
   } catch (const MeshError& e) {
     return fail(doc, std::string("cannot smooth: ") + e.what());
   }
-  char line[200];
-  std::snprintf(line, sizeof line, "worst-element pass: %zu moves accepted, min %.4f -> %.4f%s",
-                r.accepted, r.min_before, r.min_after, r.skipped ? " (skipped: tangled)" : "");
+  return done(doc, describe(r));
+}
+
+CommandResult finish(Document& doc, const Command&) {
+  return engine_pass(doc, &Document::start_finish_job, &Document::finish);
+}
+
+CommandResult run(Document& doc, const Command&) {
+  return engine_pass(doc, &Document::start_run_job, &Document::run);
+}
+
+CommandResult compare(Document& doc, const Command&) {
+  if (doc.background_jobs) {
+    doc.start_compare_job();
+    return no_message();
+  }
+  doc.compare();
+  std::string line = "methods side by side from cycle " + std::to_string(doc.cycle()) + ":";
+  for (const MethodOutcome& o : doc.comparison()) {
+    char item[160];
+    if (o.error.empty())
+      std::snprintf(item, sizeof item, " %s mean %.4f min %.4f invalid %zu;", method_name(o.method),
+                    o.stats.total.mean, o.stats.total.min, o.stats.total.invalid);
+    else
+      std::snprintf(item, sizeof item, " %s not run (%s);", method_name(o.method), o.error.c_str());
+    line += item;
+  }
+  line.pop_back();
   return done(doc, line);
+}
+
+CommandResult keep(Document& doc, const Command& cmd) {
+  SmoothMethod m;
+  if (!parse_method(cmd.text, &m))
+    return fail(doc, "keep: expected sso, getme, smart-laplace or laplace, got '" + cmd.text + "'");
+  if (!doc.keep_method(m))
+    return fail(doc, "keep " + cmd.text + ": the comparison has no result for it (compare first)");
+  return done(doc, "kept the " + cmd.text + " result (cycle " + std::to_string(doc.cycle()) + ")");
 }
 
 CommandResult play(Document& doc, const Command&) {
@@ -537,10 +598,13 @@ const std::vector<CommandInfo> kCommands = {
     {K::ClearSelection, "clear-selection", "", A::None, kMesh, kAnyTime, clear_selection},
     {K::Inspect, "inspect", "ELEMENT", A::Integer, kMesh, kAnyTime, inspect},
     {K::Focus, "focus", "ELEMENT", A::Integer, kMesh, kAnyTime, focus},
-    {K::Print, "print", "stats|inspector|selection|pins", A::Word, kMesh, kAnyTime, print},
+    {K::Print, "print", "stats|inspector|selection|pins|compare", A::Word, kMesh, kAnyTime, print},
     {K::SetOption, nullptr, "KEY VALUE", A::None, kMesh, kAnyTime, set_smoothing_option},
     {K::Step, "step", "[N]", A::Cycles, kMesh, kIdle, step},
     {K::Finish, "finish", "", A::None, kMesh, kIdle, finish},
+    {K::Run, "run", "", A::None, kMesh, kIdle, run},
+    {K::Compare, "compare", "", A::None, kMesh, kIdle, compare},
+    {K::Keep, "keep", "METHOD", A::Word, kMesh, kIdle, keep},
     {K::Reset, "reset", "", A::None, kMesh, kIdle, reset},
     {K::JumpToCycle, "jump", "CYCLE", A::Integer, kMesh, kIdle, jump_to_cycle},
     {K::Undo, "undo", "", A::None, kMesh, kIdle, undo},
@@ -559,6 +623,15 @@ std::string pins_path_for(const std::string& mesh_path) {
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
     return mesh_path + ".pins";
   return mesh_path.substr(0, dot) + ".pins";
+}
+
+std::vector<std::string> export_targets_present(const std::string& mesh_path) {
+  std::vector<std::string> present;
+  for (const std::string& p : {mesh_path, pins_path_for(mesh_path)}) {
+    std::error_code ec;
+    if (std::filesystem::exists(p, ec)) present.push_back(p);
+  }
+  return present;
 }
 
 void write_pins(const Mesh& mesh, const std::string& path) {

@@ -46,15 +46,22 @@ enum class CommandKind {
                 ///< form, within the table's bounds
   Step,         ///< n: cycles (one undoable step)
   Finish,       ///< the worst-element pass now
+  Run,          ///< the whole default run: cycles, worst-element pass, polish (one undo step)
+  Compare,      ///< every method's default run from the current state, side by side
+  Keep,         ///< text: a method of the comparison, whose result is taken (one undo step)
   Play,         ///< cycles run continuously, one per frame
   Pause,
   TogglePlay,
-  Reset,   ///< back to the positions as loaded (undoable)
-  Cancel,  ///< stops the running background cycles after the current one
-  Print,   ///< text: stats | inspector | selection | pins; one JSON line in the result's output
+  Reset,           ///< back to the positions as loaded (undoable)
+  Cancel,          ///< stops the running background cycles after the current one
+  Print,           ///< text: stats | inspector | selection | pins | compare; one JSON line in the
+                   ///< result's output
   HistogramRange,  ///< text: "data" (bins over the data's span) | "unit" (over [0, 1])
   HistogramLog,    ///< n: 0/1 bar heights by log(1 + count)
 };
+
+/// The most cycles one Step runs.
+constexpr long kMaxCycles = 100000;
 
 struct Command {
   CommandKind kind = CommandKind::Fit;
@@ -113,6 +120,11 @@ CommandResult apply(Document& doc, const Command& cmd);
 
 /// The pins file written next to an exported mesh: "out.off" -> "out.pins".
 std::string pins_path_for(const std::string& mesh_path);
+
+/// The files an export to `mesh_path` would replace: the mesh path and its pins file
+/// (pins_path_for), those of them that exist. The overwrite question names them all, so that a
+/// hand-written pins file is never silently replaced (issue 15).
+std::vector<std::string> export_targets_present(const std::string& mesh_path);
 
 /// Writes the ids (0-based node indices) of pinned nodes, one a line, after a comment header.
 void write_pins(const Mesh& mesh, const std::string& path);

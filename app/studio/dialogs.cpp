@@ -5,7 +5,6 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
-#include <filesystem>
 #include <system_error>
 
 #include "app/studio/shortcuts.h"
@@ -46,10 +45,12 @@ void Dialogs::request(Document& doc, const Command& c) {
     confirm_quit_ = true;
     return;
   }
-  std::error_code ec;
-  if (c.kind == CommandKind::Export && std::filesystem::exists(c.text, ec)) {
-    confirm_overwrite_ = c.text;
-    return;
+  if (c.kind == CommandKind::Export) {
+    overwritten_ = export_targets_present(c.text);
+    if (!overwritten_.empty()) {
+      confirm_overwrite_ = c.text;
+      return;
+    }
   }
   apply(doc, c);
 }
@@ -65,8 +66,8 @@ void Dialogs::draw_overwrite(Document& doc) {
   ImGui::OpenPopup("Overwrite?");
   centre_next_window();
   if (!ImGui::BeginPopupModal("Overwrite?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::Text("%s exists.", confirm_overwrite_->c_str());
-  ImGui::TextUnformatted("Overwrite it?");
+  for (const std::string& path : overwritten_) ImGui::Text("%s exists.", path.c_str());
+  ImGui::TextUnformatted(overwritten_.size() > 1 ? "Overwrite them?" : "Overwrite it?");
   const bool overwrite = ImGui::Button("Overwrite (O)") || key(GLFW_KEY_O);
   ImGui::SameLine();
   const bool cancel = ImGui::Button("Cancel (Esc)") || key(GLFW_KEY_ESCAPE);

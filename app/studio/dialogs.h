@@ -4,6 +4,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/studio/commands.h"
 #include "app/studio/ui_state.h"
@@ -35,6 +36,7 @@ class Dialogs {
 
   std::optional<Command> pending_open_;           ///< an Open waiting for "discard?"
   std::optional<std::string> confirm_overwrite_;  ///< an export path waiting for "overwrite?"
+  std::vector<std::string> overwritten_;          ///< the files it would replace (mesh, pins)
   bool confirm_quit_ = false;
   unsigned answered_ = 0;
   size_t errors_seen_ = 0;  ///< errors in the log when the banner was last dismissed

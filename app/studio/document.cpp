@@ -1,6 +1,7 @@
 #include "app/studio/document.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 
 #include "core/mesh/error.h"
@@ -20,6 +21,23 @@ bool same_points(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   });
 }
 }  // namespace
+
+std::string describe(const FinishReport& r) {
+  char line[200];
+  std::snprintf(line, sizeof line, "worst-element pass: %zu moves accepted, min %.4f -> %.4f%s",
+                r.accepted, r.min_before, r.min_after, r.skipped ? " (skipped: tangled)" : "");
+  return line;
+}
+
+std::string describe(const RunReport& r) {
+  char line[260];
+  std::snprintf(line, sizeof line,
+                "default run: %zu cycles (%s), worst-element pass%s; mean %.4f -> %.4f, min %.4f "
+                "-> %.4f, %zu invalid; %.2f s",
+                r.cycles.size(), r.stop_reason.c_str(), r.polished ? " and polish" : "",
+                r.mean_before, r.mean_after, r.min_before, r.min_after, r.invalid_after, r.seconds);
+  return line;
+}
 
 std::array<Vec2, 2> mesh_bounds(const Mesh& mesh) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
@@ -57,6 +75,7 @@ void Document::load(Mesh mesh, std::string path) {
   inspected_known_ = false;
   worst_.clear();
   worst_known_ = false;
+  comparison_.clear();
   cycle_ = 0;
   history_.clear();
   dirty_ = false;
@@ -196,6 +215,17 @@ std::array<double, 2> Document::color_range() const {
              : render::resolve_range(view.range, quality_);
 }
 
+void Document::take_quality(std::vector<double> quality) {
+  const size_t ne = mesh_->num_elements();
+  if (quality.size() != ne || quality_.size() != ne || smooth_.metric != metric_) {
+    recompute_quality(true);
+    return;
+  }
+  for (size_t e = 0; e < ne; ++e) quality_change_[e] = quality[e] - quality_[e];
+  quality_ = std::move(quality);
+  ++rev_.quality;
+}
+
 void Document::recompute_quality(bool as_cycle) {
   const size_t ne = mesh_->num_elements();
   std::vector<double> q(ne);
@@ -292,33 +322,55 @@ bool Document::redo() {
   return true;
 }
 
+namespace {
+// Makes `engine` the document's: built once per loaded mesh, from the positions as loaded (its
+// original is the reference a surface projects onto, and slide mode's boundary, whatever the
+// document's state is now); `stale`: pins or positions changed other than by the engine's own
+// cycles (undo, pin edits, reset); then the live options (the engine rebuilds its constraints
+// when a change needs it).
+void make_engine_current(std::unique_ptr<Smoother>& engine, const Mesh& mesh,
+                         const std::vector<Vec3>& original, SmoothOptions options, bool stale,
+                         const std::function<std::unique_ptr<CycleBackend>()>& backend_factory) {
+  options.keep_history = false;
+  if (!engine) {
+    Mesh as_loaded = mesh;
+    as_loaded.points = original;
+    engine = std::make_unique<Smoother>(std::move(as_loaded), options);
+    if (backend_factory) engine->use_backend(backend_factory());
+    stale = true;
+  }
+  if (stale) {
+    if (engine->mesh().pinned != mesh.pinned) engine->set_pinned_flags(mesh.pinned);
+    if (!same_points(engine->mesh().points, mesh.points)) engine->set_positions(mesh.points);
+  }
+  engine->set_options(std::move(options));
+}
+}  // namespace
+
 Smoother& Document::smoother() {
-  if (!smoother_) {
-    // Built once per loaded mesh, from the positions as loaded: its original is the reference a
-    // surface projects onto (and slide mode's boundary), whatever the document's state is now.
-    SmoothOptions o = smooth_;
-    o.keep_history = false;
-    Mesh as_loaded = *mesh_;
-    as_loaded.points = original_;
-    smoother_ = std::make_unique<Smoother>(std::move(as_loaded), o);
-    if (cycle_backend_factory) smoother_->use_backend(cycle_backend_factory());
-    smoother_stale_ = true;
-  }
-  if (smoother_stale_) {
-    // Pins or positions changed other than by the engine's own cycles (undo, pin edits, reset).
-    if (smoother_->mesh().pinned != mesh_->pinned) smoother_->set_pinned_flags(mesh_->pinned);
-    if (!same_points(smoother_->mesh().points, mesh_->points))
-      smoother_->set_positions(mesh_->points);
-    smoother_stale_ = false;
-  }
-  // The live options; the engine rebuilds its constraints when a change needs it.
-  SmoothOptions live = smooth_;
-  live.keep_history = false;
-  smoother_->set_options(std::move(live));
+  make_engine_current(smoother_, *mesh_, original_, smooth_, smoother_stale_,
+                      cycle_backend_factory);
+  smoother_stale_ = false;
   return *smoother_;
 }
 
+JobRunner::Engine Document::engine_for_job() {
+  JobRunner::Engine e;
+  e.engine = std::move(smoother_);
+  // The worker reads the document's mesh and loaded positions while the job runs: no command
+  // changes them then (they are refused while busy), and load() waits for the job.
+  e.setup = [mesh = &*mesh_, original = &original_, options = smooth_, stale = smoother_stale_,
+             factory = cycle_backend_factory](std::unique_ptr<Smoother>& engine) {
+    make_engine_current(engine, *mesh, *original, options, stale, factory);
+  };
+  smoother_stale_ = false;  // the job's engine comes back current
+  e.meter = meter_;
+  e.metric = metric_;
+  return e;
+}
+
 void Document::note_cycle_device() {
+  if (!smoother_) return;  // positions kept from a comparison's engine
   const std::string label = smoother_->device_label();
   if (label == cycle_device_) return;
   cycle_device_ = label;
@@ -341,16 +393,28 @@ void Document::record_convergence() {
   convergence_.push_back(p);
 }
 
-void Document::adopt_cycles(const std::vector<CycleReport>& reports, std::vector<double> quality,
+void Document::take_points(std::vector<Vec3> points, std::string label) {
+  // The positions before go to the history as they are (moved, not copied: at 10^6 nodes a copy
+  // held the frame that adopts a cycle for a quarter of a second).
+  history_.push(Snapshot{std::move(mesh_->points), mesh_->pinned, cycle_, std::move(label)});
+  mesh_->points = std::move(points);
+}
+
+std::vector<Vec3> Document::engine_points(JobResult* job) const {
+  // A job copied them on its worker; else the one read of the engine's positions (with a GPU,
+  // its download; the intermediate cycles were read once each for their undo steps).
+  return job ? std::move(job->points) : smoother_->mesh().points;
+}
+
+void Document::adopt_cycles(const std::string& label, const std::vector<CycleReport>& reports,
+                            std::vector<Vec3> points, std::vector<double> quality,
                             CycleSnapshots snapshots, const std::vector<double>& errors) {
   const int n = int(reports.size());
   const long c0 = cycle_;
   // Every cycle is its own undo step: the state before, then each kept intermediate state.
-  push_undo("cycle " + std::to_string(c0 + 1));
-  history_.push_cycles(std::move(snapshots), mesh_->pinned, c0);
-  // The one read of the engine's positions after the last cycle (with a GPU, its download; the
-  // intermediate cycles were read once each for their undo steps).
-  mesh_->points = smoother_->mesh().points;
+  const std::vector<uint8_t> pinned = mesh_->pinned;
+  take_points(std::move(points), label);
+  history_.push_cycles(std::move(snapshots), pinned, c0);
   note_cycle_device();
   // The convergence plot gets every cycle, from the engine's own measurements.
   if (convergence_.size() > size_t(cycle_) + 1) convergence_.resize(size_t(cycle_) + 1);
@@ -363,14 +427,7 @@ void Document::adopt_cycles(const std::vector<CycleReport>& reports, std::vector
                             error_after(i)});
   cycle_ += n;
   dirty_ = true;
-  const size_t ne = mesh_->num_elements();
-  if (quality.size() == ne && quality_.size() == ne && smooth_.metric == metric_) {
-    for (size_t e = 0; e < ne; ++e) quality_change_[e] = quality[e] - quality_[e];
-    quality_ = std::move(quality);
-    ++rev_.quality;
-  } else {
-    recompute_quality(true);
-  }
+  take_quality(std::move(quality));
   ++rev_.points;
   record_convergence();
   convergence_.back().geometric_error = error_after(n - 1);
@@ -388,30 +445,63 @@ std::vector<CycleReport> Document::step(int n) {
     // one download); a cycle the history budget cannot keep is not read at all.
     if (i + 1 < n && snapshots.max_keep > 0) snapshots.keep(s.mesh().points, i + 1);
   }
-  adopt_cycles(reports, {}, std::move(snapshots), errors);
+  adopt_cycles("cycle " + std::to_string(cycle_ + 1), reports, engine_points(nullptr), {},
+               std::move(snapshots), errors);
   return reports;
 }
 
 void Document::start_step_job(int n) {
   if (busy()) return;
-  smoother();  // builds or syncs the engine; may throw before anything starts
   // The engine moves to the job; the document keeps showing the state before.
-  jobs_.start_cycles(std::move(smoother_), n, meter_, metric_,
-                     CycleSnapshots::for_mesh(mesh_->num_nodes()));
+  jobs_.start_cycles(engine_for_job(), n, CycleSnapshots::for_mesh(mesh_->num_nodes()));
+}
+
+void Document::start_run_job() {
+  if (!busy()) jobs_.start_run(engine_for_job(), smooth_.stop.cycles);
+}
+
+void Document::start_finish_job() {
+  if (!busy()) jobs_.start_finish(engine_for_job());
+}
+
+void Document::start_compare_job() {
+  if (busy()) return;
+  comparison_cycle_ = cycle_;
+  jobs_.start_compare(&*mesh_, smooth_, metric_);
+}
+
+void Document::compare() {
+  std::atomic<bool> never{false};
+  std::atomic<int> done{0};
+  comparison_cycle_ = cycle_;
+  comparison_ = compare_methods(*mesh_, smooth_, metric_, never, done);
+}
+
+bool Document::keep_method(SmoothMethod method) {
+  const auto o = std::find_if(comparison_.begin(), comparison_.end(), [&](const MethodOutcome& m) {
+    return m.method == method && m.error.empty();
+  });
+  if (o == comparison_.end()) return false;
+  adopt_cycles(std::string("keep ") + method_name(method), o->cycles, o->points, o->quality,
+               CycleSnapshots{}, {});
+  smoother_stale_ = true;  // the positions came from another engine
+  return true;
 }
 
 void Document::start_open_job(const std::string& path) {
   if (!busy()) jobs_.start_open(path);
 }
 
-bool Document::poll_job() {
+std::optional<Document::AdoptedJob> Document::poll_job() {
   std::optional<JobResult> job = jobs_.take_finished();
-  if (!job) return false;
-  if (job->open_path.empty())
-    adopt_job_cycles(*job);
-  else
+  if (!job) return std::nullopt;
+  if (job->kind == JobKind::Open)
     adopt_opened(*job);
-  return true;
+  else if (job->kind == JobKind::Compare)
+    comparison_ = std::move(job->comparison);
+  else
+    adopt_job_cycles(*job);
+  return AdoptedJob{job->kind, job->cancelled};
 }
 
 void Document::adopt_opened(JobResult& job) {
@@ -441,15 +531,37 @@ void Document::adopt_job_cycles(JobResult& job) {
     return;
   }
   if (feature_lines_stale_) refresh_feature_lines();
+  if (job.kind == JobKind::Finish) {
+    adopt_pass("worst-element pass", engine_points(&job), std::move(job.quality));
+    log(LogLine::Level::Info, describe(job.finish));
+    return;
+  }
+  if (job.kind == JobKind::Run) {
+    // The cycles' own figures for the convergence plot, the result (best state, finish pass,
+    // polish) as its last point; one undo step for the whole run.
+    adopt_cycles("default run", job.reports, engine_points(&job), std::move(job.quality),
+                 CycleSnapshots{}, job.errors);
+    log(LogLine::Level::Info, describe(job.run));
+    return;
+  }
   if (job.reports.empty()) return;
   // A cancelled run may end with a kept snapshot equal to its final state: drop it.
   job.snapshots.drop_from(int(job.reports.size()));
-  adopt_cycles(job.reports, std::move(job.quality), std::move(job.snapshots), job.errors);
+  adopt_cycles("cycle " + std::to_string(cycle_ + 1), job.reports, engine_points(&job),
+               std::move(job.quality), std::move(job.snapshots), job.errors);
   const CycleReport& r = job.reports.back();
   char line[160];
   std::snprintf(line, sizeof line, "cycle %ld: mean %.4f, min %.4f, %zu invalid%s", cycle_,
                 r.mean_quality, r.min_quality, r.invalid, job.cancelled ? " (cancelled)" : "");
   if (!playing) log(LogLine::Level::Info, line);
+}
+
+void Document::adopt_pass(const char* label, std::vector<Vec3> points,
+                          std::vector<double> quality) {
+  take_points(std::move(points), label);
+  dirty_ = true;
+  take_quality(std::move(quality));
+  ++rev_.points;
 }
 
 void Document::cancel_job() {
@@ -464,13 +576,19 @@ void Document::finish_job() {
 }
 
 FinishReport Document::finish() {
-  Smoother& s = smoother();
-  push_undo("worst-element pass");
-  FinishReport r = s.finish();
-  mesh_->points = s.mesh().points;
-  dirty_ = true;
-  recompute_quality(true);
-  ++rev_.points;
+  FinishReport r = smoother().finish();
+  adopt_pass("worst-element pass", engine_points(nullptr), {});
+  return r;
+}
+
+RunReport Document::run() {
+  RunReport r = smoother().run();
+  std::vector<double> errors;
+  if (meter_ && !r.cycles.empty()) {  // measured once, at the end, as the background run does
+    errors.assign(r.cycles.size(), -1.0);
+    errors.back() = meter_->measure(smoother_->mesh());
+  }
+  adopt_cycles("default run", r.cycles, engine_points(nullptr), {}, CycleSnapshots{}, errors);
   return r;
 }
 

@@ -122,8 +122,28 @@ class Document {
   /// poll_job() adopts the result as one undoable step once the worker is done. While a job runs
   /// busy() is true and state-changing commands are refused. Throws MeshError like step().
   void start_step_job(int n);
-  /// Adopts a finished job; returns true when one was adopted this call.
-  bool poll_job();
+  /// The whole default run in the background (Smoother::run: the cycles under the stopping
+  /// rules, the worst-element pass and the polish, as `meshsmooth smooth` runs them), adopted as
+  /// one undoable step; and the worst-element pass alone, the same way. The engine is built or
+  /// brought up to date on the worker, so the frame that starts a job never waits for it.
+  void start_run_job();
+  void start_finish_job();
+  /// Methods side by side (method_comparison.h): every method's whole default run from the
+  /// current positions, pins and options, in the background in the window (start_compare_job)
+  /// or now (compare). comparison() holds the results once adopted, with the cycle they started
+  /// from; keep_method() takes one method's result as one undoable step (false when the
+  /// comparison has no result for it).
+  void start_compare_job();
+  void compare();
+  const std::vector<MethodOutcome>& comparison() const { return comparison_; }
+  long comparison_cycle() const { return comparison_cycle_; }
+  bool keep_method(SmoothMethod method);
+  /// Adopts a finished job; returns what it was (nullopt when none was adopted this call).
+  struct AdoptedJob {
+    JobKind kind;
+    bool cancelled;
+  };
+  std::optional<AdoptedJob> poll_job();
   bool busy() const { return jobs_.busy(); }
   /// Cycles done and asked for by the running job (0, 0 when none).
   std::array<int, 2> job_progress() const { return jobs_.progress(); }
@@ -134,14 +154,19 @@ class Document {
   /// Reads a mesh on a worker thread; poll_job() then loads it (or logs the error, keeping the
   /// current mesh). Returns at once.
   void start_open_job(const std::string& path);
-  /// What the running job does, for the progress line ("reading x.off", "cycles").
+  /// What the running job does, for the progress line ("reading x.off", "cycles",
+  /// "default run", "worst-element pass").
   std::string job_label() const { return jobs_.label(); }
+  /// The running job has no partial progress to show (JobRunner::indeterminate()).
+  bool job_indeterminate() const { return jobs_.indeterminate(); }
   /// True in the interactive window: Step and Open run as background jobs. Script runs and
   /// tests leave it off and work synchronously.
   bool background_jobs = false;
 
   /// The worst-element pass, as one undoable step.
   FinishReport finish();
+  /// The whole default run (cycles, worst-element pass, polish), as one undoable step.
+  RunReport run();
   /// Back to the positions as loaded (pins kept), as one undoable step.
   void reset_to_original();
   /// Goes back or forward through the history to the state at `cycle`; false if none has it.
@@ -221,14 +246,32 @@ class Document {
   void restore(const Snapshot& s);
   Smoother& smoother();
   void record_convergence();
-  /// Takes over the positions and quality after `reports` cycles were run by the engine.
-  /// `errors`: the geometric error after each cycle (surfaces; empty otherwise).
-  void adopt_cycles(const std::vector<CycleReport>& reports, std::vector<double> quality,
-                    CycleSnapshots snapshots, const std::vector<double>& errors);
+  /// The current positions become an undo step labelled `label` (the step that left them),
+  /// `points` the current ones.
+  void take_points(std::vector<Vec3> points, std::string label);
+  /// The engine's positions after a step: the ones `job` copied on its worker, or (no job)
+  /// a copy of the engine's.
+  std::vector<Vec3> engine_points(JobResult* job) const;
+  /// Takes over `points` and the quality after `reports` cycles were run by the engine, as undo
+  /// steps (the first labelled `label`, then one per kept snapshot). `errors`: the geometric
+  /// error after each cycle (surfaces; empty otherwise).
+  void adopt_cycles(const std::string& label, const std::vector<CycleReport>& reports,
+                    std::vector<Vec3> points, std::vector<double> quality, CycleSnapshots snapshots,
+                    const std::vector<double>& errors);
   /// A finished job's result: the mesh it read, or the cycles it ran.
   void adopt_opened(JobResult& job);
   void adopt_job_cycles(JobResult& job);
+  /// What an engine job runs on: the engine (moved to the job) and how the worker makes it
+  /// ready (smoother()'s work, from the document's mesh, which no command changes while a job
+  /// runs).
+  JobRunner::Engine engine_for_job();
+  /// Takes the engine's positions after a pass moved them (the worst-element pass) as one
+  /// undoable step.
+  void adopt_pass(const char* label, std::vector<Vec3> points, std::vector<double> quality);
   void recompute_quality(bool as_cycle);
+  /// The quality a job measured after moving the nodes (recomputed when it is not of the
+  /// document's metric); the change per element is against the quality before.
+  void take_quality(std::vector<double> quality);
   /// Takes cycle_device_ from the engine, logging a change.
   void note_cycle_device();
   /// Re-reads the feature lines from the engine (surfaces), or marks them stale while a job
@@ -265,6 +308,8 @@ class Document {
   /// What inspected_explanation_ was computed for: the element and the revisions.
   std::array<uint64_t, 6> inspected_key_{};
   bool inspected_known_ = false;
+  std::vector<MethodOutcome> comparison_;
+  long comparison_cycle_ = 0;
   std::vector<WorstElement> worst_;
   /// What worst_ was computed for: k and the revisions of explanation_key().
   std::array<uint64_t, 6> worst_key_{};
@@ -274,6 +319,10 @@ class Document {
   Revisions rev_;
   JobRunner jobs_;
 };
+
+/// One log line for a worst-element pass, and for a whole default run.
+std::string describe(const FinishReport& r);
+std::string describe(const RunReport& r);
 
 /// Bounding box of the mesh's xy: {lo, hi}.
 std::array<Vec2, 2> mesh_bounds(const Mesh& mesh);

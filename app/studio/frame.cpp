@@ -229,14 +229,14 @@ void FrameDrawer::draw(const Document& doc, const std::vector<Region>& views,
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-void FrameDrawer::record_frame(int frame, double ms) {
+void FrameDrawer::record_frame(int frame, double ms, double document_ms, const char* note) {
   (uploaded_ ? upload_frame_ms_ : frame_ms_[int(last_kind_)]).push_back(ms);
   if (!std::getenv("MESHSMOOTH_STUDIO_FRAME_LOG")) return;
+  std::fprintf(stderr, "frame %d: %.1f ms (document %.1f ms", frame, ms, document_ms);
+  if (uploaded_) std::fprintf(stderr, ", upload %.1f ms", upload_ms_);
   if (last_kind_ == FrameKind::Building || last_kind_ == FrameKind::Full)
-    std::fprintf(stderr, "frame %d: %.1f ms (%zu chunks drawn in %.1f ms)\n", frame, ms,
-                 last_step_.chunks, last_step_.draw_ms);
-  else
-    std::fprintf(stderr, "frame %d: %.1f ms\n", frame, ms);
+    std::fprintf(stderr, ", %zu chunks drawn in %.1f ms", last_step_.chunks, last_step_.draw_ms);
+  std::fprintf(stderr, ")%s%s\n", *note ? " " : "", note);
 }
 
 void FrameDrawer::print_timing(const Document& doc) const {

@@ -52,8 +52,10 @@ class FrameDrawer {
   /// The mesh has more display triangles than kCoarseAbove.
   bool big_mesh() const { return renderer_->num_triangles() > kCoarseAbove; }
 
-  /// --timing: the frame's wall time `ms` (frame number `frame`), by how it drew the mesh.
-  void record_frame(int frame, double ms);
+  /// --timing: the frame's wall time `ms` (frame number `frame`), by how it drew the mesh; with
+  /// MESHSMOOTH_STUDIO_FRAME_LOG set, one line per frame with `document_ms` (the commands and
+  /// the adoption of a finished job, on the UI thread) and `note` (a job started or adopted).
+  void record_frame(int frame, double ms, double document_ms, const char* note);
   void print_timing(const Document& doc) const;
 
  private:

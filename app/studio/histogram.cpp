@@ -27,14 +27,10 @@ std::vector<double> axis_ticks(double lo, double hi, int target) {
 }
 
 QualityHistogram bin_quality(const std::vector<double>& quality, bool fit_to_data, int bins) {
-  QualityHistogram h;
-  h.counts.assign(size_t(std::max(1, bins)), 0);
+  QualityHistogram h;  // its span; bin_quality_over() counts
   double qmin = 2, qmax = -1;
   for (double q : quality) {
-    if (!(q > 0)) {
-      ++h.invalid;
-      continue;
-    }
+    if (!(q > 0)) continue;
     qmin = std::min(qmin, q);
     qmax = std::max(qmax, q);
   }
@@ -53,10 +49,22 @@ QualityHistogram bin_quality(const std::vector<double>& quality, bool fit_to_dat
       h.hi = 1;
     }
   }
+  return bin_quality_over(quality, h.lo, h.hi, bins);
+}
+
+QualityHistogram bin_quality_over(const std::vector<double>& quality, double lo, double hi,
+                                  int bins) {
+  QualityHistogram h;
+  h.lo = lo;
+  h.hi = hi;
+  h.counts.assign(size_t(std::max(1, bins)), 0);
   const double scale = double(h.counts.size()) / (h.hi - h.lo);
   const long last = long(h.counts.size()) - 1;
   for (double q : quality) {
-    if (!(q > 0)) continue;
+    if (!(q > 0)) {
+      ++h.invalid;
+      continue;
+    }
     const long b = std::clamp(long(std::floor((q - h.lo) * scale)), 0L, last);
     ++h.counts[size_t(b)];
   }

@@ -22,6 +22,11 @@ struct QualityHistogram {
 /// within [0, 1]. Cost O(n), no allocation beyond the counts.
 QualityHistogram bin_quality(const std::vector<double>& quality, bool fit_to_data, int bins);
 
+/// Bins the valid qualities into `bins` bins over [lo, hi] (lo < hi; values outside go to the
+/// end bins), the invalid ones counted apart: the methods' histograms overlaid on one span.
+QualityHistogram bin_quality_over(const std::vector<double>& quality, double lo, double hi,
+                                  int bins);
+
 /// The tick step of an axis over [lo, hi] with about `target` ticks: 1, 2 or 5 times a power of
 /// ten (the axis labels then have few digits).
 double tick_step(double lo, double hi, int target);

@@ -29,7 +29,7 @@ void file_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
   if (!ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::TextUnformatted(doc.has_mesh() ? doc.path().c_str() : "(no mesh)");
   if (doc.has_mesh() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", doc.path().c_str());
-  if (doc.busy() && doc.job_label() != "cycles") {
+  if (doc.busy() && doc.job_label().rfind("reading ", 0) == 0) {
     // Reading has no partial progress to show: an indeterminate bar that moves.
     ImGui::ProgressBar(float(std::fmod(ImGui::GetTime(), 1.0)), ImVec2(-70, 0),
                        doc.job_label().c_str());
@@ -253,6 +253,7 @@ void draw_panels(const Document& doc, UiState& ui, std::vector<Command>& out) {
     smoothing_panel(doc, ui, out);
     histogram_panel(doc, ui, out);
     statistics_panel(doc, ui, out);
+    comparison_panel(doc, out);
     worst_panel(doc, ui, out);
   }
   view_panel(doc, out);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <optional>
 #include <string>
 
@@ -99,13 +100,24 @@ void cycle_controls(const Document& doc, std::vector<Command>& out) {
                       device.empty() ? "(the first cycle decides)" : device.substr(0, why).c_str());
   if (why != std::string::npos && ImGui::IsItemHovered())
     ImGui::SetTooltip("%s", device.substr(why + 2, device.size() - why - 3).c_str());
-  if (doc.busy()) {
+  if (doc.busy() && doc.job_label().rfind("reading ", 0) != 0) {
     auto [done, total] = doc.job_progress();
-    char label[64];
-    std::snprintf(label, sizeof label, "%d / %d cycles", done, total);
-    ImGui::ProgressBar(total ? float(done) / float(total) : 0.0f, ImVec2(-70, 0), label);
+    char label[96];
+    if (doc.job_indeterminate())  // the worst-element pass: no partial progress, a moving bar
+      std::snprintf(label, sizeof label, "%s", doc.job_label().c_str());
+    else if (doc.job_label() == "cycles")
+      std::snprintf(label, sizeof label, "%d / %d cycles", done, total);
+    else  // the default run may stop before its cycle limit; its passes follow
+      std::snprintf(label, sizeof label, "%s: cycle %d (at most %d), then the passes",
+                    doc.job_label().c_str(), done, total);
+    const float fraction = doc.job_indeterminate() ? float(std::fmod(ImGui::GetTime(), 1.0))
+                           : total                 ? float(done) / float(total)
+                                                   : 0.0f;
+    ImGui::ProgressBar(fraction, ImVec2(-70, 0), label);
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) out.push_back(cmd(CommandKind::Cancel));
+    // The worst-element pass runs to its end; cycles stop after the current one.
+    if (!doc.job_indeterminate() && ImGui::Button("Cancel"))
+      out.push_back(cmd(CommandKind::Cancel));
   }
 }
 
@@ -137,6 +149,12 @@ void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
   option_control("Validity guard", "guard", o, out);
   ImGui::SameLine();
   if (ImGui::Button("Worst-element pass")) out.push_back(cmd(CommandKind::Finish));
+  ImGui::SameLine();
+  if (ImGui::Button("Default run")) out.push_back(cmd(CommandKind::Run));
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "cycles until the mean stops rising, the worst-element pass and the polish, "
+        "as meshsmooth smooth runs them: one undo step");
   if (doc.mesh().dim == 3) {
     // Surface options (SSO-QEM, core/surface/sso_surface.h); the paper variant ignores all three.
     option_control("Project onto loaded surface", "project", o, out);
@@ -531,6 +549,109 @@ void statistics_panel(const Document& doc, UiState& ui, std::vector<Command>& ou
   }
   geometric_error_line(doc);
   convergence_plot(doc, out);
+}
+
+namespace {
+// One colour per method in the overlay and the table (Okabe-Ito: told apart by colour-blind
+// eyes too), in kComparedMethods' order.
+const ImU32 kMethodColors[] = {IM_COL32(230, 159, 0, 255), IM_COL32(86, 180, 233, 255),
+                               IM_COL32(0, 158, 115, 255), IM_COL32(204, 121, 167, 255)};
+
+ImU32 method_color(SmoothMethod m) {
+  for (size_t i = 0; i < std::size(kComparedMethods); ++i)
+    if (kComparedMethods[i] == m) return kMethodColors[i];
+  return IM_COL32_WHITE;
+}
+
+// The methods' histograms as outlines over one span (the union of their data, rounded to the
+// ticks as the histogram's "fit to data"), with the quality axis.
+void draw_comparison_histograms(const std::vector<MethodOutcome>& methods) {
+  std::vector<double> ends;
+  for (const MethodOutcome& o : methods)
+    if (o.error.empty() && o.stats.total.max > 0)
+      ends.insert(ends.end(), {std::max(o.stats.total.min, 1e-9), o.stats.total.max});
+  if (ends.empty()) return;
+  const QualityHistogram span = bin_quality(ends, true, 1);
+  std::vector<QualityHistogram> hists;
+  size_t peak = 1;
+  for (const MethodOutcome& o : methods) {
+    hists.push_back(bin_quality_over(o.quality, span.lo, span.hi, kHistogramBins));
+    for (size_t c : hists.back().counts) peak = std::max(peak, c);
+  }
+  HistogramArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 70};
+  area.lo = span.lo;
+  area.hi = span.hi;
+  ImGui::Dummy(ImVec2(area.w, area.h + HistogramArea::kAxisHeight));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(area.p, ImVec2(area.p.x + area.w, area.p.y + area.h),
+                    IM_COL32(25, 25, 28, 255));
+  const float bw = area.bins_width() / float(kHistogramBins);
+  for (size_t m = 0; m < methods.size(); ++m) {
+    if (!methods[m].error.empty()) continue;
+    std::vector<ImVec2> line;
+    for (size_t b = 0; b < hists[m].counts.size(); ++b) {
+      const float y =
+          area.p.y + area.h - float(double(hists[m].counts[b]) / double(peak)) * (area.h - 4);
+      line.push_back(ImVec2(area.x0() + float(b) * bw, y));  // a step outline of the bars
+      line.push_back(ImVec2(area.x0() + float(b + 1) * bw, y));
+    }
+    dl->AddPolyline(line.data(), int(line.size()), method_color(methods[m].method), 0, 2.0f);
+  }
+  char peak_text[32];
+  std::snprintf(peak_text, sizeof peak_text, "%zu", peak);
+  dl->AddText(ImVec2(area.x0() + 2, area.p.y + 1), IM_COL32(170, 170, 170, 255), peak_text);
+  for (double t : axis_ticks(area.lo, area.hi, 5)) {
+    const float x = area.x_at(t);
+    dl->AddLine(ImVec2(x, area.p.y + area.h), ImVec2(x, area.p.y + area.h + 4),
+                IM_COL32(170, 170, 170, 255));
+    char label[16];
+    std::snprintf(label, sizeof label, "%.*f", tick_digits(tick_step(area.lo, area.hi, 5)), t);
+    dl->AddText(ImVec2(x - 10, area.p.y + area.h + 5), IM_COL32(170, 170, 170, 255), label);
+  }
+}
+}  // namespace
+
+void comparison_panel(const Document& doc, std::vector<Command>& out) {
+  if (!ImGui::CollapsingHeader("Methods side by side")) return;
+  if (ImGui::Button("Compare methods")) out.push_back(cmd(CommandKind::Compare));
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "the whole default run of SSO, GETMe and the two Laplacians from the "
+        "current state, as meshsmooth smooth --method X runs each");
+  const std::vector<MethodOutcome>& methods = doc.comparison();
+  if (methods.empty()) return;
+  ImGui::SameLine();
+  ImGui::TextDisabled("from cycle %ld", doc.comparison_cycle());
+  draw_comparison_histograms(methods);
+  if (!ImGui::BeginTable("methods", 5, ImGuiTableFlags_SizingStretchProp)) return;
+  for (const char* h : {"method", "mean", "min", "invalid", ""}) ImGui::TableSetupColumn(h);
+  ImGui::TableHeadersRow();
+  for (const MethodOutcome& o : methods) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::PushStyleColor(ImGuiCol_Text, method_color(o.method));
+    ImGui::TextUnformatted(method_name(o.method));
+    ImGui::PopStyleColor();
+    if (!o.error.empty()) {
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("not run");
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", o.error.c_str());
+      continue;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%zu cycles, %.2f s", o.cycles.size(), o.seconds);
+    ImGui::TableNextColumn();
+    ImGui::Text("%.4f", o.stats.total.mean);
+    ImGui::TableNextColumn();
+    ImGui::Text("%.4f", o.stats.total.min);
+    ImGui::TableNextColumn();
+    ImGui::Text("%zu", o.stats.total.invalid);
+    ImGui::TableNextColumn();
+    ImGui::PushID(int(o.method));
+    if (ImGui::SmallButton("keep this one"))
+      out.push_back(cmd(CommandKind::Keep, method_name(o.method)));
+    ImGui::PopID();
+  }
+  ImGui::EndTable();
 }
 
 void worst_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {

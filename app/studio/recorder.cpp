@@ -13,6 +13,9 @@ SessionRecorder::SessionRecorder(std::string path) : path_(std::move(path)) {
 
 void SessionRecorder::applied(const Document& doc, const Command& c) {
   switch (c.kind) {
+    case CommandKind::Run:
+      if (doc.busy()) return;  // a background run: written when adopted (it may be cancelled)
+      break;
     case CommandKind::Step:
     case CommandKind::Open:
       if (doc.busy()) return;  // a background job: written when adopted
@@ -42,6 +45,13 @@ void SessionRecorder::adopted_cycles(long n) {
   }
   add("step " + std::to_string(n));
   pending_steps_ = n;
+}
+
+void SessionRecorder::adopted_run(long cycles, bool cancelled, long cycle_limit) {
+  const bool cut = cancelled && cycles < cycle_limit;
+  if (cut) add("cycles " + std::to_string(cycles));
+  add("run");
+  if (cut) add("cycles " + std::to_string(cycle_limit));
 }
 
 void SessionRecorder::adopted_open(const std::string& path) {

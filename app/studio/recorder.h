@@ -24,6 +24,10 @@ class SessionRecorder {
   void applied(const Document& doc, const Command& c);
   /// A background job's cycles were adopted: n of them.
   void adopted_cycles(long n);
+  /// A background default run was adopted after `cycles` cycles: "run", and when it was
+  /// cancelled, between "cycles N" lines that cut the replay's run at the same cycle
+  /// (`cycle_limit`, the option's value, restored after it).
+  void adopted_run(long cycles, bool cancelled, long cycle_limit);
   /// A background open was adopted: the mesh at `path` is the document's now.
   void adopted_open(const std::string& path);
 

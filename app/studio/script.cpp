@@ -1,6 +1,8 @@
 #include "app/studio/script.h"
 
 #include <algorithm>
+#include <climits>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -24,19 +26,29 @@ double number(const std::string& s, const char* what) {
   }
   if (used != s.size() || s.empty())
     throw std::invalid_argument(std::string(what) + ": '" + s + "' is not a number");
+  if (!std::isfinite(v))
+    throw std::invalid_argument(std::string(what) + ": " + s + " is not a finite number");
   return v;
 }
 
-long integer(const std::string& s, const char* what) {
+// An integer in [lo, hi]: every numeric argument is bounded, so that none wraps or makes the
+// window wait for ever (issue 15: `frames 2147483648` wrapped and hung).
+long integer(const std::string& s, const char* what, long lo, long hi) {
   size_t used = 0;
   long v = 0;
+  bool too_big = false;
   try {
     v = std::stol(s, &used);
+  } catch (const std::out_of_range&) {
+    too_big = true;
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != s.size() || s.empty())
+  if (!too_big && (used != s.size() || s.empty()))
     throw std::invalid_argument(std::string(what) + ": '" + s + "' is not an integer");
+  if (too_big || v < lo || v > hi)
+    throw std::invalid_argument(std::string(what) + ": " + s + " is out of range [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return v;
 }
 
@@ -76,9 +88,7 @@ void read_numbers(const std::vector<std::string>& w, size_t count, Command& c) {
 // exactly N chunks a frame (tests: a small mesh still takes several frames).
 long chunks(const std::string& s, const char* what) {
   if (s == "on" || s == "off") return s == "on" ? 0 : -1;
-  const long n = integer(s, what);
-  if (n < 1) throw std::invalid_argument(std::string(what) + ": chunks per frame must be >= 1");
-  return n;
+  return integer(s, what, 1, kMaxChunks);
 }
 
 // Reads the arguments after words.w[0] into `c` as `form` says; `usage` is "WORD ARGS".
@@ -105,9 +115,9 @@ void read_args(ScriptArgs form, const Words& words, const std::string& usage, Co
       want(1);
       c.n = on_off(w[1], what);
       break;
-    case ScriptArgs::Integer:
+    case ScriptArgs::Integer:  // an id or a cycle number; -1: none (inspect)
       want(1);
-      c.n = integer(w[1], what);
+      c.n = integer(w[1], what, -1, INT_MAX);
       break;
     case ScriptArgs::Number:
     case ScriptArgs::Interval:
@@ -132,8 +142,7 @@ void read_args(ScriptArgs form, const Words& words, const std::string& usage, Co
       break;
     case ScriptArgs::Cycles:
       if (nargs > 1) throw std::invalid_argument("usage: " + usage);
-      c.n = nargs ? integer(w[1], what) : 1;
-      if (c.n < 1) throw std::invalid_argument(std::string(what) + ": N must be at least 1");
+      c.n = nargs ? integer(w[1], what, 1, kMaxCycles) : 1;
       break;
   }
 }
@@ -189,7 +198,8 @@ Command parse_option(const OptionInfo& row, const Words& words) {
   c.value = words.w[1];
   const char* what = row.key.c_str();
   if (row.type == OptionType::Flag) on_off(c.value, what);
-  if (row.type == OptionType::Int) integer(c.value, what);
+  if (row.type == OptionType::Int)
+    integer(c.value, what, LONG_MIN, LONG_MAX);  // its bounds: when it runs
   if (row.type == OptionType::Real) number(c.value, what);
   return c;
 }
@@ -229,7 +239,11 @@ const DirectiveInfo kDirectives[] = {
     {ScriptDirective::Interactive, "interactive", "on|off", ScriptArgs::OnOff,
      "later lines go through the UI's request path: open, quit, export ask"},
     {ScriptDirective::WaitAnswer, "wait-answer", "", ScriptArgs::None,
-     "hold until the open question has been answered (keys, clicks)"},
+     "hold until the open question has been answered (keys, clicks; at most 60 s; an error "
+     "when no question is open and none was answered since the last wait-answer)"},
+    {ScriptDirective::Background, "background", "on|off", ScriptArgs::OnOff,
+     "later step, run, finish and open run on a worker thread as in the window, the next line "
+     "waiting for them while frames are drawn"},
     {ScriptDirective::Drop, "drop", "PATH", ScriptArgs::Path,
      "as if PATH were dropped onto the window"},
     {ScriptDirective::WaitFile, "wait-file", "PATH", ScriptArgs::Path,
@@ -244,15 +258,18 @@ const DirectiveInfo* find_directive(const std::string& word) {
 
 ScriptLine parse_directive(const DirectiveInfo& d, const Words& words, int lineno) {
   Command args;
-  read_args(d.script_args, words, usage_of(d.word, d.args), args);
+  if (d.directive != ScriptDirective::Frames)  // a count of its own bounds, read below
+    read_args(d.script_args, words, usage_of(d.word, d.args), args);
+  else if (words.w.size() != 2)
+    throw std::invalid_argument("usage: " + usage_of(d.word, d.args));
   ScriptLine l;
   l.line = lineno;
   l.directive = d.directive;
-  if (d.directive == ScriptDirective::Frames) {
-    if (args.n < 1) throw std::invalid_argument("usage: frames N (N >= 1)");
-    l.wait_frames = int(args.n);
-  }
-  l.on = d.directive == ScriptDirective::Interactive && args.n != 0;
+  if (d.directive == ScriptDirective::Frames)
+    l.wait_frames = int(integer(words.w[1], d.word, 1, kMaxFrames));
+  l.on =
+      (d.directive == ScriptDirective::Interactive || d.directive == ScriptDirective::Background) &&
+      args.n != 0;
   l.path = args.text;
   return l;
 }

@@ -28,18 +28,21 @@ enum class ScriptDirective {
                 ///< keys sent by a test)
   Drop,         ///< "drop PATH": as if PATH were dropped onto the window
   WaitFile,     ///< "wait-file PATH": hold until PATH exists (a test driving the window with
-                ///< keys says it is done), at most kWaitFileSeconds
+                ///< keys says it is done), at most kWaitSeconds
+  Background,   ///< "background on|off": engine jobs and opens run as in the window
 };
 
-/// How long "wait-file" holds before the script fails.
-constexpr double kWaitFileSeconds = 60;
+/// How long "wait-file" and "wait-answer" hold before the script fails.
+constexpr double kWaitSeconds = 60;
+/// Bounds of the script's counts: frames to draw, chunks a frame (a step's cycles: kMaxCycles).
+constexpr long kMaxFrames = 100000, kMaxChunks = 1000000;
 
 struct ScriptLine {
   int line = 0;  ///< 1-based line number in the file
   Command command;
   int wait_frames = 0;  ///< "frames N": draw N frames before the next line (no command)
   ScriptDirective directive = ScriptDirective::Command;
-  bool on = false;   ///< interactive on|off
+  bool on = false;   ///< interactive on|off, background on|off
   std::string path;  ///< drop PATH, wait-file PATH
 };
 

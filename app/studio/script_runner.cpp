@@ -13,34 +13,55 @@ bool ScriptRunner::step(Document& doc, Dialogs& dialogs) {
     --wait_frames_;
     return true;
   }
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - waiting_since_).count();
   if (!waiting_file_.empty()) {
     std::error_code ec;
     if (!std::filesystem::exists(waiting_file_, ec)) {
-      const double waited =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - waiting_since_).count();
-      if (waited < kWaitFileSeconds) return true;
-      std::fprintf(stderr, "meshsmooth-studio: %s: wait-file %s: not there after %.0f s\n",
-                   path_.c_str(), waiting_file_.c_str(), kWaitFileSeconds);
-      exit_code_ = 2;
-      return false;
+      if (waited < kWaitSeconds) return true;
+      return fail("wait-file " + waiting_file_ + ": not there after 60 s");
     }
     waiting_file_.clear();
   }
   if (waiting_answer_) {
-    if (dialogs.answered() <= answers_seen_ || dialogs.asking()) return true;
+    if (dialogs.answered() <= answers_seen_ || dialogs.asking()) {
+      if (waited < kWaitSeconds) return true;
+      return fail("wait-answer: no answer after 60 s");
+    }
     answers_seen_ = dialogs.answered();
     waiting_answer_ = false;
   }
+  if (background_ && doc.busy()) return true;  // the job's frames are drawn meanwhile
+  if (background_ && !print_job_log(doc)) return false;
   if (next_ >= lines_.size()) return false;
   const ScriptLine& line = lines_[next_++];
-  if (line.directive != ScriptDirective::Command) {
-    run_directive(line);
-    return true;
-  }
+  line_ = line.line;
+  if (line.directive != ScriptDirective::Command) return run_directive(doc, dialogs, line);
   return run_command(doc, dialogs, line);
 }
 
-void ScriptRunner::run_directive(const ScriptLine& line) {
+bool ScriptRunner::print_job_log(const Document& doc) {
+  const std::vector<LogLine>& log = doc.log_lines();
+  if (log_seen_ > log.size()) log_seen_ = 0;  // the log dropped its older half
+  bool ok = true;
+  for (size_t i = log_seen_; i < log.size(); ++i) {
+    if (log[i].level == LogLine::Level::Error) {
+      ok = fail(log[i].text);  // a background job failed: the script fails as a command would
+      continue;
+    }
+    std::fprintf(stderr, "meshsmooth-studio: %s\n", log[i].text.c_str());
+  }
+  log_seen_ = log.size();
+  return ok;
+}
+
+bool ScriptRunner::fail(const std::string& message) {
+  std::fprintf(stderr, "meshsmooth-studio: %s:%d: %s\n", path_.c_str(), line_, message.c_str());
+  exit_code_ = 2;
+  return false;
+}
+
+bool ScriptRunner::run_directive(Document& doc, const Dialogs& dialogs, const ScriptLine& line) {
   switch (line.directive) {
     case ScriptDirective::Frames:
       wait_frames_ = line.wait_frames - 1;
@@ -49,7 +70,16 @@ void ScriptRunner::run_directive(const ScriptLine& line) {
       interactive_ = line.on;
       break;
     case ScriptDirective::WaitAnswer:
+      // Nothing to wait for: no question open and none answered since the last wait.
+      if (!dialogs.asking() && dialogs.answered() <= answers_seen_)
+        return fail("wait-answer: no question is open");
       waiting_answer_ = true;
+      waiting_since_ = std::chrono::steady_clock::now();
+      break;
+    case ScriptDirective::Background:
+      background_ = line.on;
+      log_seen_ = doc.log_lines().size();
+      doc.background_jobs = line.on;
       break;
     case ScriptDirective::Drop:
       drop_(line.path);
@@ -61,6 +91,7 @@ void ScriptRunner::run_directive(const ScriptLine& line) {
     case ScriptDirective::Command:
       break;
   }
+  return true;
 }
 
 bool ScriptRunner::run_command(Document& doc, Dialogs& dialogs, const ScriptLine& line) {
@@ -70,21 +101,13 @@ bool ScriptRunner::run_command(Document& doc, Dialogs& dialogs, const ScriptLine
     return true;
   }
   const CommandResult res = apply(doc, line.command);
-  if (!res.ok) {
-    std::fprintf(stderr, "meshsmooth-studio: %s:%d: %s\n", path_.c_str(), line.line,
-                 res.message.c_str());
-    exit_code_ = 2;
-    return false;
-  }
+  log_seen_ = doc.log_lines().size();  // the command's own line is printed below
+  if (!res.ok) return fail(res.message);
   if (!res.message.empty()) std::fprintf(stderr, "meshsmooth-studio: %s\n", res.message.c_str());
   if (!res.output.empty()) {
     // stdout holds only print's JSON lines; a failed write fails the script (issue 15).
-    if (std::printf("%s\n", res.output.c_str()) < 0 || std::fflush(stdout) != 0) {
-      std::fprintf(stderr, "meshsmooth-studio: %s:%d: cannot write to stdout\n", path_.c_str(),
-                   line.line);
-      exit_code_ = 2;
-      return false;
-    }
+    if (std::printf("%s\n", res.output.c_str()) < 0 || std::fflush(stdout) != 0)
+      return fail("cannot write to stdout");
   }
   return true;
 }

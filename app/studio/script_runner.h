@@ -1,6 +1,6 @@
 // Script mode's runner: a script's lines one a frame, each command through the command path (or,
 // after "interactive on", through the dialogs' request path as if the user had asked), and the
-// window's own lines: frames, interactive, wait-answer, drop.
+// window's own lines: frames, interactive, wait-answer, drop, wait-file, background.
 #pragma once
 #include <chrono>
 #include <cstddef>
@@ -25,9 +25,18 @@ class ScriptRunner {
   /// printed as PATH:LINE: message).
   bool step(Document& doc, Dialogs& dialogs);
   int exit_code() const { return exit_code_; }
+  /// The next line waits for a background job (background on).
+  bool waiting_for_job(const Document& doc) const { return background_ && doc.busy(); }
 
  private:
-  void run_directive(const ScriptLine& line);
+  /// Runs a window line; false when it failed (fail()).
+  bool run_directive(Document& doc, const Dialogs& dialogs, const ScriptLine& line);
+  /// Reports `message` as PATH:LINE: message for the line that runs or waits, exit code 2;
+  /// returns false.
+  bool fail(const std::string& message);
+  /// Background mode: prints the log lines added since the last call (a finished job's), and
+  /// fails on an error among them.
+  bool print_job_log(const Document& doc);
   bool run_command(Document& doc, Dialogs& dialogs, const ScriptLine& line);
 
   const std::vector<ScriptLine>& lines_;
@@ -36,6 +45,9 @@ class ScriptRunner {
   size_t next_ = 0;
   int wait_frames_ = 0;
   bool interactive_ = false;  ///< commands go through Dialogs::request()
+  bool background_ = false;   ///< engine jobs run in the background; lines wait for them
+  int line_ = 0;              ///< the line that runs or waits
+  size_t log_seen_ = 0;       ///< log lines already printed (background jobs log as they end)
   bool waiting_answer_ = false;
   /// wait-file: the path held for, and since when.
   std::string waiting_file_;

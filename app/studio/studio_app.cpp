@@ -142,7 +142,9 @@ bool Studio::frame() {
     dialogs_.ask_quit();
   }
   // While a full picture builds up, the next frame draws its next chunks at once.
-  if (scripted() || frame_.building())
+  // A script waiting for a background job waits for events as the window does (frames as
+  // fast as they go would take a core from the job).
+  if ((scripted() && !script_.waiting_for_job(doc_)) || frame_.building())
     glfwPollEvents();
   else
     glfwWaitEventsTimeout(0.1);
@@ -154,7 +156,10 @@ bool Studio::frame() {
   if (doc_.has_mesh()) doc_.update_inspection();  // the inspector's explanation, when stale
   if (doc_.has_mesh() && ui_.worst_open && doc_.view.show_panels) doc_.update_worst(kWorstListed);
   const std::vector<Command> commands = gather_commands();
+  const auto document_start = std::chrono::steady_clock::now();
+  const bool was_busy = doc_.busy();
   adopt_finished_job();
+  const bool adopted = was_busy && !doc_.busy();
   for (const Command& c : commands) dialogs_.request(doc_, c);
   if (doc_.playing && doc_.has_mesh() && !doc_.busy()) apply(doc_, make(CommandKind::Step, {}, 1));
   // Script commands start once the UI has laid itself out (two frames), one per frame.
@@ -165,6 +170,13 @@ bool Studio::frame() {
       return false;
     }
   }
+  const double document_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - document_start)
+          .count();
+  const char* note = adopted && doc_.busy()     ? "job adopted, next started"
+                     : adopted                  ? "job adopted"
+                     : doc_.busy() && !was_busy ? "job started"
+                                                : "";
   fit_if_requested();
   frame_.sync(doc_);
   const std::vector<Region> vs = views();
@@ -179,8 +191,9 @@ bool Studio::frame() {
   if (options_.timing) {
     glFinish();
     frame_.record_frame(
-        frames_, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                     .count());
+        frames_,
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(),
+        document_ms, note);
   }
   ++frames_;
   return !(scripted() && script_done_);
@@ -206,10 +219,13 @@ std::vector<Command> Studio::gather_commands() {
 void Studio::adopt_finished_job() {
   const uint64_t topology = doc_.revisions().topology;
   const long cycle = doc_.cycle();
-  const bool adopted = doc_.poll_job();
+  const std::optional<Document::AdoptedJob> adopted = doc_.poll_job();
   if (recorder_ && adopted) {
     if (doc_.revisions().topology != topology)
       recorder_->adopted_open(doc_.path());
+    else if (adopted->kind == JobKind::Run)
+      recorder_->adopted_run(doc_.cycle() - cycle, adopted->cancelled,
+                             doc_.smooth_options().stop.cycles);
     else
       recorder_->adopted_cycles(doc_.cycle() - cycle);
   }

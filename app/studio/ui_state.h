@@ -36,6 +36,8 @@ constexpr size_t kWorstListed = 10;  ///< elements in the list of worst elements
 void smoothing_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 void statistics_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
+/// Methods side by side: the comparison's histograms overlaid, its table, "keep this one".
+void comparison_panel(const Document& doc, std::vector<Command>& out);
 /// The k worst elements with what limits each; a click flies there (the Focus command).
 void worst_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 /// The SSO inspector: a window at the top right of the view, while an element is inspected.

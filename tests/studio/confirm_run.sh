@@ -50,6 +50,7 @@ while read -r file keys; do
   xdotool keydown $keys
   sleep 0.15
   xdotool keyup $keys
+  touch "$file.sent"  # a script that must wait for a question these keys open: wait-file FILE.sent
 done < "$steps"
 set +e
 for _ in $(seq 600); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
@@ -58,7 +59,8 @@ wait $pid
 echo "exit $?" >> studio.log
 SH
 drive() {  # drive SCRIPT STEPS
-  rm -f studio.log $(cut -d' ' -f1 "$2")  # files an earlier run left must not trigger keys
+  # Files an earlier run left must not trigger keys.
+  rm -f studio.log $(cut -d' ' -f1 "$2") $(cut -d' ' -f1 "$2" | sed 's/$/.sent/')
   timeout 120 xvfb-run -a -s "-screen 0 1024x768x24" bash drive.sh "$STUDIO" "$@" || {
     cat studio.log 2>/dev/null; fail "the editor run for $1 failed"; }
 }
@@ -184,6 +186,7 @@ export opened.off
 step 1
 frames 2
 screenshot ready.png
+wait-file ready.png.sent
 wait-answer
 S
 # Esc on quit (the editor keeps running), Esc on open (the mesh stays), D on open (it opens),
