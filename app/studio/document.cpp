@@ -474,7 +474,12 @@ void Document::compare() {
   std::atomic<bool> never{false};
   std::atomic<int> done{0};
   comparison_cycle_ = cycle_;
-  comparison_ = compare_methods(*mesh_, smooth_, metric_, never, done);
+  take_comparison(compare_methods(*mesh_, smooth_, metric_, never, done));
+}
+
+void Document::take_comparison(std::vector<MethodOutcome> methods) {
+  comparison_ = std::move(methods);
+  ++comparison_revision_;
 }
 
 bool Document::keep_method(SmoothMethod method) {
@@ -498,7 +503,7 @@ std::optional<Document::AdoptedJob> Document::poll_job() {
   if (job->kind == JobKind::Open)
     adopt_opened(*job);
   else if (job->kind == JobKind::Compare)
-    comparison_ = std::move(job->comparison);
+    take_comparison(std::move(job->comparison));
   else
     adopt_job_cycles(*job);
   return AdoptedJob{job->kind, job->cancelled};

@@ -137,6 +137,8 @@ class Document {
   void compare();
   const std::vector<MethodOutcome>& comparison() const { return comparison_; }
   long comparison_cycle() const { return comparison_cycle_; }
+  /// Counts the comparisons adopted (the panel opens on a new one).
+  uint64_t comparison_revision() const { return comparison_revision_; }
   bool keep_method(SmoothMethod method);
   /// Adopts a finished job; returns what it was (nullopt when none was adopted this call).
   struct AdoptedJob {
@@ -258,6 +260,7 @@ class Document {
   void adopt_cycles(const std::string& label, const std::vector<CycleReport>& reports,
                     std::vector<Vec3> points, std::vector<double> quality, CycleSnapshots snapshots,
                     const std::vector<double>& errors);
+  void take_comparison(std::vector<MethodOutcome> methods);
   /// A finished job's result: the mesh it read, or the cycles it ran.
   void adopt_opened(JobResult& job);
   void adopt_job_cycles(JobResult& job);
@@ -310,6 +313,7 @@ class Document {
   bool inspected_known_ = false;
   std::vector<MethodOutcome> comparison_;
   long comparison_cycle_ = 0;
+  uint64_t comparison_revision_ = 0;
   std::vector<WorstElement> worst_;
   /// What worst_ was computed for: k and the revisions of explanation_key().
   std::array<uint64_t, 6> worst_key_{};

@@ -25,6 +25,24 @@ Command cmd(CommandKind k, std::string text = {}) {
   return c;
 }
 
+// Record: the session from here on as a script (--record's file, recorder.h), or Stop.
+void record_controls(UiState& ui) {
+  if (!ui.recording.empty()) {
+    ImGui::Text("recording to %s", ui.recording.c_str());
+    ImGui::SameLine();
+    if (ImGui::Button("Stop")) ui.record_stop = true;
+    return;
+  }
+  ImGui::SetNextItemWidth(-60);
+  ImGui::InputText("##record", ui.record_path, sizeof ui.record_path);
+  ImGui::SameLine();
+  if (ImGui::Button("Record") && ui.record_path[0]) ui.record_request = ui.record_path;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "write every command from now on as a script that --script replays (same "
+        "exported bytes); starts from the mesh as opened");
+}
+
 void file_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
   if (!ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::TextUnformatted(doc.has_mesh() ? doc.path().c_str() : "(no mesh)");
@@ -51,6 +69,7 @@ void file_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
       if (ImGui::Selectable(f.c_str())) out.push_back(cmd(CommandKind::Open, f));
     ImGui::EndCombo();
   }
+  record_controls(ui);
   if (!doc.has_mesh()) return;
   if (ui.export_for != doc.path()) {  // a new mesh: suggest NAME-smoothed.EXT next to it
     ui.export_for = doc.path();
@@ -253,7 +272,7 @@ void draw_panels(const Document& doc, UiState& ui, std::vector<Command>& out) {
     smoothing_panel(doc, ui, out);
     histogram_panel(doc, ui, out);
     statistics_panel(doc, ui, out);
-    comparison_panel(doc, out);
+    comparison_panel(doc, ui, out);
     worst_panel(doc, ui, out);
   }
   view_panel(doc, out);

@@ -91,6 +91,13 @@ void cycle_controls(const Document& doc, std::vector<Command>& out) {
   if (ImGui::Button(doc.playing ? "Pause" : "Play")) out.push_back(cmd(CommandKind::TogglePlay));
   ImGui::SameLine();
   if (ImGui::Button("Reset")) out.push_back(cmd(CommandKind::Reset));
+  // The whole default run, as `meshsmooth smooth` runs it, on the line of the cycle count.
+  if (ImGui::Button("Default run")) out.push_back(cmd(CommandKind::Run));
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "cycles until the mean stops rising, the worst-element pass and the polish, "
+        "as meshsmooth smooth runs them: one undo step");
+  ImGui::SameLine();
   ImGui::Text("cycle %ld%s", doc.cycle(), doc.playing ? "  (playing)" : "");
   // One line: where the cycles run; why not on the GPU is the tooltip.
   const std::string& device = doc.cycle_device();
@@ -149,12 +156,6 @@ void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
   option_control("Validity guard", "guard", o, out);
   ImGui::SameLine();
   if (ImGui::Button("Worst-element pass")) out.push_back(cmd(CommandKind::Finish));
-  ImGui::SameLine();
-  if (ImGui::Button("Default run")) out.push_back(cmd(CommandKind::Run));
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(
-        "cycles until the mean stops rising, the worst-element pass and the polish, "
-        "as meshsmooth smooth runs them: one undo step");
   if (doc.mesh().dim == 3) {
     // Surface options (SSO-QEM, core/surface/sso_surface.h); the paper variant ignores all three.
     option_control("Project onto loaded surface", "project", o, out);
@@ -578,7 +579,7 @@ void draw_comparison_histograms(const std::vector<MethodOutcome>& methods) {
     hists.push_back(bin_quality_over(o.quality, span.lo, span.hi, kHistogramBins));
     for (size_t c : hists.back().counts) peak = std::max(peak, c);
   }
-  HistogramArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 70};
+  HistogramArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 50};
   area.lo = span.lo;
   area.hi = span.hi;
   ImGui::Dummy(ImVec2(area.w, area.h + HistogramArea::kAxisHeight));
@@ -606,12 +607,19 @@ void draw_comparison_histograms(const std::vector<MethodOutcome>& methods) {
                 IM_COL32(170, 170, 170, 255));
     char label[16];
     std::snprintf(label, sizeof label, "%.*f", tick_digits(tick_step(area.lo, area.hi, 5)), t);
-    dl->AddText(ImVec2(x - 10, area.p.y + area.h + 5), IM_COL32(170, 170, 170, 255), label);
+    const float tw = ImGui::CalcTextSize(label).x;
+    dl->AddText(
+        ImVec2(std::clamp(x - tw / 2, area.p.x, area.p.x + area.w - tw), area.p.y + area.h + 5),
+        IM_COL32(170, 170, 170, 255), label);
   }
 }
 }  // namespace
 
-void comparison_panel(const Document& doc, std::vector<Command>& out) {
+void comparison_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
+  if (doc.comparison_revision() != ui.comparison_seen) {  // the user asked for it: show it
+    ui.comparison_seen = doc.comparison_revision();
+    ImGui::SetNextItemOpen(true);
+  }
   if (!ImGui::CollapsingHeader("Methods side by side")) return;
   if (ImGui::Button("Compare methods")) out.push_back(cmd(CommandKind::Compare));
   if (ImGui::IsItemHovered())
@@ -647,8 +655,7 @@ void comparison_panel(const Document& doc, std::vector<Command>& out) {
     ImGui::Text("%zu", o.stats.total.invalid);
     ImGui::TableNextColumn();
     ImGui::PushID(int(o.method));
-    if (ImGui::SmallButton("keep this one"))
-      out.push_back(cmd(CommandKind::Keep, method_name(o.method)));
+    if (ImGui::SmallButton("keep")) out.push_back(cmd(CommandKind::Keep, method_name(o.method)));
     ImGui::PopID();
   }
   ImGui::EndTable();

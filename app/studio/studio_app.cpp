@@ -22,6 +22,7 @@
 #include "app/studio/ui_state.h"
 #include "app/studio/view_layout.h"
 #include "app/studio/viewport_input.h"
+#include "core/mesh/error.h"
 #include "render/gl.h"
 #include "render/mesh_renderer.h"
 
@@ -79,6 +80,10 @@ class Studio {
   bool frame();
   /// This frame's commands from the user: drops, panels, keys, the pointer.
   std::vector<Command> gather_commands();
+  /// Records the session's commands to `path` from now on (--record, File > Record).
+  void start_recording(const std::string& path);
+  /// File > Record and Stop, asked for by the panel.
+  void handle_record_requests();
   /// Adopts a finished background job; a mesh it opened becomes a recent file.
   void adopt_finished_job();
   void fit_if_requested();
@@ -116,10 +121,7 @@ Settings Studio::settings() const {
 int Studio::run() {
   // Interactive: reading, and cycles, run off the UI thread; a script works synchronously.
   doc_.background_jobs = !scripted();
-  if (!options_.record_path.empty()) {
-    recorder_ = std::make_unique<SessionRecorder>(options_.record_path);
-    doc_.command_applied = [this](const Command& c) { recorder_->applied(doc_, c); };
-  }
+  if (!options_.record_path.empty()) start_recording(options_.record_path);
   if (!options_.mesh_path.empty()) {
     CommandResult res = apply(doc_, make(CommandKind::Open, options_.mesh_path));
     if (!res.ok) {
@@ -156,6 +158,7 @@ bool Studio::frame() {
   if (doc_.has_mesh()) doc_.update_inspection();  // the inspector's explanation, when stale
   if (doc_.has_mesh() && ui_.worst_open && doc_.view.show_panels) doc_.update_worst(kWorstListed);
   const std::vector<Command> commands = gather_commands();
+  handle_record_requests();
   const auto document_start = std::chrono::steady_clock::now();
   const bool was_busy = doc_.busy();
   adopt_finished_job();
@@ -214,6 +217,41 @@ std::vector<Command> Studio::gather_commands() {
   else
     input_.handle(doc_, vs, frame_.big_mesh() && frame_.camera_moving(), commands);
   return commands;
+}
+
+void Studio::start_recording(const std::string& path) {
+  recorder_ = std::make_unique<SessionRecorder>(path);  // throws MeshError: path not writable
+  doc_.command_applied = [this](const Command& c) { recorder_->applied(doc_, c); };
+  ui_.recording = path;
+}
+
+void Studio::handle_record_requests() {
+  if (ui_.record_stop) {
+    recorder_.reset();
+    doc_.command_applied = {};
+    doc_.log(LogLine::Level::Info, "recorded the session to " + ui_.recording);
+    ui_.recording.clear();
+    ui_.record_stop = false;
+  }
+  if (!ui_.record_request) return;
+  const std::string path = *ui_.record_request;
+  ui_.record_request.reset();
+  // A replay starts from the mesh as opened: a session that changed it already could not be
+  // replayed from its file.
+  if (doc_.has_mesh() && (doc_.undo_depth() > 0 || doc_.busy())) {
+    doc_.log(LogLine::Level::Error,
+             "record: start recording right after opening a mesh (this one has changes "
+             "a replay would not have: export it and open the export)");
+    return;
+  }
+  try {
+    start_recording(path);
+  } catch (const MeshError& e) {
+    doc_.log(LogLine::Level::Error, std::string("record: ") + e.what());
+    return;
+  }
+  if (doc_.has_mesh()) recorder_->adopted_open(doc_.path());
+  doc_.log(LogLine::Level::Info, "recording the session to " + path);
 }
 
 void Studio::adopt_finished_job() {

@@ -17,9 +17,16 @@ struct UiState {
   std::string export_for;  ///< the mesh path export_path was suggested for
   char screenshot_path[1024] = "screenshot.png";
   std::vector<std::string> recent_files;
+  /// File > Record: the path typed; a click asks the window to start (record_request) or stop
+  /// (record_stop) recording; `recording` is the window's answer, the file being written.
+  char record_path[1024] = "session.txt";
+  std::optional<std::string> record_request;
+  bool record_stop = false;
+  std::string recording;
   bool show_help = false;
   std::optional<double> histogram_drag_start;
   float sidebar_width = 360;
+  uint64_t comparison_seen = 0;  ///< the comparison the panel last opened for
   /// The list of worst elements was open last frame: the window keeps it up to date.
   bool worst_open = false;
   // Derived views of the document's quality, recomputed when its quality revision changes.
@@ -37,7 +44,8 @@ void smoothing_panel(const Document& doc, UiState& ui, std::vector<Command>& out
 void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 void statistics_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 /// Methods side by side: the comparison's histograms overlaid, its table, "keep this one".
-void comparison_panel(const Document& doc, std::vector<Command>& out);
+/// It opens when a new comparison arrives.
+void comparison_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 /// The k worst elements with what limits each; a click flies there (the Focus command).
 void worst_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 /// The SSO inspector: a window at the top right of the view, while an element is inspected.
