@@ -25,7 +25,8 @@ Command cmd(CommandKind k, std::string text = {}) {
   return c;
 }
 
-// Record: the session from here on as a script (--record's file, recorder.h), or Stop.
+// Record (in the History panel): the session from here on as a script (--record's file,
+// recorder.h), or Stop.
 void record_controls(UiState& ui) {
   if (!ui.recording.empty()) {
     ImGui::Text("recording to %s", ui.recording.c_str());
@@ -69,7 +70,6 @@ void file_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
       if (ImGui::Selectable(f.c_str())) out.push_back(cmd(CommandKind::Open, f));
     ImGui::EndCombo();
   }
-  record_controls(ui);
   if (!doc.has_mesh()) return;
   if (ui.export_for != doc.path()) {  // a new mesh: suggest NAME-smoothed.EXT next to it
     ui.export_for = doc.path();
@@ -200,8 +200,9 @@ void pins_panel(const Document& doc, std::vector<Command>& out) {
     ImGui::TextDisabled("click a node: pin/unpin; drag: box select\n(Shift adds, Ctrl removes)");
 }
 
-void history_panel(const Document& doc, std::vector<Command>& out) {
+void history_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
   if (!ImGui::CollapsingHeader("History")) return;
+  record_controls(ui);
   ImGui::Text("cycle %ld; %zu back, %zu forward", doc.cycle(), doc.undo_depth(), doc.redo_depth());
   if (ImGui::Button("Undo (Ctrl+Z)")) out.push_back(cmd(CommandKind::Undo));
   ImGui::SameLine();
@@ -272,18 +273,20 @@ void draw_panels(const Document& doc, UiState& ui, std::vector<Command>& out) {
     smoothing_panel(doc, ui, out);
     histogram_panel(doc, ui, out);
     statistics_panel(doc, ui, out);
-    comparison_panel(doc, ui, out);
     worst_panel(doc, ui, out);
   }
   view_panel(doc, out);
   if (doc.has_mesh()) {
     pins_panel(doc, out);
-    history_panel(doc, out);
+    history_panel(doc, ui, out);
   }
   ImGui::EndChild();
   log_panel(doc, log_height);
   ImGui::End();
-  if (doc.has_mesh()) inspector_panel(doc, ui, out);
+  if (doc.has_mesh()) {
+    inspector_panel(doc, ui, out);
+    comparison_panel(doc, ui, out);
+  }
 }
 
 }  // namespace meshsmooth::studio

@@ -91,13 +91,6 @@ void cycle_controls(const Document& doc, std::vector<Command>& out) {
   if (ImGui::Button(doc.playing ? "Pause" : "Play")) out.push_back(cmd(CommandKind::TogglePlay));
   ImGui::SameLine();
   if (ImGui::Button("Reset")) out.push_back(cmd(CommandKind::Reset));
-  // The whole default run, as `meshsmooth smooth` runs it, on the line of the cycle count.
-  if (ImGui::Button("Default run")) out.push_back(cmd(CommandKind::Run));
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(
-        "cycles until the mean stops rising, the worst-element pass and the polish, "
-        "as meshsmooth smooth runs them: one undo step");
-  ImGui::SameLine();
   ImGui::Text("cycle %ld%s", doc.cycle(), doc.playing ? "  (playing)" : "");
   // One line: where the cycles run; why not on the GPU is the tooltip.
   const std::string& device = doc.cycle_device();
@@ -107,6 +100,12 @@ void cycle_controls(const Document& doc, std::vector<Command>& out) {
                       device.empty() ? "(the first cycle decides)" : device.substr(0, why).c_str());
   if (why != std::string::npos && ImGui::IsItemHovered())
     ImGui::SetTooltip("%s", device.substr(why + 2, device.size() - why - 3).c_str());
+  ImGui::SameLine();
+  if (ImGui::Button("Compare methods")) out.push_back(cmd(CommandKind::Compare));
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "the whole default run of SSO, GETMe and the two Laplacians from the "
+        "current state, as meshsmooth smooth --method X runs each, side by side");
   if (doc.busy() && doc.job_label().rfind("reading ", 0) != 0) {
     auto [done, total] = doc.job_progress();
     char label[96];
@@ -156,6 +155,13 @@ void smoothing_panel(const Document& doc, UiState&, std::vector<Command>& out) {
   option_control("Validity guard", "guard", o, out);
   ImGui::SameLine();
   if (ImGui::Button("Worst-element pass")) out.push_back(cmd(CommandKind::Finish));
+  ImGui::SameLine();
+  // The whole default run, as `meshsmooth smooth` runs it.
+  if (ImGui::Button("Full run")) out.push_back(cmd(CommandKind::Run));
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "the default run: cycles until the mean stops rising, the worst-element "
+        "pass and the polish, as meshsmooth smooth runs them; one undo step");
   if (doc.mesh().dim == 3) {
     // Surface options (SSO-QEM, core/surface/sso_surface.h); the paper variant ignores all three.
     option_control("Project onto loaded surface", "project", o, out);
@@ -579,7 +585,7 @@ void draw_comparison_histograms(const std::vector<MethodOutcome>& methods) {
     hists.push_back(bin_quality_over(o.quality, span.lo, span.hi, kHistogramBins));
     for (size_t c : hists.back().counts) peak = std::max(peak, c);
   }
-  HistogramArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 50};
+  HistogramArea area{ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 80};
   area.lo = span.lo;
   area.hi = span.hi;
   ImGui::Dummy(ImVec2(area.w, area.h + HistogramArea::kAxisHeight));
@@ -613,24 +619,8 @@ void draw_comparison_histograms(const std::vector<MethodOutcome>& methods) {
         IM_COL32(170, 170, 170, 255), label);
   }
 }
-}  // namespace
-
-void comparison_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
-  if (doc.comparison_revision() != ui.comparison_seen) {  // the user asked for it: show it
-    ui.comparison_seen = doc.comparison_revision();
-    ImGui::SetNextItemOpen(true);
-  }
-  if (!ImGui::CollapsingHeader("Methods side by side")) return;
-  if (ImGui::Button("Compare methods")) out.push_back(cmd(CommandKind::Compare));
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(
-        "the whole default run of SSO, GETMe and the two Laplacians from the "
-        "current state, as meshsmooth smooth --method X runs each");
-  const std::vector<MethodOutcome>& methods = doc.comparison();
-  if (methods.empty()) return;
-  ImGui::SameLine();
-  ImGui::TextDisabled("from cycle %ld", doc.comparison_cycle());
-  draw_comparison_histograms(methods);
+// One row per method: mean, min and invalid, and "keep".
+void comparison_table(const std::vector<MethodOutcome>& methods, std::vector<Command>& out) {
   if (!ImGui::BeginTable("methods", 5, ImGuiTableFlags_SizingStretchProp)) return;
   for (const char* h : {"method", "mean", "min", "invalid", ""}) ImGui::TableSetupColumn(h);
   ImGui::TableHeadersRow();
@@ -659,6 +649,32 @@ void comparison_panel(const Document& doc, UiState& ui, std::vector<Command>& ou
     ImGui::PopID();
   }
   ImGui::EndTable();
+}
+}  // namespace
+
+void comparison_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
+  const std::vector<MethodOutcome>& methods = doc.comparison();
+  if (doc.comparison_revision() != ui.comparison_seen) {  // the user asked for it: show it
+    ui.comparison_seen = doc.comparison_revision();
+    ui.comparison_open = true;
+  }
+  if (methods.empty() || !ui.comparison_open) return;
+  // A window at the bottom right of the view (the inspector takes the top right), of a fixed
+  // size so that it is whole on its first frame.
+  constexpr float kWidth = 360, kHeight = 272;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x - kWidth - 8, display.y - kHeight - 8),
+                          ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(kWidth, kHeight));
+  const bool shown = ImGui::Begin(
+      "Methods side by side", &ui.comparison_open,
+      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings);
+  if (shown) {
+    ImGui::TextDisabled("the default run of each, from cycle %ld", doc.comparison_cycle());
+    draw_comparison_histograms(methods);
+    comparison_table(methods, out);
+  }
+  ImGui::End();
 }
 
 void worst_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {

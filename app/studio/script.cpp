@@ -235,15 +235,13 @@ struct DirectiveInfo {
 
 const DirectiveInfo kDirectives[] = {
     {ScriptDirective::Frames, "frames", "N", ScriptArgs::Integer,
-     "draw N frames before the next line"},
+     "draw N frames (at most 100000) before the next line"},
     {ScriptDirective::Interactive, "interactive", "on|off", ScriptArgs::OnOff,
      "later lines go through the UI's request path: open, quit, export ask"},
     {ScriptDirective::WaitAnswer, "wait-answer", "", ScriptArgs::None,
-     "hold until the open question has been answered (keys, clicks; at most 60 s; an error "
-     "when no question is open and none was answered since the last wait-answer)"},
+     "hold until the open question is answered (at most 60 s; none open: an error)"},
     {ScriptDirective::Background, "background", "on|off", ScriptArgs::OnOff,
-     "later step, run, finish and open run on a worker thread as in the window, the next line "
-     "waiting for them while frames are drawn"},
+     "step, run, finish, compare, open run as in the window; lines wait for them"},
     {ScriptDirective::Drop, "drop", "PATH", ScriptArgs::Path,
      "as if PATH were dropped onto the window"},
     {ScriptDirective::WaitFile, "wait-file", "PATH", ScriptArgs::Path,

@@ -26,7 +26,8 @@ struct UiState {
   bool show_help = false;
   std::optional<double> histogram_drag_start;
   float sidebar_width = 360;
-  uint64_t comparison_seen = 0;  ///< the comparison the panel last opened for
+  uint64_t comparison_seen = 0;  ///< the comparison the window last opened for
+  bool comparison_open = false;  ///< the methods' window is shown (its close button hides it)
   /// The list of worst elements was open last frame: the window keeps it up to date.
   bool worst_open = false;
   // Derived views of the document's quality, recomputed when its quality revision changes.
@@ -43,8 +44,8 @@ constexpr size_t kWorstListed = 10;  ///< elements in the list of worst elements
 void smoothing_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 void histogram_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 void statistics_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
-/// Methods side by side: the comparison's histograms overlaid, its table, "keep this one".
-/// It opens when a new comparison arrives.
+/// Methods side by side: a window over the view with the comparison's histograms overlaid, its
+/// table and "keep"; it opens when a new comparison arrives.
 void comparison_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
 /// The k worst elements with what limits each; a click flies there (the Focus command).
 void worst_panel(const Document& doc, UiState& ui, std::vector<Command>& out);
