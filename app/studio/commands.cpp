@@ -510,18 +510,7 @@ CommandResult compare(Document& doc, const Command&) {
     return no_message();
   }
   doc.compare();
-  std::string line = "methods side by side from cycle " + std::to_string(doc.cycle()) + ":";
-  for (const MethodOutcome& o : doc.comparison()) {
-    char item[160];
-    if (o.error.empty())
-      std::snprintf(item, sizeof item, " %s mean %.4f min %.4f invalid %zu;", method_name(o.method),
-                    o.stats.total.mean, o.stats.total.min, o.stats.total.invalid);
-    else
-      std::snprintf(item, sizeof item, " %s not run (%s);", method_name(o.method), o.error.c_str());
-    line += item;
-  }
-  line.pop_back();
-  return done(doc, line);
+  return done(doc, describe(doc.comparison(), doc.comparison_cycle()));
 }
 
 CommandResult keep(Document& doc, const Command& cmd) {

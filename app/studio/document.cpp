@@ -39,6 +39,21 @@ std::string describe(const RunReport& r) {
   return line;
 }
 
+std::string describe(const std::vector<MethodOutcome>& methods, long from_cycle) {
+  std::string line = "methods side by side from cycle " + std::to_string(from_cycle) + ":";
+  for (const MethodOutcome& o : methods) {
+    char item[200];
+    if (o.error.empty())
+      std::snprintf(item, sizeof item, " %s mean %.4f min %.4f invalid %zu;", method_name(o.method),
+                    o.stats.total.mean, o.stats.total.min, o.stats.total.invalid);
+    else
+      std::snprintf(item, sizeof item, " %s not run (%s);", method_name(o.method), o.error.c_str());
+    line += item;
+  }
+  line.pop_back();
+  return line;
+}
+
 std::array<Vec2, 2> mesh_bounds(const Mesh& mesh) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
   for (const Vec3& p : mesh.points) {
@@ -480,6 +495,7 @@ void Document::compare() {
 void Document::take_comparison(std::vector<MethodOutcome> methods) {
   comparison_ = std::move(methods);
   ++comparison_revision_;
+  if (background_jobs) log(LogLine::Level::Info, describe(comparison_, comparison_cycle_));
 }
 
 bool Document::keep_method(SmoothMethod method) {

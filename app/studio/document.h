@@ -327,6 +327,8 @@ class Document {
 /// One log line for a worst-element pass, and for a whole default run.
 std::string describe(const FinishReport& r);
 std::string describe(const RunReport& r);
+/// One log line for methods side by side: each method's mean, min and invalid.
+std::string describe(const std::vector<MethodOutcome>& methods, long from_cycle);
 
 /// Bounding box of the mesh's xy: {lo, hi}.
 std::array<Vec2, 2> mesh_bounds(const Mesh& mesh);

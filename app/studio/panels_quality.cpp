@@ -101,7 +101,8 @@ void cycle_controls(const Document& doc, std::vector<Command>& out) {
   if (why != std::string::npos && ImGui::IsItemHovered())
     ImGui::SetTooltip("%s", device.substr(why + 2, device.size() - why - 3).c_str());
   ImGui::SameLine();
-  if (ImGui::Button("Compare methods")) out.push_back(cmd(CommandKind::Compare));
+  // A small button: the line keeps a text line's height, so the sidebar fits 1600x1000.
+  if (ImGui::SmallButton("Compare methods")) out.push_back(cmd(CommandKind::Compare));
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
         "the whole default run of SSO, GETMe and the two Laplacians from the "
