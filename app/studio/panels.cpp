@@ -25,11 +25,30 @@ Command cmd(CommandKind k, std::string text = {}) {
   return c;
 }
 
+// Record (in the History panel): the session from here on as a script (--record's file,
+// recorder.h), or Stop.
+void record_controls(UiState& ui) {
+  if (!ui.recording.empty()) {
+    ImGui::Text("recording to %s", ui.recording.c_str());
+    ImGui::SameLine();
+    if (ImGui::Button("Stop")) ui.record_stop = true;
+    return;
+  }
+  ImGui::SetNextItemWidth(-60);
+  ImGui::InputText("##record", ui.record_path, sizeof ui.record_path);
+  ImGui::SameLine();
+  if (ImGui::Button("Record") && ui.record_path[0]) ui.record_request = ui.record_path;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "write every command from now on as a script that --script replays (same "
+        "exported bytes); starts from the mesh as opened");
+}
+
 void file_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
   if (!ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::TextUnformatted(doc.has_mesh() ? doc.path().c_str() : "(no mesh)");
   if (doc.has_mesh() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", doc.path().c_str());
-  if (doc.busy() && doc.job_label() != "cycles") {
+  if (doc.busy() && doc.job_label().rfind("reading ", 0) == 0) {
     // Reading has no partial progress to show: an indeterminate bar that moves.
     ImGui::ProgressBar(float(std::fmod(ImGui::GetTime(), 1.0)), ImVec2(-70, 0),
                        doc.job_label().c_str());
@@ -181,8 +200,9 @@ void pins_panel(const Document& doc, std::vector<Command>& out) {
     ImGui::TextDisabled("click a node: pin/unpin; drag: box select\n(Shift adds, Ctrl removes)");
 }
 
-void history_panel(const Document& doc, std::vector<Command>& out) {
+void history_panel(const Document& doc, UiState& ui, std::vector<Command>& out) {
   if (!ImGui::CollapsingHeader("History")) return;
+  record_controls(ui);
   ImGui::Text("cycle %ld; %zu back, %zu forward", doc.cycle(), doc.undo_depth(), doc.redo_depth());
   if (ImGui::Button("Undo (Ctrl+Z)")) out.push_back(cmd(CommandKind::Undo));
   ImGui::SameLine();
@@ -258,12 +278,15 @@ void draw_panels(const Document& doc, UiState& ui, std::vector<Command>& out) {
   view_panel(doc, out);
   if (doc.has_mesh()) {
     pins_panel(doc, out);
-    history_panel(doc, out);
+    history_panel(doc, ui, out);
   }
   ImGui::EndChild();
   log_panel(doc, log_height);
   ImGui::End();
-  if (doc.has_mesh()) inspector_panel(doc, ui, out);
+  if (doc.has_mesh()) {
+    inspector_panel(doc, ui, out);
+    comparison_panel(doc, ui, out);
+  }
 }
 
 }  // namespace meshsmooth::studio

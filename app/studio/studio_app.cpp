@@ -22,6 +22,7 @@
 #include "app/studio/ui_state.h"
 #include "app/studio/view_layout.h"
 #include "app/studio/viewport_input.h"
+#include "core/mesh/error.h"
 #include "render/gl.h"
 #include "render/mesh_renderer.h"
 
@@ -79,6 +80,10 @@ class Studio {
   bool frame();
   /// This frame's commands from the user: drops, panels, keys, the pointer.
   std::vector<Command> gather_commands();
+  /// Records the session's commands to `path` from now on (--record, File > Record).
+  void start_recording(const std::string& path);
+  /// File > Record and Stop, asked for by the panel.
+  void handle_record_requests();
   /// Adopts a finished background job; a mesh it opened becomes a recent file.
   void adopt_finished_job();
   void fit_if_requested();
@@ -116,10 +121,7 @@ Settings Studio::settings() const {
 int Studio::run() {
   // Interactive: reading, and cycles, run off the UI thread; a script works synchronously.
   doc_.background_jobs = !scripted();
-  if (!options_.record_path.empty()) {
-    recorder_ = std::make_unique<SessionRecorder>(options_.record_path);
-    doc_.command_applied = [this](const Command& c) { recorder_->applied(doc_, c); };
-  }
+  if (!options_.record_path.empty()) start_recording(options_.record_path);
   if (!options_.mesh_path.empty()) {
     CommandResult res = apply(doc_, make(CommandKind::Open, options_.mesh_path));
     if (!res.ok) {
@@ -142,7 +144,9 @@ bool Studio::frame() {
     dialogs_.ask_quit();
   }
   // While a full picture builds up, the next frame draws its next chunks at once.
-  if (scripted() || frame_.building())
+  // A script waiting for a background job waits for events as the window does (frames as
+  // fast as they go would take a core from the job).
+  if ((scripted() && !script_.waiting_for_job(doc_)) || frame_.building())
     glfwPollEvents();
   else
     glfwWaitEventsTimeout(0.1);
@@ -154,7 +158,11 @@ bool Studio::frame() {
   if (doc_.has_mesh()) doc_.update_inspection();  // the inspector's explanation, when stale
   if (doc_.has_mesh() && ui_.worst_open && doc_.view.show_panels) doc_.update_worst(kWorstListed);
   const std::vector<Command> commands = gather_commands();
+  handle_record_requests();
+  const auto document_start = std::chrono::steady_clock::now();
+  const bool was_busy = doc_.busy();
   adopt_finished_job();
+  const bool adopted = was_busy && !doc_.busy();
   for (const Command& c : commands) dialogs_.request(doc_, c);
   if (doc_.playing && doc_.has_mesh() && !doc_.busy()) apply(doc_, make(CommandKind::Step, {}, 1));
   // Script commands start once the UI has laid itself out (two frames), one per frame.
@@ -165,6 +173,13 @@ bool Studio::frame() {
       return false;
     }
   }
+  const double document_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - document_start)
+          .count();
+  const char* note = adopted && doc_.busy()     ? "job adopted, next started"
+                     : adopted                  ? "job adopted"
+                     : doc_.busy() && !was_busy ? "job started"
+                                                : "";
   fit_if_requested();
   frame_.sync(doc_);
   const std::vector<Region> vs = views();
@@ -179,8 +194,9 @@ bool Studio::frame() {
   if (options_.timing) {
     glFinish();
     frame_.record_frame(
-        frames_, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                     .count());
+        frames_,
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(),
+        document_ms, note);
   }
   ++frames_;
   return !(scripted() && script_done_);
@@ -203,13 +219,51 @@ std::vector<Command> Studio::gather_commands() {
   return commands;
 }
 
+void Studio::start_recording(const std::string& path) {
+  recorder_ = std::make_unique<SessionRecorder>(path);  // throws MeshError: path not writable
+  doc_.command_applied = [this](const Command& c) { recorder_->applied(doc_, c); };
+  ui_.recording = path;
+}
+
+void Studio::handle_record_requests() {
+  if (ui_.record_stop) {
+    recorder_.reset();
+    doc_.command_applied = {};
+    doc_.log(LogLine::Level::Info, "recorded the session to " + ui_.recording);
+    ui_.recording.clear();
+    ui_.record_stop = false;
+  }
+  if (!ui_.record_request) return;
+  const std::string path = *ui_.record_request;
+  ui_.record_request.reset();
+  // A replay starts from the mesh as opened: a session that changed it already could not be
+  // replayed from its file.
+  if (doc_.has_mesh() && (doc_.undo_depth() > 0 || doc_.busy())) {
+    doc_.log(LogLine::Level::Error,
+             "record: start recording right after opening a mesh (this one has changes "
+             "a replay would not have: export it and open the export)");
+    return;
+  }
+  try {
+    start_recording(path);
+  } catch (const MeshError& e) {
+    doc_.log(LogLine::Level::Error, std::string("record: ") + e.what());
+    return;
+  }
+  if (doc_.has_mesh()) recorder_->adopted_open(doc_.path());
+  doc_.log(LogLine::Level::Info, "recording the session to " + path);
+}
+
 void Studio::adopt_finished_job() {
   const uint64_t topology = doc_.revisions().topology;
   const long cycle = doc_.cycle();
-  const bool adopted = doc_.poll_job();
+  const std::optional<Document::AdoptedJob> adopted = doc_.poll_job();
   if (recorder_ && adopted) {
     if (doc_.revisions().topology != topology)
       recorder_->adopted_open(doc_.path());
+    else if (adopted->kind == JobKind::Run)
+      recorder_->adopted_run(doc_.cycle() - cycle, adopted->cancelled,
+                             doc_.smooth_options().stop.cycles);
     else
       recorder_->adopted_cycles(doc_.cycle() - cycle);
   }
