@@ -16,6 +16,7 @@ add_dependencies(meshsmooth_tests meshsmooth)
 # The tests that take about 2 s or more in Release on one core carry the label `slow`, so that
 # `ctest -LE slow` (and make check, under the sanitizers) runs the rest in seconds.
 set(slow_tests
+    CliVtuEncoding.SmoothAndConvertKeepTheInputsDataFormatAndCompression
     FinishPass.CurvedQuadMinimumAtLeastGetme
     FinishPass.FinishAndPolishNeverLowerMinimumNorInvalidate
     GetmeFaithfulness.GearPlate

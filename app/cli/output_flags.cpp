@@ -6,11 +6,11 @@ namespace meshsmooth::cli {
 
 OutputFlags::OutputFlags(CLI::App* cmd) {
   auto* binary = cmd->add_flag("--binary", binary_,
-                               "binary output (PLY: little-endian; MSH: as Gmsh writes it); "
-                               "default: MSH as the input was, else ASCII");
+                               "binary output (PLY: little-endian; MSH: as Gmsh writes it; VTU: "
+                               "inline base64); default: MSH and VTU as the input was, else ASCII");
   auto* ascii = cmd->add_flag("--ascii", ascii_,
-                              "text output (STL: instead of binary; MSH: even when the input was "
-                              "binary)");
+                              "text output (STL: instead of binary; MSH, VTU: even when the input "
+                              "was binary)");
   ascii->excludes(binary);
   cmd->add_flag("--big-endian", big_endian_,
                 "PLY output: binary big-endian (the default for a big-endian PLY input)")
@@ -39,6 +39,10 @@ void OutputFlags::apply(const ReadReport& input, WriteOptions& options) const {
     options.msh_version = msh_version_ == "2.2" || msh_version_ == "22" ? 22 : 41;
   else if (from_msh)
     options.msh_version = input.msh_version;
+  if (input.format == "vtu" && !ascii_) {
+    options.vtu_data = binary_ ? VtuData::Binary : input.vtu_data;
+    options.vtu_zlib = input.vtu_zlib;
+  }
 }
 
 }  // namespace meshsmooth::cli

@@ -1,8 +1,8 @@
 // The output flags shared by `smooth` and `convert`: --binary / --ascii, --big-endian and
 // --msh-version. By default an output keeps the input's encoding where the format has a choice:
 // an MSH its version and encoding (a 2.2 ASCII file comes back 2.2 ASCII, a binary 4.1 file binary
-// 4.1), a big-endian PLY big-endian, so the user's tools still read it. STL is binary unless
-// --ascii.
+// 4.1), a big-endian PLY big-endian, a VTU its data format (ascii, binary, appended) and zlib
+// compression, so the user's tools still read it. STL is binary unless --ascii.
 #pragma once
 #include <CLI/CLI.hpp>
 #include <string>
@@ -19,8 +19,8 @@ class OutputFlags {
   /// --msh-version to a PLY): run before the input is read.
   void check(const std::string& out) const;
   /// Sets the encoding and MSH version of `options`: the flags given, else those of the input
-  /// (`input`: an MSH's version and encoding, a PLY's big-endian order), else ASCII (binary for
-  /// STL) and MSH 4.1.
+  /// (`input`: an MSH's version and encoding, a PLY's big-endian order, a VTU's data format and
+  /// compression), else ASCII (binary for STL) and MSH 4.1.
   void apply(const ReadReport& input, WriteOptions& options) const;
 
  private:

@@ -7,6 +7,10 @@
 
 namespace meshsmooth {
 
+/// How a VTU file stores its arrays: VTK's DataArray formats, "appended" with the AppendedData
+/// encoding (raw bytes, VTK's default, or base64).
+enum class VtuData { Ascii, Binary, AppendedRaw, AppendedBase64 };
+
 struct ReadReport {
   std::string format;           ///< "obj", "off", "ply", "msh", "vtk", "vtu", "stl"
   size_t skipped_elements = 0;  ///< elements of types we do not smooth (lines, points, volumes)
@@ -18,6 +22,10 @@ struct ReadReport {
   /// file was binary, so that a smoothed mesh can be written back the way it came.
   int msh_version = 0;
   bool msh_binary = false;
+  /// VTU only: the data format of its Points array and whether it was zlib-compressed, so that a
+  /// smoothed mesh can be written back the way it came (WriteOptions::vtu_data, vtu_zlib).
+  VtuData vtu_data = VtuData::Ascii;
+  bool vtu_zlib = false;
 };
 
 /// Reads and validates a mesh, the format chosen by the extension (.obj .off .ply .msh .vtk .vtu
@@ -41,13 +49,19 @@ struct WriteOptions {
   bool ascii = false;       ///< STL: ASCII instead of binary (the default, a quarter the size)
   /// Gmsh .msh version written: 41 (MSH 4.1, the default) or 22 (MSH 2.2, for older tools).
   int msh_version = 41;
+  /// VTU data format; `binary` with Ascii here writes Binary (inline base64).
+  VtuData vtu_data = VtuData::Ascii;
+  /// VTU: vtkZLibDataCompressor blocks of 32 KiB for binary and appended data (ignored for
+  /// ascii); MeshError when the build has no zlib.
+  bool vtu_zlib = false;
 };
 
 /// Writes through a temporary file in the target's folder, renamed into place, so an existing file
 /// is never half-overwritten. Throws MeshError when the extension is unknown, the format cannot
 /// store the mesh (MSH: elements over 4 nodes; STL: anything but triangles) or writing fails;
 /// std::invalid_argument when element_quality or a node or element attribute has the wrong size.
-/// Cost O(nodes + corners); memory O(1) beyond a 64 KiB buffer.
+/// Cost O(nodes + corners); memory O(1) beyond a 64 KiB buffer (VTU: O(nodes + corners), as it
+/// builds each array whole, and appended data waits for the end of the XML).
 void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& options = {});
 
 /// Throws MeshError naming `path` when write_mesh() would refuse it whatever the mesh: an

@@ -8,11 +8,11 @@
 // one named Normals), texture coordinates (TCoords, else one named TCoords), colours (a UInt8 array
 // of 3 or 4 components); from CellData: gmsh:physical and gmsh:geometrical (meshio's names for
 // Gmsh's physical and entity tags: material interfaces hold, as from an MSH) and colours. Every
-// other array is named in a message as not kept. Written: version 1.0, UInt64 headers, "ascii" or
-// (WriteOptions::binary) "binary" base64 in this machine's byte order, the element quality as
-// CellData Float64 (the active Scalars, so ParaView colours by it), the tags and attributes above.
-// Not written: compression (every VTK reads uncompressed data; zlib would cost the writer its
-// O(1) memory).
+// other array is named in a message as not kept; the read report says how the Points array was
+// stored. Written: version 1.0, UInt64 headers, in this machine's byte order, in the data format
+// WriteOptions asks for ("ascii", inline "binary" base64, "appended" raw or base64), optionally
+// zlib-compressed, so a file comes back as it came; the element quality as CellData Float64 (the
+// active Scalars, so ParaView colours by it), the tags and attributes above.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -523,6 +523,11 @@ Mesh VtuReader::read(ReadReport& report) {
   check_count(num_points_, 3, "NumberOfPoints");
   check_count(num_cells_, 2, "NumberOfCells");
   if (points) {
+    report.vtu_data = points->format == ArrayRef::Ascii    ? VtuData::Ascii
+                      : points->format == ArrayRef::Binary ? VtuData::Binary
+                      : appended_base64_                   ? VtuData::AppendedBase64
+                                                           : VtuData::AppendedRaw;
+    report.vtu_zlib = layout_.zlib;
     const std::vector<double> xyz = values<double>(*points, num_points_, 3, true);
     mesh.points.resize(size_t(num_points_));
     for (size_t i = 0; i < mesh.points.size(); ++i)
@@ -651,32 +656,109 @@ Mesh VtuReader::read(ReadReport& report) {
   return mesh;
 }
 
-// One DataArray: ascii, or base64 of a UInt64 byte count and the values in this machine's order.
-template <typename T>
-void write_array(TextWriter& w, const char* type, const std::string& name, int components,
-                 const std::vector<T>& v, bool binary) {
-  w << "        <DataArray type=\"" << type << "\" Name=\"" << name << '"';
-  if (components > 1) w << " NumberOfComponents=\"" << components << '"';
-  w << " format=\"" << (binary ? "binary" : "ascii") << "\">\n";
-  if (binary) {
-    const uint64_t size = v.size() * sizeof(T);
-    std::vector<uint8_t> bytes(8 + size_t(size));
-    std::memcpy(bytes.data(), &size, 8);
-    if (size) std::memcpy(bytes.data() + 8, v.data(), size_t(size));
-    std::string text;
-    encode_base64(bytes.data(), bytes.size(), text);
-    w << "          " << std::string_view(text) << '\n';
-  } else {
-    for (size_t i = 0; i < v.size(); ++i) {
-      if constexpr (std::is_same_v<T, uint8_t>)
-        w << int(v[i]);
-      else
-        w << v[i];
-      w << ((i + 1) % size_t(components ? components : 1) == 0 ? '\n' : ' ');
+// The DataArrays of one file in WriteOptions' data format. Binary data is a UInt64 byte count
+// and the values in this machine's order, or with zlib vtkZLibDataCompressor's layout: a header
+// [blocks, block size, last block size, compressed size of each block] and the deflated blocks.
+// Base64 encodes the header and the data apart, as VTK does; appended data is held until the
+// XML is written, each array's tag naming its offset into it.
+class VtuArrayWriter {
+ public:
+  VtuArrayWriter(TextWriter& w, VtuData data, bool zlib) : w_(w), data_(data), zlib_(zlib) {
+#ifndef MESHSMOOTH_HAVE_ZLIB
+    if (zlib) throw MeshError("VTU zlib compression asked for, and this build has no zlib");
+#endif
+  }
+
+  template <typename T>
+  void array(const char* type, const std::string& name, int components, const std::vector<T>& v) {
+    w_ << "        <DataArray type=\"" << type << "\" Name=\"" << name << '"';
+    if (components > 1) w_ << " NumberOfComponents=\"" << components << '"';
+    if (data_ == VtuData::Ascii) {
+      w_ << " format=\"ascii\">\n";
+      for (size_t i = 0; i < v.size(); ++i) {
+        if constexpr (std::is_same_v<T, uint8_t>)
+          w_ << int(v[i]);
+        else
+          w_ << v[i];
+        w_ << ((i + 1) % size_t(components) == 0 ? '\n' : ' ');
+      }
+      w_ << "        </DataArray>\n";
+      return;
+    }
+    std::vector<uint8_t> header, body;
+    block(reinterpret_cast<const uint8_t*>(v.data()), v.size() * sizeof(T), header, body);
+    if (data_ == VtuData::Binary) {
+      std::string text;
+      encode(header, body, text);
+      w_ << " format=\"binary\">\n          " << std::string_view(text)
+         << "\n        </DataArray>\n";
+      return;
+    }
+    w_ << " format=\"appended\" offset=\"" << uint64_t(appended_.size()) << "\"/>\n";
+    if (data_ == VtuData::AppendedBase64) {
+      encode(header, body, appended_);
+    } else {
+      appended_.append(header.begin(), header.end());
+      appended_.append(body.begin(), body.end());
     }
   }
-  w << "        </DataArray>\n";
-}
+
+  /// The AppendedData element (after </UnstructuredGrid>), when there is one.
+  void finish() {
+    if (data_ != VtuData::AppendedRaw && data_ != VtuData::AppendedBase64) return;
+    w_ << "  <AppendedData encoding=\"" << (data_ == VtuData::AppendedRaw ? "raw" : "base64")
+       << "\">\n   _" << std::string_view(appended_) << "\n  </AppendedData>\n";
+  }
+
+ private:
+  static void put_uint64(std::vector<uint8_t>& out, uint64_t v) {
+    uint8_t b[8];
+    std::memcpy(b, &v, 8);
+    out.insert(out.end(), b, b + 8);
+  }
+  // The size header and data of `n` bytes at `p`.
+  void block(const uint8_t* p, size_t n, std::vector<uint8_t>& header,
+             std::vector<uint8_t>& body) const {
+    if (!zlib_) {
+      put_uint64(header, n);
+      body.assign(p, p + n);
+      return;
+    }
+#ifdef MESHSMOOTH_HAVE_ZLIB
+    const size_t blocks = (n + kBlockBytes - 1) / kBlockBytes;
+    put_uint64(header, blocks);
+    put_uint64(header, kBlockBytes);
+    put_uint64(header, blocks == 0 ? 0 : n - (blocks - 1) * kBlockBytes);
+    for (size_t b = 0; b < blocks; ++b) {
+      const size_t size = std::min(kBlockBytes, n - b * kBlockBytes);
+      uLongf packed = compressBound(uLong(size));
+      const size_t at = body.size();
+      body.resize(at + packed);
+      if (compress(body.data() + at, &packed, p + b * kBlockBytes, uLong(size)) != Z_OK)
+        throw MeshError("VTU: zlib failed to compress a block");
+      body.resize(at + packed);
+      put_uint64(header, packed);
+    }
+#endif
+  }
+  void encode(const std::vector<uint8_t>& header, const std::vector<uint8_t>& body,
+              std::string& out) const {
+    if (zlib_) {
+      encode_base64(header.data(), header.size(), out);
+      encode_base64(body.data(), body.size(), out);
+    } else {  // one stream, as VTK writes uncompressed data
+      std::vector<uint8_t> both = header;
+      both.insert(both.end(), body.begin(), body.end());
+      encode_base64(both.data(), both.size(), out);
+    }
+  }
+
+  static constexpr size_t kBlockBytes = 32768;  // vtkZLibDataCompressor's default block size
+  TextWriter& w_;
+  const VtuData data_;
+  const bool zlib_;
+  std::string appended_;
+};
 
 // `text` as an XML attribute value.
 std::string xml_attribute(const std::string& text) {
@@ -704,13 +786,17 @@ Mesh parse_vtu(std::string_view data, const std::string& name, ReadReport& repor
 
 void write_vtu(const Mesh& mesh, std::ostream& out, const WriteOptions& options) {
   check_quality_size(mesh, options);
-  const bool b = options.binary;
+  const VtuData data =
+      options.vtu_data == VtuData::Ascii && options.binary ? VtuData::Binary : options.vtu_data;
+  const bool zlib = options.vtu_zlib && data != VtuData::Ascii;
   const size_t nn = mesh.num_nodes(), ne = mesh.num_elements();
   TextWriter w(out);
+  VtuArrayWriter arrays(w, data, zlib);
   w << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\""
-    << (host_is_big_endian() ? "BigEndian" : "LittleEndian")
-    << "\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\""
-    << uint64_t(nn) << "\" NumberOfCells=\"" << uint64_t(ne) << "\">\n";
+    << (host_is_big_endian() ? "BigEndian" : "LittleEndian") << "\" header_type=\"UInt64\""
+    << (zlib ? " compressor=\"vtkZLibDataCompressor\"" : "")
+    << ">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" << uint64_t(nn)
+    << "\" NumberOfCells=\"" << uint64_t(ne) << "\">\n";
   if (!mesh.node_normals.empty() || !mesh.node_uvs.empty() || !mesh.node_colors.empty()) {
     w << "      <PointData";
     if (!mesh.node_normals.empty()) w << " Normals=\"Normals\"";
@@ -720,15 +806,15 @@ void write_vtu(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
       std::vector<double> v;
       v.reserve(3 * nn);
       for (const Vec3& n : mesh.node_normals) v.insert(v.end(), {n.x, n.y, n.z});
-      write_array(w, "Float64", "Normals", 3, v, b);
+      arrays.array("Float64", "Normals", 3, v);
     }
     if (!mesh.node_uvs.empty()) {
       std::vector<double> v;
       v.reserve(2 * nn);
       for (const Vec2& t : mesh.node_uvs) v.insert(v.end(), {t.x, t.y});
-      write_array(w, "Float64", "TCoords", 2, v, b);
+      arrays.array("Float64", "TCoords", 2, v);
     }
-    if (!mesh.node_colors.empty()) write_array(w, "UInt8", "colors", 4, mesh.node_colors, b);
+    if (!mesh.node_colors.empty()) arrays.array("UInt8", "colors", 4, mesh.node_colors);
     w << "      </PointData>\n";
   }
   const bool quality = !options.element_quality.empty();
@@ -738,12 +824,10 @@ void write_vtu(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
     w << "      <CellData";
     if (quality) w << " Scalars=\"" << std::string_view(qname) << '"';
     w << ">\n";
-    if (quality) write_array(w, "Float64", qname, 1, options.element_quality, b);
-    if (!mesh.elem_physical.empty())
-      write_array(w, "Int64", "gmsh:physical", 1, mesh.elem_physical, b);
-    if (!mesh.elem_entity.empty())
-      write_array(w, "Int64", "gmsh:geometrical", 1, mesh.elem_entity, b);
-    if (!mesh.elem_colors.empty()) write_array(w, "UInt8", "face_colors", 4, mesh.elem_colors, b);
+    if (quality) arrays.array("Float64", qname, 1, options.element_quality);
+    if (!mesh.elem_physical.empty()) arrays.array("Int64", "gmsh:physical", 1, mesh.elem_physical);
+    if (!mesh.elem_entity.empty()) arrays.array("Int64", "gmsh:geometrical", 1, mesh.elem_entity);
+    if (!mesh.elem_colors.empty()) arrays.array("UInt8", "face_colors", 4, mesh.elem_colors);
     w << "      </CellData>\n";
   }
   {
@@ -751,7 +835,7 @@ void write_vtu(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
     xyz.reserve(3 * nn);
     for (const Vec3& p : mesh.points) xyz.insert(xyz.end(), {p.x, p.y, p.z});
     w << "      <Points>\n";
-    write_array(w, "Float64", "Points", 3, xyz, b);
+    arrays.array("Float64", "Points", 3, xyz);
     w << "      </Points>\n";
   }
   std::vector<int64_t> connectivity(mesh.elem_nodes.begin(), mesh.elem_nodes.end());
@@ -762,10 +846,12 @@ void write_vtu(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
     types[e] = n == 3 ? 5 : n == 4 ? 9 : 7;  // VTK_TRIANGLE, VTK_QUAD, VTK_POLYGON
   }
   w << "      <Cells>\n";
-  write_array(w, "Int64", "connectivity", 1, connectivity, b);
-  write_array(w, "Int64", "offsets", 1, offsets, b);
-  write_array(w, "UInt8", "types", 1, types, b);
-  w << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+  arrays.array("Int64", "connectivity", 1, connectivity);
+  arrays.array("Int64", "offsets", 1, offsets);
+  arrays.array("UInt8", "types", 1, types);
+  w << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
+  arrays.finish();
+  w << "</VTKFile>\n";
 }
 
 }  // namespace meshsmooth

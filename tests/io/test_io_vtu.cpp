@@ -254,6 +254,32 @@ TEST(IoVtu, ThroughFilesAndExtensionAsEveryOtherFormat) {
             supported_extensions().end());
 }
 
+TEST(IoVtu, EveryDataFormatAndCompressionRoundTripsAndIsReportedAsRead) {
+  // A 50 x 50 grid's arrays run over several 32 KiB zlib blocks (points: 62 KB, connectivity 80
+  // KB).
+  const Mesh grid = quad_grid(50, 50), surface = attributed_surface();
+  for (VtuData data :
+       {VtuData::Ascii, VtuData::Binary, VtuData::AppendedRaw, VtuData::AppendedBase64})
+    for (bool zlib : {false, true}) {
+      if (zlib && (data == VtuData::Ascii || !vtu_reads_compressed())) continue;
+      const std::string what = "data format " + std::to_string(int(data)) + (zlib ? " zlib" : "");
+      WriteOptions o;
+      o.vtu_data = data;
+      o.vtu_zlib = zlib;
+      for (const Mesh* m : {&grid, &surface}) {
+        ReadReport report;
+        expect_identical(parse(written(*m, o), &report), *m, what);
+        EXPECT_EQ(report.vtu_data, data) << what;
+        EXPECT_EQ(report.vtu_zlib, zlib) << what;
+      }
+      if (zlib) {  // the connectivity of a regular grid deflates well: compression took place
+        WriteOptions plain = o;
+        plain.vtu_zlib = false;
+        EXPECT_LT(written(grid, o).size(), written(grid, plain).size() * 3 / 4) << what;
+      }
+    }
+}
+
 TEST(IoVtu, QualityIsTheActiveCellScalarWithEveryValue) {
   const Mesh m = quad_grid(3, 2);
   for (bool binary : {false, true}) {
