@@ -11,8 +11,9 @@
 // ReadReport. Written: MSH 4.1 by default (WriteOptions::msh_version 22 for 2.2), ASCII or binary
 // (WriteOptions::binary): $PhysicalNames, the entities read (and any an element needs that the
 // file did not list, from its nodes' bounding box), the unsmoothed elements, then the smoothed
-// ones in element order, and the element quality as $ElementData. 2.2 tags beyond the physical
-// and elementary ones (mesh partitions) are not kept.
+// ones in element order, and the element quality as $ElementData. 4.1 node blocks are kept (their
+// entity and nodes; parametric coordinates are not), and 2.2 tags beyond the physical and
+// elementary ones (mesh partitions) in 2.2 output; 4.1 output has no place for them.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -121,12 +122,18 @@ constexpr int kMaxGmshNodes = 125;  // the largest type listed above
 
 // What both encodings fill: the mesh, the node tag index and the count of skipped element types.
 struct MshMesh {
+  explicit MshMesh(const std::string& file_name) : name(file_name) {}
   const std::string& name;
   Mesh mesh;
   TagIndex index;
   bool have_nodes = false, have_elements = false;
   std::map<int64_t, size_t> skipped;                               // element type -> count
   std::map<std::pair<int64_t, int64_t>, int64_t> entity_physical;  // (dim, tag) -> physical tag
+  // MSH 2.2: the tags after the first two of the element being read (partitions), and those of
+  // the smoothed and the unsmoothed elements so far (CSR), joined by join_extra_tags().
+  std::vector<int64_t> extra;
+  std::vector<uint32_t> face_extra_offsets{0}, other_extra_offsets{0};
+  std::vector<int64_t> face_extra, other_extra;
 
   // An element's node indices from its node tags; `line` names it in messages (0 in binary).
   void find_nodes(int64_t tag, const int64_t* node_tags, int n, uint32_t* nodes, long long line) {
@@ -155,6 +162,8 @@ struct MshMesh {
     mesh.elem_tags.push_back(tag);
     mesh.elem_physical.push_back(physical);
     mesh.elem_entity.push_back(entity);
+    face_extra.insert(face_extra.end(), extra.begin(), extra.end());
+    face_extra_offsets.push_back(uint32_t(face_extra.size()));
   }
 
   // One element kept unsmoothed (a 0-, 1- or 2-D type other than triangles and quads).
@@ -170,6 +179,19 @@ struct MshMesh {
     g.other_tags.push_back(tag);
     g.other_physical.push_back(physical);
     g.other_entity.push_back(entity);
+    other_extra.insert(other_extra.end(), extra.begin(), extra.end());
+    other_extra_offsets.push_back(uint32_t(other_extra.size()));
+  }
+
+  // The extra tags in the writer's element order (MshGroups::extra_tags), when there are any.
+  void join_extra_tags() {
+    if (face_extra.empty() && other_extra.empty()) return;
+    MshGroups& g = mesh.msh;
+    g.extra_tags = other_extra;
+    g.extra_tags.insert(g.extra_tags.end(), face_extra.begin(), face_extra.end());
+    g.extra_tag_offsets = other_extra_offsets;
+    for (size_t e = 1; e < face_extra_offsets.size(); ++e)
+      g.extra_tag_offsets.push_back(uint32_t(other_extra.size()) + face_extra_offsets[e]);
   }
 
   // A 4.1 element's physical tag: its entity's first one (0 when none or not listed).
@@ -393,10 +415,12 @@ struct MshReader {
       int64_t ntags = sc.line_integer("number of element tags");
       if (ntags < 0 || ntags > 1000) throw sc.error("bad number of element tags");
       int64_t physical = 0, entity = 0;  // the first two tags; partitions follow
+      m.extra.clear();
       for (int64_t k = 0; k < ntags; ++k) {
         const int64_t t = sc.line_integer("element tag");
         if (k == 0) physical = int_tag(sc, t, "physical tag");
         if (k == 1) entity = int_tag(sc, t, "elementary tag");
+        if (k >= 2) m.extra.push_back(int_tag(sc, t, "partition tag"));
       }
       element(type, tag, physical, entity);
       sc.skip_line();
@@ -415,8 +439,9 @@ struct MshReader {
     m.mesh.node_tags.resize(n);
     size_t done = 0;
     for (size_t b = 0; b < blocks; ++b) {
-      sc.integer("entity dimension");
-      sc.integer("entity tag");
+      MshNodeBlock block;
+      block.dim = int(int_tag(sc, sc.integer("entity dimension"), "entity dimension"));
+      block.entity = int_tag(sc, sc.integer("entity tag"), "entity tag");
       int64_t parametric = sc.integer("parametric flag");
       int64_t in_block = sc.integer("nodes in block");
       if (in_block < 0 || uint64_t(in_block) > n - done)
@@ -428,6 +453,8 @@ struct MshReader {
         if (parametric) sc.skip_line();  // u [v] follow on the line
       }
       done += size_t(in_block);
+      block.count = uint64_t(in_block);
+      m.mesh.msh.node_blocks.push_back(block);
     }
     if (done != n)
       throw sc.error("node blocks hold " + std::to_string(done) + " nodes, header says " +
@@ -666,10 +693,12 @@ class BinaryMshReader {
       for (int32_t k = 0; k < follow; ++k) {
         const int64_t tag = i32("element tag");
         int64_t physical = 0, entity = 0;  // the first two tags; partitions follow
+        m_.extra.clear();
         for (int32_t j = 0; j < ntags; ++j) {
           const int32_t v = i32("element tag");
           if (j == 0) physical = v;
           if (j == 1) entity = v;
+          if (j >= 2) m_.extra.push_back(v);
         }
         for (int j = 0; j < t->nodes; ++j) tags[j] = i32("element node tag");
         element(*t, tag, tags, physical, entity);
@@ -688,7 +717,7 @@ class BinaryMshReader {
     size_t done = 0;
     for (size_t b = 0; b < blocks; ++b) {
       const int32_t dim = i32("entity dimension");
-      i32("entity tag");
+      const int32_t entity = i32("entity tag");
       const int32_t parametric = i32("parametric flag");
       const uint64_t in_block = u64("nodes in block");
       if (in_block > n - done)
@@ -702,6 +731,7 @@ class BinaryMshReader {
         for (int32_t j = 0; parametric && j < dim; ++j) real("parametric coordinate");
       }
       done += in_block;
+      m_.mesh.msh.node_blocks.push_back({dim, entity, in_block});
     }
     if (done != n)
       throw error("node blocks hold " + std::to_string(done) + " nodes, header says " +
@@ -805,7 +835,7 @@ Mesh parse_msh(std::string_view data, const std::string& name, ReadReport& repor
   }
   if (file_type != 0 && file_type != 1)
     throw sc.error("file type " + std::to_string(file_type) + " (0 ASCII or 1 binary)");
-  MshMesh m{name, {}, {}, false, false, {}, {}};
+  MshMesh m(name);
   if (file_type == 0) {
     check_text_bytes(data, name);
     MshReader r{sc, m};
@@ -830,6 +860,7 @@ Mesh parse_msh(std::string_view data, const std::string& name, ReadReport& repor
   if (!m.have_nodes) throw file_error(name, 0, "no $Nodes section");
   if (!m.have_elements) throw file_error(name, 0, "no $Elements section");
   m.finish(report);
+  m.join_extra_tags();
   report.msh_version = major == 4 ? 41 : 22;
   report.msh_binary = file_type == 1;
   return std::move(m.mesh);
@@ -871,6 +902,11 @@ class MshElements {
   const uint32_t* nodes(size_t i) const {
     return is_face(i) ? mesh_.element(i - others_) : g_.other_nodes.data() + g_.other_offsets[i];
   }
+  /// The 2.2 tags after the physical and elementary ones (partitions), none when the mesh has none.
+  int num_extra(size_t i) const {
+    return g_.extra_tags.empty() ? 0 : int(g_.extra_tag_offsets[i + 1] - g_.extra_tag_offsets[i]);
+  }
+  const int64_t* extra(size_t i) const { return g_.extra_tags.data() + g_.extra_tag_offsets[i]; }
 
  private:
   const Mesh& mesh_;
@@ -897,6 +933,11 @@ void check_other_elements(const Mesh& mesh) {
     if (v >= mesh.num_nodes())
       throw std::invalid_argument("msh: unsmoothed element node " + std::to_string(v) +
                                   " out of range");
+  const std::vector<uint32_t>& x = g.extra_tag_offsets;
+  if (!g.extra_tags.empty() &&
+      (x.size() != n + mesh.num_elements() + 1 || x[0] != 0 || x.back() != g.extra_tags.size() ||
+       !std::is_sorted(x.begin(), x.end())))
+    throw std::invalid_argument("msh: the extra element tags are not one list per element");
 }
 
 // The entities written: the ones read, then one for each (dimension, tag) an element uses that
@@ -962,9 +1003,12 @@ void write_msh(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
         throw MeshError(std::string(what) + " " + std::to_string(v) +
                         " does not fit binary MSH (write ASCII)");
     };
+    for (const MshNodeBlock& b : mesh.msh.node_blocks) fits(b.entity, "node block entity tag");
     for (size_t i = 0; i < na; ++i) {
       fits(el.physical(i), "physical tag");
       fits(el.entity(i), "entity tag");
+      for (int k = 0; options.msh_version == 22 && k < el.num_extra(i); ++k)
+        fits(el.extra(i)[k], "partition tag");
     }
     if (options.msh_version == 22) {
       for (size_t i = 0; i < nn; ++i)
@@ -981,7 +1025,8 @@ void write_msh(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
   // 2.2 headers.
   auto same_run = [&](size_t a, size_t b) {
     return el.type(a) == el.type(b) &&
-           (options.msh_version == 22 || (el.dim(a) == el.dim(b) && el.entity(a) == el.entity(b)));
+           (options.msh_version == 22 ? el.num_extra(a) == el.num_extra(b)
+                                      : el.dim(a) == el.dim(b) && el.entity(a) == el.entity(b));
   };
   std::vector<std::pair<size_t, size_t>> runs;
   for (size_t i = 0; i < na;) {
@@ -1022,13 +1067,14 @@ void write_msh(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
       if (options.binary) {
         f.i32(el.type(begin), ' ');
         f.i32(int64_t(end - begin), ' ');
-        f.i32(2, ' ');
+        f.i32(2 + el.num_extra(begin), ' ');
       }
       for (size_t i = begin; i < end; ++i) {
         f.i32(el.tag(i), ' ');
-        if (!options.binary) w << el.type(i) << " 2 ";
+        if (!options.binary) w << el.type(i) << ' ' << 2 + el.num_extra(i) << ' ';
         f.i32(el.physical(i), ' ');
         f.i32(el.entity(i), ' ');
+        for (int k = 0; k < el.num_extra(i); ++k) f.i32(el.extra(i)[k], ' ');
         const uint32_t* v = el.nodes(i);
         for (int k = 0; k < el.num_nodes(i); ++k)
           f.i32(node_tag(v[k]), k + 1 < el.num_nodes(i) ? ' ' : '\n');
@@ -1063,21 +1109,32 @@ void write_msh(const Mesh& mesh, std::ostream& out, const WriteOptions& options)
       f.text_end();
     }
     f.end("$EndEntities");
-    // Every node in one block, on the surface entity of the first smoothed element.
+    // The file's node blocks while they hold every node (without parametric coordinates, which
+    // moved nodes would contradict), else every node in one block on the surface entity of the
+    // first smoothed element.
+    std::vector<MshNodeBlock> blocks = mesh.msh.node_blocks;
+    uint64_t in_blocks = 0;
+    for (const MshNodeBlock& b : blocks) in_blocks += b.count;
+    if (blocks.empty() || in_blocks != nn) blocks = {{2, ne ? el.entity(na - ne) : 1, nn}};
     w << "$Nodes\n";
-    f.size(1, ' ');
+    f.size(blocks.size(), ' ');
     f.size(nn, ' ');
     f.size(uint64_t(min_node), ' ');
     f.size(uint64_t(max_node), '\n');
-    f.i32(2, ' ');
-    f.i32(ne ? el.entity(na - ne) : 1, ' ');
-    f.i32(0, ' ');
-    f.size(nn, '\n');
-    for (size_t i = 0; i < nn; ++i) f.size(uint64_t(node_tag(i)), '\n');
-    for (const Vec3& p : mesh.points) {
-      f.real(p.x, ' ');
-      f.real(p.y, ' ');
-      f.real(p.z, '\n');
+    size_t first = 0;
+    for (const MshNodeBlock& b : blocks) {
+      f.i32(b.dim, ' ');
+      f.i32(b.entity, ' ');
+      f.i32(0, ' ');
+      f.size(b.count, '\n');
+      for (size_t i = first; i < first + b.count; ++i) f.size(uint64_t(node_tag(i)), '\n');
+      for (size_t i = first; i < first + b.count; ++i) {
+        const Vec3& p = mesh.points[i];
+        f.real(p.x, ' ');
+        f.real(p.y, ' ');
+        f.real(p.z, '\n');
+      }
+      first += size_t(b.count);
     }
     f.end("$EndNodes");
     w << "$Elements\n";

@@ -26,6 +26,14 @@ struct MshEntity {
   std::vector<int64_t> bounding;
 };
 
+/// One 4.1 $Nodes entity block: its entity's dimension and tag, and how many nodes it holds (the
+/// next ones in Mesh::points, which keeps the file's node order).
+struct MshNodeBlock {
+  int dim = 0;
+  int64_t entity = 0;
+  uint64_t count = 0;
+};
+
 struct MshGroups {
   std::vector<MshPhysicalName> physical_names;
   std::vector<MshEntity> entities;  ///< empty for 2.2 files (the writer derives them)
@@ -35,6 +43,14 @@ struct MshGroups {
   std::vector<int64_t> other_tags, other_physical, other_entity;
   std::vector<uint32_t> other_offsets{0};
   std::vector<uint32_t> other_nodes;
+
+  /// 4.1 $Nodes blocks in file order (empty for 2.2), written back while they hold every node.
+  std::vector<MshNodeBlock> node_blocks;
+  /// MSH 2.2 element tags after the physical and elementary ones (Gmsh's partition count and
+  /// partitions), CSR over the elements as the writer orders them (the unsmoothed ones, then the
+  /// smoothed ones in element order); both empty when no element has any.
+  std::vector<uint32_t> extra_tag_offsets;
+  std::vector<int64_t> extra_tags;
 
   size_t num_other() const { return other_types.size(); }
 };
