@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/mesh/error.h"
@@ -18,6 +19,18 @@ Vec2 closest_on_segment(Vec2 p, Vec2 a, Vec2 b) {
 }
 }  // namespace
 
+bool is_straight(Vec2 a, Vec2 o, Vec2 b) {
+  const Vec2 chord = b - a;
+  const double length = norm(chord);
+  if (!(length > 0) || dot(o - a, chord) <= 0 || dot(b - o, chord) <= 0) return false;
+  // Off the chord by at most 1e-9 of its length, or by what rounding the coordinates allows
+  // (a straight side at map coordinates is straight only to a few units in their last place).
+  const double size = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(o.x), std::fabs(o.y),
+                                std::fabs(b.x), std::fabs(b.y)});
+  const double off = std::fabs(cross(chord, o - a)) / length;
+  return off <= 1e-9 * length + 8 * std::numeric_limits<double>::epsilon() * size;
+}
+
 double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
   return norm(p - closest_on_segment(p, a, b));
 }
@@ -30,11 +43,14 @@ BoundarySlide::BoundarySlide(const Mesh& mesh, double corner_angle_deg, bool bou
   original_.resize(nn);
   for (size_t i = 0; i < nn; ++i) original_[i] = xy(mesh.points[i]);
   const double threshold = corner_angle_deg * kPi / 180.0;
-  // Slides between `from` and `to` when the polyline turns there by at most the corner angle.
-  auto slide_if_straight = [&](size_t i, uint32_t from, uint32_t to) {
+  // Slides between `from` and `to` when the polyline turns there by at most the corner angle
+  // and, when `exact`, does not turn at all: a boundary node that left a bend would cut it off
+  // the domain (or add to it), so only straight runs keep the domain's shape and area.
+  auto slide_if_straight = [&](size_t i, uint32_t from, uint32_t to, bool exact) {
     const Vec2 d_in = original_[i] - original_[from];
     const Vec2 d_out = original_[to] - original_[i];
     if (std::fabs(std::atan2(cross(d_in, d_out), dot(d_in, d_out))) > threshold) return;
+    if (exact && !is_straight(original_[from], original_[i], original_[to])) return;
     prev_[i] = from;
     next_[i] = to;
   };
@@ -52,7 +68,7 @@ BoundarySlide::BoundarySlide(const Mesh& mesh, double corner_angle_deg, bool bou
     }
     for (size_t i = 0; i < nn; ++i)
       if (mesh.boundary[i] && in_count[i] == 1 && out_count[i] == 1)
-        slide_if_straight(i, in_from[i], out_to[i]);
+        slide_if_straight(i, in_from[i], out_to[i], true);
   }
   if (!curve_edges.empty()) {
     std::vector<std::pair<uint32_t, uint32_t>> edges;
@@ -76,7 +92,7 @@ BoundarySlide::BoundarySlide(const Mesh& mesh, double corner_angle_deg, bool bou
     for (size_t i = 0; i < nn; ++i) {
       if (!on_curve_[i]) continue;
       prev_[i] = next_[i] = kNone;  // the curve decides, not the boundary
-      if (on_curve_[i] == 2) slide_if_straight(i, first[i], second[i]);
+      if (on_curve_[i] == 2) slide_if_straight(i, first[i], second[i], false);
     }
   }
   for (size_t i = 0; i < nn; ++i) {

@@ -64,13 +64,14 @@ struct GuardOptions {
 /// Which nodes may move, besides the mesh's own pins.
 struct BoundaryOptions {
   BoundaryMode mode = BoundaryMode::Fixed;  ///< fixed, as in the paper; slide: along the boundary
-  /// Slide: a boundary node where the boundary turns by more than this (degrees, 20) stays fixed,
-  /// so CAD corners stay and a polyline sampling a curve (turns of a few degrees) slides.
+  /// slide_edges: a curve node where the curve turns by more than this (degrees, 20) stays fixed,
+  /// so corners stay and a curve's sampling (turns of a few degrees) slides; the boundary slides
+  /// only where straight, so the domain keeps its shape (core/planar/boundary.h).
   double corner_angle_deg = 20.0;
   std::vector<uint32_t> pins;  ///< pinned nodes (0-based ids) in addition to mesh.pinned
   /// Planar: curves whose nodes slide along them, whatever `mode` (node pairs, flattened, 0-based;
   /// `--slide-group`): a Gmsh physical curve on the boundary or a material interface keeps its
-  /// shape as the boundary does in slide mode; its ends and corners stay (core/planar/boundary.h).
+  /// nodes on its original polyline; its ends and corners stay (core/planar/boundary.h).
   std::vector<uint32_t> slide_edges;
   /// Nodes between elements of different physical groups (material interfaces) are held fixed,
   /// like boundary nodes, also when the boundary slides (on; core/mesh/material_interface.h).
