@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -130,6 +131,37 @@ std::string unknown_format_message(const std::string& ext) {
          " (supported: " + list + ")";
 }
 
+// The extents (bounding box's longest side) within which the validity and quality computations
+// hold in doubles: they square lengths (planar) or multiply four (a surface's projection onto
+// itself), which must neither overflow nor underflow. Measured: a planar 32 x 32 grid smooths as
+// at unit size with its extent from 1e-150 to 1e120 and is all "inverted" at 1e160 and 1e-200;
+// surfaces agree up to 2^+-200 (1e+-60, tests/smoother/test_far_and_scaled.cpp) and not beyond
+// 1e+-75. Refused, not rescaled: a scale the writers would have to undo could not be kept bit
+// for bit through every path (the editor, the Python module) that holds a Mesh.
+constexpr double kPlanarExtent = 1e120, kSurfaceExtent = 1e70;
+
+double extent(const Mesh& mesh) {
+  if (mesh.points.empty()) return 0;
+  Vec3 lo = mesh.points[0], hi = lo;
+  for (const Vec3& p : mesh.points) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  // Halves first: the difference of two coordinates near the largest double would overflow.
+  return 2 * std::max({hi.x / 2 - lo.x / 2, hi.y / 2 - lo.y / 2, hi.z / 2 - lo.z / 2});
+}
+
+void check_extent(double size, double limit, const std::string& path, const char* kind) {
+  if (size <= limit && (size >= 1 / limit || size == 0)) return;
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "the mesh spans %.3g (its bounding box's longest side), %s %g for a %s mesh, "
+                "where its areas and qualities %s a double: scale it first",
+                size, size > limit ? "beyond" : "below", size > limit ? limit : 1 / limit, kind,
+                size > limit ? "overflow" : "underflow");
+  throw file_error(path, 0, text);
+}
+
 }  // namespace
 
 Mesh read_mesh(const std::string& path, ReadReport* report) {
@@ -153,7 +185,10 @@ Mesh read_mesh(const std::string& path, ReadReport* report) {
                          std::to_string(r.skipped_elements) + " elements of other kinds (" +
                          detail + ")");
   }
+  const double size = extent(mesh);
+  check_extent(size, kPlanarExtent, path, "planar");
   r.validation = validate_mesh(mesh, path);
+  if (mesh.dim == 3) check_extent(size, kSurfaceExtent, path, "surface");
   for (const std::string& m : r.validation.messages) r.messages.push_back(m);
   return mesh;
 }
