@@ -177,6 +177,21 @@ GeneratedMesh run_generator(const GenerateArgs& a) {
                   "hard-plate, default, noisy-sphere, holed-block, jittered-surface)");
 }
 
+// A finite number in [lo, hi]: CLI::Range lets NaN through, as every comparison with it is false.
+CLI::Validator finite_in(double lo, double hi) {
+  char text[64];
+  std::snprintf(text, sizeof text, "[%g, %g]", lo, hi);
+  const std::string bounds = text;
+  return CLI::Validator(
+      [lo, hi, bounds](std::string& text) -> std::string {
+        double v = 0;
+        if (!CLI::detail::lexical_cast(text, v) || !(v >= lo && v <= hi))
+          return "'" + text + "' is not a number in " + bounds;
+        return {};
+      },
+      bounds);
+}
+
 void setup(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "generate", "Write a seeded test mesh (same seed, same mesh on every platform)");
@@ -184,23 +199,33 @@ void setup(CLI::App& app) {
   auto a = std::make_shared<GenerateArgs>();
   cmd->add_option("KIND", a->kind, "what to generate (see the list below)")->required();
   cmd->add_option("-o,--output", a->out, "output mesh (format by extension)")->required();
-  cmd->add_option("--seed", a->seed, "random seed (default 1)");
+  cmd->add_option("--seed", a->seed, "random seed (default 1)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            return text.find('-') == std::string::npos ? "" : "a seed is not negative";
+          },
+          ""));
   cmd->add_option("--size", a->size, "about this many elements (kind-specific default)")
       ->check(CLI::Range(size_t(1), size_t(50'000'000)));
   cmd->add_option("--distortion", a->distortion,
-                  "interior jitter, fraction of the local edge length (quad-grid, plates)");
+                  "interior jitter, fraction of the local edge length (quad-grid, plates)")
+      ->check(finite_in(0, 1));
   cmd->add_option("--target-mean", a->target_mean,
-                  "distort to this mean quality (curved-quad, mixed)");
+                  "distort to this mean quality (curved-quad, mixed)")
+      ->check(finite_in(0, 1));
   cmd->add_option("--target-min", a->target_min,
                   "planted worst quality (curved-quad); the jitter's radius-ratio floor (surfaces, "
-                  "default 0.05)");
+                  "default 0.05)")
+      ->check(finite_in(0, 1));
   cmd->add_option("--grading", a->grading,
-                  "size ratio coarsest/finest towards holes and tooth roots (plate-unstructured)");
+                  "size ratio coarsest/finest towards holes and tooth roots (plate-unstructured)")
+      ->check(finite_in(1, 1000));
   cmd->add_flag("--quads", a->quads, "keep the quads (holed-block: a quad CAD surface)");
   cmd->add_option("--max-size", a->max_size, "largest polygon (mixed, 4..16)");
   cmd->add_option("--surface", a->surface, "input surface mesh (jittered-surface)");
   cmd->add_option("--inverted-fraction", a->inverted_fraction,
-                  "fraction of elements to invert (tangled)");
+                  "fraction of elements to invert (tangled)")
+      ->check(finite_in(0, 1));
   cmd->callback([a] {
     check_output_path(a->out);  // before generating: a bad output name fails at once
     GeneratedMesh g;
