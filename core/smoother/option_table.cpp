@@ -254,7 +254,8 @@ std::vector<OptionInfo> build_table() {
                             [](auto& o) -> auto& { return o.boundary.mode; }, boundary_name,
                             {BoundaryMode::Fixed, BoundaryMode::Slide})),
       rebuilding(real_row(
-          "corner-angle", "--slide-group: curve turn (degrees) above which a node is a fixed corner",
+          "corner-angle",
+          "--slide-group: curve turn (degrees) above which a node is a fixed corner",
           [](auto& o) -> auto& { return o.boundary.corner_angle_deg; }, 0.0, 180.0)),
       rebuilding(node_list_row(
           "pins", "pinned nodes, 0-based ids (besides the mesh's own)",
