@@ -2,6 +2,7 @@
 // with "solid"), welding, and located errors for broken files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstring>
@@ -168,7 +169,14 @@ TEST(IoStl, OnlyTrianglesAndFloatRangeCanBeWritten) {
   WriteOptions ascii;
   ascii.ascii = true;
   write_mesh(far, dir.file("far-ascii.stl"), ascii);  // ASCII writes doubles
-  EXPECT_EQ(read_mesh(dir.file("far-ascii.stl")).num_elements(), 2u);
+  // Parsed, not read: read_mesh() refuses a mesh that spans 1e300 (tests/io/test_io_scale.cpp).
+  ReadReport report;
+  const Mesh back = parse_stl(read_text(dir.file("far-ascii.stl")), "far-ascii.stl", report);
+  EXPECT_EQ(back.num_elements(), 2u);
+  ASSERT_EQ(back.num_nodes(), far.num_nodes());
+  for (const Vec3& p : back.points)  // nodes numbered by first use: each is one of the mesh's
+    EXPECT_TRUE(std::any_of(far.points.begin(), far.points.end(),
+                            [&](const Vec3& q) { return p.x == q.x && p.y == q.y && p.z == q.z; }));
   EXPECT_FALSE(std::filesystem::exists(dir.file("q.stl")));
 }
 
