@@ -14,7 +14,6 @@
 #include <cstdio>
 #include <ctime>
 #include <map>
-#include <random>
 #include <string>
 #include <utility>
 #ifdef _OPENMP
@@ -29,6 +28,7 @@
 #include "core/planar/detail/sso_blocks.h"
 #include "core/planar/sso.h"
 #include "core/smoother/smoother.h"
+#include "generate/generate.h"
 
 namespace meshsmooth::bench {
 namespace {
@@ -379,20 +379,7 @@ void BM_Table4FiftyCycles(benchmark::State& state) {
 // A fan of 8,000 triangles around one free node (the rim jittered in radius): every element
 // touches the one free node, the finish pass's worst case for its cost per attempt.
 const Mesh& fan_mesh_8000() {
-  static const Mesh mesh = [] {
-    const uint32_t n = 8000;
-    Mesh m;
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<double> jitter(0.0, 0.05);
-    m.points.push_back({0.01, 0.02, 0});
-    for (uint32_t k = 0; k < n; ++k) {
-      const double a = 2 * M_PI * k / n, r = 1 + jitter(rng);
-      m.points.push_back({r * std::cos(a), r * std::sin(a), 0});
-    }
-    for (uint32_t k = 0; k < n; ++k) m.add_element({0, 1 + k, 1 + (k + 1) % n});
-    validate_mesh(m, "fan");
-    return m;
-  }();
+  static const Mesh mesh = generate_jittered_fan(8000).mesh;
   return mesh;
 }
 

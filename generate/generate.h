@@ -137,4 +137,9 @@ GeneratedMesh generate_hard_plate(uint64_t seed = 1);
 /// quality about 0.45) that a few smoothing steps improve dramatically.
 GeneratedMesh generate_default_mesh(uint64_t seed = 1);
 
+/// A fan of n triangles round one free centre node, its rim jittered in radius by up to 5 %:
+/// every element touches the one free node, the finish pass's worst case for its cost per
+/// attempt (tests/passes/test_finish.cpp, bench/bench_cycles.cpp).
+GeneratedMesh generate_jittered_fan(uint32_t n, uint64_t seed = 7);
+
 }  // namespace meshsmooth

@@ -164,4 +164,19 @@ GeneratedMesh generate_curved_quad(const CurvedQuadOptions& o) {
   return g;
 }
 
+GeneratedMesh generate_jittered_fan(uint32_t n, uint64_t seed) {
+  GeneratedMesh g;
+  g.kind = "fan";
+  Mesh& m = g.mesh;
+  SeededRandom rng(seed);
+  m.points.push_back({0.01, 0.02, 0});
+  for (uint32_t k = 0; k < n; ++k) {
+    const double a = 2 * kPi * k / n, r = 1 + rng.uniform(0.0, 0.05);
+    m.points.push_back({r * std::cos(a), r * std::sin(a), 0});
+  }
+  for (uint32_t k = 0; k < n; ++k) m.add_element({0, 1 + k, 1 + (k + 1) % n});
+  validate_mesh(m, "fan");
+  return g;
+}
+
 }  // namespace meshsmooth

@@ -128,48 +128,71 @@ bool is_crease(const Mesh& mesh, const EdgeTable& table, const EdgeTable::Edge& 
 
 namespace {
 
+/// The runs (connected components) of feature edges: union-find over the nodes, joining the
+/// edges (pairs in `edges`) not marked in `skip` (null: every edge).
+class EdgeRuns {
+ public:
+  EdgeRuns(size_t num_nodes, const std::vector<uint32_t>& edges,
+           const std::vector<uint8_t>* skip = nullptr)
+      : parent_(num_nodes) {
+    for (size_t i = 0; i < num_nodes; ++i) parent_[i] = uint32_t(i);
+    for (size_t k = 0; k < edges.size() / 2; ++k)
+      if (!skip || !(*skip)[k]) parent_[root(edges[2 * k])] = root(edges[2 * k + 1]);
+  }
+  /// The run's representative node.
+  uint32_t root(uint32_t x) {
+    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+
+ private:
+  std::vector<uint32_t> parent_;
+};
+
+/// Keeps, in order, the edges k of `edges` (pairs) and their marks in `keep` for which
+/// stays(k) is true.
+template <class Stays>
+void keep_edges_if(std::vector<uint32_t>& edges, std::vector<uint8_t>& keep, Stays stays) {
+  size_t out = 0;
+  for (size_t k = 0; k < edges.size() / 2; ++k) {
+    if (!stays(k)) continue;
+    edges[2 * out] = edges[2 * k];
+    edges[2 * out + 1] = edges[2 * k + 1];
+    keep[out] = keep[k];
+    out++;
+  }
+  edges.resize(2 * out);
+  keep.resize(out);
+}
+
 /// Drops the feature edges (pairs in `edges`) of every connected chain with fewer than
 /// `min_edges` edges that touches no node of the open boundary (`on_boundary`): a short crease
 /// running into the boundary is a real one on a small mesh. `keep` marks edges kept whatever
 /// their chain (user-given, boundary).
-void drop_short_chains(size_t num_nodes, std::vector<uint32_t>& edges,
-                       const std::vector<uint8_t>& keep, const std::vector<uint8_t>& on_boundary,
-                       int min_edges) {
+void drop_short_chains(size_t num_nodes, std::vector<uint32_t>& edges, std::vector<uint8_t>& keep,
+                       const std::vector<uint8_t>& on_boundary, int min_edges) {
   const size_t ne = edges.size() / 2;
   if (min_edges <= 1 || ne == 0) return;
-  // Union-find over nodes: the chains are the connected components of the feature edges.
-  std::vector<uint32_t> parent(num_nodes);
-  for (size_t i = 0; i < num_nodes; ++i) parent[i] = uint32_t(i);
-  auto root = [&](uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (size_t k = 0; k < ne; ++k) parent[root(edges[2 * k])] = root(edges[2 * k + 1]);
+  EdgeRuns runs(num_nodes, edges);
   std::vector<uint32_t> chain_edges(num_nodes, 0);
   std::vector<uint8_t> chain_on_boundary(num_nodes, 0);
   for (size_t k = 0; k < ne; ++k) {
-    const uint32_t r = root(edges[2 * k]);
+    const uint32_t r = runs.root(edges[2 * k]);
     chain_edges[r]++;
     if (on_boundary[edges[2 * k]] || on_boundary[edges[2 * k + 1]]) chain_on_boundary[r] = 1;
   }
-  size_t out = 0;
-  for (size_t k = 0; k < ne; ++k)
-    if (keep[k] || chain_on_boundary[root(edges[2 * k])] ||
-        int(chain_edges[root(edges[2 * k])]) >= min_edges) {
-      edges[2 * out] = edges[2 * k];
-      edges[2 * out + 1] = edges[2 * k + 1];
-      out++;
-    }
-  edges.resize(2 * out);
+  keep_edges_if(edges, keep, [&](size_t k) {
+    const uint32_t r = runs.root(edges[2 * k]);
+    return keep[k] || chain_on_boundary[r] || int(chain_edges[r]) >= min_edges;
+  });
 }
 
 /// Drops spurs: runs of fewer than `min_edges` feature edges from an interior node on one feature
 /// edge along nodes on two to a junction (a node on three or more). A crease found in noise next
 /// to a real one branches off it like that; a real line ends at corners or the boundary, not in
 /// the open. Edges marked in `keep` stay.
-void drop_short_spurs(size_t num_nodes, std::vector<uint32_t>& edges,
-                      const std::vector<uint8_t>& keep, const std::vector<uint8_t>& on_boundary,
-                      int min_edges) {
+void drop_short_spurs(size_t num_nodes, std::vector<uint32_t>& edges, std::vector<uint8_t>& keep,
+                      const std::vector<uint8_t>& on_boundary, int min_edges) {
   const size_t ne = edges.size() / 2;
   if (min_edges <= 1 || ne == 0) return;
   std::vector<std::vector<uint32_t>> at(num_nodes);  // edge indices at each node
@@ -194,14 +217,7 @@ void drop_short_spurs(size_t num_nodes, std::vector<uint32_t>& edges,
     if (!kept && int(run.size()) < min_edges && at[node].size() >= 3)
       for (uint32_t k : run) dropped[k] = 1;
   }
-  size_t out = 0;
-  for (size_t k = 0; k < ne; ++k)
-    if (!dropped[k]) {
-      edges[2 * out] = edges[2 * k];
-      edges[2 * out + 1] = edges[2 * k + 1];
-      out++;
-    }
-  edges.resize(2 * out);
+  keep_edges_if(edges, keep, [&](size_t k) { return !dropped[k]; });
 }
 
 /// Drops every connected run of detected feature edges (those not marked in `keep`) that ends in
@@ -217,43 +233,29 @@ void drop_crooked_chains(const std::vector<Vec3>& points, std::vector<uint32_t>&
                          double corner_angle_deg) {
   const size_t ne = edges.size() / 2, nn = points.size();
   if (ne == 0) return;
-  std::vector<uint32_t> parent(nn);
-  for (size_t i = 0; i < nn; ++i) parent[i] = uint32_t(i);
-  auto root = [&](uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  EdgeRuns runs(nn, edges, &keep);
   std::vector<std::vector<uint32_t>> at(nn);  // detected edges' other ends at each node
   for (size_t k = 0; k < ne; ++k) {
     if (keep[k]) continue;
-    const uint32_t a = edges[2 * k], b = edges[2 * k + 1];
-    parent[root(a)] = root(b);
-    at[a].push_back(b);
-    at[b].push_back(a);
+    at[edges[2 * k]].push_back(edges[2 * k + 1]);
+    at[edges[2 * k + 1]].push_back(edges[2 * k]);
   }
   const double cos_corner = std::cos(corner_angle_deg * kPi / 180.0);
   // Per run (at its root): nodes on two of its edges, those turning sharply, and open ends.
   std::vector<uint32_t> through(nn, 0), turning(nn, 0), open_ends(nn, 0);
   for (size_t i = 0; i < nn; ++i) {
-    if (at[i].size() == 1 && !on_boundary[i]) open_ends[root(uint32_t(i))]++;
+    if (at[i].size() == 1 && !on_boundary[i]) open_ends[runs.root(uint32_t(i))]++;
     if (at[i].size() != 2) continue;
     const Vec3 in = normalized(points[i] - points[at[i][0]]);
     const Vec3 out = normalized(points[at[i][1]] - points[i]);
-    const uint32_t r = root(uint32_t(i));
+    const uint32_t r = runs.root(uint32_t(i));
     through[r]++;
     if (dot(in, out) < cos_corner) turning[r]++;
   }
-  size_t out = 0;
-  for (size_t k = 0; k < ne; ++k) {
-    const uint32_t r = root(edges[2 * k]);
-    if (!keep[k] && open_ends[r] > 0 && 2 * turning[r] > through[r]) continue;
-    edges[2 * out] = edges[2 * k];
-    edges[2 * out + 1] = edges[2 * k + 1];
-    keep[out] = keep[k];
-    out++;
-  }
-  edges.resize(2 * out);
-  keep.resize(out);
+  keep_edges_if(edges, keep, [&](size_t k) {
+    const uint32_t r = runs.root(edges[2 * k]);
+    return keep[k] || open_ends[r] == 0 || 2 * turning[r] <= through[r];
+  });
 }
 
 /// Drops every run of detected feature edges (not marked in `keep`) that is the outline of one
@@ -264,14 +266,7 @@ void drop_crooked_chains(const std::vector<Vec3>& points, std::vector<uint32_t>&
 void drop_element_outlines(const Mesh& mesh, const EdgeTable& table, std::vector<uint32_t>& edges,
                            std::vector<uint8_t>& keep) {
   const size_t ne = edges.size() / 2, nn = mesh.num_nodes();
-  std::vector<uint32_t> parent(nn);
-  for (size_t i = 0; i < nn; ++i) parent[i] = uint32_t(i);
-  auto root = [&](uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (size_t k = 0; k < ne; ++k)
-    if (!keep[k]) parent[root(edges[2 * k])] = root(edges[2 * k + 1]);
+  EdgeRuns runs(nn, edges, &keep);
   // Per run: its edge count, and for each of the two elements of its first edge how many of its
   // edges that element has.
   std::vector<uint32_t> count(nn, 0), shared[2], candidate[2];
@@ -281,7 +276,7 @@ void drop_element_outlines(const Mesh& mesh, const EdgeTable& table, std::vector
   }
   for (size_t k = 0; k < ne; ++k) {
     if (keep[k]) continue;
-    const uint32_t r = root(edges[2 * k]);
+    const uint32_t r = runs.root(edges[2 * k]);
     const EdgeTable::Edge* edge = table.find(edges[2 * k], edges[2 * k + 1]);
     count[r]++;
     if (candidate[0][r] == UINT32_MAX)
@@ -291,17 +286,10 @@ void drop_element_outlines(const Mesh& mesh, const EdgeTable& table, std::vector
       for (uint32_t u = 0; u < edge->count; ++u)
         if (table.element(*edge, int(u)) == candidate[side][r]) shared[side][r]++;
   }
-  size_t out = 0;
-  for (size_t k = 0; k < ne; ++k) {
-    const uint32_t r = root(edges[2 * k]);
-    if (!keep[k] && (shared[0][r] == count[r] || shared[1][r] == count[r])) continue;
-    edges[2 * out] = edges[2 * k];
-    edges[2 * out + 1] = edges[2 * k + 1];
-    keep[out] = keep[k];
-    out++;
-  }
-  edges.resize(2 * out);
-  keep.resize(out);
+  keep_edges_if(edges, keep, [&](size_t k) {
+    const uint32_t r = runs.root(edges[2 * k]);
+    return keep[k] || (shared[0][r] != count[r] && shared[1][r] != count[r]);
+  });
 }
 
 }  // namespace

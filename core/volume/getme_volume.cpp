@@ -44,18 +44,6 @@ Vec3 centroid_relative(const Vec3* p, int n, Vec3 origin) {
   return (1.0 / n) * c;
 }
 
-double min_quality_of(const VolumeMesh& mesh, const std::vector<uint32_t>& cells,
-                      VolumeMetric metric, const std::vector<Vec3>& x) {
-  double q = 1;
-  for (uint32_t c : cells) {
-    Vec3 p[8];
-    const uint32_t* v = mesh.cell(c);
-    for (int i = 0; i < mesh.cell_size(c); ++i) p[i] = x[v[i]];
-    q = std::min(q, cell_quality(metric, mesh.cell_types[c], p));
-  }
-  return q;
-}
-
 }  // namespace
 
 void getme_transform_cell(CellType t, const Vec3* in, double sigma, Vec3* out) {
@@ -163,10 +151,10 @@ size_t getme_volume_sequential_pass(const VolumeMesh& mesh, const VolumeGetmePar
         around.push_back(mesh.node_cells[j]);
     std::sort(around.begin(), around.end());
     around.erase(std::unique(around.begin(), around.end()), around.end());
-    const double before = min_quality_of(mesh, around, params.metric, x);
+    const double before = min_cell_quality(mesh, around.data(), around.size(), params.metric, x);
     for (int i = 0; i < n; ++i)
       if (movable[v[i]]) x[v[i]] = p[i] + params.relax * (q[i] - p[i]);
-    if (min_quality_of(mesh, around, params.metric, x) < before) {
+    if (min_cell_quality(mesh, around.data(), around.size(), params.metric, x) < before) {
       for (int i = 0; i < n; ++i) x[v[i]] = old[i];
     } else {
       ++improved;

@@ -10,15 +10,8 @@ constexpr long kParallelMinItems = 4096;
 
 double min_quality_around(const VolumeMesh& mesh, size_t node, VolumeMetric metric,
                           const std::vector<Vec3>& x) {
-  double q = 1;
-  for (uint32_t j = mesh.node_cell_offsets[node]; j < mesh.node_cell_offsets[node + 1]; ++j) {
-    const uint32_t c = mesh.node_cells[j];
-    Vec3 p[8];
-    const uint32_t* v = mesh.cell(c);
-    for (int i = 0; i < mesh.cell_size(c); ++i) p[i] = x[v[i]];
-    q = std::min(q, cell_quality(metric, mesh.cell_types[c], p));
-  }
-  return q;
+  const uint32_t begin = mesh.node_cell_offsets[node], end = mesh.node_cell_offsets[node + 1];
+  return min_cell_quality(mesh, mesh.node_cells.data() + begin, end - begin, metric, x);
 }
 
 }  // namespace

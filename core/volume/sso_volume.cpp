@@ -127,14 +127,19 @@ VolumeGuardReport guard_volume_cycle(const VolumeMesh& mesh, const std::vector<u
     before[size_t(c)] = q > -2.0;
     if (before[size_t(c)]) floor = std::min(floor, q);
   }
-  size_t count = 0;
+  // Marks the cells valid before the cycle and below the floor at `next`; returns how many.
+  const auto mark_offending = [&]() {
+    size_t count = 0;
 #pragma omp parallel for schedule(static) num_threads(team_size(threads)) \
     if (nc > kParallelMinItems) reduction(+ : count)
-  for (long c = 0; c < nc; ++c) {
-    offending[size_t(c)] =
-        before[size_t(c)] && valid_quality_at(mesh, size_t(c), metric, next) < floor;
-    count += offending[size_t(c)];
-  }
+    for (long c = 0; c < nc; ++c) {
+      offending[size_t(c)] =
+          before[size_t(c)] && valid_quality_at(mesh, size_t(c), metric, next) < floor;
+      count += offending[size_t(c)];
+    }
+    return count;
+  };
+  size_t count = mark_offending();
   VolumeGuardReport report;
   while (count > 0) {
     std::fill(pulled.begin(), pulled.end(), 0);
@@ -161,14 +166,7 @@ VolumeGuardReport guard_volume_cycle(const VolumeMesh& mesh, const std::vector<u
     ++report.rounds;
     // Offending cells whose movable nodes are all back where they were pass again; a cell can
     // newly offend only around a pulled node.
-    count = 0;
-#pragma omp parallel for schedule(static) num_threads(team_size(threads)) \
-    if (nc > kParallelMinItems) reduction(+ : count)
-    for (long c = 0; c < nc; ++c) {
-      offending[size_t(c)] =
-          before[size_t(c)] && valid_quality_at(mesh, size_t(c), metric, next) < floor;
-      count += offending[size_t(c)];
-    }
+    count = mark_offending();
     if (moved == 0) break;  // only cells with no movable node left: nothing more to pull
   }
   return report;

@@ -203,6 +203,19 @@ double cell_quality(const VolumeMesh& mesh, size_t c, VolumeMetric metric) {
   return cell_quality(metric, mesh.cell_types[c], p);
 }
 
+double min_cell_quality(const VolumeMesh& mesh, const uint32_t* cells, size_t count,
+                        VolumeMetric metric, const std::vector<Vec3>& x) {
+  double q = 1;
+  for (size_t k = 0; k < count; ++k) {
+    const uint32_t c = cells[k];
+    Vec3 p[8];
+    const uint32_t* v = mesh.cell(c);
+    for (int i = 0; i < mesh.cell_size(c); ++i) p[i] = x[v[i]];
+    q = std::min(q, cell_quality(metric, mesh.cell_types[c], p));
+  }
+  return q;
+}
+
 bool cell_is_valid(CellType t, const Vec3* p) {
   Vec3 e[8];
   if (relative_corners(p, cell_type_nodes(t), e) <= 0) return false;

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/volume/volume_mesh.h"
 
@@ -40,6 +41,10 @@ double tet_radius_ratio(const Vec3* p);
 /// NaN: a cell with a non-finite corner scores -1.
 double cell_quality(VolumeMetric metric, CellType t, const Vec3* p);
 double cell_quality(const VolumeMesh& mesh, size_t c, VolumeMetric metric);
+/// The lowest quality over cells[0..count) with the corners at `x` (1 for no cell): the baselines'
+/// test that a node's move keeps its cells' minimum.
+double min_cell_quality(const VolumeMesh& mesh, const uint32_t* cells, size_t count,
+                        VolumeMetric metric, const std::vector<Vec3>& x);
 
 /// True when every corner Jacobian of the cell has a positive determinant: the engine's valid
 /// cell (the validity guard keeps valid cells valid).

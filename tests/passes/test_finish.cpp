@@ -32,22 +32,6 @@ std::vector<uint8_t> interior_nodes(const Mesh& m) {
   return movable;
 }
 
-// A fan of n triangles around one free centre node, its rim jittered in radius: every element
-// touches the one free node, so each attempt of the finish pass evaluates all n.
-Mesh jittered_fan(uint32_t n) {
-  Mesh m;
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> jitter(0.0, 0.05);
-  m.points.push_back({0.01, 0.02, 0});
-  for (uint32_t k = 0; k < n; ++k) {
-    const double a = 2 * M_PI * k / n, r = 1 + jitter(rng);
-    m.points.push_back({r * std::cos(a), r * std::sin(a), 0});
-  }
-  for (uint32_t k = 0; k < n; ++k) m.add_element({0, 1 + k, 1 + (k + 1) % n});
-  validate_mesh(m, "jittered_fan");
-  return m;
-}
-
 }  // namespace
 
 // The worst-first queue against an ordered set of (quality, element) under random pushes (new
@@ -91,7 +75,7 @@ TEST(WorstFirstQueue, PopsInTheOrderOfAnOrderedSet) {
 // and the minimum does not fall.
 TEST(FinishPass, WorkOnAHighValenceFanIsBoundedByTheBudget) {
   const uint32_t n = 3000;
-  Mesh m = jittered_fan(n);
+  Mesh m = generate_jittered_fan(n).mesh;
   const std::vector<uint8_t> movable = interior_nodes(m);
   FinishOptions o;
   const FinishReport r = finish_worst_elements(m, movable, nullptr, Metric::Auto, 1.2, o);
